@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# The `hexstruct` command. It links only the shared library and includes only hexstruct.h.
+file(GLOB HXS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(hexstruct_cli ${HXS_CLI_SOURCES})
+set_target_properties(hexstruct_cli PROPERTIES OUTPUT_NAME hexstruct RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(hexstruct_cli PRIVATE hexstruct::hexstruct)
+target_compile_options(hexstruct_cli PRIVATE -Wall -Wextra)
+install(TARGETS hexstruct_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The C boundary's guard: argument checks, error mapping and the thread-local last error.
+#pragma once
+#include <algorithm>
+#include <cstring>
+#include <new>
+#include <string>
+#include <type_traits>
+
+#include "core/error.hpp"
+#include "hexstruct/hexstruct.h"
+
+namespace hxs::capi {
+
+void set_last_error(const std::string& message) noexcept;
+
+/// Runs f, mapping every exception to a status and recording its message. Nothing unwinds.
+template <class F>
+hxs_status guarded(F&& f) noexcept {
+  try {
+    f();
+    return HXS_OK;
+  } catch (const hxs::Error& e) {
+    set_last_error(e.what());
+    return static_cast<hxs_status>(e.code());
+  } catch (const std::bad_alloc&) {
+    set_last_error("out of memory");
+    return HXS_ERROR_OUT_OF_MEMORY;
+  } catch (const std::exception& e) {
+    set_last_error(std::string("internal error: ") + e.what());
+    return HXS_ERROR_INTERNAL;
+  } catch (...) {
+    set_last_error("internal error: unknown exception");
+    return HXS_ERROR_INTERNAL;
+  }
+}
+
+[[noreturn]] void fail(hxs::ErrorCode code, const std::string& message);
+
+inline void require(const void* pointer, const char* name) {
+  if (!pointer) fail(hxs::ErrorCode::InvalidArgument, std::string(name) + " is NULL");
+}
+
+/// Checks a handle's magic tag (cleared on destroy), so NULL, stale and foreign pointers give
+/// HXS_ERROR_INVALID_HANDLE (best effort).
+template <class Handle>
+const Handle& deref(const Handle* handle) {
+  if (!handle) fail(hxs::ErrorCode::InvalidHandle, std::string(Handle::kTypeName) + " handle is NULL");
+  if (handle->magic != Handle::kMagic)
+    fail(hxs::ErrorCode::InvalidHandle, std::string(Handle::kTypeName) + " handle is stale or not a " +
+                                            Handle::kTypeName);
+  return *handle;
+}
+
+/// The size-query-then-copy protocol: out == NULL reports the size only; a capacity below the
+/// size returns HXS_ERROR_BUFFER_TOO_SMALL, sets *out_required and writes nothing.
+template <class T, class U>
+void copy_out(const U* source, size_t count, T* out, hxs_id capacity, hxs_id* out_required) {
+  if (!out && !out_required) fail(hxs::ErrorCode::InvalidArgument, "both the output buffer and out_required are NULL");
+  if (out_required) *out_required = static_cast<hxs_id>(count);
+  if (!out) return;
+  if (capacity < 0 || static_cast<size_t>(capacity) < count)
+    fail(hxs::ErrorCode::BufferTooSmall, "buffer holds " + std::to_string(capacity) + " values, " +
+                                             std::to_string(count) + " needed");
+  std::copy(source, source + count, out);
+}
+
+/// Copies a string into a caller buffer by the same protocol (the size includes the NUL).
+void copy_string(const std::string& text, char* out, size_t capacity, size_t* out_required);
+
+/// Options structs: the caller's fields inside struct_size over our defaults. NULL = defaults.
+template <class Options>
+Options read_options(const Options* given, const Options& defaults, const char* name) {
+  Options result = defaults;
+  if (!given) return result;
+  if (given->struct_size != sizeof(Options))
+    fail(hxs::ErrorCode::VersionMismatch, std::string(name) + ".struct_size is " + std::to_string(given->struct_size) +
+                                              ", this library knows " + std::to_string(sizeof(Options)) +
+                                              " (call the _init function first)");
+  std::memcpy(&result, given, sizeof(Options));
+  return result;
+}
+
+/// Report structs: checks the caller's struct_size before anything is written.
+template <class Report>
+void check_report(const Report* report, const char* name) {
+  require(report, name);
+  if (report->struct_size != sizeof(Report))
+    fail(hxs::ErrorCode::VersionMismatch, std::string(name) + "->struct_size is " +
+                                              std::to_string(report->struct_size) + ", this library knows " +
+                                              std::to_string(sizeof(Report)) + " (call the _init function first)");
+}
+
+/// Converts a caller count, refusing negatives.
+inline size_t checked_count(hxs_id count, const char* name) {
+  if (count < 0) fail(hxs::ErrorCode::InvalidArgument, std::string(name) + " is negative (" + std::to_string(count) + ")");
+  return static_cast<size_t>(count);
+}
+
+}  // namespace hxs::capi

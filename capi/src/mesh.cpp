@@ -1,0 +1,253 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// hxs_mesh_*: creation, files, counts and copies.
+#include <limits>
+#include <memory>
+
+#include "core/hex_topology.hpp"
+#include "guard.hpp"
+#include "handles.hpp"
+
+using hxs::ErrorCode;
+using hxs::capi::fail;
+using hxs::capi::require;
+
+namespace {
+
+hxs::MeshFormat to_format(hxs_format f) {
+  if (f < HXS_FORMAT_AUTO || f > HXS_FORMAT_OVM)
+    fail(ErrorCode::InvalidArgument, "unknown format " + std::to_string(f));
+  return static_cast<hxs::MeshFormat>(f);
+}
+
+hxs_read_options default_read_options() {
+  hxs_read_options o{};
+  o.struct_size = sizeof(o);
+  o.format = HXS_FORMAT_AUTO;
+  o.accept_hex_as_cell_type_10 = 0;
+  return o;
+}
+
+hxs_write_options default_write_options() {
+  hxs_write_options o{};
+  o.struct_size = sizeof(o);
+  o.format = HXS_FORMAT_AUTO;
+  return o;
+}
+
+std::vector<hxs::DataArray> to_arrays(const hxs_write_options& o, const hxs::HexMesh& mesh) {
+  const size_t n = hxs::capi::checked_count(o.num_arrays, "options.num_arrays");
+  if (n > 0) require(o.arrays, "options.arrays");
+  std::vector<hxs::DataArray> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    const hxs_data_array& a = o.arrays[i];
+    require(a.name, "array name");
+    require(a.values, "array values");
+    if (a.components < 1 || a.components > 9)
+      fail(ErrorCode::InvalidArgument, std::string("array ") + a.name + " has " + std::to_string(a.components) +
+                                           " components; 1..9 are allowed");
+    const size_t entries = static_cast<size_t>(a.on_cells ? mesh.num_hexes() : mesh.num_vertices());
+    out[i].name = a.name;
+    out[i].on_cells = a.on_cells != 0;
+    out[i].components = a.components;
+    out[i].values.assign(a.values, a.values + entries * static_cast<size_t>(a.components));
+  }
+  return out;
+}
+
+hxs_status read_mesh(const char* path, const hxs_read_options* options, hxs_mesh_t** out_mesh) {
+  if (out_mesh) *out_mesh = nullptr;
+  return hxs::capi::guarded([&] {
+    require(out_mesh, "out_mesh");
+    require(path, "path");
+    const hxs_read_options o = hxs::capi::read_options(options, default_read_options(), "options");
+    hxs::ReadOptions ro;
+    ro.format = to_format(o.format);
+    ro.accept_hex_as_cell_type_10 = o.accept_hex_as_cell_type_10 != 0;
+    hxs::ReadResult result = hxs::read_hex_mesh(path, ro);
+    auto handle = std::make_unique<hxs_mesh_s>(std::move(result.mesh));
+    handle->arrays = std::move(result.arrays);
+    for (const std::string& note : result.notes) handle->read_notes += note + "\n";
+    *out_mesh = handle.release();
+  });
+}
+
+}  // namespace
+
+extern "C" {
+
+hxs_status hxs_mesh_create(const double* coordinates, hxs_id num_vertices, const hxs_id* hexes, hxs_id num_hexes,
+                           hxs_mesh_t** out_mesh) {
+  if (out_mesh) *out_mesh = nullptr;
+  return hxs::capi::guarded([&] {
+    require(out_mesh, "out_mesh");
+    const size_t nv = hxs::capi::checked_count(num_vertices, "num_vertices");
+    const size_t nh = hxs::capi::checked_count(num_hexes, "num_hexes");
+    if (nv > std::numeric_limits<size_t>::max() / 24 || nh > std::numeric_limits<size_t>::max() / 64)
+      fail(ErrorCode::InvalidArgument, "absurd mesh size");
+    if (nv > 0) require(coordinates, "coordinates");
+    if (nh > 0) require(hexes, "hexes");
+    std::vector<double> xyz(coordinates, coordinates + 3 * nv);
+    std::vector<int64_t> ids(hexes, hexes + 8 * nh);
+    *out_mesh = new hxs_mesh_s(hxs::HexMesh(std::move(xyz), std::move(ids)));
+  });
+}
+
+void hxs_read_options_init(hxs_read_options* options) {
+  if (options) *options = default_read_options();
+}
+
+void hxs_write_options_init(hxs_write_options* options) {
+  if (options) *options = default_write_options();
+}
+
+hxs_status hxs_mesh_read(const char* path, hxs_mesh_t** out_mesh) { return read_mesh(path, nullptr, out_mesh); }
+
+hxs_status hxs_mesh_read_with(const char* path, const hxs_read_options* options, hxs_mesh_t** out_mesh) {
+  return read_mesh(path, options, out_mesh);
+}
+
+hxs_status hxs_mesh_write(const hxs_mesh_t* mesh, const char* path, const hxs_write_options* options) {
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    require(path, "path");
+    const hxs_write_options o = hxs::capi::read_options(options, default_write_options(), "options");
+    hxs::WriteOptions wo;
+    wo.format = to_format(o.format);
+    wo.binary = o.binary != 0;
+    wo.arrays = to_arrays(o, m.mesh);
+    hxs::write_hex_mesh(path, m.mesh, wo);
+  });
+}
+
+void hxs_mesh_destroy(hxs_mesh_t* mesh) {
+  if (!mesh || mesh->magic != hxs_mesh_s::kMagic) return;
+  mesh->magic = 0;
+  delete mesh;
+}
+
+hxs_status hxs_mesh_num_vertices(const hxs_mesh_t* mesh, hxs_id* out_count) {
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    require(out_count, "out_count");
+    *out_count = m.mesh.num_vertices();
+  });
+}
+
+hxs_status hxs_mesh_num_hexes(const hxs_mesh_t* mesh, hxs_id* out_count) {
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    require(out_count, "out_count");
+    *out_count = m.mesh.num_hexes();
+  });
+}
+
+hxs_status hxs_mesh_num_edges(const hxs_mesh_t* mesh, hxs_id* out_count) {
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    require(out_count, "out_count");
+    *out_count = m.mesh.topology().num_edges();
+  });
+}
+
+hxs_status hxs_mesh_num_quads(const hxs_mesh_t* mesh, hxs_id* out_count) {
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    require(out_count, "out_count");
+    *out_count = m.mesh.topology().num_quads();
+  });
+}
+
+hxs_status hxs_mesh_num_boundary_quads(const hxs_mesh_t* mesh, hxs_id* out_count) {
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    require(out_count, "out_count");
+    *out_count = static_cast<hxs_id>(m.mesh.topology().boundary_quads().size());
+  });
+}
+
+hxs_status hxs_mesh_copy_vertices(const hxs_mesh_t* mesh, double* out_coordinates, hxs_id capacity,
+                                  hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    const auto& xyz = hxs::capi::deref(mesh).mesh.coordinates();
+    hxs::capi::copy_out(xyz.data(), xyz.size(), out_coordinates, capacity, out_required);
+  });
+}
+
+hxs_status hxs_mesh_copy_hexes(const hxs_mesh_t* mesh, hxs_id* out_ids, hxs_id capacity, hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    const auto& ids = hxs::capi::deref(mesh).mesh.hexes();
+    hxs::capi::copy_out(ids.data(), ids.size(), out_ids, capacity, out_required);
+  });
+}
+
+hxs_status hxs_mesh_copy_boundary_quads(const hxs_mesh_t* mesh, hxs_id* out_ids, hxs_id capacity,
+                                        hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    const auto& t = hxs::capi::deref(mesh).mesh.topology();
+    std::vector<hxs_id> ids;
+    ids.reserve(4 * t.boundary_quads().size());
+    for (hxs::QuadId q : t.boundary_quads())
+      for (hxs::VertexId v : t.quad_vertices(q)) ids.push_back(v.value());
+    hxs::capi::copy_out(ids.data(), ids.size(), out_ids, capacity, out_required);
+  });
+}
+
+hxs_status hxs_mesh_get_bounding_box(const hxs_mesh_t* mesh, double out_box[6]) {
+  return hxs::capi::guarded([&] {
+    const auto& xyz = hxs::capi::deref(mesh).mesh.coordinates();
+    require(out_box, "out_box");
+    double box[6] = {0, 0, 0, 0, 0, 0};
+    for (size_t i = 0; i < xyz.size(); ++i) {
+      const int k = static_cast<int>(i % 3);
+      if (i < 3 || xyz[i] < box[k]) box[k] = xyz[i];
+      if (i < 3 || xyz[i] > box[k + 3]) box[k + 3] = xyz[i];
+    }
+    std::copy(box, box + 6, out_box);
+  });
+}
+
+hxs_status hxs_mesh_get_read_notes(const hxs_mesh_t* mesh, char* out_text, size_t capacity, size_t* out_required) {
+  return hxs::capi::guarded([&] {
+    hxs::capi::copy_string(hxs::capi::deref(mesh).read_notes, out_text, capacity, out_required);
+  });
+}
+
+hxs_status hxs_mesh_num_arrays(const hxs_mesh_t* mesh, hxs_id* out_count) {
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    require(out_count, "out_count");
+    *out_count = static_cast<hxs_id>(m.arrays.size());
+  });
+}
+
+namespace {
+const hxs::DataArray& array_at(const hxs_mesh_s& m, hxs_id index) {
+  if (index < 0 || static_cast<size_t>(index) >= m.arrays.size())
+    fail(ErrorCode::OutOfRange, "array " + std::to_string(index) + " of " + std::to_string(m.arrays.size()));
+  return m.arrays[static_cast<size_t>(index)];
+}
+}  // namespace
+
+hxs_status hxs_mesh_get_array_info(const hxs_mesh_t* mesh, hxs_id index, const char** out_name, int32_t* out_on_cells,
+                                   int32_t* out_components) {
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    require(out_name, "out_name");
+    require(out_on_cells, "out_on_cells");
+    require(out_components, "out_components");
+    const hxs::DataArray& a = array_at(m, index);
+    *out_name = a.name.c_str();
+    *out_on_cells = a.on_cells ? 1 : 0;
+    *out_components = a.components;
+  });
+}
+
+hxs_status hxs_mesh_copy_array(const hxs_mesh_t* mesh, hxs_id index, double* out_values, hxs_id capacity,
+                               hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    const hxs::DataArray& a = array_at(hxs::capi::deref(mesh), index);
+    hxs::capi::copy_out(a.values.data(), a.values.size(), out_values, capacity, out_required);
+  });
+}
+
+}  // extern "C"

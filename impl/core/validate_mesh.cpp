@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "core/validate_mesh.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+
+#include "core/error.hpp"
+#include "core/hex_reference.hpp"
+#include "core/hex_topology.hpp"
+
+namespace hxs {
+namespace {
+
+using Vec3 = std::array<double, 3>;
+
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double det3(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+}
+double norm(const Vec3& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+
+bool has_repeated_vertex(const HexMesh& mesh, int64_t h) {
+  const int64_t* c = mesh.hexes().data() + 8 * h;
+  for (int i = 0; i < 8; ++i)
+    for (int j = i + 1; j < 8; ++j)
+      if (c[i] == c[j]) return true;
+  return false;
+}
+
+struct UnionFind {
+  std::vector<int64_t> parent;
+  explicit UnionFind(int64_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int64_t find(int64_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(int64_t a, int64_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+void check_geometry(const HexMesh& mesh, ValidationReport& r) {
+  for (int64_t h = 0; h < mesh.num_hexes(); ++h) {
+    if (has_repeated_vertex(mesh, h)) {
+      r.degenerate_hexes.push_back(HexId(h));
+      continue;
+    }
+    const auto jac = corner_jacobians(mesh, HexId(h));
+    // Degenerate: a corner tet whose volume is negligible against its edge lengths (a scale-
+    // free test; the threshold is far below any usable element's scaled Jacobian).
+    bool degenerate = false, inverted = false;
+    for (int c = 0; c < 8; ++c) {
+      const Vec3 p = mesh.point(mesh.hex_vertex(HexId(h), c));
+      double scale = 1.0;
+      for (int n : hex_ref::kCornerNeighbors[c]) scale *= norm(sub(mesh.point(mesh.hex_vertex(HexId(h), n)), p));
+      if (!(scale > 0) || std::abs(jac[c]) <= 1e-12 * scale) degenerate = true;
+      else if (jac[c] < 0) inverted = true;
+    }
+    if (degenerate) r.degenerate_hexes.push_back(HexId(h));
+    else if (inverted) r.inverted_hexes.push_back(HexId(h));
+  }
+}
+
+void check_duplicates(const HexMesh& mesh, ValidationReport& r) {
+  const int64_t nv = mesh.num_vertices(), nh = mesh.num_hexes();
+  std::vector<int64_t> order(nv);
+  std::iota(order.begin(), order.end(), 0);
+  const double* x = mesh.coordinates().data();
+  auto less = [x](int64_t a, int64_t b) {
+    for (int k = 0; k < 3; ++k)
+      if (x[3 * a + k] != x[3 * b + k]) return x[3 * a + k] < x[3 * b + k];
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), less);
+  for (int64_t i = 1; i < nv; ++i) {
+    const int64_t a = order[i - 1], b = order[i];
+    if (x[3 * a] == x[3 * b] && x[3 * a + 1] == x[3 * b + 1] && x[3 * a + 2] == x[3 * b + 2])
+      r.duplicate_vertices.push_back(VertexId(b));
+  }
+  std::sort(r.duplicate_vertices.begin(), r.duplicate_vertices.end());
+
+  std::vector<std::array<int64_t, 8>> keys(nh);
+  for (int64_t h = 0; h < nh; ++h) {
+    std::copy_n(mesh.hexes().data() + 8 * h, 8, keys[h].begin());
+    std::sort(keys[h].begin(), keys[h].end());
+  }
+  std::vector<int64_t> hex_order(nh);
+  std::iota(hex_order.begin(), hex_order.end(), 0);
+  std::sort(hex_order.begin(), hex_order.end(),
+            [&](int64_t a, int64_t b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
+  for (int64_t i = 1; i < nh; ++i)
+    if (keys[hex_order[i - 1]] == keys[hex_order[i]]) r.duplicate_hexes.push_back(HexId(hex_order[i]));
+  std::sort(r.duplicate_hexes.begin(), r.duplicate_hexes.end());
+
+  std::vector<uint8_t> used(nv, 0);
+  for (int64_t id : mesh.hexes()) used[id] = 1;
+  for (int64_t v = 0; v < nv; ++v)
+    if (!used[v]) r.unreferenced_vertices.push_back(VertexId(v));
+}
+
+// Interior quads must be wound oppositely by their two hexes (each lists it outward).
+void check_orientation(const HexMesh& mesh, const HexTopology& t, ValidationReport& r) {
+  for (int64_t q = 0; q < t.num_quads(); ++q) {
+    const QuadId quad(q);
+    if (t.is_boundary_quad(quad)) continue;
+    const auto a = t.quad_vertices(quad);
+    const HexId hb = t.quad_hex(quad, 1);
+    const auto& fc = hex_ref::kFaceCorners[t.quad_local_face(quad, 1)];
+    std::array<VertexId, 4> b;
+    for (int i = 0; i < 4; ++i) b[i] = mesh.hex_vertex(hb, fc[i]);
+    const int k = static_cast<int>(std::find(b.begin(), b.end(), a[0]) - b.begin());
+    // Opposite winding: the corner after a[0] in b is a[3].
+    if (k == 4 || b[(k + 1) % 4] != a[3]) r.inconsistent_quads.push_back(quad);
+  }
+}
+
+// A vertex is manifold when its hexes are connected through quads at the vertex and, on the
+// boundary, its boundary quads form one fan (one cycle through its boundary edges).
+void check_vertices(const HexMesh& mesh, const HexTopology& t, ValidationReport& r) {
+  std::vector<int64_t> local_hexes;
+  std::vector<int64_t> stack;
+  std::vector<uint8_t> seen;
+  std::vector<int64_t> boundary_quads_at(t.num_vertices(), 0);
+  for (QuadId q : t.boundary_quads())
+    for (VertexId v : t.quad_vertices(q)) ++boundary_quads_at[v.value()];
+  std::vector<int64_t> boundary_edges_at(t.num_vertices(), 0);
+  for (EdgeId e : t.boundary_edges())
+    for (VertexId v : t.edge_vertices(e)) ++boundary_edges_at[v.value()];
+  for (int64_t v = 0; v < t.num_vertices(); ++v) {
+    const auto hexes = t.vertex_hexes(VertexId(v));
+    if (hexes.empty()) continue;
+    bool manifold = true;
+    // Face-connectivity of the hexes around v (BFS over at most a few dozen hexes).
+    local_hexes.clear();
+    for (HexId h : hexes) local_hexes.push_back(h.value());
+    seen.assign(local_hexes.size(), 0);
+    stack.assign(1, 0);
+    seen[0] = 1;
+    size_t reached = 1;
+    while (!stack.empty()) {
+      const int64_t i = stack.back();
+      stack.pop_back();
+      const HexId h(local_hexes[i]);
+      for (int f = 0; f < 6; ++f) {
+        const auto& fc = hex_ref::kFaceCorners[f];
+        bool at_v = false;
+        for (int c : fc) at_v |= mesh.hex_vertex(h, c).value() == v;
+        if (!at_v) continue;
+        const HexId n = t.hex_neighbor(h, f);
+        if (!n.valid()) continue;
+        const size_t j = std::lower_bound(local_hexes.begin(), local_hexes.end(), n.value()) - local_hexes.begin();
+        if (j < local_hexes.size() && local_hexes[j] == n.value() && !seen[j]) {
+          seen[j] = 1;
+          ++reached;
+          stack.push_back(static_cast<int64_t>(j));
+        }
+      }
+    }
+    if (reached != local_hexes.size()) manifold = false;
+    // On the boundary the quads and edges at v form one cycle: as many edges as quads.
+    if (t.is_boundary_vertex(VertexId(v)) && boundary_quads_at[v] != boundary_edges_at[v]) manifold = false;
+    if (!manifold) r.non_manifold_vertices.push_back(VertexId(v));
+  }
+}
+
+void check_boundary(const HexTopology& t, ValidationReport& r) {
+  std::vector<int64_t> count(t.num_edges(), 0);
+  for (QuadId q : t.boundary_quads())
+    for (int k = 0; k < 4; ++k) ++count[t.quad_edge(q, k).value()];
+  for (EdgeId e : t.boundary_edges())
+    if (count[e.value()] != 2) r.open_boundary_edges.push_back(e);
+
+  UnionFind uf(t.num_vertices());
+  for (EdgeId e : t.boundary_edges()) {
+    const auto ends = t.edge_vertices(e);
+    uf.unite(ends[0].value(), ends[1].value());
+  }
+  for (VertexId v : t.boundary_vertices())
+    if (uf.find(v.value()) == v.value()) ++r.boundary_components;
+  r.num_boundary_vertices = static_cast<int64_t>(t.boundary_vertices().size());
+  r.num_boundary_edges = static_cast<int64_t>(t.boundary_edges().size());
+  r.num_boundary_quads = static_cast<int64_t>(t.boundary_quads().size());
+  r.euler_boundary = r.num_boundary_vertices - r.num_boundary_edges + r.num_boundary_quads;
+  r.genus = (2 * r.boundary_components - r.euler_boundary) / 2;
+}
+
+}  // namespace
+
+std::array<double, 8> corner_jacobians(const HexMesh& mesh, HexId h) {
+  std::array<double, 8> out;
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 p = mesh.point(mesh.hex_vertex(h, c));
+    const auto& n = hex_ref::kCornerNeighbors[c];
+    out[c] = det3(sub(mesh.point(mesh.hex_vertex(h, n[0])), p), sub(mesh.point(mesh.hex_vertex(h, n[1])), p),
+                  sub(mesh.point(mesh.hex_vertex(h, n[2])), p));
+  }
+  return out;
+}
+
+bool ValidationReport::valid() const {
+  return topology_checked && degenerate_hexes.empty() && inverted_hexes.empty() && duplicate_hexes.empty() &&
+         non_manifold_quads.empty() && non_manifold_edges.empty() && non_manifold_vertices.empty() &&
+         open_boundary_edges.empty() && inconsistent_quads.empty();
+}
+
+ValidationReport validate_mesh(const HexMesh& mesh) {
+  ValidationReport r;
+  r.num_vertices = mesh.num_vertices();
+  r.num_hexes = mesh.num_hexes();
+  check_geometry(mesh, r);
+  check_duplicates(mesh, r);
+  for (HexId h : r.degenerate_hexes)
+    if (has_repeated_vertex(mesh, h.value())) return r;  // topology undefined: stop here
+  const HexTopology& t = mesh.topology();
+  r.topology_checked = true;
+  r.num_edges = t.num_edges();
+  r.num_quads = t.num_quads();
+  r.non_manifold_quads = t.non_manifold_quads();
+  r.non_manifold_edges = t.non_manifold_edges();
+  check_orientation(mesh, t, r);
+  check_vertices(mesh, t, r);
+  check_boundary(t, r);
+  r.euler_volume = r.num_vertices - r.num_edges + r.num_quads - r.num_hexes;
+  return r;
+}
+
+}  // namespace hxs
