@@ -49,6 +49,11 @@ inline constexpr std::array<std::array<int, 2>, 12> kEdgeFaces = {{
 inline constexpr std::array<std::array<int, 3>, 8> kCornerNeighbors = {{
     {1, 3, 4}, {0, 2, 5}, {3, 1, 6}, {2, 0, 7}, {5, 7, 0}, {4, 6, 1}, {7, 5, 2}, {6, 4, 3}}};
 
+/// The three neighbours of each corner in right-handed order: det[n0-c, n1-c, n2-c] > 0 for a
+/// positively oriented hex (the corner tetrahedra of Verdict's corner Jacobians).
+inline constexpr std::array<std::array<int, 3>, 8> kCornerTripod = {{
+    {1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}}};
+
 /// The three edges at each corner, in the order of kCornerNeighbors.
 inline constexpr std::array<std::array<int, 3>, 8> kCornerEdges = {{
     {0, 3, 8}, {0, 1, 9}, {2, 1, 10}, {2, 3, 11}, {4, 7, 8}, {4, 5, 9}, {6, 5, 10}, {6, 7, 11}}};

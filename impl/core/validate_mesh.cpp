@@ -193,7 +193,7 @@ std::array<double, 8> corner_jacobians(const HexMesh& mesh, HexId h) {
   std::array<double, 8> out;
   for (int c = 0; c < 8; ++c) {
     const Vec3 p = mesh.point(mesh.hex_vertex(h, c));
-    const auto& n = hex_ref::kCornerNeighbors[c];
+    const auto& n = hex_ref::kCornerTripod[c];
     out[c] = det3(sub(mesh.point(mesh.hex_vertex(h, n[0])), p), sub(mesh.point(mesh.hex_vertex(h, n[1])), p),
                   sub(mesh.point(mesh.hex_vertex(h, n[2])), p));
   }
@@ -223,7 +223,8 @@ ValidationReport validate_mesh(const HexMesh& mesh) {
   check_orientation(mesh, t, r);
   check_vertices(mesh, t, r);
   check_boundary(t, r);
-  r.euler_volume = r.num_vertices - r.num_edges + r.num_quads - r.num_hexes;
+  const int64_t referenced = r.num_vertices - static_cast<int64_t>(r.unreferenced_vertices.size());
+  r.euler_volume = referenced - r.num_edges + r.num_quads - r.num_hexes;
   return r;
 }
 

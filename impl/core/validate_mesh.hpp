@@ -25,7 +25,7 @@ struct ValidationReport {
   bool topology_checked = false;
   int64_t num_vertices = 0, num_edges = 0, num_quads = 0, num_hexes = 0;
   int64_t num_boundary_vertices = 0, num_boundary_edges = 0, num_boundary_quads = 0;
-  int64_t euler_volume = 0;    ///< V - E + F - H
+  int64_t euler_volume = 0;    ///< V - E + F - H over referenced vertices
   int64_t euler_boundary = 0;  ///< Vb - Eb + Fb
   int64_t boundary_components = 0;
   int64_t genus = 0;  ///< total genus of the boundary surfaces: (2·components − χ_b) / 2
@@ -39,8 +39,8 @@ struct ValidationReport {
 ValidationReport validate_mesh(const HexMesh& mesh);
 
 /// Corner Jacobian determinants (the 8 tets at the corners, in corner order), used for
-/// inversion checks: det[(p_a - p_c), (p_b - p_c), (p_d - p_c)] over the corner's u, v, w
-/// neighbours.
+/// inversion checks: det[(p_a - p_c), (p_b - p_c), (p_d - p_c)] over the corner's
+/// right-handed neighbours hex_ref::kCornerTripod; positive for a well-shaped hex.
 std::array<double, 8> corner_jacobians(const HexMesh& mesh, HexId h);
 
 }  // namespace hxs

@@ -271,7 +271,7 @@ typedef struct hxs_validation_report {
   hxs_id num_problems[HXS_PROBLEM_COUNT]; /* indexed by hxs_problem */
   hxs_id num_vertices, num_edges, num_quads, num_hexes;
   hxs_id num_boundary_vertices, num_boundary_edges, num_boundary_quads;
-  hxs_id euler_volume;         /* V - E + F - H */
+  hxs_id euler_volume;         /* V - E + F - H, unreferenced vertices not counted */
   hxs_id euler_boundary;       /* Vb - Eb + Fb */
   hxs_id boundary_components;  /* connected boundary surfaces */
   hxs_id genus;                /* total genus of the boundary: (2*components - euler_boundary)/2 */

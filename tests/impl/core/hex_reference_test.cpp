@@ -53,3 +53,14 @@ TEST(HexReference, FacesAreOutwardAndOppositeFacesPair) {
     EXPECT_EQ(n[f / 2], f % 2 ? 1 : -1) << "face " << f;
   }
 }
+
+TEST(HexReference, CornerTripodsAreRightHandedOnTheUnitCube) {
+  for (int c = 0; c < kCorners; ++c) {
+    int d[3][3];
+    for (int k = 0; k < 3; ++k)
+      for (int x = 0; x < 3; ++x) d[k][x] = kCornerUvw[kCornerTripod[c][k]][x] - kCornerUvw[c][x];
+    const int det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) - d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
+                    d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
+    EXPECT_EQ(det, 1) << "corner " << c;
+  }
+}
