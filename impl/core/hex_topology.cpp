@@ -96,7 +96,6 @@ void HexTopology::build_edges(const HexMesh& mesh) {
       }
     }
   }
-  edge_vertices_.shrink_to_fit();
   edge_valence_.assign(num_edges(), 0);
   for (int32_t e : hex_edges_) ++edge_valence_[e];
 }
@@ -148,8 +147,6 @@ void HexTopology::build_quads(const HexMesh& mesh) {
       }
     }
   }
-  quad_hexes_.shrink_to_fit();
-  quad_faces_.shrink_to_fit();
   std::sort(non_manifold_quads_.begin(), non_manifold_quads_.end());
   non_manifold_quads_.erase(std::unique(non_manifold_quads_.begin(), non_manifold_quads_.end()),
                             non_manifold_quads_.end());
