@@ -17,3 +17,18 @@ foreach(src ${HXS_CAPI_TESTS})
   add_test(NAME capi_${name} COMMAND capi_${name})
   set_tests_properties(capi_${name} PROPERTIES LABELS unit)
 endforeach()
+
+# ABI checks: the header alone as C99 and C++17, and the exported symbol set.
+add_executable(abi_header_alone_c header_alone.c)
+set_target_properties(abi_header_alone_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(abi_header_alone_c PRIVATE -Wall -Wextra -pedantic -Werror)
+target_link_libraries(abi_header_alone_c PRIVATE hexstruct::hexstruct)
+add_test(NAME abi_header_alone_c COMMAND abi_header_alone_c)
+add_executable(abi_header_alone_cxx header_alone.cpp)
+set_target_properties(abi_header_alone_cxx PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF)
+target_compile_options(abi_header_alone_cxx PRIVATE -Wall -Wextra -pedantic -Werror)
+target_link_libraries(abi_header_alone_cxx PRIVATE hexstruct::hexstruct)
+add_test(NAME abi_header_alone_cxx COMMAND abi_header_alone_cxx)
+add_test(NAME abi_exported_symbols COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.sh
+  $<TARGET_FILE:hexstruct> ${PROJECT_SOURCE_DIR}/capi/include/hexstruct/hexstruct.h)
+set_tests_properties(abi_header_alone_c abi_header_alone_cxx abi_exported_symbols PROPERTIES LABELS unit)
