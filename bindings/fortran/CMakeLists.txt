@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# The Fortran module `hexstruct` (ISO_C_BINDING) over the shared library.
+add_library(hexstruct_fortran STATIC hexstruct.f90)
+add_library(hexstruct::fortran ALIAS hexstruct_fortran)
+set(HXS_FORTRAN_MODULE_DIR ${CMAKE_CURRENT_BINARY_DIR}/modules)
+set_target_properties(hexstruct_fortran PROPERTIES Fortran_MODULE_DIRECTORY ${HXS_FORTRAN_MODULE_DIR}
+  EXPORT_NAME fortran)
+target_compile_options(hexstruct_fortran PRIVATE -std=f2008 -Wall -Wextra -pedantic -fimplicit-none)
+target_include_directories(hexstruct_fortran PUBLIC $<BUILD_INTERFACE:${HXS_FORTRAN_MODULE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hexstruct/fortran>)
+target_link_libraries(hexstruct_fortran PUBLIC hexstruct)
+install(TARGETS hexstruct_fortran EXPORT hexstructTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ${HXS_FORTRAN_MODULE_DIR}/hexstruct.mod DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hexstruct/fortran)

@@ -1,0 +1,708 @@
+! SPDX-License-Identifier: BSD-3-Clause
+!> Fortran 2008 binding of the hexstruct C ABI (ISO_C_BINDING).
+!>
+!> Conventions:
+!> - Ids are 1-based here and 0-based in C; only these wrappers shift them. HXS_ID_INVALID
+!>   (-1 in C) becomes 0. Counts are equal on both sides.
+!> - Every public subroutine ends with `stat` (integer(c_int32_t), intent(out)), HXS_OK = 0;
+!>   on failure hxs_last_error() names the problem. Nothing stops the program.
+!> - Coordinates are real(c_double) arrays of shape (3, n); connectivity is (8, n): the C
+!>   layout, so no transposition happens.
+!> - Options and report types mirror the C structs; always initialise them with the
+!>   matching hxs_*_init subroutine, then edit fields.
+module hexstruct
+  use, intrinsic :: iso_c_binding
+  implicit none
+  private
+
+  integer, parameter, public :: hxs_id_kind = c_int64_t
+
+  ! Status codes (pinned; equal to the C values).
+  integer(c_int32_t), parameter, public :: HXS_OK = 0
+  integer(c_int32_t), parameter, public :: HXS_ERROR_INVALID_ARGUMENT = 1
+  integer(c_int32_t), parameter, public :: HXS_ERROR_INVALID_HANDLE = 2
+  integer(c_int32_t), parameter, public :: HXS_ERROR_OUT_OF_RANGE = 3
+  integer(c_int32_t), parameter, public :: HXS_ERROR_BUFFER_TOO_SMALL = 4
+  integer(c_int32_t), parameter, public :: HXS_ERROR_OUT_OF_MEMORY = 5
+  integer(c_int32_t), parameter, public :: HXS_ERROR_INVALID_MESH = 6
+  integer(c_int32_t), parameter, public :: HXS_ERROR_FORMAT = 7
+  integer(c_int32_t), parameter, public :: HXS_ERROR_IO = 8
+  integer(c_int32_t), parameter, public :: HXS_ERROR_NOT_CONVERGED = 9
+  integer(c_int32_t), parameter, public :: HXS_ERROR_UNSUPPORTED = 10
+  integer(c_int32_t), parameter, public :: HXS_ERROR_VERSION_MISMATCH = 11
+  integer(c_int32_t), parameter, public :: HXS_ERROR_CANCELLED = 12
+  integer(c_int32_t), parameter, public :: HXS_ERROR_INTERNAL = 13
+
+  ! File formats.
+  integer(c_int32_t), parameter, public :: HXS_FORMAT_AUTO = 0
+  integer(c_int32_t), parameter, public :: HXS_FORMAT_VTK_LEGACY = 1
+  integer(c_int32_t), parameter, public :: HXS_FORMAT_VTU = 2
+  integer(c_int32_t), parameter, public :: HXS_FORMAT_MEDIT = 3
+  integer(c_int32_t), parameter, public :: HXS_FORMAT_OVM = 4
+
+  ! Validation problem kinds (enumerators, not ids: same values as in C).
+  integer(c_int32_t), parameter, public :: HXS_PROBLEM_DEGENERATE_HEX = 0
+  integer(c_int32_t), parameter, public :: HXS_PROBLEM_INVERTED_HEX = 1
+  integer(c_int32_t), parameter, public :: HXS_PROBLEM_DUPLICATE_HEX = 2
+  integer(c_int32_t), parameter, public :: HXS_PROBLEM_DUPLICATE_VERTEX = 3
+  integer(c_int32_t), parameter, public :: HXS_PROBLEM_UNREFERENCED_VERTEX = 4
+  integer(c_int32_t), parameter, public :: HXS_PROBLEM_NON_MANIFOLD_QUAD = 5
+  integer(c_int32_t), parameter, public :: HXS_PROBLEM_NON_MANIFOLD_EDGE = 6
+  integer(c_int32_t), parameter, public :: HXS_PROBLEM_NON_MANIFOLD_VERTEX = 7
+  integer(c_int32_t), parameter, public :: HXS_PROBLEM_OPEN_BOUNDARY_EDGE = 8
+  integer(c_int32_t), parameter, public :: HXS_PROBLEM_INCONSISTENT_QUAD = 9
+  integer(c_int32_t), parameter, public :: HXS_PROBLEM_COUNT = 10
+
+  !> A mesh handle; destroy with hxs_mesh_destroy.
+  type, public :: hxs_mesh
+    type(c_ptr) :: p = c_null_ptr
+  end type hxs_mesh
+
+  !> A triangle surface handle; destroy with hxs_surface_destroy.
+  type, public :: hxs_surface
+    type(c_ptr) :: p = c_null_ptr
+  end type hxs_surface
+
+  !> Mirrors hxs_read_options.
+  type, public, bind(C) :: hxs_read_options
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int32_t) :: format = 0
+    integer(c_int32_t) :: accept_hex_as_cell_type_10 = 0
+  end type hxs_read_options
+
+  !> Mirrors hxs_write_options. `arrays` points to an array of hxs_data_array (c_loc).
+  type, public, bind(C) :: hxs_write_options
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int32_t) :: format = 0
+    integer(c_int32_t) :: binary = 0
+    type(c_ptr) :: arrays = c_null_ptr
+    integer(c_int64_t) :: num_arrays = 0
+  end type hxs_write_options
+
+  !> Mirrors hxs_data_array: name is a NUL-terminated string (c_loc of a character array),
+  !> values points to entries*components doubles.
+  type, public, bind(C) :: hxs_data_array
+    type(c_ptr) :: name = c_null_ptr
+    integer(c_int32_t) :: on_cells = 1
+    integer(c_int32_t) :: components = 1
+    type(c_ptr) :: values = c_null_ptr
+  end type hxs_data_array
+
+  !> Mirrors hxs_validation_report; num_problems is indexed by problem kind + 1.
+  type, public, bind(C) :: hxs_validation_report
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int32_t) :: valid = 0
+    integer(c_int32_t) :: topology_checked = 0
+    integer(c_int64_t) :: num_problems(10) = 0
+    integer(c_int64_t) :: num_vertices = 0, num_edges = 0, num_quads = 0, num_hexes = 0
+    integer(c_int64_t) :: num_boundary_vertices = 0, num_boundary_edges = 0, num_boundary_quads = 0
+    integer(c_int64_t) :: euler_volume = 0
+    integer(c_int64_t) :: euler_boundary = 0
+    integer(c_int64_t) :: boundary_components = 0
+    integer(c_int64_t) :: genus = 0
+  end type hxs_validation_report
+
+  public :: hxs_version, hxs_version_string, hxs_status_string, hxs_last_error, hxs_free
+  public :: hxs_mesh_create, hxs_mesh_read, hxs_mesh_read_with, hxs_read_options_init
+  public :: hxs_mesh_write, hxs_write_options_init, hxs_mesh_destroy
+  public :: hxs_mesh_num_vertices, hxs_mesh_num_hexes, hxs_mesh_num_edges, hxs_mesh_num_quads
+  public :: hxs_mesh_num_boundary_quads
+  public :: hxs_mesh_copy_vertices, hxs_mesh_copy_hexes, hxs_mesh_copy_boundary_quads
+  public :: hxs_mesh_get_bounding_box, hxs_mesh_get_read_notes
+  public :: hxs_mesh_num_arrays, hxs_mesh_get_array_info, hxs_mesh_copy_array
+  public :: hxs_validation_report_init, hxs_mesh_validate, hxs_mesh_copy_problems, hxs_problem_string
+  public :: hxs_surface_read, hxs_surface_num_vertices, hxs_surface_num_triangles
+  public :: hxs_surface_copy_vertices, hxs_surface_copy_triangles, hxs_surface_destroy
+
+  interface
+    function c_hxs_version() bind(C, name="hxs_version") result(v)
+      import :: c_int32_t
+      integer(c_int32_t) :: v
+    end function
+    function c_hxs_version_string() bind(C, name="hxs_version_string") result(s)
+      import :: c_ptr
+      type(c_ptr) :: s
+    end function
+    function c_hxs_status_string(status) bind(C, name="hxs_status_string") result(s)
+      import :: c_ptr, c_int32_t
+      integer(c_int32_t), value :: status
+      type(c_ptr) :: s
+    end function
+    function c_hxs_last_error() bind(C, name="hxs_last_error") result(s)
+      import :: c_ptr
+      type(c_ptr) :: s
+    end function
+    subroutine c_hxs_free(pointer) bind(C, name="hxs_free")
+      import :: c_ptr
+      type(c_ptr), value :: pointer
+    end subroutine
+    function c_hxs_mesh_create(coordinates, num_vertices, hexes, num_hexes, out_mesh) &
+        bind(C, name="hxs_mesh_create") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t, c_double
+      real(c_double), intent(in) :: coordinates(*)
+      integer(c_int64_t), value :: num_vertices
+      integer(c_int64_t), intent(in) :: hexes(*)
+      integer(c_int64_t), value :: num_hexes
+      type(c_ptr), intent(out) :: out_mesh
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_read(path, out_mesh) bind(C, name="hxs_mesh_read") result(s)
+      import :: c_ptr, c_int32_t, c_char
+      character(kind=c_char), intent(in) :: path(*)
+      type(c_ptr), intent(out) :: out_mesh
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_read_with(path, options, out_mesh) bind(C, name="hxs_mesh_read_with") result(s)
+      import :: c_ptr, c_int32_t, c_char, hxs_read_options
+      character(kind=c_char), intent(in) :: path(*)
+      type(hxs_read_options), intent(in) :: options
+      type(c_ptr), intent(out) :: out_mesh
+      integer(c_int32_t) :: s
+    end function
+    subroutine c_hxs_read_options_init(options) bind(C, name="hxs_read_options_init")
+      import :: hxs_read_options
+      type(hxs_read_options), intent(inout) :: options
+    end subroutine
+    function c_hxs_mesh_write(mesh, path, options) bind(C, name="hxs_mesh_write") result(s)
+      import :: c_ptr, c_int32_t, c_char, hxs_write_options
+      type(c_ptr), value :: mesh
+      character(kind=c_char), intent(in) :: path(*)
+      type(hxs_write_options), intent(in) :: options
+      integer(c_int32_t) :: s
+    end function
+    subroutine c_hxs_write_options_init(options) bind(C, name="hxs_write_options_init")
+      import :: hxs_write_options
+      type(hxs_write_options), intent(inout) :: options
+    end subroutine
+    subroutine c_hxs_mesh_destroy(mesh) bind(C, name="hxs_mesh_destroy")
+      import :: c_ptr
+      type(c_ptr), value :: mesh
+    end subroutine
+    function c_hxs_mesh_num_vertices(mesh, n) bind(C, name="hxs_mesh_num_vertices") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_num_hexes(mesh, n) bind(C, name="hxs_mesh_num_hexes") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_num_edges(mesh, n) bind(C, name="hxs_mesh_num_edges") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_num_quads(mesh, n) bind(C, name="hxs_mesh_num_quads") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_num_boundary_quads(mesh, n) bind(C, name="hxs_mesh_num_boundary_quads") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_copy_vertices(mesh, out, capacity, required) bind(C, name="hxs_mesh_copy_vertices") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t, c_double
+      type(c_ptr), value :: mesh
+      real(c_double), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_copy_hexes(mesh, out, capacity, required) bind(C, name="hxs_mesh_copy_hexes") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_copy_boundary_quads(mesh, out, capacity, required) &
+        bind(C, name="hxs_mesh_copy_boundary_quads") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_get_bounding_box(mesh, box) bind(C, name="hxs_mesh_get_bounding_box") result(s)
+      import :: c_ptr, c_int32_t, c_double
+      type(c_ptr), value :: mesh
+      real(c_double), intent(out) :: box(6)
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_get_read_notes(mesh, out, capacity, required) &
+        bind(C, name="hxs_mesh_get_read_notes") result(s)
+      import :: c_ptr, c_int32_t, c_size_t
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: out
+      integer(c_size_t), value :: capacity
+      integer(c_size_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_num_arrays(mesh, n) bind(C, name="hxs_mesh_num_arrays") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_get_array_info(mesh, index, name, on_cells, components) &
+        bind(C, name="hxs_mesh_get_array_info") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), value :: index
+      type(c_ptr), intent(out) :: name
+      integer(c_int32_t), intent(out) :: on_cells, components
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_copy_array(mesh, index, out, capacity, required) bind(C, name="hxs_mesh_copy_array") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t, c_double
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), value :: index
+      real(c_double), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    subroutine c_hxs_validation_report_init(report) bind(C, name="hxs_validation_report_init")
+      import :: hxs_validation_report
+      type(hxs_validation_report), intent(inout) :: report
+    end subroutine
+    function c_hxs_mesh_validate(mesh, report) bind(C, name="hxs_mesh_validate") result(s)
+      import :: c_ptr, c_int32_t, hxs_validation_report
+      type(c_ptr), value :: mesh
+      type(hxs_validation_report), intent(inout) :: report
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_copy_problems(mesh, kind, out, capacity, required) &
+        bind(C, name="hxs_mesh_copy_problems") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int32_t), value :: kind
+      integer(c_int64_t), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_problem_string(kind) bind(C, name="hxs_problem_string") result(p)
+      import :: c_ptr, c_int32_t
+      integer(c_int32_t), value :: kind
+      type(c_ptr) :: p
+    end function
+    function c_hxs_surface_read(path, out_surface) bind(C, name="hxs_surface_read") result(s)
+      import :: c_ptr, c_int32_t, c_char
+      character(kind=c_char), intent(in) :: path(*)
+      type(c_ptr), intent(out) :: out_surface
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_surface_num_vertices(surface, n) bind(C, name="hxs_surface_num_vertices") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: surface
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_surface_num_triangles(surface, n) bind(C, name="hxs_surface_num_triangles") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: surface
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_surface_copy_vertices(surface, out, capacity, required) &
+        bind(C, name="hxs_surface_copy_vertices") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t, c_double
+      type(c_ptr), value :: surface
+      real(c_double), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_surface_copy_triangles(surface, out, capacity, required) &
+        bind(C, name="hxs_surface_copy_triangles") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: surface
+      integer(c_int64_t), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    subroutine c_hxs_surface_destroy(surface) bind(C, name="hxs_surface_destroy")
+      import :: c_ptr
+      type(c_ptr), value :: surface
+    end subroutine
+    function c_strlen(s) bind(C, name="strlen") result(n)
+      import :: c_ptr, c_size_t
+      type(c_ptr), value :: s
+      integer(c_size_t) :: n
+    end function
+  end interface
+
+contains
+
+  ! ---- helpers (private)
+
+  !> A NUL-terminated C string as an allocatable Fortran string ("" for NULL).
+  function from_c_string(p) result(s)
+    type(c_ptr), intent(in) :: p
+    character(len=:), allocatable :: s
+    character(kind=c_char), pointer :: chars(:)
+    integer(c_size_t) :: n, i
+    if (.not. c_associated(p)) then
+      s = ""
+      return
+    end if
+    n = c_strlen(p)
+    call c_f_pointer(p, chars, [n])
+    allocate(character(len=n) :: s)
+    do i = 1, n
+      s(i:i) = chars(i)
+    end do
+  end function from_c_string
+
+  function to_c_string(s) result(c)
+    character(len=*), intent(in) :: s
+    character(kind=c_char, len=:), allocatable :: c
+    c = trim(s) // c_null_char
+  end function to_c_string
+
+  !> 0-based C ids to 1-based Fortran ids in place (HXS_ID_INVALID, -1, becomes 0).
+  pure subroutine shift_up(ids)
+    integer(c_int64_t), intent(inout) :: ids(:)
+    ids = ids + 1
+  end subroutine shift_up
+
+  ! ---- library
+
+  !> major*10000 + minor*100 + patch.
+  function hxs_version() result(v)
+    integer(c_int32_t) :: v
+    v = c_hxs_version()
+  end function hxs_version
+
+  function hxs_version_string() result(s)
+    character(len=:), allocatable :: s
+    s = from_c_string(c_hxs_version_string())
+  end function hxs_version_string
+
+  function hxs_status_string(status) result(s)
+    integer(c_int32_t), intent(in) :: status
+    character(len=:), allocatable :: s
+    s = from_c_string(c_hxs_status_string(status))
+  end function hxs_status_string
+
+  !> The calling thread's message for its latest failed call.
+  function hxs_last_error() result(s)
+    character(len=:), allocatable :: s
+    s = from_c_string(c_hxs_last_error())
+  end function hxs_last_error
+
+  !> Release memory the library allocated (reserved; no 0.1 call allocates for the caller).
+  subroutine hxs_free(pointer)
+    type(c_ptr), intent(in) :: pointer
+    call c_hxs_free(pointer)
+  end subroutine hxs_free
+
+  ! ---- meshes
+
+  !> Create a mesh from coordinates (3, nv) and 1-based hex connectivity (8, nh).
+  subroutine hxs_mesh_create(coordinates, hexes, mesh, stat)
+    real(c_double), intent(in), contiguous :: coordinates(:, :)
+    integer(c_int64_t), intent(in), contiguous :: hexes(:, :)
+    type(hxs_mesh), intent(out) :: mesh
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t), allocatable :: zero_based(:, :)
+    real(c_double) :: no_coordinates(1)
+    integer(c_int64_t) :: no_hexes(1)
+    if (size(coordinates, 1) /= 3 .or. size(hexes, 1) /= 8) then
+      ! Let the C side produce the message for a wrong shape.
+      stat = c_hxs_mesh_create(no_coordinates, -1_c_int64_t, no_hexes, 0_c_int64_t, mesh%p)
+      return
+    end if
+    zero_based = hexes - 1
+    if (size(hexes, 2) == 0) then
+      stat = c_hxs_mesh_create(coordinates, int(size(coordinates, 2), c_int64_t), no_hexes, 0_c_int64_t, mesh%p)
+    else
+      stat = c_hxs_mesh_create(coordinates, int(size(coordinates, 2), c_int64_t), zero_based, &
+                               int(size(hexes, 2), c_int64_t), mesh%p)
+    end if
+  end subroutine hxs_mesh_create
+
+  subroutine hxs_mesh_read(path, mesh, stat)
+    character(len=*), intent(in) :: path
+    type(hxs_mesh), intent(out) :: mesh
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_mesh_read(to_c_string(path), mesh%p)
+  end subroutine hxs_mesh_read
+
+  subroutine hxs_mesh_read_with(path, options, mesh, stat)
+    character(len=*), intent(in) :: path
+    type(hxs_read_options), intent(in) :: options
+    type(hxs_mesh), intent(out) :: mesh
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_mesh_read_with(to_c_string(path), options, mesh%p)
+  end subroutine hxs_mesh_read_with
+
+  subroutine hxs_read_options_init(options)
+    type(hxs_read_options), intent(out) :: options
+    call c_hxs_read_options_init(options)
+  end subroutine hxs_read_options_init
+
+  subroutine hxs_mesh_write(mesh, path, options, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    character(len=*), intent(in) :: path
+    type(hxs_write_options), intent(in) :: options
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_mesh_write(mesh%p, to_c_string(path), options)
+  end subroutine hxs_mesh_write
+
+  subroutine hxs_write_options_init(options)
+    type(hxs_write_options), intent(out) :: options
+    call c_hxs_write_options_init(options)
+  end subroutine hxs_write_options_init
+
+  subroutine hxs_mesh_destroy(mesh)
+    type(hxs_mesh), intent(inout) :: mesh
+    call c_hxs_mesh_destroy(mesh%p)
+    mesh%p = c_null_ptr
+  end subroutine hxs_mesh_destroy
+
+  subroutine hxs_mesh_num_vertices(mesh, n, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_mesh_num_vertices(mesh%p, n)
+  end subroutine hxs_mesh_num_vertices
+
+  subroutine hxs_mesh_num_hexes(mesh, n, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_mesh_num_hexes(mesh%p, n)
+  end subroutine hxs_mesh_num_hexes
+
+  subroutine hxs_mesh_num_edges(mesh, n, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_mesh_num_edges(mesh%p, n)
+  end subroutine hxs_mesh_num_edges
+
+  subroutine hxs_mesh_num_quads(mesh, n, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_mesh_num_quads(mesh%p, n)
+  end subroutine hxs_mesh_num_quads
+
+  subroutine hxs_mesh_num_boundary_quads(mesh, n, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_mesh_num_boundary_quads(mesh%p, n)
+  end subroutine hxs_mesh_num_boundary_quads
+
+  !> Copy coordinates into (3, nv); `required` is the number of doubles needed.
+  subroutine hxs_mesh_copy_vertices(mesh, coordinates, required, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    real(c_double), intent(inout), contiguous :: coordinates(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    required = 0
+    stat = c_hxs_mesh_copy_vertices(mesh%p, coordinates, int(size(coordinates), c_int64_t), required)
+  end subroutine hxs_mesh_copy_vertices
+
+  !> Copy 1-based hex connectivity into (8, nh); `required` is the number of ids needed.
+  subroutine hxs_mesh_copy_hexes(mesh, hexes, required, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int64_t), intent(inout), contiguous, target :: hexes(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t), pointer :: flat(:)
+    required = 0
+    stat = c_hxs_mesh_copy_hexes(mesh%p, hexes, int(size(hexes), c_int64_t), required)
+    if (stat == HXS_OK .and. size(hexes) > 0) then
+      flat(1:size(hexes)) => hexes
+      call shift_up(flat(1:required))
+    end if
+  end subroutine hxs_mesh_copy_hexes
+
+  !> Copy the boundary quads, 1-based, into (4, nq), counter-clockwise seen from outside.
+  subroutine hxs_mesh_copy_boundary_quads(mesh, quads, required, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int64_t), intent(inout), contiguous, target :: quads(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t), pointer :: flat(:)
+    required = 0
+    stat = c_hxs_mesh_copy_boundary_quads(mesh%p, quads, int(size(quads), c_int64_t), required)
+    if (stat == HXS_OK .and. size(quads) > 0) then
+      flat(1:size(quads)) => quads
+      call shift_up(flat(1:required))
+    end if
+  end subroutine hxs_mesh_copy_boundary_quads
+
+  !> box = [xmin, ymin, zmin, xmax, ymax, zmax].
+  subroutine hxs_mesh_get_bounding_box(mesh, box, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    real(c_double), intent(out) :: box(6)
+    integer(c_int32_t), intent(out) :: stat
+    box = 0
+    stat = c_hxs_mesh_get_bounding_box(mesh%p, box)
+  end subroutine hxs_mesh_get_bounding_box
+
+  !> The reader's notes, one per line.
+  subroutine hxs_mesh_get_read_notes(mesh, text, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    character(len=:), allocatable, intent(out) :: text
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_size_t) :: required, capacity
+    character(kind=c_char), allocatable, target :: buffer(:)
+    integer :: i
+    text = ""
+    required = 0
+    stat = c_hxs_mesh_get_read_notes(mesh%p, c_null_ptr, 0_c_size_t, required)
+    if (stat /= HXS_OK) return
+    capacity = required
+    allocate(buffer(capacity))
+    stat = c_hxs_mesh_get_read_notes(mesh%p, c_loc(buffer), capacity, required)
+    if (stat /= HXS_OK) return
+    allocate(character(len=required - 1) :: text)
+    do i = 1, int(required) - 1
+      text(i:i) = buffer(i)
+    end do
+  end subroutine hxs_mesh_get_read_notes
+
+  subroutine hxs_mesh_num_arrays(mesh, n, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_mesh_num_arrays(mesh%p, n)
+  end subroutine hxs_mesh_num_arrays
+
+  !> Name, association (1 = cells) and width of array `index` (1-based).
+  subroutine hxs_mesh_get_array_info(mesh, index, name, on_cells, components, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int64_t), intent(in) :: index
+    character(len=:), allocatable, intent(out) :: name
+    integer(c_int32_t), intent(out) :: on_cells, components
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: p
+    on_cells = 0
+    components = 0
+    stat = c_hxs_mesh_get_array_info(mesh%p, index - 1, p, on_cells, components)
+    name = ""
+    if (stat == HXS_OK) name = from_c_string(p)
+  end subroutine hxs_mesh_get_array_info
+
+  !> Copy array `index` (1-based) into values; `required` is its length.
+  subroutine hxs_mesh_copy_array(mesh, index, values, required, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int64_t), intent(in) :: index
+    real(c_double), intent(inout), contiguous :: values(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    required = 0
+    stat = c_hxs_mesh_copy_array(mesh%p, index - 1, values, int(size(values), c_int64_t), required)
+  end subroutine hxs_mesh_copy_array
+
+  ! ---- validation
+
+  subroutine hxs_validation_report_init(report)
+    type(hxs_validation_report), intent(out) :: report
+    call c_hxs_validation_report_init(report)
+  end subroutine hxs_validation_report_init
+
+  subroutine hxs_mesh_validate(mesh, report, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_validation_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_mesh_validate(mesh%p, report)
+  end subroutine hxs_mesh_validate
+
+  !> The 1-based ids of one problem kind; `required` is their number.
+  subroutine hxs_mesh_copy_problems(mesh, kind, ids, required, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int32_t), intent(in) :: kind
+    integer(c_int64_t), intent(inout), contiguous :: ids(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    required = 0
+    stat = c_hxs_mesh_copy_problems(mesh%p, kind, ids, int(size(ids), c_int64_t), required)
+    if (stat == HXS_OK .and. required > 0) call shift_up(ids(1:required))
+  end subroutine hxs_mesh_copy_problems
+
+  function hxs_problem_string(kind) result(s)
+    integer(c_int32_t), intent(in) :: kind
+    character(len=:), allocatable :: s
+    s = from_c_string(c_hxs_problem_string(kind))
+  end function hxs_problem_string
+
+  ! ---- surfaces
+
+  subroutine hxs_surface_read(path, surface, stat)
+    character(len=*), intent(in) :: path
+    type(hxs_surface), intent(out) :: surface
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_surface_read(to_c_string(path), surface%p)
+  end subroutine hxs_surface_read
+
+  subroutine hxs_surface_num_vertices(surface, n, stat)
+    type(hxs_surface), intent(in) :: surface
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_surface_num_vertices(surface%p, n)
+  end subroutine hxs_surface_num_vertices
+
+  subroutine hxs_surface_num_triangles(surface, n, stat)
+    type(hxs_surface), intent(in) :: surface
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_surface_num_triangles(surface%p, n)
+  end subroutine hxs_surface_num_triangles
+
+  subroutine hxs_surface_copy_vertices(surface, coordinates, required, stat)
+    type(hxs_surface), intent(in) :: surface
+    real(c_double), intent(inout), contiguous :: coordinates(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    required = 0
+    stat = c_hxs_surface_copy_vertices(surface%p, coordinates, int(size(coordinates), c_int64_t), required)
+  end subroutine hxs_surface_copy_vertices
+
+  !> 1-based triangles into (3, nt).
+  subroutine hxs_surface_copy_triangles(surface, triangles, required, stat)
+    type(hxs_surface), intent(in) :: surface
+    integer(c_int64_t), intent(inout), contiguous, target :: triangles(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t), pointer :: flat(:)
+    required = 0
+    stat = c_hxs_surface_copy_triangles(surface%p, triangles, int(size(triangles), c_int64_t), required)
+    if (stat == HXS_OK .and. size(triangles) > 0) then
+      flat(1:size(triangles)) => triangles
+      call shift_up(flat(1:required))
+    end if
+  end subroutine hxs_surface_copy_triangles
+
+  subroutine hxs_surface_destroy(surface)
+    type(hxs_surface), intent(inout) :: surface
+    call c_hxs_surface_destroy(surface%p)
+    surface%p = c_null_ptr
+  end subroutine hxs_surface_destroy
+
+end module hexstruct

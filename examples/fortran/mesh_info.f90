@@ -1,0 +1,59 @@
+! SPDX-License-Identifier: BSD-3-Clause
+! Read a hex mesh and print its counts and validity; then check the 1-based id round trip
+! on a mesh built in Fortran. Usage: mesh_info FILE
+program mesh_info
+  use, intrinsic :: iso_c_binding
+  use hexstruct
+  implicit none
+  type(hxs_mesh) :: mesh, cube
+  type(hxs_validation_report) :: report
+  integer(c_int32_t) :: stat
+  integer(hxs_id_kind) :: nv, nh, nb, required
+  character(len=4096) :: path
+  real(c_double) :: xyz(3, 8)
+  integer(hxs_id_kind) :: hexes(8, 1), back(8, 1), quads(4, 6)
+
+  if (command_argument_count() /= 1) then
+    write (*, '(a)') 'usage: mesh_info FILE'
+    stop 2
+  end if
+  call get_command_argument(1, path)
+
+  call hxs_mesh_read(trim(path), mesh, stat)
+  if (stat /= HXS_OK) then
+    write (*, '(a)') trim(path)//': '//hxs_last_error()//' ('//hxs_status_string(stat)//')'
+    stop 3
+  end if
+  call hxs_mesh_num_vertices(mesh, nv, stat)
+  call hxs_mesh_num_hexes(mesh, nh, stat)
+  call hxs_mesh_num_boundary_quads(mesh, nb, stat)
+  call hxs_validation_report_init(report)
+  call hxs_mesh_validate(mesh, report, stat)
+  if (stat /= HXS_OK) then
+    write (*, '(a)') hxs_last_error()
+    stop 1
+  end if
+  write (*, '(a,i0)') 'vertices ', nv
+  write (*, '(a,i0)') 'hexes ', nh
+  write (*, '(a,i0)') 'boundary_quads ', nb
+  write (*, '(a,i0)') 'genus ', report%genus
+  write (*, '(a,a)') 'valid ', merge('yes', 'no ', report%valid == 1)
+  call hxs_mesh_destroy(mesh)
+
+  ! 1-based round trip: the unit cube with ids 1..8.
+  xyz = reshape([0d0, 0d0, 0d0, 1d0, 0d0, 0d0, 1d0, 1d0, 0d0, 0d0, 1d0, 0d0, &
+                 0d0, 0d0, 1d0, 1d0, 0d0, 1d0, 1d0, 1d0, 1d0, 0d0, 1d0, 1d0], [3, 8])
+  hexes(:, 1) = [1, 2, 3, 4, 5, 6, 7, 8]
+  call hxs_mesh_create(xyz, hexes, cube, stat)
+  if (stat /= HXS_OK) stop 4
+  call hxs_mesh_copy_hexes(cube, back, required, stat)
+  if (stat /= HXS_OK .or. required /= 8 .or. any(back /= hexes)) stop 5
+  call hxs_mesh_copy_boundary_quads(cube, quads, required, stat)
+  if (stat /= HXS_OK .or. required /= 24 .or. minval(quads) /= 1 .or. maxval(quads) /= 8) stop 6
+  ! An out-of-range id (9 of 8) must fail with a message, not stop the program.
+  hexes(8, 1) = 9
+  call hxs_mesh_destroy(cube)
+  call hxs_mesh_create(xyz, hexes, cube, stat)
+  if (stat /= HXS_ERROR_OUT_OF_RANGE .or. len(hxs_last_error()) == 0) stop 7
+  write (*, '(a)') 'fortran id round trip ok'
+end program mesh_info
