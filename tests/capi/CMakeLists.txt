@@ -32,3 +32,8 @@ add_test(NAME abi_header_alone_cxx COMMAND abi_header_alone_cxx)
 add_test(NAME abi_exported_symbols COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.sh
   $<TARGET_FILE:hexstruct> ${PROJECT_SOURCE_DIR}/capi/include/hexstruct/hexstruct.h)
 set_tests_properties(abi_header_alone_c abi_header_alone_cxx abi_exported_symbols PROPERTIES LABELS unit)
+if(HXS_HAVE_FORTRAN)
+  add_test(NAME abi_fortran_coverage COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_fortran_coverage.sh
+    ${PROJECT_SOURCE_DIR}/capi/include/hexstruct/hexstruct.h ${PROJECT_SOURCE_DIR}/bindings/fortran/hexstruct.f90)
+  set_tests_properties(abi_fortran_coverage PROPERTIES LABELS unit)
+endif()
