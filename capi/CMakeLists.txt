@@ -37,5 +37,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hexstruct-config-ve
   VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hexstruct-config.cmake ${CMAKE_CURRENT_BINARY_DIR}/hexstruct-config-version.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexstruct)
+# Relocatable: the prefix is found relative to the .pc file, so `cmake --install --prefix` works.
+file(RELATIVE_PATH HXS_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 configure_file(cmake/hexstruct.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hexstruct.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hexstruct.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

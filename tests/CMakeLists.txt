@@ -32,6 +32,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/capi/CMakeLists.txt)
   add_subdirectory(capi)
 endif()
 add_subdirectory(python)
+add_test(NAME install_find_package COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
