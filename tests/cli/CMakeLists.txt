@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# End-to-end tests of the `hexstruct` command (Python unittest driving the binary).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  file(GLOB HXS_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+  foreach(script ${HXS_CLI_TESTS})
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME cli_${name} COMMAND ${Python3_EXECUTABLE} -m unittest -v ${name}
+      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(cli_${name} PROPERTIES ENVIRONMENT
+      "HEXSTRUCT_CLI=$<TARGET_FILE:hexstruct_cli>;HXS_SHARED_DATA_DIR=${HXS_SHARED_DATA_DIR};PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()
