@@ -135,9 +135,11 @@ class Convert(unittest.TestCase):
         src = os.path.join(EXAMPLES, "grid_2x2x2.vtk")
         r = run("convert", src, "/nonexistent/dir/out.vtk")
         self.assertEqual(r.returncode, 3)
-        r = run("convert", src, "out.unknown-extension")
-        self.assertNotEqual(r.returncode, 0)
-        self.assertFalse(os.path.exists("out.unknown-extension"))
+        with tempfile.TemporaryDirectory() as tmp:
+            target = os.path.join(tmp, "out.unknown-extension")
+            r = run("convert", src, target)
+            self.assertNotEqual(r.returncode, 0)
+            self.assertEqual(os.listdir(tmp), [])
 
     def test_input_is_never_modified(self):
         src = os.path.join(EXAMPLES, "grid_2x2x2.vtk")
