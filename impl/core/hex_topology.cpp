@@ -50,7 +50,7 @@ void HexTopology::build_vertex_hexes(const HexMesh& mesh) {
   for (int64_t i = 0; i < 8 * nh; ++i) ++vertex_hex_offsets_[hex_vertices_[i] + 1];
   for (int64_t v = 0; v < nv; ++v) vertex_hex_offsets_[v + 1] += vertex_hex_offsets_[v];
   vertex_hexes_.resize(8 * nh);
-  std::vector<int64_t> fill(vertex_hex_offsets_.begin(), vertex_hex_offsets_.end() - 1);
+  LargeVector<int64_t> fill(vertex_hex_offsets_.begin(), vertex_hex_offsets_.end() - 1);
   for (int64_t h = 0; h < nh; ++h)
     for (int c = 0; c < 8; ++c) vertex_hexes_[fill[hex_vertices_[8 * h + c]]++] = static_cast<int32_t>(h);
 }
@@ -162,7 +162,7 @@ void HexTopology::build_fans() {
   for (int64_t e = 0; e < ne; ++e) edge_quad_offsets_[e + 1] += edge_quad_offsets_[e];
   edge_quads_.resize(edge_quad_offsets_[ne]);
   {
-    std::vector<int64_t> fill(edge_quad_offsets_.begin(), edge_quad_offsets_.end() - 1);
+    LargeVector<int64_t> fill(edge_quad_offsets_.begin(), edge_quad_offsets_.end() - 1);
     for (int64_t q = 0; q < nq; ++q)
       for (int k = 0; k < 4; ++k) edge_quads_[fill[quad_edge(QuadId(q), k).value()]++] = static_cast<int32_t>(q);
   }

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/huge_page_allocator.hpp"
 #include "core/id_span.hpp"
 #include "core/ids.hpp"
 
@@ -108,19 +109,19 @@ class HexTopology {
   void build_boundary();
 
   int64_t num_vertices_ = 0;
-  std::vector<int64_t> vertex_hex_offsets_;  // #vertices + 1
-  std::vector<int32_t> vertex_hexes_;        // 8 × #hexes, ascending per vertex
-  std::vector<int32_t> hex_edges_;           // #hexes × 12
-  std::vector<int32_t> hex_quads_;           // #hexes × 6
-  std::vector<int32_t> edge_vertices_;       // #edges × 2, smaller first
-  std::vector<int32_t> edge_valence_;        // #edges
-  std::vector<uint8_t> edge_flags_;          // #edges
-  std::vector<int64_t> edge_quad_offsets_;   // #edges + 1
-  std::vector<int32_t> edge_quads_;          // 4 × #quads, fan order
-  std::vector<int32_t> quad_hexes_;          // #quads × 2, -1 = none
-  std::vector<int8_t> quad_faces_;           // #quads × 2
+  LargeVector<int64_t> vertex_hex_offsets_;  // #vertices + 1
+  LargeVector<int32_t> vertex_hexes_;        // 8 × #hexes, ascending per vertex
+  LargeVector<int32_t> hex_edges_;           // #hexes × 12
+  LargeVector<int32_t> hex_quads_;           // #hexes × 6
+  LargeVector<int32_t> edge_vertices_;       // #edges × 2, smaller first
+  LargeVector<int32_t> edge_valence_;        // #edges
+  LargeVector<uint8_t> edge_flags_;          // #edges
+  LargeVector<int64_t> edge_quad_offsets_;   // #edges + 1
+  LargeVector<int32_t> edge_quads_;          // 4 × #quads, fan order
+  LargeVector<int32_t> quad_hexes_;          // #quads × 2, -1 = none
+  LargeVector<int8_t> quad_faces_;           // #quads × 2
   const int64_t* hex_vertices_ = nullptr;    // the mesh's #hexes × 8 (borrowed)
-  std::vector<uint8_t> vertex_boundary_;     // #vertices
+  LargeVector<uint8_t> vertex_boundary_;     // #vertices
   std::vector<QuadId> boundary_quads_;
   std::vector<EdgeId> boundary_edges_;
   std::vector<VertexId> boundary_vertices_;
