@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 
 #include "core/error.hpp"
+#include "core/find_duplicates.hpp"
 #include "core/hex_reference.hpp"
 #include "core/hex_topology.hpp"
 
@@ -64,36 +66,43 @@ void check_geometry(const HexMesh& mesh, ValidationReport& r) {
   }
 }
 
+// Hash-based, so linear in the mesh size (expected).
 void check_duplicates(const HexMesh& mesh, ValidationReport& r) {
   const int64_t nv = mesh.num_vertices(), nh = mesh.num_hexes();
-  std::vector<int64_t> order(nv);
-  std::iota(order.begin(), order.end(), 0);
   const double* x = mesh.coordinates().data();
-  auto less = [x](int64_t a, int64_t b) {
-    for (int k = 0; k < 3; ++k)
-      if (x[3 * a + k] != x[3 * b + k]) return x[3 * a + k] < x[3 * b + k];
-    return a < b;
+  auto coordinate_bits = [x](int64_t v, int k) {
+    const double c = x[3 * v + k] == 0.0 ? 0.0 : x[3 * v + k];  // -0.0 equals 0.0
+    uint64_t bits;
+    std::memcpy(&bits, &c, sizeof bits);
+    return bits;
   };
-  std::sort(order.begin(), order.end(), less);
-  for (int64_t i = 1; i < nv; ++i) {
-    const int64_t a = order[i - 1], b = order[i];
-    if (x[3 * a] == x[3 * b] && x[3 * a + 1] == x[3 * b + 1] && x[3 * a + 2] == x[3 * b + 2])
-      r.duplicate_vertices.push_back(VertexId(b));
-  }
-  std::sort(r.duplicate_vertices.begin(), r.duplicate_vertices.end());
+  for (int64_t v : find_duplicates(
+           nv,
+           [&](int64_t v) {
+             return mix_hash(coordinate_bits(v, 0) ^ mix_hash(coordinate_bits(v, 1) ^ mix_hash(coordinate_bits(v, 2))));
+           },
+           [x](int64_t a, int64_t b) {
+             return x[3 * a] == x[3 * b] && x[3 * a + 1] == x[3 * b + 1] && x[3 * a + 2] == x[3 * b + 2];
+           }))
+    r.duplicate_vertices.push_back(VertexId(v));
 
-  std::vector<std::array<int64_t, 8>> keys(nh);
-  for (int64_t h = 0; h < nh; ++h) {
-    std::copy_n(mesh.hexes().data() + 8 * h, 8, keys[h].begin());
-    std::sort(keys[h].begin(), keys[h].end());
-  }
-  std::vector<int64_t> hex_order(nh);
-  std::iota(hex_order.begin(), hex_order.end(), 0);
-  std::sort(hex_order.begin(), hex_order.end(),
-            [&](int64_t a, int64_t b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
-  for (int64_t i = 1; i < nh; ++i)
-    if (keys[hex_order[i - 1]] == keys[hex_order[i]]) r.duplicate_hexes.push_back(HexId(hex_order[i]));
-  std::sort(r.duplicate_hexes.begin(), r.duplicate_hexes.end());
+  // Hexes are equal when they use the same vertex set, in any order.
+  const int64_t* ids = mesh.hexes().data();
+  auto sorted_corners = [ids](int64_t h) {
+    std::array<int64_t, 8> c;
+    std::copy_n(ids + 8 * h, 8, c.begin());
+    std::sort(c.begin(), c.end());
+    return c;
+  };
+  for (int64_t h : find_duplicates(
+           nh,
+           [&](int64_t h) {
+             uint64_t acc = 0;
+             for (int64_t id : sorted_corners(h)) acc = mix_hash(acc ^ static_cast<uint64_t>(id));
+             return acc;
+           },
+           [&](int64_t a, int64_t b) { return sorted_corners(a) == sorted_corners(b); }))
+    r.duplicate_hexes.push_back(HexId(h));
 
   std::vector<uint8_t> used(nv, 0);
   for (int64_t id : mesh.hexes()) used[id] = 1;
