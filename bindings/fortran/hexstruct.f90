@@ -40,6 +40,10 @@ module hexstruct
   integer(c_int32_t), parameter, public :: HXS_FORMAT_MEDIT = 3
   integer(c_int32_t), parameter, public :: HXS_FORMAT_OVM = 4
 
+  ! Optional parts (hxs_has_feature).
+  integer(c_int32_t), parameter, public :: HXS_FEATURE_VTU = 1
+  integer(c_int32_t), parameter, public :: HXS_FEATURE_SURFACES = 2
+
   ! Validation problem kinds (enumerators, not ids: same values as in C).
   integer(c_int32_t), parameter, public :: HXS_PROBLEM_DEGENERATE_HEX = 0
   integer(c_int32_t), parameter, public :: HXS_PROBLEM_INVERTED_HEX = 1
@@ -102,7 +106,7 @@ module hexstruct
     integer(c_int64_t) :: genus = 0
   end type hxs_validation_report
 
-  public :: hxs_version, hxs_version_string, hxs_status_string, hxs_last_error, hxs_free
+  public :: hxs_version, hxs_version_string, hxs_status_string, hxs_last_error, hxs_free, hxs_has_feature
   public :: hxs_mesh_create, hxs_mesh_read, hxs_mesh_read_with, hxs_read_options_init
   public :: hxs_mesh_write, hxs_write_options_init, hxs_mesh_destroy
   public :: hxs_mesh_num_vertices, hxs_mesh_num_hexes, hxs_mesh_num_edges, hxs_mesh_num_quads
@@ -131,6 +135,11 @@ module hexstruct
     function c_hxs_last_error() bind(C, name="hxs_last_error") result(s)
       import :: c_ptr
       type(c_ptr) :: s
+    end function
+    function c_hxs_has_feature(feature) bind(C, name="hxs_has_feature") result(v)
+      import :: c_int32_t
+      integer(c_int32_t), value :: feature
+      integer(c_int32_t) :: v
     end function
     subroutine c_hxs_free(pointer) bind(C, name="hxs_free")
       import :: c_ptr
@@ -408,6 +417,13 @@ contains
     type(c_ptr), intent(in) :: pointer
     call c_hxs_free(pointer)
   end subroutine hxs_free
+
+  !> 1 if the optional part (HXS_FEATURE_*) is compiled in.
+  function hxs_has_feature(feature) result(v)
+    integer(c_int32_t), intent(in) :: feature
+    integer(c_int32_t) :: v
+    v = c_hxs_has_feature(feature)
+  end function hxs_has_feature
 
   ! ---- meshes
 

@@ -43,6 +43,18 @@ const char* hxs_version_string(void) { return HXS_VERSION_STRING; }
 const char* hxs_last_error(void) { return hxs::capi::last_error_text(); }
 void hxs_free(void* pointer) { std::free(pointer); }
 
+int32_t hxs_has_feature(hxs_feature feature) {
+  switch (feature) {
+#ifdef HXS_HAVE_VTK
+    case HXS_FEATURE_VTU: return 1;
+#endif
+#ifdef HXS_HAVE_OPENMESH
+    case HXS_FEATURE_SURFACES: return 1;
+#endif
+    default: return 0;
+  }
+}
+
 const char* hxs_status_string(hxs_status status) {
   switch (status) {
     case HXS_OK: return "HXS_OK";

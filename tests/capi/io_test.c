@@ -127,6 +127,10 @@ static void test_write_every_format(void** state) {
   for (k = 0; k < sizeof paths / sizeof paths[0]; ++k) {
     hxs_mesh_t* back = NULL;
     hxs_validation_report report;
+    if (strstr(paths[k], ".vtu") && !hxs_has_feature(HXS_FEATURE_VTU)) {
+      assert_status(hxs_mesh_write(mesh, paths[k], NULL), HXS_ERROR_UNSUPPORTED);
+      continue;
+    }
     assert_status(hxs_mesh_write(mesh, paths[k], NULL), HXS_OK);
     assert_status(hxs_mesh_read(paths[k], &back), HXS_OK);
     assert_status(hxs_mesh_copy_hexes(back, back_hexes, 48, &required), HXS_OK);
@@ -188,6 +192,10 @@ static void test_surfaces(void** state) {
   assert_status(hxs_surface_read("/nonexistent.off", NULL), HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_surface_read("/nonexistent/dir/x.off", &surface) != HXS_OK);
   assert_null(surface);
+  if (!hxs_has_feature(HXS_FEATURE_SURFACES)) {
+    assert_status(hxs_surface_read(HXS_SHARED_DATA_DIR "/surf/cinolib_torus.obj", &surface), HXS_ERROR_UNSUPPORTED);
+    return;
+  }
   /* cinolib's torus (MIT): 768 vertices, 1536 triangles per ../shared/data/MANIFEST.md */
   assert_status(hxs_surface_read(HXS_SHARED_DATA_DIR "/surf/cinolib_torus.obj", &surface), HXS_OK);
   assert_status(hxs_surface_num_vertices(surface, &n), HXS_OK);

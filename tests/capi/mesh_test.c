@@ -27,6 +27,15 @@ static void test_every_status_has_a_string(void** state) {
   assert_string_equal(hxs_status_string(-1), "HXS_ERROR_UNKNOWN");
 }
 
+static void test_features(void** state) {
+  (void)state;
+  /* the build configuration says which parts are in */
+  assert_int_equal(hxs_has_feature(HXS_FEATURE_VTU), HXS_EXPECT_VTU);
+  assert_int_equal(hxs_has_feature(HXS_FEATURE_SURFACES), HXS_EXPECT_SURFACES);
+  assert_int_equal(hxs_has_feature(0), 0);
+  assert_int_equal(hxs_has_feature(12345), 0);
+}
+
 static void test_destroy_null_is_harmless(void** state) {
   (void)state;
   hxs_mesh_destroy(NULL);
@@ -281,6 +290,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_version_matches_header),
       cmocka_unit_test(test_every_status_has_a_string),
+      cmocka_unit_test(test_features),
       cmocka_unit_test(test_destroy_null_is_harmless),
       cmocka_unit_test(test_create_and_count),
       cmocka_unit_test(test_create_bad_arguments),

@@ -94,6 +94,17 @@ HXS_API const char* hxs_last_error(void);
  *  Thread safety: any. Since: 0.1 */
 HXS_API void hxs_free(void* pointer);
 
+/** Optional parts of the library, compiled in or out at build time. */
+typedef int32_t hxs_feature;
+enum {
+  HXS_FEATURE_VTU = 1,      /* .vtu reading and writing (the VTK part) */
+  HXS_FEATURE_SURFACES = 2  /* OFF/OBJ/STL/PLY triangle surfaces (the OpenMesh part) */
+};
+
+/** 1 if the optional part is compiled in, 0 if not or unknown. A call that needs a missing
+ *  part returns HXS_ERROR_UNSUPPORTED. Cannot fail. Thread safety: any. Since: 0.1 */
+HXS_API int32_t hxs_has_feature(hxs_feature feature);
+
 /* ======================================================================================
  * Meshes
  *
