@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Writes a file atomically: the bytes go to a uniquely named temporary file in the target's
+// folder, which commit() flushes, syncs, closes (each step checked) and renames over the
+// target. Until commit() succeeds the target is untouched; on any failure, or when the writer
+// is destroyed without commit(), the temporary file is removed. Output is buffered, and
+// numbers are formatted with std::to_chars (doubles as printf's %.17g, so they read back
+// exactly).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace hxs {
+
+class AtomicFileWriter {
+ public:
+  /// Creates the temporary file. Throws Error(Io, "target: cannot create ...: <errno text>")
+  /// if the folder does not exist or is not writable.
+  explicit AtomicFileWriter(std::string target);
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+  /// Removes the temporary file unless commit() succeeded. Never throws.
+  ~AtomicFileWriter();
+
+  void write(std::string_view bytes);
+  void write(char c) {
+    if (buffer_.size() >= kFlushAt) flush_buffer();
+    buffer_.push_back(c);
+  }
+  /// Formatted as printf's "%.17g": round-trip exact; nan and inf as "nan"/"inf".
+  void write_double(double value);
+  void write_int(int64_t value);
+  /// Raw bytes of a big-endian value (legacy VTK binary bodies).
+  void write_big_endian_double(double value);
+  void write_big_endian_int32(int32_t value);
+
+  /// Flush, fsync, close and rename over the target. Throws Error(Io) naming the target and
+  /// the failing step; the temporary file is removed and the target left as it was.
+  void commit();
+
+  const std::string& target() const { return target_; }
+  const std::string& temporary_path() const { return temp_; }
+
+ private:
+  static constexpr size_t kFlushAt = size_t(1) << 20;
+  void flush_buffer();
+  [[noreturn]] void fail(const char* action, int err);
+  std::string target_;
+  std::string temp_;
+  int fd_ = -1;
+  std::string buffer_;
+  bool committed_ = false;
+};
+
+}  // namespace hxs
