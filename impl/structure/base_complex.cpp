@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "structure/base_complex.hpp"
+
+namespace hxs {
+namespace {
+
+template <class T>
+size_t bytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+
+}  // namespace
+
+size_t BaseComplex::memory_bytes() const {
+  size_t problem_bytes = 0;
+  for (const std::string& p : problems) problem_bytes += sizeof(std::string) + p.capacity();
+  return sizeof(*this) + bytes(node_vertex) + bytes(node_singular) + bytes(edge_nodes) + bytes(edge_chain_offsets) +
+         bytes(edge_chain_vertices) + bytes(edge_chain_edges) + bytes(edge_singular) + bytes(edge_boundary) +
+         bytes(edge_patch_offsets) + bytes(edge_patches) + bytes(edge_component_offsets) + bytes(edge_components) +
+         bytes(patch_quad_offsets) + bytes(patch_quads) + bytes(patch_edge_offsets) + bytes(patch_edges) +
+         bytes(patch_nodes) + bytes(patch_components) + bytes(patch_degenerate) + bytes(hex_component) +
+         bytes(hex_ijk) + bytes(component_hex_offsets) + bytes(component_hexes) + bytes(component_patch_offsets) +
+         bytes(component_patches) + bytes(component_dims) + bytes(component_corners) + bytes(component_edges) +
+         bytes(component_sides) + bytes(component_degenerate) + problem_bytes;
+}
+
+}  // namespace hxs

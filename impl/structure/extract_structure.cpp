@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "structure/extract_structure.hpp"
+
+#include <string>
+
+#include "core/error.hpp"
+#include "core/hex_topology.hpp"
+#include "structure/extract_base_complex.hpp"
+#include "structure/extract_singularity_graph.hpp"
+#include "structure/stage_progress.hpp"
+#include "structure/vertex_edges.hpp"
+
+namespace hxs {
+namespace {
+
+void require_manifold(const HexTopology& t, const VertexEdges& ve) {
+  if (!t.non_manifold_quads().empty()) {
+    const QuadId q = t.non_manifold_quads().front();
+    throw Error(ErrorCode::InvalidMesh, "the mesh is not manifold: quad " + std::to_string(q.value()) +
+                                            " is shared by more than two hexes (" +
+                                            std::to_string(t.non_manifold_quads().size()) + " such quads)");
+  }
+  if (!t.non_manifold_edges().empty()) {
+    const EdgeId e = t.non_manifold_edges().front();
+    const auto v = t.edge_vertices(e);
+    throw Error(ErrorCode::InvalidMesh, "the mesh is not manifold: the hexes around edge " + std::to_string(e.value()) +
+                                            " (vertices " + std::to_string(v[0].value()) + "-" +
+                                            std::to_string(v[1].value()) + ") do not form a disc or half-disc (" +
+                                            std::to_string(t.non_manifold_edges().size()) + " such edges)");
+  }
+  // The link of a vertex (vertices = its edges, edges = its quads, faces = its hexes) is a
+  // sphere inside and a disc on the boundary: Euler characteristic 2 or 1.
+  std::vector<int32_t> quads_at(static_cast<size_t>(t.num_vertices()), 0);
+  for (int64_t q = 0; q < t.num_quads(); ++q)
+    for (VertexId v : t.quad_vertices(QuadId(q))) ++quads_at[v.value()];
+  for (int64_t v = 0; v < t.num_vertices(); ++v) {
+    const VertexId id(v);
+    const int64_t hexes = t.vertex_valence(id);
+    if (hexes == 0) continue;
+    const int64_t chi = ve.degree(id) - quads_at[v] + hexes;
+    const int64_t want = t.is_boundary_vertex(id) ? 1 : 2;
+    if (chi != want)
+      throw Error(ErrorCode::InvalidMesh, "the mesh is not manifold at vertex " + std::to_string(v) +
+                                              ": its hexes do not form a " +
+                                              (want == 1 ? "half-ball" : "ball") + " (link Euler characteristic " +
+                                              std::to_string(chi) + ", expected " + std::to_string(want) + ")");
+  }
+}
+
+}  // namespace
+
+size_t Structure::memory_bytes() const {
+  size_t bytes = sizeof(*this) + singularity.memory_bytes() + base_complex.memory_bytes();
+  for (const auto& s : sheets.sheets) bytes += s.memory_bytes();
+  for (const auto& c : chords.chords) bytes += c.memory_bytes();
+  bytes += sheets.edge_sheet.capacity() * sizeof(int32_t) + chords.patch_chord.capacity() * sizeof(int32_t);
+  return bytes;
+}
+
+Structure extract_structure(const HexMesh& mesh, const Progress& progress) {
+  const StageProgress stages(progress, 0.0, 1.0);
+  stages.report(0.0, "building topology");
+  const HexTopology& topology = mesh.topology();
+  const VertexEdges vertex_edges(topology);
+  require_manifold(topology, vertex_edges);
+  Structure s;
+  s.num_vertices = mesh.num_vertices();
+  s.num_hexes = mesh.num_hexes();
+  stages.report(0.05, "extracting the singularity graph");
+  s.singularity = extract_singularity_graph(topology, vertex_edges);
+  s.base_complex = extract_base_complex(mesh, topology, vertex_edges, s.singularity, stages.slice(0.1, 0.9));
+  stages.report(0.9, "extracting sheets and chords");
+  s.sheets = extract_base_complex_sheets(s.base_complex);
+  s.chords = extract_base_complex_chords(s.base_complex);
+  stages.report(1.0, "structure done");
+  return s;
+}
+
+}  // namespace hxs
