@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "core/io/atomic_file_writer.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "core/io/mesh_io.hpp"
+#include "fixtures/mesh_fixtures.hpp"
+#include "io_test_support.hpp"
+
+namespace hxs {
+namespace {
+
+using io_test::ScratchDir;
+using io_test::slurp;
+using io_test::spit;
+
+TEST(AtomicFileWriter, CommitReplacesTheTargetAndLeavesNoTemporary) {
+  ScratchDir dir;
+  const std::string target = dir.file("out.txt");
+  spit(target, "old content");
+  {
+    AtomicFileWriter w(target);
+    EXPECT_EQ(w.temporary_path().rfind(dir.path().string() + "/", 0), 0u) << "temporary file not beside the target";
+    w.write("new ");
+    w.write_int(-42);
+    w.write(' ');
+    w.write_double(0.1);
+    EXPECT_EQ(slurp(target), "old content");  // nothing visible before commit
+    w.commit();
+  }
+  EXPECT_EQ(slurp(target), "new -42 0.10000000000000001");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.txt"});
+}
+
+TEST(AtomicFileWriter, AbandonedWriteLeavesTheOldContentAndNoTemporary) {
+  ScratchDir dir;
+  const std::string target = dir.file("keep.vtk");
+  spit(target, "precious");
+  {
+    AtomicFileWriter w(target);
+    w.write(std::string(3 << 20, 'x'));  // more than one buffer: bytes reached the temporary file
+  }
+  EXPECT_EQ(slurp(target), "precious");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"keep.vtk"});
+}
+
+TEST(AtomicFileWriter, MissingFolderIsAnIoErrorAndCreatesNothing) {
+  ScratchDir dir;
+  try {
+    AtomicFileWriter w(dir.file("no/such/folder/x.vtk"));
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Io);
+    EXPECT_NE(std::string(e.what()).find("x.vtk"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("No such file or directory"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(AtomicFileWriter, RenameFailureRemovesTheTemporaryAndKeepsTheTarget) {
+  ScratchDir dir;
+  // The target is a non-empty folder: rename() cannot replace it.
+  std::filesystem::create_directories(dir.path() / "busy" / "inside");
+  AtomicFileWriter w(dir.file("busy"));
+  w.write("data");
+  try {
+    w.commit();
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Io);
+    EXPECT_NE(std::string(e.what()).find("busy"), std::string::npos);
+  }
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"busy"});
+  EXPECT_TRUE(std::filesystem::is_directory(dir.path() / "busy" / "inside"));
+}
+
+// A write that fails half-way (here: the file size limit) throws Io and leaves the previous
+// file as it was.
+TEST(AtomicFileWriter, WriteFailingMidwayKeepsThePreviousFile) {
+  ScratchDir dir;
+  const std::string target = dir.file("mesh.vtk");
+  const HexMesh small = fixtures::unit_cube();
+  write_hex_mesh(target, small);
+  const std::string before = slurp(target);
+  ASSERT_FALSE(before.empty());
+
+  struct rlimit old_limit {};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old_limit), 0);
+  auto old_handler = std::signal(SIGXFSZ, SIG_IGN);  // EFBIG instead of a signal
+  struct rlimit limit = old_limit;
+  limit.rlim_cur = 64 * 1024;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &limit), 0);
+  ErrorCode code = ErrorCode::Internal;
+  std::string message;
+  try {
+    write_hex_mesh(target, fixtures::grid(20, 20, 20, 0.2));  // several MB of text
+  } catch (const Error& e) {
+    code = e.code();
+    message = e.what();
+  }
+  setrlimit(RLIMIT_FSIZE, &old_limit);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(code, ErrorCode::Io) << message;
+  EXPECT_NE(message.find("mesh.vtk"), std::string::npos) << message;
+  EXPECT_EQ(slurp(target), before);
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"mesh.vtk"});
+}
+
+TEST(AtomicFileWriter, WriteHexMeshIntoMissingFolderThrowsIoForEveryFormat) {
+  ScratchDir dir;
+  for (const char* ext : {"vtk", "vtu", "mesh", "ovm"}) {
+    try {
+      write_hex_mesh(dir.file(std::string("missing/out.") + ext), fixtures::unit_cube());
+      ADD_FAILURE() << ext << ": no error";
+    } catch (const Error& e) {
+#if !HXS_HAVE_VTK
+      if (std::string(ext) == "vtu") {
+        EXPECT_EQ(e.code(), ErrorCode::Unsupported);
+        continue;
+      }
+#endif
+      EXPECT_EQ(e.code(), ErrorCode::Io) << ext << ": " << e.what();
+    }
+  }
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(AtomicFileWriter, DoublesAreFormattedAsPrintf17g) {
+  ScratchDir dir;
+  const double values[] = {0.0, -0.0, 1.0, 0.1, 1.0 / 3.0, 1e-310, 6.02214076e23, -123456.789e-5, 1e300, 5e-324};
+  std::string want;
+  {
+    AtomicFileWriter w(dir.file("d.txt"));
+    for (const double v : values) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%.17g", v);
+      want += text;
+      want += '\n';
+      w.write_double(v);
+      w.write('\n');
+    }
+    w.commit();
+  }
+  EXPECT_EQ(slurp(dir.file("d.txt")), want);
+}
+
+TEST(AtomicFileWriter, BigEndianBinaryValues) {
+  ScratchDir dir;
+  {
+    AtomicFileWriter w(dir.file("b.bin"));
+    w.write_big_endian_int32(0x01020304);
+    w.write_big_endian_int32(-2);
+    w.write_big_endian_double(1.0);
+    w.commit();
+  }
+  const std::string b = slurp(dir.file("b.bin"));
+  const std::string want("\x01\x02\x03\x04\xff\xff\xff\xfe\x3f\xf0\x00\x00\x00\x00\x00\x00", 16);
+  EXPECT_EQ(b, want);
+}
+
+}  // namespace
+}  // namespace hxs
