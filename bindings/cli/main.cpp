@@ -10,6 +10,7 @@
 namespace cli {
 extern const Command kInfoCommand;
 extern const Command kConvertCommand;
+extern const Command kStructureCommand;
 }  // namespace cli
 
 namespace {
@@ -17,6 +18,7 @@ namespace {
 const cli::Command* const kCommands[] = {
     &cli::kInfoCommand,
     &cli::kConvertCommand,
+    &cli::kStructureCommand,
 };
 
 void print_overview(std::ostream& out) {

@@ -339,7 +339,237 @@ HXS_API void hxs_surface_destroy(hxs_surface_t* surface);
 
 /* ======================================================================================
  * Structure (issue 4) — section begins
+ *
+ * An hxs_structure_t holds the global structure of a mesh (dissertation ch. 2 and §6.1),
+ * extracted once by hxs_structure_extract() and immutable afterwards; it owns its data and
+ * outlives the mesh (only the two write functions need the mesh again).
+ * - Singularity graph: singular edges are maximal chains of irregular mesh edges (interior
+ *   valence != 4, boundary valence != 2) of one valence and kind, split wherever the valence
+ *   or the interior/boundary status changes; open ones end at singular nodes, closed ones are
+ *   loops. A plain box has 12 singular edges (valence 1) and 8 singular nodes.
+ * - Base-complex: nodes (mesh vertices), edges (chains of mesh edges between nodes, singular
+ *   or regular), patches (quad sets bounded by 4 edges, between one or two components) and
+ *   components (hexes flood-filled between patches). Each component is a structured block:
+ *   every hex has its (i,j,k) inside it, every component its dimensions and 8 corners. A
+ *   component that is not a topological cube is reported as degenerate (never an error).
+ * - Sheets (classes of parallel base-complex edges) and chords (classes of opposite patches),
+ *   each with its components, middle and side parts, open or closed, and its configuration.
+ * Ids of all these are 0-based and numbered deterministically. Counts equal those of the
+ * reference implementation the dissertation's published numbers come from.
  * ====================================================================================== */
+
+typedef struct hxs_structure_s hxs_structure_t;
+
+/** Options for hxs_structure_extract_with(). */
+typedef struct hxs_structure_options {
+  size_t struct_size;       /* set by hxs_structure_options_init() */
+  hxs_progress_fn progress; /* called with fractions 0..1; non-zero return cancels; default NULL */
+  void* user_data;          /* passed to progress; default NULL */
+} hxs_structure_options;
+
+/** Set struct_size and every default. NULL is a no-op. Thread safety: any. Since: 0.1 */
+HXS_API void hxs_structure_options_init(hxs_structure_options* options);
+
+/** Extract the singularity graph, base-complex, sheets and chords of a mesh.
+ *  @param[in] mesh            a manifold hex mesh (inverted or poor elements are fine)
+ *  @param[out] out_structure  the new structure, NULL on failure
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (NULL out_structure),
+ *          HXS_ERROR_INVALID_MESH (not manifold, or a hex repeats a vertex: the message names
+ *          the first offending quad, edge, vertex or hex), HXS_ERROR_UNSUPPORTED (more than
+ *          2^31-1 elements), HXS_ERROR_OUT_OF_MEMORY
+ *  Ownership: the caller destroys *out_structure with hxs_structure_destroy.
+ *  Thread safety: per handle (the mesh may be used concurrently by const calls). Since: 0.1 */
+HXS_API hxs_status hxs_structure_extract(const hxs_mesh_t* mesh, hxs_structure_t** out_structure);
+
+/** hxs_structure_extract() with options (NULL = defaults).
+ *  @return as hxs_structure_extract(), and HXS_ERROR_VERSION_MISMATCH (unknown struct_size),
+ *          HXS_ERROR_CANCELLED (the progress callback returned non-zero; no structure)
+ *  Since: 0.1 */
+HXS_API hxs_status hxs_structure_extract_with(const hxs_mesh_t* mesh, const hxs_structure_options* options,
+                                              hxs_structure_t** out_structure);
+
+/** Destroy a structure. NULL is a no-op. Cannot fail. Since: 0.1 */
+HXS_API void hxs_structure_destroy(hxs_structure_t* structure);
+
+/** Counts. Singular edges and nodes of the singularity graph; nodes, edges, patches and
+ *  components of the base-complex (|BC| is the structure's complexity); sheets and chords;
+ *  components that are not topological cubes.
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (NULL out_count)
+ *  Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_structure_num_singular_edges(const hxs_structure_t* structure, hxs_id* out_count);
+HXS_API hxs_status hxs_structure_num_singular_nodes(const hxs_structure_t* structure, hxs_id* out_count);
+HXS_API hxs_status hxs_structure_num_nodes(const hxs_structure_t* structure, hxs_id* out_count);
+HXS_API hxs_status hxs_structure_num_edges(const hxs_structure_t* structure, hxs_id* out_count);
+HXS_API hxs_status hxs_structure_num_patches(const hxs_structure_t* structure, hxs_id* out_count);
+HXS_API hxs_status hxs_structure_num_components(const hxs_structure_t* structure, hxs_id* out_count);
+HXS_API hxs_status hxs_structure_num_sheets(const hxs_structure_t* structure, hxs_id* out_count);
+HXS_API hxs_status hxs_structure_num_chords(const hxs_structure_t* structure, hxs_id* out_count);
+HXS_API hxs_status hxs_structure_num_degenerate_components(const hxs_structure_t* structure, hxs_id* out_count);
+
+/** Number of singular edges of a valence (interior and boundary ones together).
+ *  @param[in] valence  hexes around each of the edge's mesh edges, >= 1
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (NULL out_count,
+ *          valence < 1). Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_structure_num_singular_edges_of_valence(const hxs_structure_t* structure, int32_t valence,
+                                                               hxs_id* out_count);
+
+/** Copy the singular edges: 5 values each: valence, boundary (0/1), closed (0/1), start and
+ *  end singular node (HXS_ID_INVALID for a loop without node; a loop through one node has it
+ *  at both ends). Protocol as hxs_mesh_copy_vertices() (5*num_singular_edges values).
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT,
+ *          HXS_ERROR_BUFFER_TOO_SMALL. Ownership: caller owns the buffer.
+ *  Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_singular_edges(const hxs_structure_t* structure, hxs_id* out_values,
+                                                     hxs_id capacity, hxs_id* out_required);
+
+/** The singular edges as vertex chains (ragged). Offsets: num_singular_edges+1 values; edge s
+ *  has the mesh vertices offsets[s] .. offsets[s+1]-1 of hxs_structure_copy_singular_edge_vertices(),
+ *  k+1 vertices for k mesh edges, the first repeated at the end of a closed edge. Each call
+ *  follows the protocol of hxs_mesh_copy_vertices().
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT,
+ *          HXS_ERROR_BUFFER_TOO_SMALL. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_singular_edge_offsets(const hxs_structure_t* structure, hxs_id* out_offsets,
+                                                            hxs_id capacity, hxs_id* out_required);
+HXS_API hxs_status hxs_structure_copy_singular_edge_vertices(const hxs_structure_t* structure, hxs_id* out_vertices,
+                                                             hxs_id capacity, hxs_id* out_required);
+
+/** Copy the mesh vertex of every singular node (num_singular_nodes values). Protocol as
+ *  hxs_mesh_copy_vertices(). Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_singular_nodes(const hxs_structure_t* structure, hxs_id* out_vertices,
+                                                     hxs_id capacity, hxs_id* out_required);
+
+/** Copy the mesh vertex of every base-complex node (num_nodes values). Protocol as
+ *  hxs_mesh_copy_vertices(). Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_nodes(const hxs_structure_t* structure, hxs_id* out_vertices, hxs_id capacity,
+                                            hxs_id* out_required);
+
+/** Copy the base-complex edges: 4 values each: start node, end node, the singular edge it
+ *  lies on (HXS_ID_INVALID if regular), boundary (0/1). Protocol as hxs_mesh_copy_vertices().
+ *  Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_edges(const hxs_structure_t* structure, hxs_id* out_values, hxs_id capacity,
+                                            hxs_id* out_required);
+
+/** The base-complex edges as vertex chains (ragged), as the singular-edge pair above:
+ *  num_edges+1 offsets, then the mesh vertices of each chain from its start node to its end
+ *  node. Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_edge_offsets(const hxs_structure_t* structure, hxs_id* out_offsets,
+                                                   hxs_id capacity, hxs_id* out_required);
+HXS_API hxs_status hxs_structure_copy_edge_vertices(const hxs_structure_t* structure, hxs_id* out_vertices,
+                                                    hxs_id capacity, hxs_id* out_required);
+
+/** Copy the patches: 6 values each: its 4 corner nodes in cyclic order (HXS_ID_INVALID for a
+ *  degenerate patch), its 2 components (the second HXS_ID_INVALID on the boundary).
+ *  Protocol as hxs_mesh_copy_vertices(). Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_patches(const hxs_structure_t* structure, hxs_id* out_values, hxs_id capacity,
+                                              hxs_id* out_required);
+
+/** Copy the component of every hex (num_hexes values). Protocol as hxs_mesh_copy_vertices().
+ *  Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_hex_components(const hxs_structure_t* structure, hxs_id* out_components,
+                                                     hxs_id capacity, hxs_id* out_required);
+
+/** Copy every hex's (i,j,k) inside its component's block: 3*num_hexes values, 0 <= i < ni
+ *  etc.; -1 -1 -1 for hexes of degenerate components. Protocol as hxs_mesh_copy_vertices().
+ *  Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_hex_ijk(const hxs_structure_t* structure, hxs_id* out_ijk, hxs_id capacity,
+                                              hxs_id* out_required);
+
+/** Copy every component's block dimensions (ni, nj, nk): 3*num_components values, 0 0 0 for a
+ *  degenerate component. Protocol as hxs_mesh_copy_vertices(). Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_component_dims(const hxs_structure_t* structure, hxs_id* out_dims,
+                                                     hxs_id capacity, hxs_id* out_required);
+
+/** Copy every component's 8 corner vertices (mesh vertex ids) in VTK_HEXAHEDRON order: corner
+ *  0 at block position (0,0,0), 1 at (ni,0,0), 2 at (ni,nj,0), 3 at (0,nj,0), 4..7 the same at
+ *  nk. 8*num_components values, HXS_ID_INVALID for a
+ *  degenerate component. Protocol as hxs_mesh_copy_vertices(). Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_component_corners(const hxs_structure_t* structure, hxs_id* out_vertices,
+                                                        hxs_id capacity, hxs_id* out_required);
+
+/** Copy the ids of the degenerate components (not topological cubes), ascending. Protocol as
+ *  hxs_mesh_copy_vertices(). Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_degenerate_components(const hxs_structure_t* structure, hxs_id* out_ids,
+                                                            hxs_id capacity, hxs_id* out_required);
+
+/** Why components or patches are degenerate, one line each ("component 7 (12 hexes) is not a
+ *  topological cube: ..."), into a caller buffer; *out_required includes the NUL; "" if none.
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT,
+ *          HXS_ERROR_BUFFER_TOO_SMALL. Since: 0.1 */
+HXS_API hxs_status hxs_structure_get_problems(const hxs_structure_t* structure, char* out_text, size_t capacity,
+                                              size_t* out_required);
+
+/** Sheet and chord configurations (§6.1.2.1), a bit set; 0 = regular. */
+typedef int32_t hxs_configuration;
+enum {
+  HXS_CONFIGURATION_REGULAR = 0,
+  HXS_CONFIGURATION_TANGENT_NODE = 1,  /* a node on more than one middle edge / middle patch */
+  HXS_CONFIGURATION_TANGENT_EDGE = 2,  /* a side edge with its components in several runs */
+  HXS_CONFIGURATION_TANGENT_PATCH = 4, /* a side patch with members on both sides */
+  HXS_CONFIGURATION_TANGLED = 8,       /* a component in the sheet / chord twice */
+  HXS_CONFIGURATION_DEGENERATE = 16    /* touches a degenerate component */
+};
+
+/** The parts of a sheet or chord, for hxs_structure_copy_sheet_members(). For a sheet the
+ *  middle edges are its class of parallel edges (SEm) and the middle patches those beside them
+ *  (SPm); for a chord the middle patches are its class of parallel patches (CPm) and the middle
+ *  edges theirs (CEm). Side parts are the components' other edges/patches (SEs/SPs, CEs/CPs). */
+typedef int32_t hxs_member;
+enum {
+  HXS_MEMBER_COMPONENTS = 0,
+  HXS_MEMBER_MIDDLE_EDGES = 1,
+  HXS_MEMBER_SIDE_EDGES = 2,
+  HXS_MEMBER_MIDDLE_PATCHES = 3,
+  HXS_MEMBER_SIDE_PATCHES = 4,
+  HXS_MEMBER_NODES = 5,
+  HXS_MEMBER_TANGLED_COMPONENTS = 6,
+  HXS_MEMBER_TANGENT_NODES = 7,
+  HXS_MEMBER_TANGENT_EDGES = 8,
+  HXS_MEMBER_TANGENT_PATCHES = 9
+};
+
+/** Copy the sheets: 2 values each: closed (0/1: no middle edge on the boundary) and the
+ *  hxs_configuration bits. Protocol as hxs_mesh_copy_vertices(). Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_sheets(const hxs_structure_t* structure, hxs_id* out_values, hxs_id capacity,
+                                             hxs_id* out_required);
+
+/** Copy the chords: 2 values each: closed (0/1: no middle patch on the boundary) and the
+ *  hxs_configuration bits. Protocol as hxs_mesh_copy_vertices(). Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_chords(const hxs_structure_t* structure, hxs_id* out_values, hxs_id capacity,
+                                             hxs_id* out_required);
+
+/** Copy one part of a sheet or chord (ids ascending). Protocol as hxs_mesh_copy_vertices().
+ *  @param[in] sheet / chord  0 <= id < num_sheets / num_chords
+ *  @param[in] kind           an hxs_member
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT, HXS_ERROR_OUT_OF_RANGE
+ *          (id or kind), HXS_ERROR_BUFFER_TOO_SMALL. Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_sheet_members(const hxs_structure_t* structure, hxs_id sheet, hxs_member kind,
+                                                    hxs_id* out_ids, hxs_id capacity, hxs_id* out_required);
+HXS_API hxs_status hxs_structure_copy_chord_members(const hxs_structure_t* structure, hxs_id chord, hxs_member kind,
+                                                    hxs_id* out_ids, hxs_id capacity, hxs_id* out_required);
+
+/** Copy the sheet of every base-complex edge (num_edges values; each edge is in exactly one
+ *  sheet's middle edges). Protocol as hxs_mesh_copy_vertices(). Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_edge_sheets(const hxs_structure_t* structure, hxs_id* out_sheets,
+                                                  hxs_id capacity, hxs_id* out_required);
+
+/** Copy the chord of every patch (num_patches values; each patch is in exactly one chord's
+ *  middle patches). Protocol as hxs_mesh_copy_vertices(). Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_patch_chords(const hxs_structure_t* structure, hxs_id* out_chords,
+                                                   hxs_id capacity, hxs_id* out_required);
+
+/** Write the singular edges as legacy VTK polylines (ASCII) for viewing, atomically. Cell data:
+ *  valence, boundary, closed, singular_edge.
+ *  @param[in] mesh  the mesh the structure was extracted from (for the coordinates)
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (NULL path, another
+ *          mesh), HXS_ERROR_IO. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_structure_write_singular_edges(const hxs_structure_t* structure, const hxs_mesh_t* mesh,
+                                                      const char* path);
+
+/** Write the base-complex wireframe (one polyline per base-complex edge) as legacy VTK, as
+ *  hxs_structure_write_singular_edges(). Cell data: valence (components around),
+ *  singular_valence (0 if regular), sheet, boundary, edge. Since: 0.1 */
+HXS_API hxs_status hxs_structure_write_wireframe(const hxs_structure_t* structure, const hxs_mesh_t* mesh,
+                                                 const char* path);
 
 /* ======================================================================================
  * Structure — section ends

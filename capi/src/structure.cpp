@@ -1,0 +1,354 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// hxs_structure_*: extraction, counts, copies, viewing files.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/progress.hpp"
+#include "guard.hpp"
+#include "handles.hpp"
+#include "structure/extract_structure.hpp"
+#include "structure/write_structure_polylines.hpp"
+
+struct hxs_structure_s {
+  static constexpr uint64_t kMagic = 0x6878737374727531ull;  // "hxsstru1"
+  static constexpr const char* kTypeName = "structure";
+  uint64_t magic = kMagic;
+  hxs::Structure structure;
+  explicit hxs_structure_s(hxs::Structure s) : structure(std::move(s)) {}
+};
+
+using hxs::ErrorCode;
+using hxs::capi::fail;
+using hxs::capi::require;
+
+namespace {
+
+hxs_structure_options default_options() {
+  hxs_structure_options o{};
+  o.struct_size = sizeof(o);
+  return o;
+}
+
+const hxs::Structure& get(const hxs_structure_t* structure) { return hxs::capi::deref(structure).structure; }
+
+void count_out(hxs_id* out_count, int64_t value) {
+  require(out_count, "out_count");
+  *out_count = value;
+}
+
+// Copies int32 values (or -1 style sentinels) into hxs_id by the size-query protocol.
+template <class T>
+void copy_ids(const std::vector<T>& values, hxs_id* out, hxs_id capacity, hxs_id* out_required) {
+  hxs::capi::copy_out(values.data(), values.size(), out, capacity, out_required);
+}
+
+const hxs::BaseComplexSubset& subset(const std::vector<hxs::BaseComplexSubset>& all, hxs_id id, const char* what) {
+  if (id < 0 || id >= static_cast<hxs_id>(all.size()))
+    fail(ErrorCode::OutOfRange, std::string(what) + " " + std::to_string(id) + " out of range [0, " +
+                                    std::to_string(all.size()) + ")");
+  return all[static_cast<size_t>(id)];
+}
+
+const std::vector<int32_t>& member_list(const hxs::BaseComplexSubset& s, hxs_member kind) {
+  switch (kind) {
+    case HXS_MEMBER_COMPONENTS: return s.components;
+    case HXS_MEMBER_MIDDLE_EDGES: return s.middle_edges;
+    case HXS_MEMBER_SIDE_EDGES: return s.side_edges;
+    case HXS_MEMBER_MIDDLE_PATCHES: return s.middle_patches;
+    case HXS_MEMBER_SIDE_PATCHES: return s.side_patches;
+    case HXS_MEMBER_NODES: return s.nodes;
+    case HXS_MEMBER_TANGLED_COMPONENTS: return s.tangled_components;
+    case HXS_MEMBER_TANGENT_NODES: return s.tangent_nodes;
+    case HXS_MEMBER_TANGENT_EDGES: return s.tangent_edges;
+    case HXS_MEMBER_TANGENT_PATCHES: return s.tangent_patches;
+    default: fail(ErrorCode::OutOfRange, "unknown member kind " + std::to_string(kind));
+  }
+}
+
+hxs_id configuration(const hxs::BaseComplexSubset& s) {
+  hxs_id bits = HXS_CONFIGURATION_REGULAR;
+  if (!s.tangent_nodes.empty()) bits |= HXS_CONFIGURATION_TANGENT_NODE;
+  if (!s.tangent_edges.empty()) bits |= HXS_CONFIGURATION_TANGENT_EDGE;
+  if (!s.tangent_patches.empty()) bits |= HXS_CONFIGURATION_TANGENT_PATCH;
+  if (!s.tangled_components.empty()) bits |= HXS_CONFIGURATION_TANGLED;
+  if (s.touches_degenerate) bits |= HXS_CONFIGURATION_DEGENERATE;
+  return bits;
+}
+
+std::vector<hxs_id> kinds(const std::vector<hxs::BaseComplexSubset>& all) {
+  std::vector<hxs_id> out;
+  out.reserve(2 * all.size());
+  for (const auto& s : all) {
+    out.push_back(s.closed ? 1 : 0);
+    out.push_back(configuration(s));
+  }
+  return out;
+}
+
+// Ragged offsets (#chains + 1) into a chain vertex array, as hxs_id.
+std::vector<hxs_id> offsets(const std::vector<int64_t>& offsets) { return std::vector<hxs_id>(offsets.begin(), offsets.end()); }
+
+hxs_status extract(const hxs_mesh_t* mesh, const hxs_structure_options* options, hxs_structure_t** out_structure) {
+  if (out_structure) *out_structure = nullptr;
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    require(out_structure, "out_structure");
+    const hxs_structure_options o = hxs::capi::read_options(options, default_options(), "options");
+    hxs::Progress progress;
+    if (o.progress)
+      progress = hxs::Progress([o](double fraction, const char* stage) { return o.progress(fraction, stage, o.user_data) != 0; });
+    auto handle = std::make_unique<hxs_structure_s>(hxs::extract_structure(m.mesh, progress));
+    *out_structure = handle.release();
+  });
+}
+
+}  // namespace
+
+extern "C" {
+
+void hxs_structure_options_init(hxs_structure_options* options) {
+  if (options) *options = default_options();
+}
+
+hxs_status hxs_structure_extract(const hxs_mesh_t* mesh, hxs_structure_t** out_structure) {
+  return extract(mesh, nullptr, out_structure);
+}
+
+hxs_status hxs_structure_extract_with(const hxs_mesh_t* mesh, const hxs_structure_options* options,
+                                      hxs_structure_t** out_structure) {
+  return extract(mesh, options, out_structure);
+}
+
+void hxs_structure_destroy(hxs_structure_t* structure) {
+  if (!structure || structure->magic != hxs_structure_s::kMagic) return;
+  structure->magic = 0;
+  delete structure;
+}
+
+hxs_status hxs_structure_num_singular_edges(const hxs_structure_t* structure, hxs_id* out_count) {
+  return hxs::capi::guarded([&] { count_out(out_count, get(structure).singularity.num_edges()); });
+}
+hxs_status hxs_structure_num_singular_nodes(const hxs_structure_t* structure, hxs_id* out_count) {
+  return hxs::capi::guarded([&] { count_out(out_count, get(structure).singularity.num_nodes()); });
+}
+hxs_status hxs_structure_num_nodes(const hxs_structure_t* structure, hxs_id* out_count) {
+  return hxs::capi::guarded([&] { count_out(out_count, get(structure).base_complex.num_nodes()); });
+}
+hxs_status hxs_structure_num_edges(const hxs_structure_t* structure, hxs_id* out_count) {
+  return hxs::capi::guarded([&] { count_out(out_count, get(structure).base_complex.num_edges()); });
+}
+hxs_status hxs_structure_num_patches(const hxs_structure_t* structure, hxs_id* out_count) {
+  return hxs::capi::guarded([&] { count_out(out_count, get(structure).base_complex.num_patches()); });
+}
+hxs_status hxs_structure_num_components(const hxs_structure_t* structure, hxs_id* out_count) {
+  return hxs::capi::guarded([&] { count_out(out_count, get(structure).base_complex.num_components()); });
+}
+hxs_status hxs_structure_num_sheets(const hxs_structure_t* structure, hxs_id* out_count) {
+  return hxs::capi::guarded([&] { count_out(out_count, static_cast<int64_t>(get(structure).sheets.sheets.size())); });
+}
+hxs_status hxs_structure_num_chords(const hxs_structure_t* structure, hxs_id* out_count) {
+  return hxs::capi::guarded([&] { count_out(out_count, static_cast<int64_t>(get(structure).chords.chords.size())); });
+}
+hxs_status hxs_structure_num_degenerate_components(const hxs_structure_t* structure, hxs_id* out_count) {
+  return hxs::capi::guarded([&] {
+    int64_t n = 0;
+    for (uint8_t d : get(structure).base_complex.component_degenerate) n += d;
+    count_out(out_count, n);
+  });
+}
+
+hxs_status hxs_structure_num_singular_edges_of_valence(const hxs_structure_t* structure, int32_t valence,
+                                                       hxs_id* out_count) {
+  return hxs::capi::guarded([&] {
+    const auto& g = get(structure).singularity;
+    if (valence < 1) fail(ErrorCode::InvalidArgument, "valence must be >= 1, got " + std::to_string(valence));
+    count_out(out_count, g.count(valence, false) + g.count(valence, true));
+  });
+}
+
+hxs_status hxs_structure_copy_singular_edges(const hxs_structure_t* structure, hxs_id* out_values, hxs_id capacity,
+                                             hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    std::vector<hxs_id> v;
+    for (const auto& e : get(structure).singularity.edges)
+      v.insert(v.end(), {e.valence, e.boundary ? 1 : 0, e.closed ? 1 : 0, e.start_node, e.end_node});
+    copy_ids(v, out_values, capacity, out_required);
+  });
+}
+
+hxs_status hxs_structure_copy_singular_edge_offsets(const hxs_structure_t* structure, hxs_id* out_offsets,
+                                                    hxs_id capacity, hxs_id* out_required) {
+  return hxs::capi::guarded(
+      [&] { copy_ids(offsets(get(structure).singularity.chain_offsets), out_offsets, capacity, out_required); });
+}
+hxs_status hxs_structure_copy_singular_edge_vertices(const hxs_structure_t* structure, hxs_id* out_vertices,
+                                                     hxs_id capacity, hxs_id* out_required) {
+  return hxs::capi::guarded(
+      [&] { copy_ids(get(structure).singularity.chain_vertices, out_vertices, capacity, out_required); });
+}
+hxs_status hxs_structure_copy_singular_nodes(const hxs_structure_t* structure, hxs_id* out_vertices, hxs_id capacity,
+                                             hxs_id* out_required) {
+  return hxs::capi::guarded(
+      [&] { copy_ids(get(structure).singularity.node_vertices, out_vertices, capacity, out_required); });
+}
+hxs_status hxs_structure_copy_nodes(const hxs_structure_t* structure, hxs_id* out_vertices, hxs_id capacity,
+                                    hxs_id* out_required) {
+  return hxs::capi::guarded(
+      [&] { copy_ids(get(structure).base_complex.node_vertex, out_vertices, capacity, out_required); });
+}
+
+hxs_status hxs_structure_copy_edges(const hxs_structure_t* structure, hxs_id* out_values, hxs_id capacity,
+                                    hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    const auto& bc = get(structure).base_complex;
+    std::vector<hxs_id> v;
+    v.reserve(static_cast<size_t>(4 * bc.num_edges()));
+    for (int64_t b = 0; b < bc.num_edges(); ++b)
+      v.insert(v.end(), {bc.edge_nodes[2 * b], bc.edge_nodes[2 * b + 1], bc.edge_singular[b], bc.edge_boundary[b]});
+    copy_ids(v, out_values, capacity, out_required);
+  });
+}
+hxs_status hxs_structure_copy_edge_offsets(const hxs_structure_t* structure, hxs_id* out_offsets, hxs_id capacity,
+                                           hxs_id* out_required) {
+  return hxs::capi::guarded(
+      [&] { copy_ids(offsets(get(structure).base_complex.edge_chain_offsets), out_offsets, capacity, out_required); });
+}
+hxs_status hxs_structure_copy_edge_vertices(const hxs_structure_t* structure, hxs_id* out_vertices, hxs_id capacity,
+                                            hxs_id* out_required) {
+  return hxs::capi::guarded(
+      [&] { copy_ids(get(structure).base_complex.edge_chain_vertices, out_vertices, capacity, out_required); });
+}
+
+hxs_status hxs_structure_copy_patches(const hxs_structure_t* structure, hxs_id* out_values, hxs_id capacity,
+                                      hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    const auto& bc = get(structure).base_complex;
+    std::vector<hxs_id> v;
+    v.reserve(static_cast<size_t>(6 * bc.num_patches()));
+    for (int64_t p = 0; p < bc.num_patches(); ++p) {
+      for (int k = 0; k < 4; ++k) v.push_back(bc.patch_nodes[4 * p + k]);
+      v.push_back(bc.patch_components[2 * p]);
+      v.push_back(bc.patch_components[2 * p + 1]);
+    }
+    copy_ids(v, out_values, capacity, out_required);
+  });
+}
+
+hxs_status hxs_structure_copy_hex_components(const hxs_structure_t* structure, hxs_id* out_components,
+                                             hxs_id capacity, hxs_id* out_required) {
+  return hxs::capi::guarded(
+      [&] { copy_ids(get(structure).base_complex.hex_component, out_components, capacity, out_required); });
+}
+
+hxs_status hxs_structure_copy_hex_ijk(const hxs_structure_t* structure, hxs_id* out_ijk, hxs_id capacity,
+                                      hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    const auto& bc = get(structure).base_complex;
+    std::vector<hxs_id> v;
+    v.reserve(3 * bc.hex_ijk.size());
+    for (size_t h = 0; h < bc.hex_ijk.size(); ++h) {
+      if (bc.component_degenerate[bc.hex_component[h]]) {
+        v.insert(v.end(), {-1, -1, -1});
+        continue;
+      }
+      const auto ijk = hxs::unpack_ijk(bc.hex_ijk[h]);
+      v.insert(v.end(), {ijk[0], ijk[1], ijk[2]});
+    }
+    copy_ids(v, out_ijk, capacity, out_required);
+  });
+}
+
+hxs_status hxs_structure_copy_component_dims(const hxs_structure_t* structure, hxs_id* out_dims, hxs_id capacity,
+                                             hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    std::vector<hxs_id> v;
+    for (const auto& d : get(structure).base_complex.component_dims) v.insert(v.end(), d.begin(), d.end());
+    copy_ids(v, out_dims, capacity, out_required);
+  });
+}
+
+hxs_status hxs_structure_copy_component_corners(const hxs_structure_t* structure, hxs_id* out_vertices,
+                                                hxs_id capacity, hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    const auto& bc = get(structure).base_complex;
+    std::vector<hxs_id> v;
+    for (const auto& corners : bc.component_corners)
+      for (int32_t n : corners) v.push_back(n >= 0 ? bc.node_vertex[n] : HXS_ID_INVALID);
+    copy_ids(v, out_vertices, capacity, out_required);
+  });
+}
+
+hxs_status hxs_structure_copy_degenerate_components(const hxs_structure_t* structure, hxs_id* out_ids,
+                                                    hxs_id capacity, hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    const auto& bc = get(structure).base_complex;
+    std::vector<hxs_id> v;
+    for (int64_t c = 0; c < bc.num_components(); ++c)
+      if (bc.component_degenerate[c]) v.push_back(c);
+    copy_ids(v, out_ids, capacity, out_required);
+  });
+}
+
+hxs_status hxs_structure_get_problems(const hxs_structure_t* structure, char* out_text, size_t capacity,
+                                      size_t* out_required) {
+  return hxs::capi::guarded([&] {
+    std::string text;
+    for (const std::string& p : get(structure).base_complex.problems) text += p + "\n";
+    hxs::capi::copy_string(text, out_text, capacity, out_required);
+  });
+}
+
+hxs_status hxs_structure_copy_sheets(const hxs_structure_t* structure, hxs_id* out_values, hxs_id capacity,
+                                     hxs_id* out_required) {
+  return hxs::capi::guarded([&] { copy_ids(kinds(get(structure).sheets.sheets), out_values, capacity, out_required); });
+}
+hxs_status hxs_structure_copy_chords(const hxs_structure_t* structure, hxs_id* out_values, hxs_id capacity,
+                                     hxs_id* out_required) {
+  return hxs::capi::guarded([&] { copy_ids(kinds(get(structure).chords.chords), out_values, capacity, out_required); });
+}
+
+hxs_status hxs_structure_copy_sheet_members(const hxs_structure_t* structure, hxs_id sheet, hxs_member kind,
+                                            hxs_id* out_ids, hxs_id capacity, hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    const auto& s = subset(get(structure).sheets.sheets, sheet, "sheet");
+    copy_ids(member_list(s, kind), out_ids, capacity, out_required);
+  });
+}
+hxs_status hxs_structure_copy_chord_members(const hxs_structure_t* structure, hxs_id chord, hxs_member kind,
+                                            hxs_id* out_ids, hxs_id capacity, hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    const auto& s = subset(get(structure).chords.chords, chord, "chord");
+    copy_ids(member_list(s, kind), out_ids, capacity, out_required);
+  });
+}
+
+hxs_status hxs_structure_copy_edge_sheets(const hxs_structure_t* structure, hxs_id* out_sheets, hxs_id capacity,
+                                          hxs_id* out_required) {
+  return hxs::capi::guarded([&] { copy_ids(get(structure).sheets.edge_sheet, out_sheets, capacity, out_required); });
+}
+hxs_status hxs_structure_copy_patch_chords(const hxs_structure_t* structure, hxs_id* out_chords, hxs_id capacity,
+                                           hxs_id* out_required) {
+  return hxs::capi::guarded([&] { copy_ids(get(structure).chords.patch_chord, out_chords, capacity, out_required); });
+}
+
+hxs_status hxs_structure_write_singular_edges(const hxs_structure_t* structure, const hxs_mesh_t* mesh,
+                                              const char* path) {
+  return hxs::capi::guarded([&] {
+    const auto& s = get(structure);
+    const auto& m = hxs::capi::deref(mesh);
+    require(path, "path");
+    hxs::write_singular_edges_vtk(path, m.mesh, s);
+  });
+}
+
+hxs_status hxs_structure_write_wireframe(const hxs_structure_t* structure, const hxs_mesh_t* mesh, const char* path) {
+  return hxs::capi::guarded([&] {
+    const auto& s = get(structure);
+    const auto& m = hxs::capi::deref(mesh);
+    require(path, "path");
+    hxs::write_base_complex_wireframe_vtk(path, m.mesh, s);
+  });
+}
+
+}  // extern "C"
