@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "quality/evaluate_hex_metrics.hpp"
+
+#include <cmath>
+
+#include "quality/hex_metric_kernel.hpp"
+
+namespace hxs {
+
+HexMetricValues evaluate_hex_metrics(const HexCorners& corners, double reference_volume) {
+  HexCornerBlock block;
+  for (int l = 0; l < kHexBlockLanes; ++l)
+    for (int c = 0; c < 8; ++c) {
+      block.x[c][l] = corners[c][0];
+      block.y[c][l] = corners[c][1];
+      block.z[c][l] = corners[c][2];
+    }
+  HexValueBlock out;
+  evaluate_hex_block(block, verdict_reference_determinant(reference_volume), out);
+  HexMetricValues result;
+  for (int m = 0; m < kNumHexMetrics; ++m) result.value[static_cast<size_t>(m)] = out.value[m][0];
+  result.frobenius_sentinel = out.frobenius_sentinel[0] != 0.0;
+  return result;
+}
+
+bool is_degenerate_value(HexMetric metric, double value, bool frobenius_sentinel) {
+  if (!std::isfinite(value) || std::fabs(value) >= kVerdictHuge) return true;
+  return frobenius_sentinel && (metric == HexMetric::AspectFrobenius || metric == HexMetric::MeanAspectFrobenius);
+}
+
+}  // namespace hxs
