@@ -69,14 +69,17 @@ QualityReport evaluate_mesh_quality(const HexMesh& mesh, const QualityOptions& o
   QualityReport report;
   const int64_t n = mesh.num_hexes();
   report.num_hexes = n;
+  // The volume pass is light: a tenth of the progress range.
+  const Progress volumes = progress_range(options.progress, 0.0, 0.1);
+  const Progress metrics = progress_range(options.progress, options.reference_volume ? 0.0 : 0.1, 1.0);
   report.reference_volume =
-      options.reference_volume ? *options.reference_volume : mean_hex_volume(mesh, options.threads, options.progress);
+      options.reference_volume ? *options.reference_volume : mean_hex_volume(mesh, options.threads, volumes);
   if (n == 0) return report;
   const double detw = verdict_reference_determinant(report.reference_volume);
 
   const int64_t chunks = (n + kQualityChunkHexes - 1) / kQualityChunkHexes;
   std::vector<ChunkPartials> partials(static_cast<size_t>(chunks));
-  parallel_chunks(chunks, options.threads, options.progress, "hex metrics", [&](int64_t chunk) {
+  parallel_chunks(chunks, options.threads, metrics, "hex metrics", [&](int64_t chunk) {
     ChunkPartials& p = partials[static_cast<size_t>(chunk)];
     const int64_t end = std::min(n, (chunk + 1) * kQualityChunkHexes);
     HexCornerBlock block;

@@ -17,21 +17,24 @@ void evaluate_per_hex_metrics(const HexMesh& mesh, const std::vector<HexMetric>&
   const bool sized = std::any_of(metrics.begin(), metrics.end(), [](HexMetric m) {
     return m == HexMetric::RelativeSizeSquared || m == HexMetric::ShapeAndSize || m == HexMetric::ShearAndSize;
   });
+  const bool volume_pass = sized && !options.reference_volume;
+  const Progress volumes = progress_range(options.progress, 0.0, 0.1);
+  const Progress values = progress_range(options.progress, volume_pass ? 0.1 : 0.0, 1.0);
   const double reference = options.reference_volume ? *options.reference_volume
-                           : sized                  ? mean_hex_volume(mesh, options.threads, options.progress)
+                           : volume_pass            ? mean_hex_volume(mesh, options.threads, volumes)
                                                     : 0.0;
   const double detw = verdict_reference_determinant(reference);
   const int64_t chunks = (n + kQualityChunkHexes - 1) / kQualityChunkHexes;
-  parallel_chunks(chunks, options.threads, options.progress, "hex metrics", [&](int64_t chunk) {
+  parallel_chunks(chunks, options.threads, values, "hex metrics", [&](int64_t chunk) {
     const int64_t end = std::min(n, (chunk + 1) * kQualityChunkHexes);
     HexCornerBlock block;
-    HexValueBlock values;
+    HexValueBlock result;
     for (int64_t first = chunk * kQualityChunkHexes; first < end; first += kHexBlockLanes) {
       const int count = static_cast<int>(std::min<int64_t>(kHexBlockLanes, end - first));
       gather_hex_block(mesh, first, count, block);
-      evaluate_hex_block(block, detw, values);
+      evaluate_hex_block(block, detw, result);
       for (size_t k = 0; k < metrics.size(); ++k) {
-        const double* v = values.value[static_cast<int>(metrics[k])];
+        const double* v = result.value[static_cast<int>(metrics[k])];
         double* o = out + static_cast<int64_t>(k) * n + first;
         for (int l = 0; l < count; ++l) o[l] = v[l];
       }

@@ -10,6 +10,13 @@
 
 namespace hxs {
 
+Progress progress_range(const Progress& whole, double begin, double end) {
+  return Progress([&whole, begin, end](double fraction, const char* stage) {
+    whole.report(begin + fraction * (end - begin), stage);  // throws if the callback cancels
+    return false;
+  });
+}
+
 int resolve_thread_count(int requested, int64_t num_chunks) {
   int64_t n = requested > 0 ? requested : static_cast<int64_t>(std::thread::hardware_concurrency());
   n = std::min<int64_t>(std::max<int64_t>(n, 1), std::max<int64_t>(num_chunks, 1));

@@ -331,7 +331,192 @@ HXS_API void hxs_surface_destroy(hxs_surface_t* surface);
 
 /* ======================================================================================
  * Quality (issue 3) — section begins
+ *
+ * The 19 Verdict hexahedron metrics (C. Stimpson et al., "The Verdict Geometric Quality
+ * Library", SAND2007-1751) and the 38 mesh statistics of dissertation Table 3.1. Values equal
+ * those of VTK 9.1's vtkMeshQuality bit for bit (its Verdict is the reference), with one
+ * deliberate exception: the edge ratio is the longest over the shortest of all 12 edges
+ * (Verdict takes the longest of only 6). Verdict's conventions are kept: degenerate elements
+ * give its sentinel 1e30 (or 0 for shape and shear), every value is clamped to [-1e30, 1e30],
+ * the volume is the Jacobian at the centre, and the size metrics (relative size squared,
+ * shape and size, shear and size) compare against a reference volume, by default the plain
+ * mean of the signed hex volumes (vtkMeshQuality's choice). All metrics of a hex come from
+ * one fused kernel; mesh evaluations are multi-threaded and give the same bits for any
+ * thread count. Nothing is cached in the mesh handle.
  * ====================================================================================== */
+
+/** Metric ids, in the order of Table 3.1; values pinned. */
+typedef int32_t hxs_metric;
+enum {
+  HXS_METRIC_DIAGONAL = 0,
+  HXS_METRIC_DIMENSION = 1,
+  HXS_METRIC_DISTORTION = 2,
+  HXS_METRIC_EDGE_RATIO = 3,
+  HXS_METRIC_JACOBIAN = 4,
+  HXS_METRIC_MAX_EDGE_RATIO = 5,
+  HXS_METRIC_ASPECT_FROBENIUS = 6,      /* Verdict "max aspect Frobenius" */
+  HXS_METRIC_MEAN_ASPECT_FROBENIUS = 7, /* Verdict "med aspect Frobenius" (mean of 8 corners) */
+  HXS_METRIC_ODDY = 8,
+  HXS_METRIC_RELATIVE_SIZE_SQUARED = 9,
+  HXS_METRIC_SCALED_JACOBIAN = 10,
+  HXS_METRIC_SHAPE = 11,
+  HXS_METRIC_SHAPE_AND_SIZE = 12,
+  HXS_METRIC_SHEAR = 13,
+  HXS_METRIC_SHEAR_AND_SIZE = 14,
+  HXS_METRIC_SKEW = 15,
+  HXS_METRIC_STRETCH = 16,
+  HXS_METRIC_TAPER = 17,
+  HXS_METRIC_VOLUME = 18,
+  HXS_METRIC_COUNT = 19 /* the metrics of 0.1; the report arrays keep this size forever */
+};
+
+/** Kinds of statistic. */
+typedef int32_t hxs_statistic_kind;
+enum { HXS_STATISTIC_MIN = 0, HXS_STATISTIC_MAX = 1, HXS_STATISTIC_AVERAGE = 2 };
+
+/** The statistics of Table 3.1 are numbered 0..37: statistic 2m is the worst value of metric
+ *  m (its minimum if larger is better, else its maximum; for the volume its minimum) and 2m+1
+ *  its average (for the volume its maximum). Their keys, in order: min_diagonal avg_diagonal
+ *  max_dimension avg_dimension min_distortion avg_distortion max_edge_ratio avg_edge_ratio
+ *  min_jacobian avg_jacobian max_max_edge_ratio avg_max_edge_ratio max_aspect_frobenius
+ *  avg_aspect_frobenius max_mean_aspect_frobenius avg_mean_aspect_frobenius max_oddy avg_oddy
+ *  min_relative_size_squared avg_relative_size_squared min_scaled_jacobian avg_scaled_jacobian
+ *  min_shape avg_shape min_shape_and_size avg_shape_and_size min_shear avg_shear
+ *  min_shear_and_size avg_shear_and_size max_skew avg_skew min_stretch avg_stretch max_taper
+ *  avg_taper min_volume max_volume. */
+enum { HXS_STATISTIC_COUNT = 38 };
+
+/** What is known about a metric. Strings are static. Unbounded range ends are +-INFINITY. */
+typedef struct hxs_metric_info {
+  size_t struct_size;          /* set by hxs_metric_info_init() */
+  const char* name;            /* "scaled_jacobian": the stem of the statistics' keys */
+  const char* title;           /* "scaled Jacobian" */
+  const char* vtk_name;        /* vtkMeshQuality's measure: "ScaledJacobian" */
+  int32_t trend;               /* +1: larger is better; -1: smaller is better */
+  int32_t length_dimension;    /* the value scales as length^k: 0 (scale-free), 1 or 3 */
+  double range_min, range_max; /* Table 3.1 "Range": the actual bounds */
+  double bounds_min, bounds_max;         /* Table 3.1 "Range?": the bounds the study uses */
+  double acceptable_min, acceptable_max; /* Verdict manual: well-behaved elements */
+  double normal_min, normal_max;         /* Verdict manual: all but degenerate elements */
+  double full_min, full_max;             /* Verdict manual: all elements */
+  double unit_cube_value;                /* the value on the unit cube (reference volume 1) */
+} hxs_metric_info;
+
+/** Set struct_size; zero the rest. NULL is a no-op. Thread safety: any. Since: 0.1 */
+HXS_API void hxs_metric_info_init(hxs_metric_info* info);
+
+/** Describe a metric.
+ *  @param[in] metric     an HXS_METRIC_* id
+ *  @param[in,out] out_info struct_size set by the caller (hxs_metric_info_init)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_info), HXS_ERROR_OUT_OF_RANGE (unknown
+ *          metric), HXS_ERROR_VERSION_MISMATCH (unknown struct_size)
+ *  Ownership: the strings are static. Thread safety: any. Since: 0.1 */
+HXS_API hxs_status hxs_metric_get_info(hxs_metric metric, hxs_metric_info* out_info);
+
+/** What is known about a statistic. Strings are static. */
+typedef struct hxs_statistic_info {
+  size_t struct_size;      /* set by hxs_statistic_info_init() */
+  const char* key;         /* JSON key: "min_scaled_jacobian" */
+  const char* title;       /* Table 3.1 wording: "minimum Scaled Jacobian" */
+  hxs_metric metric;       /* the metric summarised */
+  hxs_statistic_kind kind; /* HXS_STATISTIC_MIN, _MAX or _AVERAGE */
+  int32_t trend;           /* Table 3.1: +1 larger is better, -1 smaller is better */
+} hxs_statistic_info;
+
+/** Set struct_size; zero the rest. NULL is a no-op. Thread safety: any. Since: 0.1 */
+HXS_API void hxs_statistic_info_init(hxs_statistic_info* info);
+
+/** Describe statistic `statistic` (0..HXS_STATISTIC_COUNT-1).
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT, HXS_ERROR_OUT_OF_RANGE,
+ *          HXS_ERROR_VERSION_MISMATCH. Ownership: static strings. Thread safety: any.
+ *  Since: 0.1 */
+HXS_API hxs_status hxs_statistic_get_info(int32_t statistic, hxs_statistic_info* out_info);
+
+/** Options of the mesh evaluations. */
+typedef struct hxs_quality_options {
+  size_t struct_size;       /* set by hxs_quality_options_init() */
+  int32_t threads;          /* worker threads, >= 0; 0 (default) = all hardware threads */
+  hxs_progress_fn progress; /* called on the calling thread; non-zero cancels; default NULL */
+  void* user_data;          /* passed to progress; default NULL */
+  int32_t use_reference_volume; /* 0 (default): the size metrics' reference volume is the
+                                   mean signed hex volume; 1: reference_volume below */
+  double reference_volume;      /* used when use_reference_volume is 1; default 0 */
+} hxs_quality_options;
+
+/** Set struct_size and every default. NULL is a no-op. Thread safety: any. Since: 0.1 */
+HXS_API void hxs_quality_options_init(hxs_quality_options* options);
+
+/** The quality report: per metric its extremes, the first hexes attaining them and its
+ *  average, and the 38 statistics of Table 3.1. Set struct_size (hxs_quality_report_init)
+ *  before the call. Minima and maxima skip NaN values (a hex collapsed to a point has NaN
+ *  dimension and distortion), averages include every hex. For a mesh without hexes all values
+ *  are 0 and all ids HXS_ID_INVALID. */
+typedef struct hxs_quality_report {
+  size_t struct_size;
+  hxs_id num_hexes;
+  double reference_volume; /* of the size metrics */
+  double min[HXS_METRIC_COUNT];  /* indexed by hxs_metric */
+  double max[HXS_METRIC_COUNT];
+  double mean[HXS_METRIC_COUNT];
+  hxs_id min_hex[HXS_METRIC_COUNT]; /* first hex with the minimum */
+  hxs_id max_hex[HXS_METRIC_COUNT]; /* first hex with the maximum */
+  /* Hexes whose value is a degenerate-element outcome: Verdict's +-1e30 sentinel or clamp, a
+   * non-finite value, or for the two aspect Frobenius metrics a 1e30 corner hidden in the
+   * maximum/mean (a corner Jacobian <= 1e-30). Shape and shear of such hexes are 0, which is
+   * not counted. */
+  hxs_id num_degenerate[HXS_METRIC_COUNT];
+  double statistics[HXS_STATISTIC_COUNT];   /* Table 3.1, see HXS_STATISTIC_COUNT */
+  hxs_id statistic_hex[HXS_STATISTIC_COUNT]; /* the hex attaining it; HXS_ID_INVALID for averages */
+} hxs_quality_report;
+
+/** Set struct_size; zero the rest. NULL is a no-op. Thread safety: any. Since: 0.1 */
+HXS_API void hxs_quality_report_init(hxs_quality_report* report);
+
+/** Evaluate all metrics on every hex and summarise them, with default options.
+ *  @param[in,out] report struct_size set by the caller
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (NULL report),
+ *          HXS_ERROR_VERSION_MISMATCH (report->struct_size), HXS_ERROR_OUT_OF_MEMORY
+ *  Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_quality_evaluate(const hxs_mesh_t* mesh, hxs_quality_report* report);
+
+/** hxs_quality_evaluate() with options (NULL = defaults).
+ *  @return as hxs_quality_evaluate(), HXS_ERROR_INVALID_ARGUMENT (negative threads),
+ *          HXS_ERROR_VERSION_MISMATCH (options->struct_size), HXS_ERROR_CANCELLED (the
+ *          progress callback returned non-zero; *report is untouched)
+ *  Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_quality_evaluate_with(const hxs_mesh_t* mesh, const hxs_quality_options* options,
+                                             hxs_quality_report* report);
+
+/** Copy one metric of every hex: num_hexes doubles, in hex order.
+ *  @param[out] out_values  NULL to query *out_required only
+ *  @param[in] capacity     doubles available in out_values
+ *  @param[out] out_required num_hexes (may be NULL when out_values is not)
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT,
+ *          HXS_ERROR_OUT_OF_RANGE (unknown metric), HXS_ERROR_BUFFER_TOO_SMALL (nothing
+ *          written), HXS_ERROR_OUT_OF_MEMORY
+ *  Ownership: caller owns the buffer. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_quality_per_hex(const hxs_mesh_t* mesh, hxs_metric metric, double* out_values, hxs_id capacity,
+                                       hxs_id* out_required);
+
+/** hxs_quality_per_hex() with options (NULL = defaults); also HXS_ERROR_VERSION_MISMATCH and
+ *  HXS_ERROR_CANCELLED (nothing written). Since: 0.1 */
+HXS_API hxs_status hxs_quality_per_hex_with(const hxs_mesh_t* mesh, hxs_metric metric,
+                                            const hxs_quality_options* options, double* out_values, hxs_id capacity,
+                                            hxs_id* out_required);
+
+/** Copy all metrics of every hex: HXS_METRIC_COUNT*num_hexes doubles, metric-major (the value
+ *  of metric m on hex h at out_values[m*num_hexes + h]), from one pass. Protocol and statuses
+ *  as hxs_quality_per_hex_with() (no unknown metric). Since: 0.1 */
+HXS_API hxs_status hxs_quality_per_hex_all(const hxs_mesh_t* mesh, const hxs_quality_options* options,
+                                           double* out_values, hxs_id capacity, hxs_id* out_required);
+
+/** All metrics of one hexahedron given by its corners, no mesh needed.
+ *  @param[in] corners          24 doubles: the 8 corners' xyz in VTK_HEXAHEDRON order
+ *  @param[in] reference_volume of the size metrics (0 makes them 0, as in Verdict)
+ *  @param[out] out_values      HXS_METRIC_COUNT doubles, indexed by hxs_metric
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL pointer)
+ *  Ownership: caller's arrays. Thread safety: any. Since: 0.1 */
+HXS_API hxs_status hxs_quality_hex_metrics(const double* corners, double reference_volume, double* out_values);
 
 /* ======================================================================================
  * Quality — section ends

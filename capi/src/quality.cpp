@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// hxs_quality_*, hxs_metric_*, hxs_statistic_*: the Verdict metrics and Table 3.1 statistics.
+#include <string>
+#include <vector>
+
+#include "guard.hpp"
+#include "handles.hpp"
+#include "quality/evaluate_hex_metrics.hpp"
+#include "quality/evaluate_mesh_quality.hpp"
+#include "quality/evaluate_per_hex_metrics.hpp"
+#include "quality/quality_statistic.hpp"
+
+static_assert(HXS_METRIC_COUNT == hxs::kNumHexMetrics, "metric ids");
+static_assert(HXS_STATISTIC_COUNT == hxs::kNumQualityStatistics, "statistic ids");
+
+using hxs::ErrorCode;
+using hxs::capi::fail;
+using hxs::capi::require;
+
+namespace {
+
+hxs_quality_options default_options() {
+  hxs_quality_options o{};
+  o.struct_size = sizeof(o);
+  return o;
+}
+
+hxs::QualityOptions to_impl(const hxs_quality_options* given) {
+  const hxs_quality_options o = hxs::capi::read_options(given, default_options(), "options");
+  if (o.threads < 0) fail(ErrorCode::InvalidArgument, "options.threads is negative (" + std::to_string(o.threads) + ")");
+  hxs::QualityOptions q;
+  q.threads = o.threads;
+  if (o.progress)
+    q.progress = hxs::Progress([o](double fraction, const char* stage) { return o.progress(fraction, stage, o.user_data) != 0; });
+  if (o.use_reference_volume) q.reference_volume = o.reference_volume;
+  return q;
+}
+
+hxs::HexMetric to_metric(hxs_metric metric) {
+  hxs::hex_metric_info(static_cast<hxs::HexMetric>(metric));  // throws OutOfRange if unknown
+  return static_cast<hxs::HexMetric>(metric);
+}
+
+// The size query needs no evaluation; the values are computed before anything is written, so
+// a cancelled or failed call leaves the buffer untouched.
+void per_hex(const hxs_mesh_t* mesh, const std::vector<hxs::HexMetric>& metrics, const hxs_quality_options* options,
+             double* out_values, hxs_id capacity, hxs_id* out_required) {
+  const hxs::HexMesh& m = hxs::capi::deref(mesh).mesh;
+  const hxs::QualityOptions q = to_impl(options);
+  const size_t count = metrics.size() * static_cast<size_t>(m.num_hexes());
+  if (!out_values || capacity < 0 || static_cast<size_t>(capacity) < count) {
+    const double* none = nullptr;
+    hxs::capi::copy_out(none, count, out_values, capacity, out_required);
+    return;
+  }
+  const std::vector<double> values = hxs::evaluate_per_hex_metrics(m, metrics, q);
+  hxs::capi::copy_out(values.data(), values.size(), out_values, capacity, out_required);
+}
+
+}  // namespace
+
+extern "C" {
+
+void hxs_metric_info_init(hxs_metric_info* info) {
+  if (!info) return;
+  *info = hxs_metric_info{};
+  info->struct_size = sizeof(*info);
+}
+
+hxs_status hxs_metric_get_info(hxs_metric metric, hxs_metric_info* out_info) {
+  return hxs::capi::guarded([&] {
+    hxs::capi::check_report(out_info, "out_info");
+    const hxs::HexMetricInfo& i = hxs::hex_metric_info(to_metric(metric));
+    hxs_metric_info o{};
+    o.struct_size = sizeof(o);
+    o.name = i.name;
+    o.title = i.title;
+    o.vtk_name = i.vtk_name;
+    o.trend = i.trend;
+    o.length_dimension = i.length_dimension;
+    o.range_min = i.table_range.lower, o.range_max = i.table_range.upper;
+    o.bounds_min = i.table_bounds.lower, o.bounds_max = i.table_bounds.upper;
+    o.acceptable_min = i.acceptable.lower, o.acceptable_max = i.acceptable.upper;
+    o.normal_min = i.normal.lower, o.normal_max = i.normal.upper;
+    o.full_min = i.full.lower, o.full_max = i.full.upper;
+    o.unit_cube_value = i.unit_cube_value;
+    *out_info = o;
+  });
+}
+
+void hxs_statistic_info_init(hxs_statistic_info* info) {
+  if (!info) return;
+  *info = hxs_statistic_info{};
+  info->struct_size = sizeof(*info);
+}
+
+hxs_status hxs_statistic_get_info(int32_t statistic, hxs_statistic_info* out_info) {
+  return hxs::capi::guarded([&] {
+    hxs::capi::check_report(out_info, "out_info");
+    const hxs::QualityStatisticInfo& i = hxs::quality_statistic_info(statistic);
+    hxs_statistic_info o{};
+    o.struct_size = sizeof(o);
+    o.key = i.key;
+    o.title = i.title;
+    o.metric = static_cast<hxs_metric>(i.metric);
+    o.kind = static_cast<hxs_statistic_kind>(i.kind);
+    o.trend = i.trend;
+    *out_info = o;
+  });
+}
+
+void hxs_quality_options_init(hxs_quality_options* options) {
+  if (options) *options = default_options();
+}
+
+void hxs_quality_report_init(hxs_quality_report* report) {
+  if (!report) return;
+  *report = hxs_quality_report{};
+  report->struct_size = sizeof(*report);
+}
+
+hxs_status hxs_quality_evaluate_with(const hxs_mesh_t* mesh, const hxs_quality_options* options,
+                                     hxs_quality_report* report) {
+  return hxs::capi::guarded([&] {
+    const hxs::HexMesh& m = hxs::capi::deref(mesh).mesh;
+    hxs::capi::check_report(report, "report");
+    const hxs::QualityReport r = hxs::evaluate_mesh_quality(m, to_impl(options));
+    hxs_quality_report out{};
+    out.struct_size = sizeof(out);
+    out.num_hexes = r.num_hexes;
+    out.reference_volume = r.reference_volume;
+    for (int k = 0; k < HXS_METRIC_COUNT; ++k) {
+      const hxs::MetricSummary& s = r.metrics[static_cast<size_t>(k)];
+      out.min[k] = s.min, out.max[k] = s.max, out.mean[k] = s.mean;
+      out.min_hex[k] = s.min_hex.value(), out.max_hex[k] = s.max_hex.value();
+      out.num_degenerate[k] = s.num_degenerate;
+    }
+    for (int k = 0; k < HXS_STATISTIC_COUNT; ++k) {
+      out.statistics[k] = r.statistic(k);
+      out.statistic_hex[k] = r.statistic_hex(k).value();
+    }
+    *report = out;
+  });
+}
+
+hxs_status hxs_quality_evaluate(const hxs_mesh_t* mesh, hxs_quality_report* report) {
+  return hxs_quality_evaluate_with(mesh, nullptr, report);
+}
+
+hxs_status hxs_quality_per_hex_with(const hxs_mesh_t* mesh, hxs_metric metric, const hxs_quality_options* options,
+                                    double* out_values, hxs_id capacity, hxs_id* out_required) {
+  return hxs::capi::guarded(
+      [&] { per_hex(mesh, {to_metric(metric)}, options, out_values, capacity, out_required); });
+}
+
+hxs_status hxs_quality_per_hex(const hxs_mesh_t* mesh, hxs_metric metric, double* out_values, hxs_id capacity,
+                               hxs_id* out_required) {
+  return hxs_quality_per_hex_with(mesh, metric, nullptr, out_values, capacity, out_required);
+}
+
+hxs_status hxs_quality_per_hex_all(const hxs_mesh_t* mesh, const hxs_quality_options* options, double* out_values,
+                                   hxs_id capacity, hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    std::vector<hxs::HexMetric> all;
+    for (int k = 0; k < HXS_METRIC_COUNT; ++k) all.push_back(static_cast<hxs::HexMetric>(k));
+    per_hex(mesh, all, options, out_values, capacity, out_required);
+  });
+}
+
+hxs_status hxs_quality_hex_metrics(const double* corners, double reference_volume, double* out_values) {
+  return hxs::capi::guarded([&] {
+    require(corners, "corners");
+    require(out_values, "out_values");
+    hxs::HexCorners c;
+    for (int k = 0; k < 8; ++k)
+      for (int d = 0; d < 3; ++d) c[static_cast<size_t>(k)][static_cast<size_t>(d)] = corners[3 * k + d];
+    const hxs::HexMetricValues v = hxs::evaluate_hex_metrics(c, reference_volume);
+    for (int k = 0; k < HXS_METRIC_COUNT; ++k) out_values[k] = v.value[static_cast<size_t>(k)];
+  });
+}
+
+}  // extern "C"
