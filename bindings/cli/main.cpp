@@ -11,6 +11,7 @@ namespace cli {
 extern const Command kInfoCommand;
 extern const Command kConvertCommand;
 extern const Command kStructureCommand;
+extern const Command kQualityCommand;
 }  // namespace cli
 
 namespace {
@@ -19,6 +20,7 @@ const cli::Command* const kCommands[] = {
     &cli::kInfoCommand,
     &cli::kConvertCommand,
     &cli::kStructureCommand,
+    &cli::kQualityCommand,
 };
 
 void print_overview(std::ostream& out) {
