@@ -1,9 +1,28 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Reading and writing hex meshes and triangle surfaces. Readers are strict and bounded: a
-// malformed file (truncated, wrong counts, ids out of range, NaN/Inf, unknown cell types,
-// sizes larger than the file could hold) throws Error(Format) naming file, line and problem;
-// a file that cannot be opened throws Error(Io). Writers write atomically (temp file in the
-// target's folder, then rename), so a failed write leaves any existing file untouched.
+// malformed file (truncated, wrong counts, ids out of range, NaN/Inf coordinates, unknown
+// cell types, sizes larger than the file could hold, garbage tokens) throws Error(Format,
+// "file:line: problem") — legacy VTK, MEDIT and OVM are read by hand-written parsers over the
+// whole file in memory, VTU through VTK, surfaces through OpenMesh (their messages name the
+// file, and the line where our own checks find the problem). A file that cannot be opened
+// or read throws Error(Io, "path: cannot open: <errno text>"). Declared counts are checked
+// against the bytes left in the file before anything is allocated. Writers write atomically
+// (a uniquely named temporary file in the target's folder, flushed, synced and closed with
+// every step checked, then renamed over the target), so a failed write leaves any existing
+// file untouched; doubles are written as %.17g (or as raw binary), so they read back exactly.
+//
+// Formats (details in the per-format headers read_legacy_vtk.hpp, read_medit.hpp,
+// read_ovm.hpp, vtk_unstructured_grid_io.hpp, openmesh_triangle_surface_io.hpp):
+//   .vtk  legacy VTK unstructured grid, versions 2.0-5.1, ASCII or BINARY; point and cell
+//         data are read (SCALARS, VECTORS, FIELD, ...) and written (doubles: one-component
+//         arrays as SCALARS, others as FIELD arrays).
+//   .vtu  VTK XML unstructured grid (needs the VTK part; Error(Unsupported) without it);
+//         point and cell data are read and written.
+//   .mesh MEDIT ASCII (Vertices, Hexahedra, End; other sections skipped with a note). No data
+//         arrays are written; vertex/hex references are read as "ref" arrays when non-zero.
+//   .ovm  OpenVolumeMesh ASCII. No data arrays are read or written.
+// Files may hold other cells (boundary quads, lines, tets, ...): they are skipped and counted
+// in ReadResult::notes; a file with no hexahedra gives an empty mesh and a note.
 #pragma once
 #include <string>
 #include <vector>
@@ -32,34 +51,57 @@ struct DataArray {
 struct ReadOptions {
   MeshFormat format = MeshFormat::Auto;
   /// Some published VTK files store 8-node hexes under cell type 10 (VTK_TETRA). Refused by
-  /// default with a message saying so; accepted as hexes when true.
+  /// default with a message saying so; accepted as hexes when true. Cells of type 10 with 4
+  /// ids are tetrahedra either way (skipped with a note).
   bool accept_hex_as_cell_type_10 = false;
 };
 
 struct ReadResult {
   HexMesh mesh;
-  std::vector<DataArray> arrays;   ///< point and cell data found in the file
-  std::vector<std::string> notes;  ///< what was skipped ("skipped 836 Quadrilaterals"), etc.
+  /// Point and cell data found in the file, in file order. Cell data hold the entries of the
+  /// hexes read only (skipped cells' entries are dropped), in hex order.
+  std::vector<DataArray> arrays;
+  /// What was skipped or interpreted ("skipped 836 cells of type 9 (quad)", "skipped 1200
+  /// Quadrilaterals (line 3185)", "the file has no hexahedra: the mesh is empty").
+  std::vector<std::string> notes;
   MeshFormat format = MeshFormat::Auto;  ///< the format actually read
 };
 
 struct WriteOptions {
   MeshFormat format = MeshFormat::Auto;  ///< Auto: from the extension
-  bool binary = false;                   ///< legacy VTK only: binary (big-endian) body
-  std::vector<DataArray> arrays;         ///< written as point/cell data (VTK formats only)
+  bool binary = false;                   ///< legacy VTK only: binary (big-endian) body; ignored otherwise
+  /// Written as point/cell data by the VTK formats; MEDIT and OVM files carry no arrays, so
+  /// these are ignored there. Checked for every format: non-empty names unique per
+  /// association, components >= 1, exactly #entries × components values, else
+  /// Error(InvalidArgument).
+  std::vector<DataArray> arrays;
 };
 
-/// Format from the file's first bytes, falling back to its extension; throws Error(Format)
-/// if neither tells.
+/// Format from the file's first bytes ("# vtk DataFile", "<?xml"/"<VTKFile",
+/// "MeshVersionFormatted" after any '#' comment lines, "OVM"), falling back to its extension.
+/// Throws Error(Io) if the file cannot be read, Error(Unsupported) for formats recognised but
+/// not read (MFEM, Gmsh, binary .meshb), Error(Format) if neither content nor extension tells.
 MeshFormat detect_mesh_format(const std::string& path);
+/// Format from the extension (case-insensitive .vtk .vtu .mesh .ovm); Auto if unknown.
 MeshFormat mesh_format_from_extension(const std::string& path);
+/// "vtk", "vtu", "medit", "ovm", "auto"; "unknown" for values outside the enum.
 const char* mesh_format_name(MeshFormat format);
 
+/// Reads a hex mesh (format from options, else detected). Errors as described above;
+/// Error(InvalidArgument) for an options.format outside the enum.
 ReadResult read_hex_mesh(const std::string& path, const ReadOptions& options = {});
+/// Writes atomically. Error(InvalidArgument) for an unknown extension with format Auto or a
+/// bad array; Error(Io) on any write failure; Error(Unsupported) for .vtu without VTK or a
+/// binary legacy VTK body too large for its 32-bit ids; Error(InvalidMesh) for an OVM write
+/// of a hex that repeats a vertex.
 void write_hex_mesh(const std::string& path, const HexMesh& mesh, const WriteOptions& options = {});
 
 /// OFF, OBJ, STL (ASCII/binary), PLY through OpenMesh; throws Error(Unsupported) when built
-/// without OpenMesh, Error(Format) for a malformed or non-triangle file.
+/// without OpenMesh, Error(Format) for a malformed or non-triangle file (NaN/Inf, polygons,
+/// counts that disagree with the header, ids out of range or repeated in a triangle, no
+/// triangles), Error(Io) if it cannot be read, Error(InvalidArgument) for another extension.
+/// OpenMesh's readers parse coordinates as float, so values keep about 7 significant digits.
+/// Closedness is not checked here.
 TriangleSurface read_triangle_surface(const std::string& path);
 
 }  // namespace hxs

@@ -77,6 +77,13 @@ double decode_real(const ValueType& t, const char* p) {
   return 0;
 }
 
+// True if an ASCII integer fits the declared type (an "unsigned_char" of -5 or 300 is wrong).
+bool fits(const ValueType& t, int64_t v) {
+  if (t.kind == Kind::Float || t.bytes >= 8) return t.kind != Kind::UInt || v >= 0;
+  const int64_t span = int64_t(1) << (8 * t.bytes);
+  return t.kind == Kind::UInt ? (v >= 0 && v < span) : (v >= -span / 2 && v < span / 2);
+}
+
 // VTK's writer encodes blanks and other unsafe bytes in names as %XX.
 std::string decode_name(std::string_view token) {
   std::string out;
@@ -207,7 +214,9 @@ size_t LegacyVtkParser::read_reals(const ValueType& t, int64_t count, const char
       v = s_.next_double(what);
       if (finite_only && !std::isfinite(v)) s_.fail(std::string(what) + " value " + std::to_string(i) + " is not finite");
     } else {
-      v = static_cast<double>(s_.next_int(what));
+      const int64_t n = s_.next_int(what);
+      if (!fits(t, n)) s_.fail(std::to_string(n) + " does not fit the declared type of " + what);
+      v = static_cast<double>(n);
     }
     if (i == 0) first = s_.token_start();
     out[static_cast<size_t>(i)] = v;
@@ -239,7 +248,9 @@ size_t LegacyVtkParser::read_ids(const ValueType& t, int64_t count, const char* 
   }
   size_t first = s_.offset();
   for (int64_t i = 0; i < count; ++i) {
-    out[static_cast<size_t>(i)] = s_.next_int(what);
+    const int64_t n = s_.next_int(what);
+    if (!fits(t, n)) s_.fail(std::to_string(n) + " does not fit the declared type of " + what);
+    out[static_cast<size_t>(i)] = n;
     if (i == 0) first = s_.token_start();
   }
   return first;
