@@ -59,13 +59,17 @@ void write_polylines(const std::string& path, const HexMesh& mesh, const Polylin
     }
     out.write('\n');
   }
+  // FIELD data rather than SCALARS: VTK's legacy reader keeps only the first SCALARS array.
   out.write("CELL_DATA ");
   out.write_int(n);
+  out.write("\nFIELD FieldData ");
+  out.write_int(static_cast<int64_t>(lines.cell_data.size()));
   out.write('\n');
   for (const auto& [name, values] : lines.cell_data) {
-    out.write("SCALARS ");
     out.write(name);
-    out.write(" int 1\nLOOKUP_TABLE default\n");
+    out.write(" 1 ");
+    out.write_int(n);
+    out.write(" int\n");
     for (int64_t v : values) {
       out.write_int(v);
       out.write('\n');
