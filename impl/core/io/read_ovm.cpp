@@ -38,26 +38,37 @@ bool matches(const std::array<Quad, 6>& faces, const std::array<int64_t, 8>& hex
   return want == got;
 }
 
+// The three faces (indices into ovm_hex::kFaces) that meet at each OVM corner.
+struct CornerFaces {
+  int faces[8][3];
+};
+constexpr CornerFaces corner_faces() {
+  CornerFaces out{};
+  for (int k = 0; k < 8; ++k) {
+    int n = 0;
+    for (int f = 0; f < 6; ++f)
+      for (int j = 0; j < 4; ++j)
+        if (ovm_hex::kFaces[f][j] == k) out.faces[k][n++] = f;
+  }
+  return out;
+}
+constexpr CornerFaces kCornerFaces = corner_faces();
+
 // Cells written by OVM's HexahedralMesh (and by write_ovm) list their half-faces in OVM's
 // order; then each corner is the one vertex its three faces share, which recovers the file's
 // own corner numbering exactly.
-bool corners_in_ovm_order(const std::array<Quad, 6>& faces, const std::array<int64_t, 8>& vertices,
-                          std::array<int64_t, 8>& hex) {
+bool corners_in_ovm_order(const std::array<Quad, 6>& faces, std::array<int64_t, 8>& hex) {
   for (int k = 0; k < 8; ++k) {
+    const Quad& a = faces[static_cast<size_t>(kCornerFaces.faces[k][0])];
+    const Quad& b = faces[static_cast<size_t>(kCornerFaces.faces[k][1])];
+    const Quad& c = faces[static_cast<size_t>(kCornerFaces.faces[k][2])];
     int64_t found = -1;
     int hits = 0;
-    for (const int64_t v : vertices) {
-      bool shared = true;
-      for (int f = 0; f < 6 && shared; ++f) {
-        const int* corners = ovm_hex::kFaces[f];
-        const bool corner_on_face = std::find(corners, corners + 4, k) != corners + 4;
-        if (corner_on_face && !on_face(faces[static_cast<size_t>(f)], v)) shared = false;
-      }
-      if (shared) {
+    for (const int64_t v : a)
+      if (on_face(b, v) && on_face(c, v)) {
         found = v;
         ++hits;
       }
-    }
     if (hits != 1) return false;
     hex[static_cast<size_t>(ovm_hex::kOvmToVtk[k])] = found;
   }
@@ -79,18 +90,16 @@ const char* hex_from_quads(const std::array<Quad, 6>& faces, std::array<int64_t,
   std::array<int64_t, 24> sorted = from;
   std::sort(sorted.begin(), sorted.end());
   if (std::unique(sorted.begin(), sorted.end()) - sorted.begin() != 8) return "it does not have 8 distinct vertices";
-  std::array<int64_t, 8> vertices{};
-  std::copy(sorted.begin(), sorted.begin() + 8, vertices.begin());
+  // Closed and consistently oriented: every directed edge once, and its reverse once.
+  std::array<std::pair<int64_t, int64_t>, 24> directed;
+  for (size_t i = 0; i < 24; ++i) directed[i] = {from[i], to[i]};
+  std::sort(directed.begin(), directed.end());
   for (size_t i = 0; i < 24; ++i) {
-    int same = 0, reverse = 0;
-    for (size_t j = 0; j < 24; ++j) {
-      same += from[j] == from[i] && to[j] == to[i];
-      reverse += from[j] == to[i] && to[j] == from[i];
-    }
-    if (same != 1) return "its faces are not consistently oriented";
-    if (reverse != 1) return "its faces do not close up";
+    if (i + 1 < 24 && directed[i] == directed[i + 1]) return "its faces are not consistently oriented";
+    if (!std::binary_search(directed.begin(), directed.end(), std::make_pair(directed[i].second, directed[i].first)))
+      return "its faces do not close up";
   }
-  if (corners_in_ovm_order(faces, vertices, hex) && matches(faces, hex)) return nullptr;
+  if (corners_in_ovm_order(faces, hex) && matches(faces, hex)) return nullptr;
   // Any other face order: the first face is the bottom (0 3 2 1 seen from outside) and each
   // bottom corner's neighbour off the bottom is the corner above it.
   const Quad& bottom = faces[0];
@@ -178,6 +187,7 @@ ReadResult read_ovm(const std::string& file, std::string_view bytes) {
   std::vector<int64_t> face_offsets(1, 0);
   face_offsets.reserve(static_cast<size_t>(nf) + 1);
   std::vector<int64_t> face_vertices;  // from-vertex of each half-edge, face by face
+  face_vertices.reserve(static_cast<size_t>(4 * nf));  // hex meshes: quads
   for (int64_t f = 0; f < nf; ++f) {
     const int64_t k = s.next_count("a face's half-edge count");
     if (k < 3) s.fail("face " + std::to_string(f) + " has " + std::to_string(k) + " half-edges; a face needs at least 3");

@@ -3,34 +3,37 @@
 
 #include <algorithm>
 #include <array>
-#include <unordered_map>
-#include <vector>
 
 #include "core/error.hpp"
+#include "core/hex_reference.hpp"
+#include "core/hex_topology.hpp"
 #include "core/io/atomic_file_writer.hpp"
 #include "core/io/ovm_hex_numbering.hpp"
 
 namespace hxs {
 namespace {
 
-struct PairHash {
-  size_t operator()(const std::pair<int64_t, int64_t>& p) const noexcept {
-    return std::hash<int64_t>()(p.first * 0x9E3779B97F4A7C15ll ^ p.second);
-  }
+// The VTK local face (hex_ref::kFaceCorners) holding the corners of each OVM half-face slot.
+struct SlotFaces {
+  int local_face[6];
 };
+constexpr SlotFaces slot_faces() {
+  SlotFaces out{};
+  for (int f = 0; f < 6; ++f)
+    for (int lf = 0; lf < 6; ++lf) {
+      int shared = 0;
+      for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) shared += ovm_hex::kOvmToVtk[ovm_hex::kFaces[f][j]] == hex_ref::kFaceCorners[lf][i];
+      if (shared == 4) out.local_face[f] = lf;
+    }
+  return out;
+}
+constexpr SlotFaces kSlotFaces = slot_faces();
 
-struct QuadHash {
-  size_t operator()(const std::array<int64_t, 4>& q) const noexcept {
-    size_t h = 0;
-    for (const int64_t v : q) h = h * 0x100000001B3ull ^ std::hash<int64_t>()(v);
-    return h;
-  }
-};
-
-bool same_cycle(const std::array<int64_t, 4>& a, const std::array<int64_t, 4>& b) {
+bool same_cycle(const std::array<VertexId, 4>& a, const std::array<int64_t, 4>& b) {
   for (int r = 0; r < 4; ++r) {
     bool equal = true;
-    for (int k = 0; k < 4 && equal; ++k) equal = a[static_cast<size_t>(k)] == b[static_cast<size_t>((k + r) % 4)];
+    for (int k = 0; k < 4 && equal; ++k) equal = a[static_cast<size_t>(k)].value() == b[static_cast<size_t>((k + r) % 4)];
     if (equal) return true;
   }
   return false;
@@ -41,55 +44,37 @@ bool same_cycle(const std::array<int64_t, 4>& a, const std::array<int64_t, 4>& b
 void write_ovm(const std::string& path, const HexMesh& mesh) {
   const int64_t nh = mesh.num_hexes();
   const std::vector<int64_t>& hexes = mesh.hexes();
-  std::vector<int64_t> edges;  // 2 per edge
-  std::unordered_map<std::pair<int64_t, int64_t>, int64_t, PairHash> edge_ids;
-  std::vector<std::array<int64_t, 4>> faces;  // vertex cycles
-  std::vector<int64_t> face_halfedges;        // 4 per face
-  std::unordered_map<std::array<int64_t, 4>, std::vector<int64_t>, QuadHash> faces_by_set;
-  std::vector<int64_t> cells(static_cast<size_t>(6 * nh));
-  edge_ids.reserve(static_cast<size_t>(3 * nh + 16));
-  faces_by_set.reserve(static_cast<size_t>(3 * nh + 16));
-
-  auto halfedge = [&](int64_t a, int64_t b) {
-    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-    auto it = edge_ids.find(key);
-    if (it == edge_ids.end()) {
-      it = edge_ids.emplace(key, static_cast<int64_t>(edges.size() / 2)).first;
-      edges.push_back(a);
-      edges.push_back(b);
-    }
-    return 2 * it->second + (edges[static_cast<size_t>(2 * it->second)] == a ? 0 : 1);
-  };
-
   for (int64_t h = 0; h < nh; ++h) {
-    std::array<int64_t, 8> ovm{};
-    for (int k = 0; k < 8; ++k) ovm[static_cast<size_t>(k)] = hexes[static_cast<size_t>(8 * h + ovm_hex::kOvmToVtk[k])];
-    std::array<int64_t, 8> sorted = ovm;
+    std::array<int64_t, 8> sorted{};
+    std::copy(hexes.begin() + 8 * h, hexes.begin() + 8 * h + 8, sorted.begin());
     std::sort(sorted.begin(), sorted.end());
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-      throw Error(ErrorCode::InvalidMesh, path + ": hex " + std::to_string(h) +
-                                              " repeats a vertex; OVM cannot store its zero-length edge");
+      throw Error(ErrorCode::InvalidMesh,
+                  path + ": hex " + std::to_string(h) + " repeats a vertex; OVM cannot store its zero-length edge");
+  }
+  // The mesh's own deduplicated edges and quads become OVM's edges and faces.
+  const HexTopology& topology = mesh.topology();
+
+  // Half-faces of each hex, inward (OVM's convention), in OVM's slot order. Face q is written
+  // as quad_vertices(q), which is outward for quad_hex(q, 0): half-face 2q is that listing,
+  // 2q+1 its reverse.
+  std::vector<int64_t> cells(static_cast<size_t>(6 * nh));
+  for (int64_t h = 0; h < nh; ++h) {
     for (int f = 0; f < 6; ++f) {
-      std::array<int64_t, 4> cycle{};
-      for (int k = 0; k < 4; ++k) cycle[static_cast<size_t>(k)] = ovm[static_cast<size_t>(ovm_hex::kFaces[f][k])];
-      std::array<int64_t, 4> key = cycle;
-      std::sort(key.begin(), key.end());
-      std::vector<int64_t>& candidates = faces_by_set[key];
-      const std::array<int64_t, 4> reversed = {cycle[3], cycle[2], cycle[1], cycle[0]};
-      int64_t halfface = -1;
-      for (const int64_t id : candidates) {
-        if (same_cycle(faces[static_cast<size_t>(id)], cycle)) halfface = 2 * id;
-        else if (same_cycle(faces[static_cast<size_t>(id)], reversed)) halfface = 2 * id + 1;
-        if (halfface >= 0) break;
-      }
-      if (halfface < 0) {
-        const int64_t id = static_cast<int64_t>(faces.size());
-        faces.push_back(cycle);
-        for (int k = 0; k < 4; ++k) face_halfedges.push_back(halfedge(cycle[static_cast<size_t>(k)], cycle[static_cast<size_t>((k + 1) % 4)]));
-        candidates.push_back(id);
-        halfface = 2 * id;
-      }
-      cells[static_cast<size_t>(6 * h + f)] = halfface;
+      const int lf = kSlotFaces.local_face[f];
+      const QuadId q = topology.hex_quad(HexId(h), lf);
+      std::array<int64_t, 4> outward{};
+      for (int k = 0; k < 4; ++k) outward[static_cast<size_t>(k)] = hexes[static_cast<size_t>(8 * h + hex_ref::kFaceCorners[lf][k])];
+      const std::array<int64_t, 4> inward = {outward[3], outward[2], outward[1], outward[0]};
+      const auto listed = topology.quad_vertices(q);
+      if (same_cycle(listed, inward))
+        cells[static_cast<size_t>(6 * h + f)] = 2 * q.value();
+      else if (same_cycle(listed, outward))
+        cells[static_cast<size_t>(6 * h + f)] = 2 * q.value() + 1;
+      else
+        throw Error(ErrorCode::InvalidMesh, path + ": face " + std::to_string(lf) + " of hex " + std::to_string(h) +
+                                                " has the vertices of quad " + std::to_string(q.value()) +
+                                                " in another cyclic order; OVM cannot store both");
     }
   }
 
@@ -107,22 +92,26 @@ void write_ovm(const std::string& path, const HexMesh& mesh) {
     w.write('\n');
   }
   w.write("Edges\n");
-  w.write_int(static_cast<int64_t>(edges.size() / 2));
+  w.write_int(topology.num_edges());
   w.write('\n');
-  for (size_t e = 0; e < edges.size(); e += 2) {
-    w.write_int(edges[e]);
+  for (int64_t e = 0; e < topology.num_edges(); ++e) {
+    const auto ends = topology.edge_vertices(EdgeId(e));
+    w.write_int(ends[0].value());
     w.write(' ');
-    w.write_int(edges[e + 1]);
+    w.write_int(ends[1].value());
     w.write('\n');
   }
   w.write("Faces\n");
-  w.write_int(static_cast<int64_t>(faces.size()));
+  w.write_int(topology.num_quads());
   w.write('\n');
-  for (size_t i = 0; i < face_halfedges.size(); i += 4) {
+  for (int64_t q = 0; q < topology.num_quads(); ++q) {
+    const auto corners = topology.quad_vertices(QuadId(q));
     w.write('4');
-    for (size_t k = 0; k < 4; ++k) {
+    for (int k = 0; k < 4; ++k) {
+      const EdgeId e = topology.quad_edge(QuadId(q), k);
+      const bool forward = topology.edge_vertices(e)[0] == corners[static_cast<size_t>(k)];
       w.write(' ');
-      w.write_int(face_halfedges[i + k]);
+      w.write_int(2 * e.value() + (forward ? 0 : 1));
     }
     w.write('\n');
   }
