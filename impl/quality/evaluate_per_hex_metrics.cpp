@@ -2,9 +2,11 @@
 #include "quality/evaluate_per_hex_metrics.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <memory>
 
+#include "core/huge_page_allocator.hpp"
 #include "quality/hex_metric_kernel.hpp"
-#include "quality/mean_hex_volume.hpp"
 #include "quality/parallel_chunks.hpp"
 
 namespace hxs {
@@ -14,29 +16,66 @@ void evaluate_per_hex_metrics(const HexMesh& mesh, const std::vector<HexMetric>&
   const int64_t n = mesh.num_hexes();
   if (n == 0 || metrics.empty()) return;
   for (HexMetric m : metrics) hex_metric_info(m);  // rejects unknown metrics before any work
-  const bool sized = std::any_of(metrics.begin(), metrics.end(), [](HexMetric m) {
+  auto is_size = [](HexMetric m) {
     return m == HexMetric::RelativeSizeSquared || m == HexMetric::ShapeAndSize || m == HexMetric::ShearAndSize;
-  });
-  const bool volume_pass = sized && !options.reference_volume;
-  const Progress volumes = progress_range(options.progress, 0.0, 0.1);
-  const Progress values = progress_range(options.progress, volume_pass ? 0.1 : 0.0, 1.0);
-  const double reference = options.reference_volume ? *options.reference_volume
-                           : volume_pass            ? mean_hex_volume(mesh, options.threads, volumes)
-                                                    : 0.0;
-  const double detw = verdict_reference_determinant(reference);
+  };
+  const bool sized = std::any_of(metrics.begin(), metrics.end(), is_size);
+  const bool need_mean = sized && !options.reference_volume;
+  const size_t un = static_cast<size_t>(n);
+
+  // One read of the corners. The size metrics need the mean volume, known only after the pass
+  // when it is not given: then the pass keeps what they need (per hex: volume, corner-Jacobian
+  // sum, shape, shear) and a light second pass finishes them.
+  std::unique_ptr<double, std::function<void(double*)>> kept;
+  double *volume = nullptr, *det_sum = nullptr, *shape = nullptr, *shear = nullptr;
+  if (need_mean) {
+    const size_t bytes = 4 * un * sizeof(double);
+    kept = {static_cast<double*>(allocate_large_block(bytes)), [bytes](double* p) { free_large_block(p, bytes); }};
+    volume = kept.get(), det_sum = volume + un, shape = volume + 2 * un, shear = volume + 3 * un;
+  }
+  const double given_detw = verdict_reference_determinant(options.reference_volume.value_or(0.0));
+  const Progress pass1 = progress_range(options.progress, 0.0, need_mean ? 0.95 : 1.0);
+  const Progress pass2 = progress_range(options.progress, 0.95, 1.0);
   const int64_t chunks = (n + kQualityChunkHexes - 1) / kQualityChunkHexes;
-  parallel_chunks(chunks, options.threads, values, "hex metrics", [&](int64_t chunk) {
+  parallel_chunks(chunks, options.threads, pass1, "hex metrics", [&](int64_t chunk) {
     const int64_t end = std::min(n, (chunk + 1) * kQualityChunkHexes);
     HexCornerBlock block;
     HexValueBlock result;
     for (int64_t first = chunk * kQualityChunkHexes; first < end; first += kHexBlockLanes) {
       const int count = static_cast<int>(std::min<int64_t>(kHexBlockLanes, end - first));
       gather_hex_block(mesh, first, count, block);
-      evaluate_hex_block(block, detw, result);
+      evaluate_hex_block(block, given_detw, result);
       for (size_t k = 0; k < metrics.size(); ++k) {
+        if (need_mean && is_size(metrics[k])) continue;  // finished below
         const double* v = result.value[static_cast<int>(metrics[k])];
         double* o = out + static_cast<int64_t>(k) * n + first;
         for (int l = 0; l < count; ++l) o[l] = v[l];
+      }
+      if (!need_mean) continue;
+      for (int l = 0; l < count; ++l) {
+        const size_t h = static_cast<size_t>(first + l);
+        volume[h] = result.value[static_cast<int>(HexMetric::Volume)][l];
+        det_sum[h] = result.det_sum[l];
+        shape[h] = result.value[static_cast<int>(HexMetric::Shape)][l];
+        shear[h] = result.value[static_cast<int>(HexMetric::Shear)][l];
+      }
+    }
+  });
+  if (!need_mean) return;
+
+  double sum = 0;  // in hex order, as vtkMeshQuality sums
+  for (size_t h = 0; h < un; ++h) sum += volume[h];
+  const double detw = verdict_reference_determinant(sum / static_cast<double>(n));
+  parallel_chunks(chunks, options.threads, pass2, "size metrics", [&](int64_t chunk) {
+    const int64_t end = std::min(n, (chunk + 1) * kQualityChunkHexes);
+    for (int64_t h = chunk * kQualityChunkHexes; h < end; ++h) {
+      const size_t i = static_cast<size_t>(h);
+      const double size = verdict_relative_size_squared(det_sum[i], detw);
+      for (size_t k = 0; k < metrics.size(); ++k) {
+        double* o = out + static_cast<int64_t>(k) * n + h;
+        if (metrics[k] == HexMetric::RelativeSizeSquared) *o = size;
+        if (metrics[k] == HexMetric::ShapeAndSize) *o = verdict_clamp(size * shape[i]);
+        if (metrics[k] == HexMetric::ShearAndSize) *o = verdict_clamp(shear[i] * size);
       }
     }
   });

@@ -151,21 +151,22 @@ struct Lanes {
            12.0;
   }
 
-  // What the corner loop accumulates, with Verdict's initial values.
+  // What the corner loop accumulates, with Verdict's initial values. Minima and maxima of
+  // ratios are tracked as (numerator, denominator) pairs compared by cross-multiplication
+  // (denominators are positive where it matters), so that only the winner is divided, with
+  // Verdict's operands: the value keeps its bits and most divisions go.
   struct CornerAccumulator {
     Vd jacobian;
-    Vd scaled;
     Vm short_edge;  // an edge with length^2 <= 1e-30: scaled Jacobian 1e30, shear 0
-    Vd shear = splat(1.0);
+    Vd corner_det = splat(kHuge), corner_len = splat(1.0);  // min det/|a||b||c| over the corners
     Vm shear_zero = Vm{};
     Vd det_sum = splat(0);
     Vd cond_sum = splat(0);
     Vd cond_max = splat(-kInf);
     Vm cond_sentinel = Vm{};
-    Vd shape_key = splat(kInf);  // det / term1^1.5, monotone in the corner's shape
-    Vd shape_det = splat(0), shape_sum = splat(1);
+    Vd shape_det = splat(1), shape_t15 = splat(0), shape_sum = splat(1);  // min det/term1^1.5
     Vm shape_zero = Vm{};
-    Vd oddy_key = splat(-kInf);  // (num/det)^3/det = Oddy^3, monotone in the candidate's Oddy
+    Vd oddy_r3 = splat(-kInf), oddy_over = splat(1);  // max (num/det)^3 / det = Oddy^3
     Vd oddy_num = splat(0), oddy_det = splat(1);
     Vm oddy_sentinel = Vm{};
   };
@@ -181,10 +182,11 @@ struct Lanes {
     const Vd norm_j2 = la + lb + lc;
     const Vd num = norm_g2 - third * norm_j2 * norm_j2;
     const Vd r = num / det;
-    const Vd key = r * r * r / det;
+    const Vd r3 = r * r * r;
     acc.oddy_sentinel |= ~(det > kTiny);
-    const Vm better = key > acc.oddy_key;
-    acc.oddy_key = select(better, key, acc.oddy_key);
+    const Vm better = r3 * acc.oddy_over > acc.oddy_r3 * det;  // r3/det > best r3/det
+    acc.oddy_r3 = select(better, r3, acc.oddy_r3);
+    acc.oddy_over = select(better, det, acc.oddy_over);
     acc.oddy_num = select(better, num, acc.oddy_num);
     acc.oddy_det = select(better, det, acc.oddy_det);
   }
@@ -198,10 +200,11 @@ struct Lanes {
 
     const Vm short_edge = (la <= kTiny) | (lb <= kTiny) | (lc <= kTiny);
     acc.short_edge |= short_edge;
-    const Vd normalized = det / vsqrt(la * lb * lc);
-    acc.scaled = select(normalized < acc.scaled, normalized, acc.scaled);
+    const Vd len = vsqrt(la * lb * lc);
+    const Vm lower = det * acc.corner_len < acc.corner_det * len;  // det/len < best
+    acc.corner_det = select(lower, det, acc.corner_det);
+    acc.corner_len = select(lower, len, acc.corner_len);
     acc.shear_zero |= short_edge | (det < kTiny);
-    acc.shear = vmin(normalized, acc.shear);
 
     acc.det_sum += det;
 
@@ -215,10 +218,10 @@ struct Lanes {
     acc.cond_max = select(cond > acc.cond_max, cond, acc.cond_max);
 
     acc.shape_zero |= ~(det > kTiny);
-    const Vd shape_key = det / (term1 * vsqrt(term1));
-    const Vm smaller = shape_key < acc.shape_key;
-    acc.shape_key = select(smaller, shape_key, acc.shape_key);
+    const Vd t15 = term1 * vsqrt(term1);
+    const Vm smaller = det * acc.shape_t15 < acc.shape_det * t15;  // det/t15 < best
     acc.shape_det = select(smaller, det, acc.shape_det);
+    acc.shape_t15 = select(smaller, t15, acc.shape_t15);
     acc.shape_sum = select(smaller, term1, acc.shape_sum);
 
     oddy_candidate(a, b, c, la, lb, lc, det, acc);
@@ -309,7 +312,6 @@ struct Lanes {
     CornerAccumulator acc;
     acc.jacobian = vmin(centre_det / 64.0, splat(kHuge));
     acc.short_edge = (l1 <= kTiny) | (l2 <= kTiny) | (l3 <= kTiny);
-    acc.scaled = vmin(centre_det / vsqrt(l1 * l2 * l3), splat(kHuge));
     oddy_candidate(f1, f2, f3, l1, l2, l3, centre_det, acc);
     corner(e[0], -e[3], e[8], len2[0], len2[3], len2[8], acc);
     corner(e[1], -e[0], e[9], len2[1], len2[0], len2[9], acc);
@@ -321,13 +323,20 @@ struct Lanes {
     corner(-e[6], e[7], -e[11], len2[6], len2[7], len2[11], acc);
 
     set(HexMetric::Jacobian, clamp_huge(acc.jacobian));
-    set(HexMetric::ScaledJacobian, select(acc.short_edge, splat(kHuge), clamp_huge(acc.scaled)));
-    const Vd shear = select(acc.shear_zero | (acc.shear <= kTiny), splat(0.0), clamp_huge(acc.shear));
+    // Scaled Jacobian: the smaller of the centre's and the corners' ratios (Verdict starts from
+    // 1e30, which no ratio reaches); shear: the corners' ratio, at most Verdict's initial 1.
+    const Vd corner_ratio = acc.corner_det / acc.corner_len;
+    const Vd centre_ratio = centre_det / vsqrt(l1 * l2 * l3);
+    const Vd scaled = select(corner_ratio < centre_ratio, corner_ratio, vmin(centre_ratio, splat(kHuge)));
+    set(HexMetric::ScaledJacobian, select(acc.short_edge, splat(kHuge), clamp_huge(scaled)));
+    const Vd corner_shear = vmin(corner_ratio, splat(1.0));
+    const Vd shear = select(acc.shear_zero | (corner_shear <= kTiny), splat(0.0), clamp_huge(corner_shear));
     set(HexMetric::Shear, shear);
     set(HexMetric::MeanAspectFrobenius, clamp_huge(acc.cond_sum / 24.));
     set(HexMetric::AspectFrobenius, clamp_huge(acc.cond_max / 3.));
     store(as_double(acc.cond_sentinel), &out.frobenius_sentinel[first]);
 
+    store(acc.det_sum, &out.det_sum[first]);
     const Vd tau0 = acc.det_sum / (8 * detw);
     const Vd tau = vmin(tau0, 1.0 / tau0);
     Vd size = select(acc.det_sum > kTiny, tau * tau, splat(0.0));
@@ -335,7 +344,7 @@ struct Lanes {
     set(HexMetric::RelativeSizeSquared, size);
     set(HexMetric::ShearAndSize, clamp_huge(shear * size));
 
-    store(acc.shape_det, &out.shape_det[first]);
+    store(acc.shape_det, &out.shape_det[first]);  // (shape_zero covers the unset case)
     store(acc.shape_sum, &out.shape_sum[first]);
     store(as_double(acc.shape_zero), &out.shape_zero[first]);
     store(acc.oddy_num, &out.oddy_num[first]);
@@ -385,6 +394,30 @@ struct Lanes {
       set(HexMetric::Distortion, minimum / volume * 8.);
     }
   }
+
+  // Lanes [first, first + W) of a block into the running statistics.
+  [[gnu::always_inline]] static void accumulate(const HexValueBlock& b, int first, int64_t first_hex, uint32_t metrics,
+                                                HexLaneStatistics& s) {
+    Vd hex;
+    for (int l = 0; l < W; ++l) hex[l] = static_cast<double>(first_hex + first + l);
+    const Vd sentinel = load(&b.frobenius_sentinel[first]);
+    for (int m = 0; m < kNumHexMetrics; ++m) {
+      if (!(metrics >> m & 1u)) continue;
+      const Vd v = load(&b.value[m][first]);
+      const Vd lo = load(&s.min[m][first]), hi = load(&s.max[m][first]);
+      const Vm lower = v < lo, higher = v > hi;
+      store(select(lower, v, lo), &s.min[m][first]);
+      store(select(lower, hex, load(&s.min_hex[m][first])), &s.min_hex[m][first]);
+      store(select(higher, v, hi), &s.max[m][first]);
+      store(select(higher, hex, load(&s.max_hex[m][first])), &s.max_hex[m][first]);
+      store(load(&s.sum[m][first]) + v, &s.sum[m][first]);
+      // is_degenerate_value(): |v| >= 1e30 or not finite, or (aspect Frobenius) a hidden sentinel.
+      Vm bad = ~(vabs(v) < kHuge);
+      if (m == static_cast<int>(HexMetric::AspectFrobenius) || m == static_cast<int>(HexMetric::MeanAspectFrobenius))
+        bad |= sentinel != 0.0;
+      store(load(&s.degenerate[m][first]) + as_double(bad), &s.degenerate[m][first]);
+    }
+  }
 };
 
 double scalar_min(double a, double b) { return a < b ? a : b; }
@@ -428,6 +461,21 @@ void evaluate_baseline(const HexCornerBlock& in, double detw, HexValueBlock& out
   for (int first = 0; first < kHexBlockLanes; first += 2) Lanes<2>::evaluate(in, first, detw, out);
 }
 
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target("avx512f"))) void accumulate_avx512(const HexValueBlock& b, int64_t first, uint32_t metrics,
+                                                          HexLaneStatistics& s) {
+  Lanes<8>::accumulate(b, 0, first, metrics, s);
+}
+__attribute__((target("avx2"))) void accumulate_avx2(const HexValueBlock& b, int64_t first, uint32_t metrics,
+                                                     HexLaneStatistics& s) {
+  Lanes<4>::accumulate(b, 0, first, metrics, s);
+  Lanes<4>::accumulate(b, 4, first, metrics, s);
+}
+#endif
+void accumulate_baseline(const HexValueBlock& b, int64_t first, uint32_t metrics, HexLaneStatistics& s) {
+  for (int l = 0; l < kHexBlockLanes; l += 2) Lanes<2>::accumulate(b, l, first, metrics, s);
+}
+
 }  // namespace
 
 void gather_hex_block(const HexMesh& mesh, int64_t first, int count, HexCornerBlock& block) {
@@ -461,6 +509,35 @@ double verdict_hex_volume(const HexCornerBlock& block, int lane) {
   const double det = ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
   return scalar_clamp(det / 64.0);
 }
+
+HexLaneStatistics::HexLaneStatistics() {
+  for (int m = 0; m < kNumHexMetrics; ++m)
+    for (int l = 0; l < kHexBlockLanes; ++l) {
+      min[m][l] = kInf, max[m][l] = -kInf, min_hex[m][l] = -1, max_hex[m][l] = -1;
+      sum[m][l] = 0, degenerate[m][l] = 0;
+    }
+}
+
+void accumulate_hex_block(const HexValueBlock& values, int64_t first, uint32_t metrics, HexLaneStatistics& stats) {
+#if defined(__GNUC__) && defined(__x86_64__)
+  if (__builtin_cpu_supports("avx512f"))
+    accumulate_avx512(values, first, metrics, stats);
+  else if (__builtin_cpu_supports("avx2"))
+    accumulate_avx2(values, first, metrics, stats);
+  else
+#endif
+    accumulate_baseline(values, first, metrics, stats);
+}
+
+double verdict_relative_size_squared(double det_sum, double reference_determinant) {
+  // The kernel's operations, in scalar form.
+  const double tau0 = det_sum / (8 * reference_determinant);
+  const double tau = scalar_min(tau0, 1.0 / tau0);
+  const double size = det_sum > kTiny ? tau * tau : 0.0;
+  return reference_determinant < kTiny ? 0.0 : scalar_clamp(size);
+}
+
+double verdict_clamp(double value) { return scalar_clamp(value); }
 
 double verdict_reference_determinant(double reference_volume) {
   if (reference_volume == 0) return 0;

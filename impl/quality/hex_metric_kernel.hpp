@@ -37,14 +37,41 @@ struct HexValueBlock {
   /// 1 where a corner Jacobian <= 1e-30 put Verdict's 1e30 sentinel into the (mean) aspect
   /// Frobenius, which the division by 3 or 24 hides in the value; else 0.
   double frobenius_sentinel[kHexBlockLanes];
+  /// The sum of the 8 corner Jacobians, from which verdict_relative_size_squared() gives the
+  /// relative size squared for any reference volume.
+  double det_sum[kHexBlockLanes];
   // Working space of the scalar stage (powers do not vectorise).
   double shape_det[kHexBlockLanes], shape_sum[kHexBlockLanes], shape_zero[kHexBlockLanes];
   double oddy_num[kHexBlockLanes], oddy_det[kHexBlockLanes], oddy_sentinel[kHexBlockLanes];
 };
 
+/// Running statistics of the metric values of many blocks, kept per metric and lane (lane l
+/// sees hex first + l of every block added), as doubles: hex ids below 2^53 and counts are
+/// exact. Extremes start at +-inf and move on strictly smaller/larger values, so NaN values
+/// never become extremes and ties keep the earlier hex.
+struct HexLaneStatistics {
+  double min[kNumHexMetrics][kHexBlockLanes], max[kNumHexMetrics][kHexBlockLanes];
+  double min_hex[kNumHexMetrics][kHexBlockLanes], max_hex[kNumHexMetrics][kHexBlockLanes];  // -1: none yet
+  double sum[kNumHexMetrics][kHexBlockLanes];
+  double degenerate[kNumHexMetrics][kHexBlockLanes];  ///< values as is_degenerate_value() counts them
+  HexLaneStatistics();
+};
+
+/// Adds all kHexBlockLanes lanes of `values` (hexes first, first+1, ...) to `stats`, for the
+/// metrics m whose bit (1 << m) is set in `metrics`.
+void accumulate_hex_block(const HexValueBlock& values, int64_t first, uint32_t metrics, HexLaneStatistics& stats);
+
 /// Verdict's weighted reference determinant for the size metrics: the cube of
 /// pow(reference_volume, 0.33333333333) (sic), 0 for a zero reference volume.
 double verdict_reference_determinant(double reference_volume);
+
+/// Verdict's relative size squared from a hex's corner-Jacobian sum and the reference
+/// determinant: the same bits as value[HexMetric::RelativeSizeSquared] of the kernel.
+double verdict_relative_size_squared(double det_sum, double reference_determinant);
+
+/// Verdict's final clamp to [-1e30, 1e30] (a NaN becomes -1e30), as applied to shape and size
+/// (relative size squared times shape) and shear and size.
+double verdict_clamp(double value);
 
 /// Loads hexes [first, first + count) of `mesh` (count in 1..kHexBlockLanes) into lanes
 /// 0..count-1; the remaining lanes repeat the first hex so that they hold a valid element.
