@@ -50,14 +50,15 @@ const hxs::BaseComplexSubset& subset(const std::vector<hxs::BaseComplexSubset>& 
   return all[static_cast<size_t>(id)];
 }
 
-const std::vector<int32_t>& member_list(const hxs::BaseComplexSubset& s, hxs_member kind) {
+std::vector<int32_t> member_list(const hxs::BaseComplex& bc, const hxs::BaseComplexSubset& s, hxs_member kind) {
+  using hxs::SubsetPart;
   switch (kind) {
-    case HXS_MEMBER_COMPONENTS: return s.components;
-    case HXS_MEMBER_MIDDLE_EDGES: return s.middle_edges;
-    case HXS_MEMBER_SIDE_EDGES: return s.side_edges;
-    case HXS_MEMBER_MIDDLE_PATCHES: return s.middle_patches;
-    case HXS_MEMBER_SIDE_PATCHES: return s.side_patches;
-    case HXS_MEMBER_NODES: return s.nodes;
+    case HXS_MEMBER_COMPONENTS: return hxs::subset_part(bc, s, SubsetPart::Components);
+    case HXS_MEMBER_MIDDLE_EDGES: return hxs::subset_part(bc, s, SubsetPart::MiddleEdges);
+    case HXS_MEMBER_SIDE_EDGES: return hxs::subset_part(bc, s, SubsetPart::SideEdges);
+    case HXS_MEMBER_MIDDLE_PATCHES: return hxs::subset_part(bc, s, SubsetPart::MiddlePatches);
+    case HXS_MEMBER_SIDE_PATCHES: return hxs::subset_part(bc, s, SubsetPart::SidePatches);
+    case HXS_MEMBER_NODES: return hxs::subset_part(bc, s, SubsetPart::Nodes);
     case HXS_MEMBER_TANGLED_COMPONENTS: return s.tangled_components;
     case HXS_MEMBER_TANGENT_NODES: return s.tangent_nodes;
     case HXS_MEMBER_TANGENT_EDGES: return s.tangent_edges;
@@ -311,15 +312,15 @@ hxs_status hxs_structure_copy_chords(const hxs_structure_t* structure, hxs_id* o
 hxs_status hxs_structure_copy_sheet_members(const hxs_structure_t* structure, hxs_id sheet, hxs_member kind,
                                             hxs_id* out_ids, hxs_id capacity, hxs_id* out_required) {
   return hxs::capi::guarded([&] {
-    const auto& s = subset(get(structure).sheets.sheets, sheet, "sheet");
-    copy_ids(member_list(s, kind), out_ids, capacity, out_required);
+    const auto& st = get(structure);
+    copy_ids(member_list(st.base_complex, subset(st.sheets.sheets, sheet, "sheet"), kind), out_ids, capacity, out_required);
   });
 }
 hxs_status hxs_structure_copy_chord_members(const hxs_structure_t* structure, hxs_id chord, hxs_member kind,
                                             hxs_id* out_ids, hxs_id capacity, hxs_id* out_required) {
   return hxs::capi::guarded([&] {
-    const auto& s = subset(get(structure).chords.chords, chord, "chord");
-    copy_ids(member_list(s, kind), out_ids, capacity, out_required);
+    const auto& st = get(structure);
+    copy_ids(member_list(st.base_complex, subset(st.chords.chords, chord, "chord"), kind), out_ids, capacity, out_required);
   });
 }
 

@@ -16,8 +16,8 @@ BaseComplexChords extract_base_complex_chords(const BaseComplex& bc) {
   BaseComplexChords out;
   int32_t count = 0;
   out.patch_chord = sets.classes(&count);
-  out.chords.resize(static_cast<size_t>(count));
-  for (int64_t p = 0; p < np; ++p) out.chords[out.patch_chord[p]].middle_patches.push_back(static_cast<int32_t>(p));
+  std::vector<std::vector<int32_t>> classes(static_cast<size_t>(count));
+  for (int64_t p = 0; p < np; ++p) classes[out.patch_chord[p]].push_back(static_cast<int32_t>(p));
   std::vector<std::vector<std::pair<int32_t, int>>> members(static_cast<size_t>(count));
   for (int64_t c = 0; c < nc; ++c) {
     if (bc.component_degenerate[c]) continue;
@@ -25,7 +25,8 @@ BaseComplexChords extract_base_complex_chords(const BaseComplex& bc) {
       members[out.patch_chord[bc.component_sides[c][2 * axis]]].emplace_back(static_cast<int32_t>(c), axis);
   }
   SubsetScratch scratch(bc);
-  for (int32_t ch = 0; ch < count; ++ch) describe_subset(bc, false, members[ch], out.chords[ch], scratch);
+  out.chords.reserve(static_cast<size_t>(count));
+  for (int32_t ch = 0; ch < count; ++ch) out.chords.push_back(make_subset(bc, false, std::move(classes[ch]), members[ch], scratch));
   return out;
 }
 

@@ -23,8 +23,8 @@ BaseComplexSheets extract_base_complex_sheets(const BaseComplex& bc) {
   BaseComplexSheets out;
   int32_t count = 0;
   out.edge_sheet = sets.classes(&count);
-  out.sheets.resize(static_cast<size_t>(count));
-  for (int64_t b = 0; b < nb; ++b) out.sheets[out.edge_sheet[b]].middle_edges.push_back(static_cast<int32_t>(b));
+  std::vector<std::vector<int32_t>> classes(static_cast<size_t>(count));
+  for (int64_t b = 0; b < nb; ++b) classes[out.edge_sheet[b]].push_back(static_cast<int32_t>(b));
   std::vector<std::vector<std::pair<int32_t, int>>> members(static_cast<size_t>(count));
   for (int64_t c = 0; c < nc; ++c) {
     if (bc.component_degenerate[c]) continue;
@@ -33,7 +33,8 @@ BaseComplexSheets extract_base_complex_sheets(const BaseComplex& bc) {
     }
   }
   SubsetScratch scratch(bc);
-  for (int32_t s = 0; s < count; ++s) describe_subset(bc, true, members[s], out.sheets[s], scratch);
+  out.sheets.reserve(static_cast<size_t>(count));
+  for (int32_t s = 0; s < count; ++s) out.sheets.push_back(make_subset(bc, true, std::move(classes[s]), members[s], scratch));
   return out;
 }
 

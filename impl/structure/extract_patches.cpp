@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <string>
 
+#include "core/hex_reference.hpp"
+
 namespace hxs {
 namespace {
 
@@ -43,7 +45,8 @@ std::vector<int32_t> extract_patches(const HexTopology& t, const std::vector<int
   bc.patch_edge_offsets.assign(1, 0);
   std::vector<int32_t> queue;
 
-  // No face of the hexes beside q is in patch p yet.
+  // No face of the hexes beside q is in patch p yet. Checked when a quad is taken (a quad that
+  // fails it when queued fails it then too, as the patch only grows).
   auto admits = [&](QuadId q, int32_t p) {
     for (int side = 0; side < 2; ++side) {
       const HexId h = t.quad_hex(q, side);
@@ -69,8 +72,10 @@ std::vector<int32_t> extract_patches(const HexTopology& t, const std::vector<int
         if (quad_patch[q.value()] >= 0 || !admits(q, p)) continue;
         quad_patch[q.value()] = p;
         bc.patch_quads.push_back(static_cast<int32_t>(q.value()));
+        const HexId qh = t.quad_hex(q, 0);
+        const int qf = t.quad_local_face(q, 0);
         for (int k = 0; k < 4; ++k) {
-          const EdgeId e = t.quad_edge(q, k);
+          const EdgeId e = t.hex_edge(qh, hex_ref::kFaceEdges[qf][k]);  // = quad_edge(q, k)
           const int32_t on = edge_of_mesh_edge[e.value()];
           if (on >= 0) {
             if (edge_stamp[on] != p) {
@@ -91,12 +96,11 @@ std::vector<int32_t> extract_patches(const HexTopology& t, const std::vector<int
             if (!boundary) ahead = fan[(i + 2) % 4];
             else if (i == 0) ahead = fan[2];
             else if (i == 2) ahead = fan[0];
-            if (ahead.valid() && quad_patch[ahead.value()] < 0 && admits(ahead, p))
-              queue.push_back(static_cast<int32_t>(ahead.value()));
+            if (ahead.valid() && quad_patch[ahead.value()] < 0) queue.push_back(static_cast<int32_t>(ahead.value()));
             continue;
           }
           for (QuadId q2 : fan)
-            if (q2 != q && quad_patch[q2.value()] < 0 && admits(q2, p)) queue.push_back(static_cast<int32_t>(q2.value()));
+            if (q2 != q && quad_patch[q2.value()] < 0) queue.push_back(static_cast<int32_t>(q2.value()));
         }
       }
       bc.patch_quad_offsets.push_back(static_cast<int64_t>(bc.patch_quads.size()));

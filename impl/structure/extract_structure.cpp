@@ -29,21 +29,25 @@ void require_manifold(const HexTopology& t, const VertexEdges& ve) {
                                             std::to_string(t.non_manifold_edges().size()) + " such edges)");
   }
   // The link of a vertex (vertices = its edges, edges = its quads, faces = its hexes) is a
-  // sphere inside and a disc on the boundary: Euler characteristic 2 or 1.
-  std::vector<int32_t> quads_at(static_cast<size_t>(t.num_vertices()), 0);
-  for (int64_t q = 0; q < t.num_quads(); ++q)
-    for (VertexId v : t.quad_vertices(QuadId(q))) ++quads_at[v.value()];
+  // sphere inside and a disc on the boundary: Euler characteristic 2 or 1. With every quad in
+  // one or two hexes, a vertex's quads number (3·hexes + boundary quads) / 2, so only the
+  // boundary quads need counting.
+  std::vector<int32_t> boundary_quads_at(static_cast<size_t>(t.num_vertices()), 0);
+  for (QuadId q : t.boundary_quads())
+    for (VertexId v : t.quad_vertices(q)) ++boundary_quads_at[v.value()];
   for (int64_t v = 0; v < t.num_vertices(); ++v) {
     const VertexId id(v);
     const int64_t hexes = t.vertex_valence(id);
     if (hexes == 0) continue;
-    const int64_t chi = ve.degree(id) - quads_at[v] + hexes;
+    const int64_t quads2 = 3 * hexes + boundary_quads_at[v];  // twice the number of quads
+    const int64_t chi2 = 2 * ve.degree(id) - quads2 + 2 * hexes;
     const int64_t want = t.is_boundary_vertex(id) ? 1 : 2;
-    if (chi != want)
+    if (chi2 != 2 * want)
       throw Error(ErrorCode::InvalidMesh, "the mesh is not manifold at vertex " + std::to_string(v) +
                                               ": its hexes do not form a " +
                                               (want == 1 ? "half-ball" : "ball") + " (link Euler characteristic " +
-                                              std::to_string(chi) + ", expected " + std::to_string(want) + ")");
+                                              (chi2 % 2 == 0 ? std::to_string(chi2 / 2) : std::to_string(chi2) + "/2") + ", expected " +
+                                              std::to_string(want) + ")");
   }
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "structure/trace_base_complex_edges.hpp"
 
+#include <unordered_map>
+
 
 #include "core/error.hpp"
 #include "core/hex_reference.hpp"
@@ -17,8 +19,6 @@ class Tracer {
   Tracer(const HexMesh& mesh, const HexTopology& t, const VertexEdges& ve, const SingularityGraph& g)
       : mesh_(mesh), t_(t), ve_(ve),
         tag_(static_cast<size_t>(t.num_vertices()), kPlain),
-        singular_edge_(static_cast<size_t>(t.num_vertices()), kNoSingularEdge),
-        node_of_(static_cast<size_t>(t.num_vertices()), -1),
         traced_(static_cast<size_t>(t.num_edges()), 0) {
     for (int64_t s = 0; s < g.num_edges(); ++s) {
       const SingularEdgeId id(s);
@@ -27,7 +27,8 @@ class Tracer {
       for (size_t j = 0; j < k; ++j) {
         const int64_t v = vs[j].value();
         tag_[v] = kOnSingularEdge;
-        singular_edge_[v] = singular_edge_[v] == kNoSingularEdge ? static_cast<int32_t>(s) : kSeveralSingularEdges;
+        auto [it, fresh] = singular_edge_.emplace(v, static_cast<int32_t>(s));
+        if (!fresh) it->second = kSeveralSingularEdges;
       }
     }
   }
@@ -81,8 +82,8 @@ class Tracer {
             add_node(at);
             break;
           }
-          if (tag_[at] == kOnSingularEdge && singular_edge_[pre] != kSeveralSingularEdges &&
-              singular_edge_[at] != singular_edge_[pre]) {
+          if (tag_[at] == kOnSingularEdge && singular_edge_of(pre) != kSeveralSingularEdges &&
+              singular_edge_of(at) != singular_edge_of(pre)) {
             add_node(at);
             break;
           }
@@ -105,7 +106,7 @@ class Tracer {
     std::vector<uint8_t>& used = traced_;  // 1 = traced, 2 = in a chain
     chains_.edge_chain_offsets.assign(1, 0);
     auto walk_from = [&](int64_t start, EdgeId first) {
-      const int32_t n0 = node_of_[start];
+      const int32_t n0 = node_of_.at(start);
       chains_.edge_chain_vertices.push_back(static_cast<int32_t>(start));
       EdgeId cur = first;
       int64_t at = start;
@@ -114,7 +115,7 @@ class Tracer {
         chains_.edge_chain_edges.push_back(static_cast<int32_t>(cur.value()));
         at = ve_.other(cur, VertexId(at)).value();
         chains_.edge_chain_vertices.push_back(static_cast<int32_t>(at));
-        if (node_of_[at] >= 0) break;
+        if (tag_[at] == kNode) break;
         EdgeId next = EdgeId::invalid();
         int candidates = 0;
         for (EdgeId e : ve_.edges(VertexId(at)))
@@ -129,7 +130,7 @@ class Tracer {
         cur = next;
       }
       chains_.edge_nodes.push_back(n0);
-      chains_.edge_nodes.push_back(node_of_[at]);
+      chains_.edge_nodes.push_back(node_of_.at(at));
       chains_.edge_chain_offsets.push_back(static_cast<int64_t>(chains_.edge_chain_vertices.size()));
     };
     auto walk_node = [&](size_t n) {
@@ -154,9 +155,14 @@ class Tracer {
   const HexMesh& mesh_;
   const HexTopology& t_;
   const VertexEdges& ve_;
-  std::vector<uint8_t> tag_;
-  std::vector<int32_t> singular_edge_;
-  std::vector<int32_t> node_of_;
+  int32_t singular_edge_of(int64_t v) const {
+    auto it = singular_edge_.find(v);
+    return it == singular_edge_.end() ? kNoSingularEdge : it->second;
+  }
+
+  std::vector<uint8_t> tag_;                            // per vertex
+  std::unordered_map<int64_t, int32_t> singular_edge_;  // vertices of singular edges only
+  std::unordered_map<int64_t, int32_t> node_of_;        // node vertices only
   std::vector<uint8_t> traced_;
   mutable std::vector<int64_t> blocked_;  // scratch of straight_next()
   BaseEdgeChains chains_;

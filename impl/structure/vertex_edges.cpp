@@ -1,26 +1,37 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "structure/vertex_edges.hpp"
 
-#include <algorithm>
+#include <utility>
 
 namespace hxs {
 
 VertexEdges::VertexEdges(const HexTopology& topology) : topology_(&topology) {
   const int64_t nv = topology.num_vertices();
   const int64_t ne = topology.num_edges();
+  // Counts, then running sums: offsets_[v] is the end of v's range; filling backwards moves it
+  // to the start, so no separate fill cursor is needed.
   offsets_.assign(nv + 1, 0);
   for (int64_t e = 0; e < ne; ++e)
-    for (VertexId v : topology.edge_vertices(EdgeId(e))) ++offsets_[v.value() + 1];
-  for (int64_t v = 0; v < nv; ++v) offsets_[v + 1] += offsets_[v];
+    for (VertexId v : topology.edge_vertices(EdgeId(e))) ++offsets_[v.value()];
+  for (int64_t v = 1; v <= nv; ++v) offsets_[v] += offsets_[v - 1];
   edges_.resize(static_cast<size_t>(offsets_[nv]));
-  std::vector<int64_t> fill(offsets_.begin(), offsets_.end() - 1);
-  for (int64_t e = 0; e < ne; ++e)
-    for (VertexId v : topology.edge_vertices(EdgeId(e))) edges_[fill[v.value()]++] = static_cast<int32_t>(e);
-  for (int64_t v = 0; v < nv; ++v) {
-    auto key = [&](int32_t e) { return other(EdgeId(e), VertexId(v)).value(); };
-    std::sort(edges_.begin() + offsets_[v], edges_.begin() + offsets_[v + 1],
-              [&](int32_t a, int32_t b) { return key(a) < key(b); });
+  // The other end points sit beside the edges while sorting, so the sort touches only each
+  // vertex's own few entries (and filling in edge order leaves them nearly sorted already).
+  std::vector<int32_t> others(edges_.size());
+  for (int64_t e = ne - 1; e >= 0; --e) {
+    const auto ends = topology.edge_vertices(EdgeId(e));
+    for (int k = 0; k < 2; ++k) {
+      const int64_t at = --offsets_[ends[k].value()];
+      edges_[at] = static_cast<int32_t>(e);
+      others[at] = static_cast<int32_t>(ends[1 - k].value());
+    }
   }
+  for (int64_t v = 0; v < nv; ++v)
+    for (int64_t i = offsets_[v] + 1; i < offsets_[v + 1]; ++i)
+      for (int64_t j = i; j > offsets_[v] && others[j - 1] > others[j]; --j) {
+        std::swap(others[j - 1], others[j]);
+        std::swap(edges_[j - 1], edges_[j]);
+      }
 }
 
 EdgeId VertexEdges::edge_between(VertexId a, VertexId b) const {

@@ -24,7 +24,7 @@ void check_chords_by_definition(const Structure& s) {
   };
   for (const BaseComplexSubset& chord : s.chords.chords) {
     std::set<int32_t> patches, comps;
-    std::vector<int32_t> todo(chord.middle_patches.begin(), chord.middle_patches.begin() + 1);
+    std::vector<int32_t> todo(chord.middle.begin(), chord.middle.begin() + 1);
     while (!todo.empty()) {
       const int32_t p = todo.back();
       todo.pop_back();
@@ -41,12 +41,13 @@ void check_chords_by_definition(const Structure& s) {
         }
       }
     }
-    EXPECT_EQ(chord.middle_patches, sorted(patches));
+    EXPECT_EQ(chord.middle, sorted(patches));
+    EXPECT_FALSE(chord.is_sheet);
     EXPECT_EQ(chord.components, sorted(comps));
     std::set<int32_t> middle_edges;
     for (int32_t p : patches)
       for (BaseEdgeId b : bc.patch_edge_list(PatchId(p))) middle_edges.insert(static_cast<int32_t>(b.value()));
-    EXPECT_EQ(chord.middle_edges, sorted(middle_edges));
+    EXPECT_EQ(subset_part(bc, chord, SubsetPart::MiddleEdges), sorted(middle_edges));
     bool open = false;
     for (int32_t p : patches) open |= bc.is_boundary_patch(PatchId(p));
     EXPECT_EQ(chord.closed, !open);
@@ -72,14 +73,14 @@ TEST(BaseComplexChords, PillowChords) {
   for (const auto& chord : s.chords.chords) {
     if (chord.closed) {
       ++rings;
-      EXPECT_EQ(chord.middle_patches.size(), 4u);
+      EXPECT_EQ(chord.middle.size(), 4u);
       EXPECT_EQ(chord.components.size(), 4u);
-    } else if (chord.middle_patches.size() == 6) {
+    } else if (chord.middle.size() == 6) {
       ++centre_rows;
       EXPECT_EQ(chord.components.size(), 5u);
     } else {
       ++rows;
-      EXPECT_EQ(chord.middle_patches.size(), 4u);
+      EXPECT_EQ(chord.middle.size(), 4u);
       EXPECT_EQ(chord.components.size(), 3u);
     }
     EXPECT_TRUE(chord.regular());

@@ -59,7 +59,7 @@ void check_sheets_by_definition(const Structure& s) {
   }
   for (const BaseComplexSubset& sheet : s.sheets.sheets) {
     std::set<int32_t> comps, middle_patches, ends_twice, seen_ends;
-    for (int32_t b : sheet.middle_edges) {
+    for (int32_t b : sheet.middle) {
       for (ComponentId c : bc.edge_component_list(BaseEdgeId(b)))
         if (c.valid() && !bc.is_degenerate(c)) comps.insert(static_cast<int32_t>(c.value()));
       for (PatchId p : bc.edge_patch_list(BaseEdgeId(b))) middle_patches.insert(static_cast<int32_t>(p.value()));
@@ -69,13 +69,14 @@ void check_sheets_by_definition(const Structure& s) {
       }
     }
     EXPECT_EQ(sheet.components, sorted(comps));
-    EXPECT_EQ(sheet.middle_patches, sorted(middle_patches));
+    EXPECT_EQ(subset_part(bc, sheet, SubsetPart::MiddlePatches), sorted(middle_patches));
+    EXPECT_TRUE(sheet.is_sheet);
     // Tangled: in the sheet along two axes, i.e. its middle edges are not all parallel.
     std::set<int32_t> tangled, tangled_nodes;
     for (int32_t c : comps) {
       std::set<int> axes;
       for (int e = 0; e < 12; ++e)
-        if (std::binary_search(sheet.middle_edges.begin(), sheet.middle_edges.end(), bc.component_edges[c][e]))
+        if (std::binary_search(sheet.middle.begin(), sheet.middle.end(), bc.component_edges[c][e]))
           axes.insert(hex_ref::kEdgeDirection[e]);
       if (axes.size() > 1) {
         tangled.insert(c);
@@ -94,7 +95,7 @@ void check_sheets_by_definition(const Structure& s) {
       EXPECT_FALSE(middle_patches.count(p));
     }
     bool open = false;
-    for (int32_t b : sheet.middle_edges) open |= bc.edge_boundary[b] != 0;
+    for (int32_t b : sheet.middle) open |= bc.edge_boundary[b] != 0;
     EXPECT_EQ(sheet.closed, !open);
   }
 }
@@ -115,10 +116,10 @@ TEST(BaseComplexSheets, StarPrismSheets) {
   for (const auto& sheet : s.sheets.sheets) {
     if (sheet.components.size() == 5) {
       ++vertical;
-      EXPECT_EQ(sheet.middle_edges.size(), 11u);  // centre, 5 corner and 5 midpoint lines
+      EXPECT_EQ(sheet.middle.size(), 11u);  // centre, 5 corner and 5 midpoint lines
     } else {
       EXPECT_EQ(sheet.components.size(), 2u);
-      EXPECT_EQ(sheet.middle_edges.size(), 6u);
+      EXPECT_EQ(sheet.middle.size(), 6u);
     }
     EXPECT_FALSE(sheet.closed);
     EXPECT_TRUE(sheet.regular());

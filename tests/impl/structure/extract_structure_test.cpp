@@ -51,17 +51,21 @@ TEST(ExtractStructure, StructuredGridIsOneCube) {
     EXPECT_EQ(ijk[0] + 3 * (ijk[1] + 4 * ijk[2]), h);
   }
   for (const auto& sheet : s.sheets.sheets) {
-    EXPECT_EQ(sheet.middle_edges.size(), 4u);
+    EXPECT_EQ(sheet.middle.size(), 4u);
     EXPECT_EQ(sheet.components, std::vector<int32_t>{0});
     EXPECT_FALSE(sheet.closed);
     EXPECT_TRUE(sheet.regular());
-    EXPECT_EQ(sheet.middle_patches.size(), 4u);
-    EXPECT_EQ(sheet.side_patches.size(), 2u);
-    EXPECT_EQ(sheet.side_edges.size(), 8u);
+    EXPECT_EQ(subset_part(bc, sheet, SubsetPart::MiddleEdges), sheet.middle);
+    EXPECT_EQ(subset_part(bc, sheet, SubsetPart::MiddlePatches).size(), 4u);
+    EXPECT_EQ(subset_part(bc, sheet, SubsetPart::SidePatches).size(), 2u);
+    EXPECT_EQ(subset_part(bc, sheet, SubsetPart::SideEdges).size(), 8u);
+    EXPECT_EQ(subset_part(bc, sheet, SubsetPart::Nodes).size(), 8u);
   }
   for (const auto& chord : s.chords.chords) {
-    EXPECT_EQ(chord.middle_patches.size(), 2u);
-    EXPECT_EQ(chord.middle_edges.size(), 8u);
+    EXPECT_EQ(chord.middle.size(), 2u);
+    EXPECT_EQ(subset_part(bc, chord, SubsetPart::MiddleEdges).size(), 8u);
+    EXPECT_EQ(subset_part(bc, chord, SubsetPart::SideEdges).size(), 4u);
+    EXPECT_EQ(subset_part(bc, chord, SubsetPart::SidePatches).size(), 4u);
     EXPECT_FALSE(chord.closed);
     EXPECT_TRUE(chord.regular());
   }
@@ -147,7 +151,7 @@ TEST(ExtractStructure, TwistedTorusHasATangledSheet) {
     if (sheet.tangled_components.empty()) continue;
     ++tangled;
     EXPECT_EQ(sheet.tangled_components, (std::vector<int32_t>{0, 1, 2}));
-    EXPECT_EQ(sheet.middle_edges.size(), 12u);
+    EXPECT_EQ(sheet.middle.size(), 12u);
     EXPECT_FALSE(sheet.regular());
   }
   EXPECT_EQ(tangled, 1);
@@ -171,6 +175,28 @@ TEST(ExtractStructure, PillowedBlockNeedsTJunctionResolution) {
     for (const auto& sheet : s.sheets.sheets) EXPECT_TRUE(sheet.regular());
     for (const auto& chord : s.chords.chords) EXPECT_TRUE(chord.regular());
     testing::expect_structure_invariants(mesh, s);
+  }
+}
+
+TEST(ExtractStructure, RefinementKeepsTheStructure) {
+  for (const HexMesh& mesh : {fixtures::star_torus(1, 6), fixtures::pillowed_grid(1), fixtures::square_torus(1, 3, true)}) {
+    const Structure a = extract_structure(mesh);
+    const HexMesh fine = fixtures::refine(mesh);
+    ASSERT_EQ(fine.num_hexes(), 8 * mesh.num_hexes());
+    const Structure b = extract_structure(fine);
+    EXPECT_EQ(b.singularity.num_edges(), a.singularity.num_edges());
+    EXPECT_EQ(b.singularity.num_nodes(), a.singularity.num_nodes());
+    expect_counts(b, {a.base_complex.num_nodes(), a.base_complex.num_edges(), a.base_complex.num_patches(),
+                      a.base_complex.num_components(), static_cast<int64_t>(a.sheets.sheets.size()),
+                      static_cast<int64_t>(a.chords.chords.size())});
+    // Components are numbered by their smallest hex, which refinement keeps in order.
+    for (int64_t c = 0; c < a.base_complex.num_components(); ++c) {
+      auto da = a.base_complex.component_dims[c], db = b.base_complex.component_dims[c];
+      std::sort(da.begin(), da.end());
+      std::sort(db.begin(), db.end());
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(db[k], 2 * da[k]);
+    }
+    testing::expect_structure_invariants(fine, b);
   }
 }
 

@@ -19,12 +19,12 @@ inline void expect_structure_invariants(const HexMesh& mesh, const Structure& s)
   // Each base-complex edge in exactly one sheet's SEm, each patch in exactly one chord's CPm.
   std::vector<int> edge_hits(static_cast<size_t>(bc.num_edges()), 0), patch_hits(static_cast<size_t>(bc.num_patches()), 0);
   for (size_t i = 0; i < s.sheets.sheets.size(); ++i)
-    for (int32_t b : s.sheets.sheets[i].middle_edges) {
+    for (int32_t b : s.sheets.sheets[i].middle) {
       ++edge_hits[b];
       EXPECT_EQ(s.sheets.edge_sheet[b], static_cast<int32_t>(i));
     }
   for (size_t i = 0; i < s.chords.chords.size(); ++i)
-    for (int32_t p : s.chords.chords[i].middle_patches) {
+    for (int32_t p : s.chords.chords[i].middle) {
       ++patch_hits[p];
       EXPECT_EQ(s.chords.patch_chord[p], static_cast<int32_t>(i));
     }
