@@ -1,14 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Deterministic mutation testing of the hand-written readers: small valid files with bytes
 // flipped, inserted, deleted or the file cut short must either read or throw hxs::Error with
-// a message naming the file; nothing else may escape (run under the sanitizers, nothing may
+// a message naming the file and line; nothing else may escape (run under the sanitizers, nothing may
 // crash or read out of bounds either).
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdint>
 
 #include "core/error.hpp"
 #include "core/io/mesh_io.hpp"
+#include "core/io/read_legacy_vtk.hpp"
+#include "core/io/read_medit.hpp"
+#include "core/io/read_ovm.hpp"
 #include "fixtures/mesh_fixtures.hpp"
 #include "io_test_support.hpp"
 
@@ -17,7 +21,6 @@ namespace {
 
 using io_test::ScratchDir;
 using io_test::slurp;
-using io_test::spit;
 
 uint64_t next_random(uint64_t& state) {
   uint64_t z = (state += 0x9e3779b97f4a7c15ull);
@@ -71,16 +74,25 @@ TEST(MutatedInput, ReadersNeverFailOtherwiseThanWithAnError) {
   for (const std::string& seed : seeds) {
     const std::string original = slurp(seed);
     const std::string ext = seed.substr(seed.find_last_of('.'));
+    const std::string label = "mutant" + ext;
+    // The parsers work on bytes in memory: no disk traffic for thousands of variants.
+    const auto parse = [&](const std::string& bytes) {
+      if (ext == ".vtk") return read_legacy_vtk(label, bytes, ReadOptions{});
+      if (ext == ".mesh") return read_medit(label, bytes);
+      return read_ovm(label, bytes);
+    };
     for (int i = 0; i < 400; ++i) {
-      const std::string path = dir.file("m" + ext);
-      spit(path, mutate(original, state));
+      const std::string bytes = mutate(original, state);
       try {
-        const ReadResult r = read_hex_mesh(path);
+        const ReadResult r = parse(bytes);
         EXPECT_LE(r.mesh.num_hexes(), 3) << seed;
         ++accepted;
       } catch (const Error& e) {
         ++rejected;
-        ASSERT_EQ(std::string(e.what()).rfind(path, 0), 0u) << e.what();
+        const std::string what = e.what();
+        ASSERT_EQ(what.rfind(label + ":", 0), 0u) << what;
+        ASSERT_TRUE(what.size() > label.size() + 1 && std::isdigit(static_cast<unsigned char>(what[label.size() + 1])))
+            << "no line number: " << what;
         ASSERT_TRUE(e.code() == ErrorCode::Format || e.code() == ErrorCode::Unsupported) << e.what();
       } catch (const std::exception& e) {
         FAIL() << seed << " mutation " << i << ": escaped " << e.what();
