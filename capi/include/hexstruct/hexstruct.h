@@ -155,11 +155,13 @@ HXS_API void hxs_read_options_init(hxs_read_options* options);
 /** Read a hex mesh; the format is detected from the content, then the extension.
  *  @param[in] path      UTF-8 file name
  *  @param[out] out_mesh the new mesh, NULL on failure
+ *  Cells other than hexes are skipped and reported in the read notes; the readers are strict
+ *  and bounded (declared sizes are checked against the file size before allocating).
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT, HXS_ERROR_IO (cannot open or read),
- *          HXS_ERROR_FORMAT (malformed: the message names file, line and problem),
- *          HXS_ERROR_OUT_OF_RANGE (a hex uses a missing vertex), HXS_ERROR_INVALID_MESH
- *          (NaN/Inf coordinate), HXS_ERROR_UNSUPPORTED (.vtu without the VTK part),
- *          HXS_ERROR_OUT_OF_MEMORY
+ *          HXS_ERROR_FORMAT (malformed, truncated, a hex using a missing vertex, a NaN/Inf
+ *          coordinate, an unknown cell type, 8-node cells under VTK type 10 without the
+ *          option: the message names file, line and problem), HXS_ERROR_UNSUPPORTED (.vtu
+ *          without the VTK part; MFEM and Gmsh files), HXS_ERROR_OUT_OF_MEMORY
  *  Ownership: the caller destroys *out_mesh. Thread safety: any. Since: 0.1 */
 HXS_API hxs_status hxs_mesh_read(const char* path, hxs_mesh_t** out_mesh);
 
@@ -170,7 +172,7 @@ HXS_API hxs_status hxs_mesh_read_with(const char* path, const hxs_read_options* 
 
 /** A named data array to write beside a mesh. */
 typedef struct hxs_data_array {
-  const char* name;      /* UTF-8, no whitespace */
+  const char* name;      /* UTF-8; legacy VTK escapes whitespace as %XX */
   int32_t on_cells;      /* 1: one entry per hex; 0: one entry per vertex */
   int32_t components;    /* values per entry, 1..9 */
   const double* values;  /* entries * components doubles */
@@ -180,8 +182,9 @@ typedef struct hxs_data_array {
 typedef struct hxs_write_options {
   size_t struct_size;           /* set by hxs_write_options_init() */
   hxs_format format;            /* HXS_FORMAT_AUTO (default): from the file extension */
-  int32_t binary;               /* legacy VTK: 1 = binary body; default 0 (ASCII) */
-  const hxs_data_array* arrays; /* written as point/cell data (VTK and VTU); default NULL */
+  int32_t binary;               /* legacy .vtk only: 1 = binary body; default 0 (ASCII) */
+  const hxs_data_array* arrays; /* point/cell data for .vtk and .vtu (MEDIT and OVM files
+                                   cannot hold them and ignore them); default NULL */
   hxs_id num_arrays;            /* default 0 */
 } hxs_write_options;
 
