@@ -23,6 +23,7 @@ Args parse_args(const Command& command, int argc, char** argv, int first) {
     if (a == "--json") args.json = true;
     else if (a == "--quiet" || a == "-q") args.quiet = true;
     else if (a == "--help" || a == "-h") args.help = true;
+    else if (a == "--accept-cell-type-10") args.accept_cell_type_10 = true;
     else if (a == "--threads") {
       if (i + 1 >= argc) throw UsageError{"--threads needs a number"};
       const std::string v = argv[++i];
@@ -65,9 +66,12 @@ void check(hxs_status status, const std::string& context) {
   if (status != HXS_OK) throw StatusFailure{status, context};
 }
 
-hxs_mesh_t* read_mesh_or_throw(const std::string& path) {
+hxs_mesh_t* read_mesh_or_throw(const std::string& path, const Args& args) {
+  hxs_read_options options;
+  hxs_read_options_init(&options);
+  options.accept_hex_as_cell_type_10 = args.accept_cell_type_10 ? 1 : 0;
   hxs_mesh_t* mesh = nullptr;
-  check(hxs_mesh_read(path.c_str(), &mesh), "reading " + path);
+  check(hxs_mesh_read_with(path.c_str(), &options, &mesh), "reading " + path);
   return mesh;
 }
 

@@ -18,6 +18,7 @@ struct Args {
   bool json = false;
   bool quiet = false;
   bool help = false;
+  bool accept_cell_type_10 = false;  // read 8-node cells stored under VTK type 10 as hexes
   int32_t threads = 0;  // 0 = all cores
   std::vector<std::string> positional;
   std::map<std::string, std::string> options;  // --name value  or  --name (value "")
@@ -67,8 +68,8 @@ class MeshHandle {
   hxs_mesh_t* mesh_;
 };
 
-/// Reads a mesh or throws StatusFailure.
-hxs_mesh_t* read_mesh_or_throw(const std::string& path);
+/// Reads a mesh (honouring --accept-cell-type-10) or throws StatusFailure.
+hxs_mesh_t* read_mesh_or_throw(const std::string& path, const Args& args);
 
 /// Progress on stderr (a single updating line), unless quiet.
 int32_t progress_line(double fraction, const char* stage, void* user_data);

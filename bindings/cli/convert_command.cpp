@@ -13,12 +13,7 @@ int run_convert(const Args& args) {
   if (args.positional.size() != 2) throw UsageError{"convert takes IN and OUT"};
   const std::string& in = args.positional[0];
   const std::string& out = args.positional[1];
-  hxs_read_options ro;
-  hxs_read_options_init(&ro);
-  ro.accept_hex_as_cell_type_10 = args.has("accept-cell-type-10") ? 1 : 0;
-  hxs_mesh_t* raw = nullptr;
-  check(hxs_mesh_read_with(in.c_str(), &ro, &raw), "reading " + in);
-  MeshHandle mesh(raw);
+  MeshHandle mesh(read_mesh_or_throw(in, args));
 
   // Carry the input's data arrays over.
   hxs_id count = 0;
@@ -62,6 +57,6 @@ extern const Command kConvertCommand = {
     "  .vtu (VTK XML), .mesh (MEDIT), .ovm (OpenVolumeMesh). Point and cell data are kept\n"
     "  where the output format can hold them. --binary writes a binary legacy VTK body.\n"
     "  --accept-cell-type-10 reads 8-node cells stored under VTK type 10 as hexes.\n",
-    {}, {"binary", "accept-cell-type-10"}, run_convert};
+    {}, {"binary"}, run_convert};
 
 }  // namespace cli

@@ -26,7 +26,7 @@ std::vector<int64_t> first_problems(const hxs_mesh_t* mesh, hxs_problem kind, hx
 int run_info(const Args& args) {
   if (args.positional.size() != 1) throw UsageError{"info takes exactly one FILE"};
   const std::string& path = args.positional[0];
-  MeshHandle mesh(read_mesh_or_throw(path));
+  MeshHandle mesh(read_mesh_or_throw(path, args));
   hxs_id nv = 0, nh = 0;
   check(hxs_mesh_num_vertices(mesh.get(), &nv), "counting");
   check(hxs_mesh_num_hexes(mesh.get(), &nh), "counting");

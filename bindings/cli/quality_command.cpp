@@ -106,7 +106,7 @@ int run_quality(const Args& args) {
   const std::string& path = args.positional[0];
   if (args.has("out") && args.get("out").empty()) throw UsageError{"--out needs a file name"};
   const std::vector<hxs_metric> shown = selected_metrics(args);
-  MeshHandle mesh(read_mesh_or_throw(path));
+  MeshHandle mesh(read_mesh_or_throw(path, args));
 
   bool quiet = args.quiet || args.json;
   hxs_quality_options options;

@@ -69,7 +69,7 @@ int run_structure(const Args& args) {
   if (args.positional.size() != 1) throw UsageError{"structure takes exactly one FILE"};
   const std::string& path = args.positional[0];
   if (args.has("out") && args.get("out").empty()) throw UsageError{"--out needs a file name"};
-  MeshHandle mesh(read_mesh_or_throw(path));
+  MeshHandle mesh(read_mesh_or_throw(path, args));
   hxs_structure_options options;
   hxs_structure_options_init(&options);
   bool quiet = args.quiet || args.json;
