@@ -71,15 +71,17 @@ vtkSmartPointer<vtkUnstructuredGrid> to_vtk(const HexMesh& mesh) {
   return grid;
 }
 
-// The hexahedra of a VTK grid (other cells dropped), coordinates as VTK holds them.
+// The hexahedra of a VTK grid (other cells dropped), coordinates as VTK holds them. Some
+// published files store 8-node hexes under cell type 10 (VTK_TETRA); those are taken too.
 HexMesh hexes_of(vtkUnstructuredGrid* grid) {
   std::vector<double> xyz(static_cast<size_t>(3 * grid->GetNumberOfPoints()));
   for (vtkIdType v = 0; v < grid->GetNumberOfPoints(); ++v) grid->GetPoint(v, &xyz[static_cast<size_t>(3 * v)]);
   std::vector<int64_t> hexes;
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
-    if (grid->GetCellType(c) != VTK_HEXAHEDRON) continue;
     grid->GetCellPoints(c, ids);
+    const int type = grid->GetCellType(c);
+    if (ids->GetNumberOfIds() != 8 || (type != VTK_HEXAHEDRON && type != VTK_TETRA)) continue;
     for (vtkIdType k = 0; k < 8; ++k) hexes.push_back(ids->GetId(k));
   }
   return HexMesh(std::move(xyz), std::move(hexes));
@@ -252,7 +254,7 @@ TEST_P(RealMesh, EveryMetricOfEveryHexAgreesWithVtk) {
   } else {
     mesh = read_medit(path);
   }
-  if (mesh.num_hexes() == 0) GTEST_SKIP() << path << " holds no hexahedra this test reads (an MFEM-format .mesh, or hexes stored as VTK cell type 10)";
+  if (mesh.num_hexes() == 0) GTEST_SKIP() << path << " holds no hexahedra this test reads (an MFEM-format .mesh)";
   const OracleCounts c = compare_with_vtk(path, mesh);
   RecordProperty("hexes", static_cast<int>(mesh.num_hexes()));
   RecordProperty("bit_identical_values", static_cast<int>(c.bit_identical));
