@@ -92,7 +92,9 @@ void print_histogram(const hxs_metric_info& info, const Histogram& h) {
   const int64_t peak = h.counts.empty() ? 0 : *std::max_element(h.counts.begin(), h.counts.end());
   const double width = (h.upper - h.lower) / static_cast<double>(h.counts.size());
   for (size_t b = 0; b < h.counts.size(); ++b) {
-    const int bar = peak > 0 ? static_cast<int>(std::lround(40.0 * static_cast<double>(h.counts[b]) / static_cast<double>(peak))) : 0;
+    const int bar =
+        peak > 0 ? static_cast<int>(std::lround(40.0 * static_cast<double>(h.counts[b]) / static_cast<double>(peak)))
+                 : 0;
     char line[96];
     std::snprintf(line, sizeof line, "    [%10s, %10s) %9lld ", fixed(h.lower + width * b).c_str(),
                   fixed(h.lower + width * (b + 1)).c_str(), static_cast<long long>(h.counts[b]));
@@ -130,7 +132,9 @@ int run_quality(const Args& args) {
     per_hex.resize(static_cast<size_t>(n));
     if (n > 0) check(hxs_quality_per_hex_all(mesh.get(), &options, per_hex.data(), n, &n), "per-hex values");
   }
-  auto values = [&](hxs_metric m) { return per_hex.data() + static_cast<size_t>(m) * static_cast<size_t>(r.num_hexes); };
+  auto values = [&](hxs_metric m) {
+    return per_hex.data() + static_cast<size_t>(m) * static_cast<size_t>(r.num_hexes);
+  };
 
   if (args.has("out")) {
     std::vector<hxs_metric_info> infos;
@@ -207,7 +211,8 @@ int run_quality(const Args& args) {
 }  // namespace
 
 extern const Command kQualityCommand = {
-    "quality", "the 19 Verdict hex metrics and the 38 statistics of Table 3.1",
+    "quality",
+    "the 19 Verdict hex metrics and the 38 statistics of Table 3.1",
     "usage: hexstruct quality FILE [--json] [--metric NAME] [--histogram] [--out FILE.vtk]\n"
     "                         [--threads N] [--quiet]\n"
     "  Evaluates the 19 Verdict hexahedron metrics on every hex (values as VTK's\n"
@@ -222,6 +227,8 @@ extern const Command kQualityCommand = {
     "  --out FILE.vtk writes the mesh with the per-hex values as cell data, one array per\n"
     "  metric named after it. --threads N uses N threads (default: all cores); the numbers\n"
     "  do not depend on it.\n",
-    {"metric", "out"}, {"histogram"}, run_quality};
+    {"metric", "out"},
+    {"histogram"},
+    run_quality};
 
 }  // namespace cli

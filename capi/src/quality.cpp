@@ -27,11 +27,13 @@ hxs_quality_options default_options() {
 
 hxs::QualityOptions to_impl(const hxs_quality_options* given) {
   const hxs_quality_options o = hxs::capi::read_options(given, default_options(), "options");
-  if (o.threads < 0) fail(ErrorCode::InvalidArgument, "options.threads is negative (" + std::to_string(o.threads) + ")");
+  if (o.threads < 0)
+    fail(ErrorCode::InvalidArgument, "options.threads is negative (" + std::to_string(o.threads) + ")");
   hxs::QualityOptions q;
   q.threads = o.threads;
   if (o.progress)
-    q.progress = hxs::Progress([o](double fraction, const char* stage) { return o.progress(fraction, stage, o.user_data) != 0; });
+    q.progress = hxs::Progress(
+        [o](double fraction, const char* stage) { return o.progress(fraction, stage, o.user_data) != 0; });
   if (o.use_reference_volume) q.reference_volume = o.reference_volume;
   return q;
 }
@@ -149,8 +151,7 @@ hxs_status hxs_quality_evaluate(const hxs_mesh_t* mesh, hxs_quality_report* repo
 
 hxs_status hxs_quality_per_hex_with(const hxs_mesh_t* mesh, hxs_metric metric, const hxs_quality_options* options,
                                     double* out_values, hxs_id capacity, hxs_id* out_required) {
-  return hxs::capi::guarded(
-      [&] { per_hex(mesh, {to_metric(metric)}, options, out_values, capacity, out_required); });
+  return hxs::capi::guarded([&] { per_hex(mesh, {to_metric(metric)}, options, out_values, capacity, out_required); });
 }
 
 hxs_status hxs_quality_per_hex(const hxs_mesh_t* mesh, hxs_metric metric, double* out_values, hxs_id capacity,

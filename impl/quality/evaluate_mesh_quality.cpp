@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "core/huge_page_allocator.hpp"
-
 #include "quality/evaluate_hex_metrics.hpp"
 #include "quality/hex_metric_kernel.hpp"
 #include "quality/parallel_chunks.hpp"
@@ -103,9 +102,12 @@ double QualityReport::statistic(int index) const {
   const QualityStatisticInfo& info = quality_statistic_info(index);
   const MetricSummary& s = summary(info.metric);
   switch (info.kind) {
-    case StatisticKind::Minimum: return s.min;
-    case StatisticKind::Maximum: return s.max;
-    case StatisticKind::Average: return s.mean;
+    case StatisticKind::Minimum:
+      return s.min;
+    case StatisticKind::Maximum:
+      return s.max;
+    case StatisticKind::Average:
+      return s.mean;
   }
   return s.mean;
 }
@@ -114,9 +116,12 @@ HexId QualityReport::statistic_hex(int index) const {
   const QualityStatisticInfo& info = quality_statistic_info(index);
   const MetricSummary& s = summary(info.metric);
   switch (info.kind) {
-    case StatisticKind::Minimum: return s.min_hex;
-    case StatisticKind::Maximum: return s.max_hex;
-    case StatisticKind::Average: return HexId::invalid();
+    case StatisticKind::Minimum:
+      return s.min_hex;
+    case StatisticKind::Maximum:
+      return s.max_hex;
+    case StatisticKind::Average:
+      return HexId::invalid();
   }
   return HexId::invalid();
 }
@@ -137,15 +142,16 @@ QualityReport evaluate_mesh_quality(const HexMesh& mesh, const QualityOptions& o
   // One block, not zeroed (the pass writes every entry) and on huge pages where the system
   // offers them: zeroing and page faults of 32 bytes per hex cost more than the pass's stores.
   const size_t un = static_cast<size_t>(n), bytes = 4 * un * sizeof(double);
-  const std::unique_ptr<double, std::function<void(double*)>> kept(
-      static_cast<double*>(allocate_large_block(bytes)), [bytes](double* p) { free_large_block(p, bytes); });
+  const std::unique_ptr<double, std::function<void(double*)>> kept(static_cast<double*>(allocate_large_block(bytes)),
+                                                                   [bytes](double* p) { free_large_block(p, bytes); });
   double* const volume = options.reference_volume ? nullptr : kept.get();
   double* const det_sum = kept.get() + un;
   double* const shape = kept.get() + 2 * un;
   double* const shear = kept.get() + 3 * un;
   const int64_t chunks = (n + kQualityChunkHexes - 1) / kQualityChunkHexes;
   std::vector<ChunkPartials> partials(static_cast<size_t>(chunks));
-  const Progress pass1 = progress_range(options.progress, 0.0, 0.95), pass2 = progress_range(options.progress, 0.95, 1.0);
+  const Progress pass1 = progress_range(options.progress, 0.0, 0.95),
+                 pass2 = progress_range(options.progress, 0.95, 1.0);
   parallel_chunks(chunks, options.threads, pass1, "hex metrics", [&](int64_t chunk) {
     const int64_t end = std::min(n, (chunk + 1) * kQualityChunkHexes);
     HexCornerBlock block;

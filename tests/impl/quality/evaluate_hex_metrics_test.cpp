@@ -74,9 +74,9 @@ std::array<double, kN> box_values(double a, double b, double c, double v0) {
   const double tau = std::fmin(v / w0, w0 / v), size = tau * tau;
   const double shape = 3 * std::cbrt(v * v) / l2;
   std::array<double, kN> w{};
-  w[int(M::Diagonal)] = 1;                                        // all diagonals equal
-  w[int(M::Dimension)] = v / std::sqrt(areas2);                   // V / (2 |grad V|), |dV/dx_i| = bc/4 ...
-  w[int(M::Distortion)] = 1;                                      // constant Jacobian
+  w[int(M::Diagonal)] = 1;                       // all diagonals equal
+  w[int(M::Dimension)] = v / std::sqrt(areas2);  // V / (2 |grad V|), |dV/dx_i| = bc/4 ...
+  w[int(M::Distortion)] = 1;                     // constant Jacobian
   w[int(M::EdgeRatio)] = hi / lo;
   w[int(M::Jacobian)] = v;
   w[int(M::MaxEdgeRatio)] = hi / lo;                              // principal axes 4a, 4b, 4c
@@ -168,24 +168,64 @@ TEST(EvaluateHexMetrics, DegenerateAndInvertedHexesGetVerdictsConventions) {
   const std::vector<MetricCase> cases = {
       {"collapsed edge", collapsed, 1.0,
        row({{M::ScaledJacobian, kHuge},  // a zero-length edge: Verdict returns 1e30
-            {M::Shear, 0}, {M::ShearAndSize, 0}, {M::Shape, 0}, {M::ShapeAndSize, 0},
-            {M::EdgeRatio, kHuge}, {M::Stretch, 0}, {M::Oddy, kHuge}, {M::Jacobian, 0},
-            {M::AspectFrobenius, kHuge / 3}, {M::MeanAspectFrobenius, 2 * kHuge / 24}})},
+            {M::Shear, 0},
+            {M::ShearAndSize, 0},
+            {M::Shape, 0},
+            {M::ShapeAndSize, 0},
+            {M::EdgeRatio, kHuge},
+            {M::Stretch, 0},
+            {M::Oddy, kHuge},
+            {M::Jacobian, 0},
+            {M::AspectFrobenius, kHuge / 3},
+            {M::MeanAspectFrobenius, 2 * kHuge / 24}})},
       {"inverted", inverted, 1.0,
-       row({{M::Volume, -1}, {M::Jacobian, -1}, {M::ScaledJacobian, -1}, {M::Shear, 0}, {M::Shape, 0},
-            {M::RelativeSizeSquared, 0}, {M::ShapeAndSize, 0}, {M::ShearAndSize, 0},
-            {M::AspectFrobenius, kHuge / 3}, {M::MeanAspectFrobenius, 8 * kHuge / 24}, {M::Oddy, kHuge},
-            {M::Distortion, 1}, {M::Dimension, 1 / std::sqrt(3.0)}, {M::Diagonal, 1}, {M::EdgeRatio, 1},
-            {M::Stretch, 1}, {M::Skew, 0}, {M::Taper, 0}, {M::MaxEdgeRatio, 1}})},
+       row({{M::Volume, -1},
+            {M::Jacobian, -1},
+            {M::ScaledJacobian, -1},
+            {M::Shear, 0},
+            {M::Shape, 0},
+            {M::RelativeSizeSquared, 0},
+            {M::ShapeAndSize, 0},
+            {M::ShearAndSize, 0},
+            {M::AspectFrobenius, kHuge / 3},
+            {M::MeanAspectFrobenius, 8 * kHuge / 24},
+            {M::Oddy, kHuge},
+            {M::Distortion, 1},
+            {M::Dimension, 1 / std::sqrt(3.0)},
+            {M::Diagonal, 1},
+            {M::EdgeRatio, 1},
+            {M::Stretch, 1},
+            {M::Skew, 0},
+            {M::Taper, 0},
+            {M::MaxEdgeRatio, 1}})},
       {"one point", point, 1.0,
-       row({{M::ScaledJacobian, kHuge}, {M::Skew, kHuge}, {M::EdgeRatio, kHuge}, {M::MaxEdgeRatio, kHuge},
-            {M::Taper, kHuge}, {M::Diagonal, kHuge}, {M::Stretch, kHuge}, {M::Oddy, kHuge}, {M::Volume, 0},
-            {M::Jacobian, 0}, {M::Shear, 0}, {M::Shape, 0}, {M::RelativeSizeSquared, 0},
-            {M::AspectFrobenius, kHuge / 3}, {M::MeanAspectFrobenius, 8 * kHuge / 24}})},
+       row({{M::ScaledJacobian, kHuge},
+            {M::Skew, kHuge},
+            {M::EdgeRatio, kHuge},
+            {M::MaxEdgeRatio, kHuge},
+            {M::Taper, kHuge},
+            {M::Diagonal, kHuge},
+            {M::Stretch, kHuge},
+            {M::Oddy, kHuge},
+            {M::Volume, 0},
+            {M::Jacobian, 0},
+            {M::Shear, 0},
+            {M::Shape, 0},
+            {M::RelativeSizeSquared, 0},
+            {M::AspectFrobenius, kHuge / 3},
+            {M::MeanAspectFrobenius, 8 * kHuge / 24}})},
       {"flat", flat, 1.0,
-       row({{M::Volume, 0}, {M::Jacobian, 0}, {M::Shear, 0}, {M::Shape, 0}, {M::RelativeSizeSquared, 0},
-            {M::ScaledJacobian, kHuge}, {M::Oddy, kHuge}, {M::EdgeRatio, kHuge}, {M::MaxEdgeRatio, kHuge},
-            {M::Skew, kHuge}, {M::Stretch, 0}})},
+       row({{M::Volume, 0},
+            {M::Jacobian, 0},
+            {M::Shear, 0},
+            {M::Shape, 0},
+            {M::RelativeSizeSquared, 0},
+            {M::ScaledJacobian, kHuge},
+            {M::Oddy, kHuge},
+            {M::EdgeRatio, kHuge},
+            {M::MaxEdgeRatio, kHuge},
+            {M::Skew, kHuge},
+            {M::Stretch, 0}})},
       {"unit cube, reference 0", unit_cube(), 0.0,
        row({{M::RelativeSizeSquared, 0}, {M::ShapeAndSize, 0}, {M::ShearAndSize, 0}, {M::Shape, 1}})},
   };
@@ -228,11 +268,12 @@ double tolerance(M m, double want, double length) {
   return 1e-12 * std::fmax(std::fabs(want), std::pow(length, k));
 }
 
-void expect_same_metrics(const HexMetricValues& got, const HexMetricValues& want, double length, const std::string& what,
-                         bool size_metrics_too = true) {
+void expect_same_metrics(const HexMetricValues& got, const HexMetricValues& want, double length,
+                         const std::string& what, bool size_metrics_too = true) {
   for (int m = 0; m < kN; ++m) {
     const M metric = static_cast<M>(m);
-    if (!size_metrics_too && (metric == M::RelativeSizeSquared || metric == M::ShapeAndSize || metric == M::ShearAndSize))
+    if (!size_metrics_too &&
+        (metric == M::RelativeSizeSquared || metric == M::ShapeAndSize || metric == M::ShearAndSize))
       continue;
     const double w = want.value[static_cast<size_t>(m)], g = got.value[static_cast<size_t>(m)];
     EXPECT_NEAR(g, w, tolerance(metric, w, length)) << what << ": " << hex_metric_info(metric).name;
@@ -254,7 +295,8 @@ std::vector<std::array<int, 8>> cube_rotations() {
       // Signed permutation matrix; keep those with determinant +1.
       int m[3][3] = {};
       for (int r = 0; r < 3; ++r) m[r][ax[r]] = (flips >> r & 1) ? -1 : 1;
-      const int det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+      const int det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                      m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
                       m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
       if (det != 1) continue;
       std::array<int, 8> perm;
@@ -335,7 +377,8 @@ TEST(EvaluateHexMetrics, EdgeRatioIsLongestOverShortestOfAllTwelveEdges) {
     for (const auto& e : hex_ref::kEdgeCorners) {
       const auto& p = hex[static_cast<size_t>(e[0])];
       const auto& q = hex[static_cast<size_t>(e[1])];
-      const double l = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+      const double l =
+          std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
       lo = std::fmin(lo, l);
       hi = std::fmax(hi, l);
     }

@@ -109,8 +109,8 @@ TEST(EvaluateMeshQuality, StatisticsPickMinimumMaximumOrAverage) {
 
 TEST(EvaluateMeshQuality, CountsDegenerateHexes) {
   // Two unit cubes side by side, then one with a collapsed edge.
-  std::vector<double> xyz = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1,
-                             2, 0, 0, 2, 1, 0, 2, 0, 1, 2, 1, 1};
+  std::vector<double> xyz = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1,
+                             1, 1, 1, 0, 1, 1, 2, 0, 0, 2, 1, 0, 2, 0, 1, 2, 1, 1};
   std::vector<int64_t> hexes = {0, 1, 2, 3, 4, 5, 6, 7, 1, 8, 9, 2, 5, 10, 11, 6, 1, 8, 9, 2, 5, 10, 9, 6};
   const QualityReport r = evaluate_mesh_quality(HexMesh(xyz, hexes));
   ASSERT_EQ(r.num_hexes, 3);
@@ -144,7 +144,8 @@ TEST(EvaluateMeshQuality, GivenReferenceVolumeDrivesTheSizeMetrics) {
   // Unit cubes against 8: tau = 1/8 with Verdict's reference weight (8^0.33333333333)^3.
   const double s = std::pow(8.0, 0.33333333333), tau = 1 / (s * s * s);
   EXPECT_NEAR(r.summary(HexMetric::RelativeSizeSquared).max, tau * tau, 1e-16);
-  const std::vector<double> rss = evaluate_per_hex_metrics(fixtures::grid(2, 2, 2), {HexMetric::RelativeSizeSquared}, o);
+  const std::vector<double> rss =
+      evaluate_per_hex_metrics(fixtures::grid(2, 2, 2), {HexMetric::RelativeSizeSquared}, o);
   for (double v : rss) EXPECT_NEAR(v, tau * tau, 1e-16);
 }
 

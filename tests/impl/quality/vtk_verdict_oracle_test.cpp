@@ -4,6 +4,7 @@
 // random perturbed, inverted, degenerate, tiny, huge and far-away hexes. Agreement is asked to
 // 1e-12 relative (absolute near zero, in units of the hex's edge length to the metric's
 // length power). The one intended difference, the edge ratio, is checked separately.
+#include <gtest/gtest.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
@@ -15,8 +16,6 @@
 #include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkUnstructuredGridReader.h>
-
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -41,17 +40,25 @@ using M = HexMetric;
 
 // vtkMeshQuality's setters, in HexMetric order.
 using Setter = void (vtkMeshQuality::*)();
-const Setter kSetters[kNumHexMetrics] = {
-    &vtkMeshQuality::SetHexQualityMeasureToDiagonal,         &vtkMeshQuality::SetHexQualityMeasureToDimension,
-    &vtkMeshQuality::SetHexQualityMeasureToDistortion,       &vtkMeshQuality::SetHexQualityMeasureToEdgeRatio,
-    &vtkMeshQuality::SetHexQualityMeasureToJacobian,         &vtkMeshQuality::SetHexQualityMeasureToMaxEdgeRatios,
-    &vtkMeshQuality::SetHexQualityMeasureToMaxAspectFrobenius, &vtkMeshQuality::SetHexQualityMeasureToMedAspectFrobenius,
-    &vtkMeshQuality::SetHexQualityMeasureToOddy,             &vtkMeshQuality::SetHexQualityMeasureToRelativeSizeSquared,
-    &vtkMeshQuality::SetHexQualityMeasureToScaledJacobian,   &vtkMeshQuality::SetHexQualityMeasureToShape,
-    &vtkMeshQuality::SetHexQualityMeasureToShapeAndSize,     &vtkMeshQuality::SetHexQualityMeasureToShear,
-    &vtkMeshQuality::SetHexQualityMeasureToShearAndSize,     &vtkMeshQuality::SetHexQualityMeasureToSkew,
-    &vtkMeshQuality::SetHexQualityMeasureToStretch,          &vtkMeshQuality::SetHexQualityMeasureToTaper,
-    &vtkMeshQuality::SetHexQualityMeasureToVolume};
+const Setter kSetters[kNumHexMetrics] = {&vtkMeshQuality::SetHexQualityMeasureToDiagonal,
+                                         &vtkMeshQuality::SetHexQualityMeasureToDimension,
+                                         &vtkMeshQuality::SetHexQualityMeasureToDistortion,
+                                         &vtkMeshQuality::SetHexQualityMeasureToEdgeRatio,
+                                         &vtkMeshQuality::SetHexQualityMeasureToJacobian,
+                                         &vtkMeshQuality::SetHexQualityMeasureToMaxEdgeRatios,
+                                         &vtkMeshQuality::SetHexQualityMeasureToMaxAspectFrobenius,
+                                         &vtkMeshQuality::SetHexQualityMeasureToMedAspectFrobenius,
+                                         &vtkMeshQuality::SetHexQualityMeasureToOddy,
+                                         &vtkMeshQuality::SetHexQualityMeasureToRelativeSizeSquared,
+                                         &vtkMeshQuality::SetHexQualityMeasureToScaledJacobian,
+                                         &vtkMeshQuality::SetHexQualityMeasureToShape,
+                                         &vtkMeshQuality::SetHexQualityMeasureToShapeAndSize,
+                                         &vtkMeshQuality::SetHexQualityMeasureToShear,
+                                         &vtkMeshQuality::SetHexQualityMeasureToShearAndSize,
+                                         &vtkMeshQuality::SetHexQualityMeasureToSkew,
+                                         &vtkMeshQuality::SetHexQualityMeasureToStretch,
+                                         &vtkMeshQuality::SetHexQualityMeasureToTaper,
+                                         &vtkMeshQuality::SetHexQualityMeasureToVolume};
 
 vtkSmartPointer<vtkUnstructuredGrid> to_vtk(const HexMesh& mesh) {
   vtkNew<vtkPoints> points;
@@ -132,7 +139,8 @@ VtkResult vtk_quality(vtkUnstructuredGrid* grid, M metric) {
   vtkDataArray* stats = out->GetFieldData()->GetArray("Mesh Hexahedron Quality");
   VtkResult r;
   r.per_hex.resize(static_cast<size_t>(quality->GetNumberOfTuples()));
-  for (vtkIdType i = 0; i < quality->GetNumberOfTuples(); ++i) r.per_hex[static_cast<size_t>(i)] = quality->GetTuple1(i);
+  for (vtkIdType i = 0; i < quality->GetNumberOfTuples(); ++i)
+    r.per_hex[static_cast<size_t>(i)] = quality->GetTuple1(i);
   double t[5];
   stats->GetTuple(0, t);
   r.min = t[0], r.mean = t[1], r.max = t[2];
@@ -221,7 +229,8 @@ OracleCounts compare_with_vtk(const std::string& name, const HexMesh& mesh) {
     if (info.length_dimension > 0) scale = std::pow(*std::max_element(unit.begin(), unit.end()), info.length_dimension);
     EXPECT_TRUE(agrees(s.min, vtk.min, scale)) << name << " min " << info.name << ": " << s.min << " vs " << vtk.min;
     EXPECT_TRUE(agrees(s.max, vtk.max, scale)) << name << " max " << info.name << ": " << s.max << " vs " << vtk.max;
-    EXPECT_TRUE(agrees(s.mean, vtk.mean, scale)) << name << " mean " << info.name << ": " << s.mean << " vs " << vtk.mean;
+    EXPECT_TRUE(agrees(s.mean, vtk.mean, scale))
+        << name << " mean " << info.name << ": " << s.mean << " vs " << vtk.mean;
   }
   return counts;
 }
@@ -305,7 +314,8 @@ std::vector<Corners> random_hexes(uint64_t seed, int count, double amount, doubl
 
 TEST(VerdictOracle, RandomPerturbedHexes) {
   int64_t differs = 0;
-  for (double amount : {0.05, 0.2, 0.4}) differs += compare_with_vtk("perturbed", independent_hexes(random_hexes(1, 2000, amount))).edge_ratio_differs;
+  for (double amount : {0.05, 0.2, 0.4})
+    differs += compare_with_vtk("perturbed", independent_hexes(random_hexes(1, 2000, amount))).edge_ratio_differs;
   EXPECT_GT(differs, 0) << "no hex had its longest edge among edges 6-11: the edge-ratio check is vacuous";
 }
 
