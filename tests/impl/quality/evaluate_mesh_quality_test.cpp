@@ -160,7 +160,8 @@ TEST(EvaluateMeshQuality, ProgressCancels) {
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::Cancelled);
   }
-  calls = 0;
+  // Every pass reports at its start and end, so a callback cancelling at once always hits.
+  o.progress = Progress([](double, const char*) { return true; });
   EXPECT_THROW(evaluate_per_hex_metrics(big_grid(), {HexMetric::Shape}, o), Error);
 }
 

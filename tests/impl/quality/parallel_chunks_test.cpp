@@ -42,16 +42,20 @@ TEST(ParallelChunks, ProgressIsMonotoneAndEndsAtOne) {
 }
 
 TEST(ParallelChunks, CancellingStopsEarlyAndThrowsCancelled) {
-  std::atomic<int> ran{0};
-  int calls = 0;
-  Progress progress([&](double, const char*) { return ++calls >= 3; });
-  try {
-    parallel_chunks(100000, 2, progress, "test", [&](int64_t) { ran++; });
-    FAIL() << "not cancelled";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ErrorCode::Cancelled);
+  for (int threads : {1, 2}) {
+    std::atomic<int> ran{0};
+    int calls = 0;
+    Progress progress([&](double, const char*) { return ++calls >= 3; });
+    try {
+      parallel_chunks(100000, threads, progress, "test", [&](int64_t) { ran++; });
+      FAIL() << "not cancelled";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.code(), ErrorCode::Cancelled);
+    }
+    // On one thread the third report (at 2%) stops the run; with helpers the chunks may all be
+    // done before the calling thread reports, and the final report still cancels.
+    if (threads == 1) EXPECT_EQ(ran.load(), 2000);
   }
-  EXPECT_LT(ran.load(), 100000);
 }
 
 TEST(ParallelChunks, WorkExceptionsReachTheCaller) {
