@@ -24,4 +24,13 @@ size_t BaseComplex::memory_bytes() const {
          bytes(component_sides) + bytes(component_degenerate) + problem_bytes;
 }
 
+void BaseComplex::shrink_to_fit() {
+  auto shrink = [](auto&... v) { (v.shrink_to_fit(), ...); };
+  shrink(node_vertex, node_singular, edge_nodes, edge_chain_offsets, edge_chain_vertices, edge_chain_edges, edge_singular,
+         edge_boundary, edge_patch_offsets, edge_patches, edge_component_offsets, edge_components, patch_quad_offsets,
+         patch_quads, patch_edge_offsets, patch_edges, patch_nodes, patch_components, patch_degenerate, hex_component,
+         hex_ijk, component_hex_offsets, component_hexes, component_patch_offsets, component_patches, component_dims,
+         component_corners, component_edges, component_sides, component_degenerate, problems);
+}
+
 }  // namespace hxs

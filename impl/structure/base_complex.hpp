@@ -129,6 +129,8 @@ struct BaseComplex {
   bool is_degenerate(ComponentId c) const { return component_degenerate[static_cast<size_t>(c.value())] != 0; }
 
   size_t memory_bytes() const;
+  /// Releases the spare capacity left by building (the result is then as small as its data).
+  void shrink_to_fit();
 };
 
 }  // namespace hxs

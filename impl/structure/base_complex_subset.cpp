@@ -170,6 +170,9 @@ BaseComplexSubset make_subset(const BaseComplex& bc, bool is_sheet, std::vector<
     }
   }
   for (auto* list : {&s.tangent_nodes, &s.tangent_edges, &s.tangent_patches}) std::sort(list->begin(), list->end());
+  for (auto* list : {&s.components, &s.tangled_components, &s.tangent_nodes, &s.tangent_edges, &s.tangent_patches})
+    list->shrink_to_fit();
+  s.component_axes.shrink_to_fit();
   return s;
 }
 

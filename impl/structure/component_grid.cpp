@@ -44,6 +44,24 @@ constexpr int block_edge(int axis, int sb, int sc) {
   return -1;
 }
 
+// Tables of the two functions above, so the per-hex loops only index.
+constexpr std::array<std::array<std::array<int8_t, 2>, 2>, 3> make_block_edges() {
+  std::array<std::array<std::array<int8_t, 2>, 2>, 3> t{};
+  for (int a = 0; a < 3; ++a)
+    for (int sb = 0; sb < 2; ++sb)
+      for (int sc = 0; sc < 2; ++sc) t[a][sb][sc] = static_cast<int8_t>(block_edge(a, sb, sc));
+  return t;
+}
+constexpr auto kBlockEdge = make_block_edges();
+constexpr std::array<int8_t, 8> make_corner_at() {
+  std::array<int8_t, 8> t{};
+  for (int u = 0; u < 2; ++u)
+    for (int v = 0; v < 2; ++v)
+      for (int w = 0; w < 2; ++w) t[u + 2 * v + 4 * w] = static_cast<int8_t>(corner_at(u, v, w));
+  return t;
+}
+constexpr auto kCornerAt = make_corner_at();
+
 // A hex's local frame: the local face on the -i, -j and -k side.
 struct Frame {
   int8_t neg[3];
@@ -255,7 +273,7 @@ class Parameteriser {
             if (!at[b][sb] || !at[cc][sc]) continue;
             const int le = kFacesEdge[f.face(2 * b + sb)][f.face(2 * cc + sc)];
             const int32_t be = edge_of_[t_.hex_edge(x, le).value()];
-            int32_t& slot = edges[block_edge(a, sb, sc)];
+            int32_t& slot = edges[kBlockEdge[a][sb][sc]];
             if (be < 0) throw Failure{"a block edge is not on a base-complex edge"};
             if (slot >= 0 && slot != be) throw Failure{"a block edge consists of more than one base-complex edge"};
             slot = be;
@@ -269,7 +287,7 @@ class Parameteriser {
           const int face = f.face(2 * a + uvw[a]);
           local[face >> 1] = face & 1;
         }
-        const int64_t v = mesh_.hex_vertex(x, corner_at(local[0], local[1], local[2])).value();
+        const int64_t v = mesh_.hex_vertex(x, kCornerAt[local[0] + 2 * local[1] + 4 * local[2]]).value();
         const int32_t node = node_at(v);
         if (node < 0) throw Failure{"block corner vertex " + std::to_string(v) + " is not a base-complex node"};
         corners[corner_id] = node;

@@ -63,6 +63,7 @@ BaseComplex extract_base_complex(const HexMesh& mesh, const HexTopology& topolog
   extract_components(topology, quad_patch, bc, progress.slice(0.45, 0.65));
   progress.report(0.65, "parameterising components");
   parameterise_components(mesh, topology, quad_patch, edge_of_mesh_edge, bc, progress.slice(0.65, 1.0));
+  bc.shrink_to_fit();
   progress.report(1.0, "base-complex done");
   return bc;
 }

@@ -120,6 +120,9 @@ SingularityGraph extract_singularity_graph(const HexTopology& t, const VertexEdg
     for (int64_t j = begin - s; j < static_cast<int64_t>(g.chain_edges.size()); ++j) used[g.chain_edges[j]] = 1;
     g.edges.push_back(se);
   }
+  g.edges.shrink_to_fit();
+  g.chain_vertices.shrink_to_fit();
+  g.chain_edges.shrink_to_fit();
   if (g.chain_vertices.size() > static_cast<size_t>(INT32_MAX))
     throw Error(ErrorCode::Unsupported, "singularity graph too large for 32-bit storage");
   return g;

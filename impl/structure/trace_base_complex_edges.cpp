@@ -64,6 +64,31 @@ class Tracer {
     return EdgeId::invalid();
   }
 
+  // straight_next() at a vertex on no singular edge, found directly: such a vertex is regular
+  // (all its edges regular), so the one straight edge lies in the hex beyond the face at `at`
+  // that is perpendicular to the arriving edge, or nowhere (the boundary) if that face is a
+  // boundary quad.
+  EdgeId straight_next_regular(int64_t at, EdgeId arriving) const {
+    const HexId h1 = t_.quad_hex(t_.edge_quads(arriving)[0], 0);
+    const int le = t_.local_edge_of(h1, arriving);
+    if (le < 0) return EdgeId::invalid();
+    const int c0 = hex_ref::kEdgeCorners[le][0];
+    const int c_at = mesh_.hex_vertex(h1, c0).value() == at ? c0 : hex_ref::kEdgeCorners[le][1];
+    int across = -1;
+    for (int f : hex_ref::kCornerFaces[c_at])
+      if (f != hex_ref::kEdgeFaces[le][0] && f != hex_ref::kEdgeFaces[le][1]) across = f;
+    const QuadId q = t_.hex_quad(h1, across);
+    const HexId h2 = t_.quad_other_hex(q, h1);
+    if (!h2.valid()) return EdgeId::invalid();
+    const int f2 = t_.local_face_of(h2, q);
+    for (int c = 0; c < 8; ++c) {
+      if (mesh_.hex_vertex(h2, c).value() != at) continue;
+      for (int le2 : hex_ref::kCornerEdges[c])
+        if (hex_ref::kEdgeFaces[le2][0] != f2 && hex_ref::kEdgeFaces[le2][1] != f2) return t_.hex_edge(h2, le2);
+    }
+    return EdgeId::invalid();
+  }
+
   void trace_all(const StageProgress& progress) {
     for (size_t next_node = 0; next_node < chains_.node_vertex.size(); ++next_node) {
       if ((next_node & 1023) == 1023)
@@ -75,6 +100,7 @@ class Tracer {
         traced_[e.value()] = 1;
         int64_t pre = start;
         int64_t at = ve_.other(e, VertexId(start)).value();
+        EdgeId arriving = e;
         // Each step marks a new vertex as on this trace, so a trace is at most #vertices long.
         while (true) {
           if (tag_[at] == kNode) break;
@@ -87,13 +113,15 @@ class Tracer {
             add_node(at);
             break;
           }
+          const bool regular = tag_[at] == kPlain;
           tag_[at] = kOnTrace;
-          const EdgeId next = straight_next(pre, at);
+          const EdgeId next = regular ? straight_next_regular(at, arriving) : straight_next(pre, at);
           if (!next.valid()) {
             add_node(at);
             break;
           }
           traced_[next.value()] = 1;
+          arriving = next;
           pre = at;
           at = ve_.other(next, VertexId(at)).value();
         }
