@@ -35,7 +35,7 @@ TEST(ParallelChunks, ProgressIsMonotoneAndEndsAtOne) {
     return false;
   });
   parallel_chunks(500, 2, progress, "test", [](int64_t) {});
-  ASSERT_GE(seen.size(), 3u);
+  ASSERT_GE(seen.size(), 2u);  // at least the start and the end (helpers may do all the chunks)
   EXPECT_EQ(seen.front(), 0.0);
   EXPECT_EQ(seen.back(), 1.0);
   for (size_t i = 1; i < seen.size(); ++i) EXPECT_LE(seen[i - 1], seen[i]);
