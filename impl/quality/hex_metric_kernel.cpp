@@ -5,6 +5,10 @@
 #include <cstring>
 #include <limits>
 
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 // The kernel works on 8 hexes at once through GCC/Clang vector extensions: every operation
 // below acts lane by lane with IEEE semantics, so each lane gets exactly the bits the scalar
 // expression would give. The vectors never cross a function boundary that is not inlined.
@@ -92,32 +96,9 @@ struct Lanes {
   [[gnu::always_inline]] static Vd splat(double x) { return Vd{} + x; }
   [[gnu::always_inline]] static Vd select(const Vm& m, const Vd& a, const Vd& b) { return m ? a : b; }
   [[gnu::always_inline]] static Vd vabs(const Vd& a) { return (Vd)((Vm)a & 0x7fffffffffffffffLL); }
-  [[gnu::always_inline]] static Vd vsqrt(const Vd& a) {
-#if defined(__SSE2__)
-    // SSE2 square roots (correctly rounded, like std::sqrt) exist in every x86-64 build and
-    // carry no errno, unlike the library call, so they stay vector instructions.
-    typedef double V2 __attribute__((vector_size(16)));
-    if constexpr (W == 2) {
-      return __builtin_ia32_sqrtpd(a);
-    } else if constexpr (W == 4) {
-      const V2 r0 = __builtin_ia32_sqrtpd(__builtin_shufflevector(a, a, 0, 1));
-      const V2 r1 = __builtin_ia32_sqrtpd(__builtin_shufflevector(a, a, 2, 3));
-      return __builtin_shufflevector(r0, r1, 0, 1, 2, 3);
-    } else {
-      static_assert(W == 8, "2, 4 or 8 lanes");
-      const V2 r0 = __builtin_ia32_sqrtpd(__builtin_shufflevector(a, a, 0, 1));
-      const V2 r1 = __builtin_ia32_sqrtpd(__builtin_shufflevector(a, a, 2, 3));
-      const V2 r2 = __builtin_ia32_sqrtpd(__builtin_shufflevector(a, a, 4, 5));
-      const V2 r3 = __builtin_ia32_sqrtpd(__builtin_shufflevector(a, a, 6, 7));
-      return __builtin_shufflevector(__builtin_shufflevector(r0, r1, 0, 1, 2, 3),
-                                     __builtin_shufflevector(r2, r3, 0, 1, 2, 3), 0, 1, 2, 3, 4, 5, 6, 7);
-    }
-#else
-    Vd r;
-    for (int l = 0; l < W; ++l) r[l] = std::sqrt(a[l]);
-    return r;
-#endif
-  }
+  // Lane square roots, correctly rounded like std::sqrt but without errno, so that they stay
+  // vector instructions; specialised below per lane width with its instruction set.
+  static Vd vsqrt(const Vd& a);
 
   [[gnu::always_inline]] static V3 cross(const V3& a, const V3& b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
@@ -138,6 +119,7 @@ struct Lanes {
 
   [[gnu::always_inline]] static V3 weighted_sum(const double (&w)[8], const V3 (&p)[8]) {
     V3 s{splat(0), splat(0), splat(0)};
+    #pragma GCC unroll 16
     for (int n = 0; n < 8; ++n) s = s + w[n] * p[n];
     return s;
   }
@@ -246,6 +228,7 @@ struct Lanes {
   [[gnu::always_inline]] static void evaluate(const HexCornerBlock& in, int first, double detw, HexValueBlock& out) {
     V3 p[8];
     Vd px[8], py[8], pz[8];
+    #pragma GCC unroll 16
     for (int c = 0; c < 8; ++c) {
       px[c] = load(&in.x[c][first]);
       py[c] = load(&in.y[c][first]);
@@ -288,8 +271,10 @@ struct Lanes {
     const V3 e[12] = {p[1] - p[0], p[2] - p[1], p[3] - p[2], p[0] - p[3], p[5] - p[4], p[6] - p[5],
                       p[7] - p[6], p[4] - p[7], p[4] - p[0], p[5] - p[1], p[6] - p[2], p[7] - p[3]};
     Vd len2[12];
+    #pragma GCC unroll 16
     for (int k = 0; k < 12; ++k) len2[k] = dot(e[k], e[k]);
     Vd shortest2 = len2[0], longest2 = len2[0];
+    #pragma GCC unroll 16
     for (int k = 1; k < 12; ++k) {
       shortest2 = vmin(shortest2, len2[k]);
       longest2 = vmax(longest2, len2[k]);
@@ -354,16 +339,21 @@ struct Lanes {
     // Dimension: volume over the norm of its gradient (Flanagan-Belytschko).
     {
       Vd gyz[8], gzx[8], gxy[8];
+      #pragma GCC unroll 16
       for (int n = 0; n < 8; ++n) {
         gyz[n] = volume_gradient(py, pz, n);
         gzx[n] = volume_gradient(pz, px, n);
         gxy[n] = volume_gradient(px, py, n);
       }
       Vd volume = px[0] * gyz[0];
+      #pragma GCC unroll 16
       for (int n = 1; n < 8; ++n) volume += px[n] * gyz[n];
       Vd norm2 = gyz[0] * gyz[0];
+      #pragma GCC unroll 16
       for (int n = 1; n < 8; ++n) norm2 += gyz[n] * gyz[n];
+      #pragma GCC unroll 16
       for (int n = 0; n < 8; ++n) norm2 += gzx[n] * gzx[n];
+      #pragma GCC unroll 16
       for (int n = 0; n < 8; ++n) norm2 += gxy[n] * gxy[n];
       set(HexMetric::Dimension, vsqrt(.5 * (volume * volume) / norm2));
     }
@@ -372,15 +362,20 @@ struct Lanes {
     {
       const GaussWeights& w = kGaussWeights;
       V3 du[2][2], dv[2][2], dw[2][2];
+      #pragma GCC unroll 16
       for (int i = 0; i < 2; ++i)
+        #pragma GCC unroll 16
         for (int j = 0; j < 2; ++j) {
           du[i][j] = weighted_sum(w.d[0][i][j], p);
           dv[i][j] = weighted_sum(w.d[1][i][j], p);
           dw[i][j] = weighted_sum(w.d[2][i][j], p);
         }
       Vd minimum = splat(kHuge), volume = splat(0);
+      #pragma GCC unroll 16
       for (int i = 0; i < 2; ++i)
+        #pragma GCC unroll 16
         for (int j = 0; j < 2; ++j)
+          #pragma GCC unroll 16
           for (int k = 0; k < 2; ++k) {
             const Vd jac = dot(du[j][k], cross(dv[i][k], dw[i][j]));
             minimum = select(minimum > jac, jac, minimum);
@@ -390,6 +385,7 @@ struct Lanes {
                            node_jacobian(-e[2], e[1], e[10]), node_jacobian(-e[2], -e[3], e[11]),
                            node_jacobian(e[4], -e[7], e[8]),  node_jacobian(e[4], e[5], e[9]),
                            node_jacobian(-e[6], e[5], e[10]), node_jacobian(-e[6], -e[7], e[11])};
+      #pragma GCC unroll 16
       for (int n = 0; n < 8; ++n) minimum = select(minimum > nodes[n], nodes[n], minimum);
       set(HexMetric::Distortion, minimum / volume * 8.);
     }
@@ -446,18 +442,43 @@ void finish_lanes(HexValueBlock& out) {
   }
 }
 
+#if defined(__GNUC__) && defined(__x86_64__)
+// Each width is used only by the entry point of its instruction set (which inlines everything
+// into itself), so these may use that set's instructions.
+template <>
+inline LaneTypes<2>::Vd Lanes<2>::vsqrt(const LaneTypes<2>::Vd& a) {
+  return __builtin_ia32_sqrtpd(a);
+}
+template <>
+__attribute__((target("avx2"))) inline LaneTypes<4>::Vd Lanes<4>::vsqrt(const LaneTypes<4>::Vd& a) {
+  return (LaneTypes<4>::Vd)_mm256_sqrt_pd((__m256d)a);
+}
+template <>
+__attribute__((target("avx512f"))) inline LaneTypes<8>::Vd Lanes<8>::vsqrt(const LaneTypes<8>::Vd& a) {
+  // (The masked form: the plain one warns about its undefined pass-through in GCC 12.)
+  return (LaneTypes<8>::Vd)_mm512_mask_sqrt_pd((__m512d)a, static_cast<__mmask8>(0xff), (__m512d)a);
+}
+#else
+template <int W>
+typename Lanes<W>::Vd Lanes<W>::vsqrt(const Vd& a) {
+  Vd r;
+  for (int l = 0; l < W; ++l) r[l] = std::sqrt(a[l]);
+  return r;
+}
+#endif
+
 // One entry point per instruction set, each with the lane width of its registers; the CPU is
 // asked at run time. All produce the same bits: lane arithmetic is IEEE, without contraction.
 #if defined(__GNUC__) && defined(__x86_64__)
-__attribute__((target("avx512f"))) void evaluate_avx512(const HexCornerBlock& in, double detw, HexValueBlock& out) {
+__attribute__((target("avx512f"), flatten)) void evaluate_avx512(const HexCornerBlock& in, double detw, HexValueBlock& out) {
   Lanes<8>::evaluate(in, 0, detw, out);
 }
-__attribute__((target("avx2"))) void evaluate_avx2(const HexCornerBlock& in, double detw, HexValueBlock& out) {
+__attribute__((target("avx2"), flatten)) void evaluate_avx2(const HexCornerBlock& in, double detw, HexValueBlock& out) {
   Lanes<4>::evaluate(in, 0, detw, out);
   Lanes<4>::evaluate(in, 4, detw, out);
 }
 #endif
-void evaluate_baseline(const HexCornerBlock& in, double detw, HexValueBlock& out) {
+__attribute__((flatten)) void evaluate_baseline(const HexCornerBlock& in, double detw, HexValueBlock& out) {
   for (int first = 0; first < kHexBlockLanes; first += 2) Lanes<2>::evaluate(in, first, detw, out);
 }
 
