@@ -14,7 +14,7 @@ namespace hxs {
 /// (trace_base_complex_edges), patches (extract_patches), components (extract_components) and
 /// their block parameterisation (parameterise_components). The counts follow the reference
 /// implementation's rules (Gao et al. 2017), whose output the published counts are. Degenerate
-/// patches and components are marked and described in problems(), never fatal. Linear time.
+/// patches and components are marked and described in BaseComplex::problems, never fatal. Linear time.
 /// Throws Error(Cancelled) when the progress callback asks to; progress runs from 0 to 1.
 BaseComplex extract_base_complex(const HexMesh& mesh, const HexTopology& topology, const VertexEdges& vertex_edges,
                                  const SingularityGraph& graph, const StageProgress& progress);

@@ -320,6 +320,25 @@ static void test_options(void** state) {
   hxs_mesh_destroy(mesh);
 }
 
+static void test_empty_mesh(void** state) {
+  hxs_mesh_t* mesh = NULL;
+  hxs_structure_t* s = NULL;
+  hxs_id n = -1, required = -1;
+  (void)state;
+  assert_status(hxs_mesh_create(NULL, 0, NULL, 0, &mesh), HXS_OK);
+  assert_status(hxs_structure_extract(mesh, &s), HXS_OK);
+  assert_status(hxs_structure_num_components(s, &n), HXS_OK);
+  assert_int_equal(n, 0);
+  assert_status(hxs_structure_num_singular_edges(s, &n), HXS_OK);
+  assert_int_equal(n, 0);
+  assert_status(hxs_structure_copy_singular_edge_offsets(s, NULL, 0, &required), HXS_OK);
+  assert_int_equal(required, 1);
+  assert_status(hxs_structure_copy_hex_ijk(s, NULL, 0, &required), HXS_OK);
+  assert_int_equal(required, 0);
+  hxs_structure_destroy(s);
+  hxs_mesh_destroy(mesh);
+}
+
 static void test_non_manifold_mesh_is_refused(void** state) {
   /* two cubes sharing one edge */
   static const double xyz[14 * 3] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1,
@@ -389,6 +408,7 @@ int main(void) {
       cmocka_unit_test(test_published_counts_of_a_real_mesh),
       cmocka_unit_test(test_bad_arguments),
       cmocka_unit_test(test_options),
+      cmocka_unit_test(test_empty_mesh),
       cmocka_unit_test(test_non_manifold_mesh_is_refused),
       cmocka_unit_test(test_repeated_vertex_is_refused),
       cmocka_unit_test(test_write_viewing_files),
