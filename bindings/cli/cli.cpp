@@ -8,6 +8,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace cli {
 
 Args parse_args(const Command& command, int argc, char** argv, int first) {
@@ -76,10 +78,13 @@ hxs_mesh_t* read_mesh_or_throw(const std::string& path, const Args& args) {
 }
 
 int32_t progress_line(double fraction, const char* stage, void* user_data) {
+  // A single self-overwriting line on a terminal; nothing when stderr is a file or pipe, so
+  // logs and JSON consumers stay clean.
   const bool quiet = user_data && *static_cast<const bool*>(user_data);
-  if (!quiet) {
-    std::fprintf(stderr, "\r%-32s %5.1f%%", stage, 100.0 * fraction);
-    if (fraction >= 1.0) std::fprintf(stderr, "\n");
+  static const bool terminal = isatty(fileno(stderr)) != 0;
+  if (!quiet && terminal) {
+    std::fprintf(stderr, "\r\033[K%s %5.1f%%", stage, 100.0 * fraction);
+    if (fraction >= 1.0) std::fprintf(stderr, "\r\033[K");
     std::fflush(stderr);
   }
   return 0;
