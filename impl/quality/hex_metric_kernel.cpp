@@ -18,6 +18,7 @@
 #pragma GCC diagnostic ignored "-Wpsabi"
 #pragma GCC optimize("fp-contract=off")
 #elif defined(__clang__)
+#pragma clang diagnostic ignored "-Wpsabi"
 #pragma clang fp contract(off)
 #endif
 
@@ -97,8 +98,36 @@ struct Lanes {
   [[gnu::always_inline]] static Vd select(const Vm& m, const Vd& a, const Vd& b) { return m ? a : b; }
   [[gnu::always_inline]] static Vd vabs(const Vd& a) { return (Vd)((Vm)a & 0x7fffffffffffffffLL); }
   // Lane square roots, correctly rounded like std::sqrt but without errno, so that they stay
-  // vector instructions; specialised below per lane width with its instruction set.
+  // vector instructions. With GCC: specialised below per lane width with its instruction set;
+  // otherwise from SSE2's two-lane root (clang rejects calls returning wide vectors between
+  // functions of different instruction sets), or lane by lane.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
   static Vd vsqrt(const Vd& a);
+#else
+  [[gnu::always_inline]] static Vd vsqrt(const Vd& a) {
+#if defined(__SSE2__)
+    typedef double V2 __attribute__((vector_size(16)));
+    if constexpr (W == 2) {
+      return __builtin_ia32_sqrtpd(a);
+    } else if constexpr (W == 4) {
+      const V2 r0 = __builtin_ia32_sqrtpd(__builtin_shufflevector(a, a, 0, 1));
+      const V2 r1 = __builtin_ia32_sqrtpd(__builtin_shufflevector(a, a, 2, 3));
+      return __builtin_shufflevector(r0, r1, 0, 1, 2, 3);
+    } else {
+      const V2 r0 = __builtin_ia32_sqrtpd(__builtin_shufflevector(a, a, 0, 1));
+      const V2 r1 = __builtin_ia32_sqrtpd(__builtin_shufflevector(a, a, 2, 3));
+      const V2 r2 = __builtin_ia32_sqrtpd(__builtin_shufflevector(a, a, 4, 5));
+      const V2 r3 = __builtin_ia32_sqrtpd(__builtin_shufflevector(a, a, 6, 7));
+      return __builtin_shufflevector(__builtin_shufflevector(r0, r1, 0, 1, 2, 3),
+                                     __builtin_shufflevector(r2, r3, 0, 1, 2, 3), 0, 1, 2, 3, 4, 5, 6, 7);
+    }
+#else
+    Vd r;
+    for (int l = 0; l < W; ++l) r[l] = std::sqrt(a[l]);
+    return r;
+#endif
+  }
+#endif
 
   [[gnu::always_inline]] static V3 cross(const V3& a, const V3& b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
@@ -442,7 +471,7 @@ void finish_lanes(HexValueBlock& out) {
   }
 }
 
-#if defined(__GNUC__) && defined(__x86_64__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 // Each width is used only by the entry point of its instruction set (which inlines everything
 // into itself), so these may use that set's instructions.
 template <>
@@ -457,13 +486,6 @@ template <>
 __attribute__((target("avx512f"))) inline LaneTypes<8>::Vd Lanes<8>::vsqrt(const LaneTypes<8>::Vd& a) {
   // (The masked form: the plain one warns about its undefined pass-through in GCC 12.)
   return (LaneTypes<8>::Vd)_mm512_mask_sqrt_pd((__m512d)a, static_cast<__mmask8>(0xff), (__m512d)a);
-}
-#else
-template <int W>
-typename Lanes<W>::Vd Lanes<W>::vsqrt(const Vd& a) {
-  Vd r;
-  for (int l = 0; l < W; ++l) r[l] = std::sqrt(a[l]);
-  return r;
 }
 #endif
 
