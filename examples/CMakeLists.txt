@@ -10,5 +10,5 @@ if(HXS_HAVE_FORTRAN)
   target_link_libraries(example_fortran_mesh_info PRIVATE hexstruct::fortran)
   add_test(NAME example_fortran_mesh_info COMMAND example_fortran_mesh_info ${HXS_EXAMPLE_MESH})
   set_tests_properties(example_fortran_mesh_info PROPERTIES
-    PASS_REGULAR_EXPRESSION "hexes 8\nboundary_quads 24\ngenus 0\nvalid yes\nfortran id round trip ok")
+    PASS_REGULAR_EXPRESSION "hexes 8\nboundary_quads 24\ngenus 0\nvalid yes\nmin_scaled_jacobian 1.0000 at hex 1\nfortran id round trip ok")
 endif()

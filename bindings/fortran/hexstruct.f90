@@ -57,6 +57,32 @@ module hexstruct
   integer(c_int32_t), parameter, public :: HXS_PROBLEM_INCONSISTENT_QUAD = 9
   integer(c_int32_t), parameter, public :: HXS_PROBLEM_COUNT = 10
 
+  ! Quality metrics (enumerators, same values as in C). Report arrays are indexed metric + 1.
+  integer(c_int32_t), parameter, public :: HXS_METRIC_DIAGONAL = 0
+  integer(c_int32_t), parameter, public :: HXS_METRIC_DIMENSION = 1
+  integer(c_int32_t), parameter, public :: HXS_METRIC_DISTORTION = 2
+  integer(c_int32_t), parameter, public :: HXS_METRIC_EDGE_RATIO = 3
+  integer(c_int32_t), parameter, public :: HXS_METRIC_JACOBIAN = 4
+  integer(c_int32_t), parameter, public :: HXS_METRIC_MAX_EDGE_RATIO = 5
+  integer(c_int32_t), parameter, public :: HXS_METRIC_ASPECT_FROBENIUS = 6
+  integer(c_int32_t), parameter, public :: HXS_METRIC_MEAN_ASPECT_FROBENIUS = 7
+  integer(c_int32_t), parameter, public :: HXS_METRIC_ODDY = 8
+  integer(c_int32_t), parameter, public :: HXS_METRIC_RELATIVE_SIZE_SQUARED = 9
+  integer(c_int32_t), parameter, public :: HXS_METRIC_SCALED_JACOBIAN = 10
+  integer(c_int32_t), parameter, public :: HXS_METRIC_SHAPE = 11
+  integer(c_int32_t), parameter, public :: HXS_METRIC_SHAPE_AND_SIZE = 12
+  integer(c_int32_t), parameter, public :: HXS_METRIC_SHEAR = 13
+  integer(c_int32_t), parameter, public :: HXS_METRIC_SHEAR_AND_SIZE = 14
+  integer(c_int32_t), parameter, public :: HXS_METRIC_SKEW = 15
+  integer(c_int32_t), parameter, public :: HXS_METRIC_STRETCH = 16
+  integer(c_int32_t), parameter, public :: HXS_METRIC_TAPER = 17
+  integer(c_int32_t), parameter, public :: HXS_METRIC_VOLUME = 18
+  integer(c_int32_t), parameter, public :: HXS_METRIC_COUNT = 19
+  integer(c_int32_t), parameter, public :: HXS_STATISTIC_MIN = 0
+  integer(c_int32_t), parameter, public :: HXS_STATISTIC_MAX = 1
+  integer(c_int32_t), parameter, public :: HXS_STATISTIC_AVERAGE = 2
+  integer(c_int32_t), parameter, public :: HXS_STATISTIC_COUNT = 38
+
   !> A mesh handle; destroy with hxs_mesh_destroy.
   type, public :: hxs_mesh
     type(c_ptr) :: p = c_null_ptr
@@ -106,6 +132,53 @@ module hexstruct
     integer(c_int64_t) :: genus = 0
   end type hxs_validation_report
 
+  !> Mirrors hxs_metric_info; the strings are static C strings (use hxs_c_string()).
+  type, public, bind(C) :: hxs_metric_info
+    integer(c_size_t) :: struct_size = 0
+    type(c_ptr) :: name = c_null_ptr, title = c_null_ptr, vtk_name = c_null_ptr
+    integer(c_int32_t) :: trend = 0
+    integer(c_int32_t) :: length_dimension = 0
+    real(c_double) :: range_min = 0, range_max = 0
+    real(c_double) :: bounds_min = 0, bounds_max = 0
+    real(c_double) :: acceptable_min = 0, acceptable_max = 0
+    real(c_double) :: normal_min = 0, normal_max = 0
+    real(c_double) :: full_min = 0, full_max = 0
+    real(c_double) :: unit_cube_value = 0
+  end type hxs_metric_info
+
+  !> Mirrors hxs_statistic_info.
+  type, public, bind(C) :: hxs_statistic_info
+    integer(c_size_t) :: struct_size = 0
+    type(c_ptr) :: key = c_null_ptr, title = c_null_ptr
+    integer(c_int32_t) :: metric = 0
+    integer(c_int32_t) :: kind = 0
+    integer(c_int32_t) :: trend = 0
+  end type hxs_statistic_info
+
+  !> Mirrors hxs_quality_options; progress is a c_funloc of a bind(C) function
+  !> integer(c_int32_t) function f(fraction, stage, user_data) (fraction by value).
+  type, public, bind(C) :: hxs_quality_options
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int32_t) :: threads = 0
+    type(c_funptr) :: progress = c_null_funptr
+    type(c_ptr) :: user_data = c_null_ptr
+    integer(c_int32_t) :: use_reference_volume = 0
+    real(c_double) :: reference_volume = 0
+  end type hxs_quality_options
+
+  !> Mirrors hxs_quality_report. Arrays are indexed by metric + 1 (statistic + 1); the hex
+  !> ids in min_hex, max_hex and statistic_hex are 1-based here (0 = none).
+  type, public, bind(C) :: hxs_quality_report
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int64_t) :: num_hexes = 0
+    real(c_double) :: reference_volume = 0
+    real(c_double) :: min(19) = 0, max(19) = 0, mean(19) = 0
+    integer(c_int64_t) :: min_hex(19) = 0, max_hex(19) = 0
+    integer(c_int64_t) :: num_degenerate(19) = 0
+    real(c_double) :: statistics(38) = 0
+    integer(c_int64_t) :: statistic_hex(38) = 0
+  end type hxs_quality_report
+
   public :: hxs_version, hxs_version_string, hxs_status_string, hxs_last_error, hxs_free, hxs_has_feature
   public :: hxs_mesh_create, hxs_mesh_read, hxs_mesh_read_with, hxs_read_options_init
   public :: hxs_mesh_write, hxs_write_options_init, hxs_mesh_destroy
@@ -117,6 +190,10 @@ module hexstruct
   public :: hxs_validation_report_init, hxs_mesh_validate, hxs_mesh_copy_problems, hxs_problem_string
   public :: hxs_surface_read, hxs_surface_num_vertices, hxs_surface_num_triangles
   public :: hxs_surface_copy_vertices, hxs_surface_copy_triangles, hxs_surface_destroy
+  public :: hxs_c_string
+  public :: hxs_metric_info_init, hxs_metric_get_info, hxs_statistic_info_init, hxs_statistic_get_info
+  public :: hxs_quality_options_init, hxs_quality_report_init, hxs_quality_evaluate, hxs_quality_evaluate_with
+  public :: hxs_quality_per_hex, hxs_quality_per_hex_with, hxs_quality_per_hex_all, hxs_quality_hex_metrics
 
   interface
     function c_hxs_version() bind(C, name="hxs_version") result(v)
@@ -346,6 +423,84 @@ module hexstruct
       import :: c_ptr
       type(c_ptr), value :: surface
     end subroutine
+    subroutine c_hxs_metric_info_init(info) bind(C, name="hxs_metric_info_init")
+      import :: hxs_metric_info
+      type(hxs_metric_info), intent(inout) :: info
+    end subroutine
+    function c_hxs_metric_get_info(metric, info) bind(C, name="hxs_metric_get_info") result(s)
+      import :: c_int32_t, hxs_metric_info
+      integer(c_int32_t), value :: metric
+      type(hxs_metric_info), intent(inout) :: info
+      integer(c_int32_t) :: s
+    end function
+    subroutine c_hxs_statistic_info_init(info) bind(C, name="hxs_statistic_info_init")
+      import :: hxs_statistic_info
+      type(hxs_statistic_info), intent(inout) :: info
+    end subroutine
+    function c_hxs_statistic_get_info(statistic, info) bind(C, name="hxs_statistic_get_info") result(s)
+      import :: c_int32_t, hxs_statistic_info
+      integer(c_int32_t), value :: statistic
+      type(hxs_statistic_info), intent(inout) :: info
+      integer(c_int32_t) :: s
+    end function
+    subroutine c_hxs_quality_options_init(options) bind(C, name="hxs_quality_options_init")
+      import :: hxs_quality_options
+      type(hxs_quality_options), intent(inout) :: options
+    end subroutine
+    subroutine c_hxs_quality_report_init(report) bind(C, name="hxs_quality_report_init")
+      import :: hxs_quality_report
+      type(hxs_quality_report), intent(inout) :: report
+    end subroutine
+    function c_hxs_quality_evaluate(mesh, report) bind(C, name="hxs_quality_evaluate") result(s)
+      import :: c_ptr, c_int32_t, hxs_quality_report
+      type(c_ptr), value :: mesh
+      type(hxs_quality_report), intent(inout) :: report
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_quality_evaluate_with(mesh, options, report) bind(C, name="hxs_quality_evaluate_with") result(s)
+      import :: c_ptr, c_int32_t, hxs_quality_report, hxs_quality_options
+      type(c_ptr), value :: mesh
+      type(hxs_quality_options), intent(in) :: options
+      type(hxs_quality_report), intent(inout) :: report
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_quality_per_hex(mesh, metric, out, capacity, required) bind(C, name="hxs_quality_per_hex") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t, c_double
+      type(c_ptr), value :: mesh
+      integer(c_int32_t), value :: metric
+      real(c_double), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_quality_per_hex_with(mesh, metric, options, out, capacity, required) &
+        bind(C, name="hxs_quality_per_hex_with") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t, c_double, hxs_quality_options
+      type(c_ptr), value :: mesh
+      integer(c_int32_t), value :: metric
+      type(hxs_quality_options), intent(in) :: options
+      real(c_double), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_quality_per_hex_all(mesh, options, out, capacity, required) &
+        bind(C, name="hxs_quality_per_hex_all") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t, c_double, hxs_quality_options
+      type(c_ptr), value :: mesh
+      type(hxs_quality_options), intent(in) :: options
+      real(c_double), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_quality_hex_metrics(corners, reference_volume, values) bind(C, name="hxs_quality_hex_metrics") result(s)
+      import :: c_int32_t, c_double
+      real(c_double), intent(in) :: corners(24)
+      real(c_double), value :: reference_volume
+      real(c_double), intent(out) :: values(19)
+      integer(c_int32_t) :: s
+    end function
     function c_strlen(s) bind(C, name="strlen") result(n)
       import :: c_ptr, c_size_t
       type(c_ptr), value :: s
@@ -720,5 +875,117 @@ contains
     call c_hxs_surface_destroy(surface%p)
     surface%p = c_null_ptr
   end subroutine hxs_surface_destroy
+
+  ! ---- quality
+
+  !> A static C string (e.g. hxs_metric_info%name) as a Fortran string.
+  function hxs_c_string(p) result(s)
+    type(c_ptr), intent(in) :: p
+    character(len=:), allocatable :: s
+    s = from_c_string(p)
+  end function hxs_c_string
+
+  subroutine hxs_metric_info_init(info)
+    type(hxs_metric_info), intent(out) :: info
+    call c_hxs_metric_info_init(info)
+  end subroutine hxs_metric_info_init
+
+  !> Describe metric HXS_METRIC_*.
+  subroutine hxs_metric_get_info(metric, info, stat)
+    integer(c_int32_t), intent(in) :: metric
+    type(hxs_metric_info), intent(inout) :: info
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_metric_get_info(metric, info)
+  end subroutine hxs_metric_get_info
+
+  subroutine hxs_statistic_info_init(info)
+    type(hxs_statistic_info), intent(out) :: info
+    call c_hxs_statistic_info_init(info)
+  end subroutine hxs_statistic_info_init
+
+  !> Describe statistic 0..HXS_STATISTIC_COUNT-1 (an enumerator, not an id).
+  subroutine hxs_statistic_get_info(statistic, info, stat)
+    integer(c_int32_t), intent(in) :: statistic
+    type(hxs_statistic_info), intent(inout) :: info
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_statistic_get_info(statistic, info)
+  end subroutine hxs_statistic_get_info
+
+  subroutine hxs_quality_options_init(options)
+    type(hxs_quality_options), intent(out) :: options
+    call c_hxs_quality_options_init(options)
+  end subroutine hxs_quality_options_init
+
+  subroutine hxs_quality_report_init(report)
+    type(hxs_quality_report), intent(out) :: report
+    call c_hxs_quality_report_init(report)
+  end subroutine hxs_quality_report_init
+
+  pure subroutine shift_report_ids(report)
+    type(hxs_quality_report), intent(inout) :: report
+    report%min_hex = report%min_hex + 1
+    report%max_hex = report%max_hex + 1
+    report%statistic_hex = report%statistic_hex + 1
+  end subroutine shift_report_ids
+
+  !> The 38 statistics of Table 3.1 and per-metric min/max/mean with their (1-based) hexes.
+  subroutine hxs_quality_evaluate(mesh, report, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_quality_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_quality_evaluate(mesh%p, report)
+    if (stat == HXS_OK) call shift_report_ids(report)
+  end subroutine hxs_quality_evaluate
+
+  subroutine hxs_quality_evaluate_with(mesh, options, report, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_quality_options), intent(in) :: options
+    type(hxs_quality_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_quality_evaluate_with(mesh%p, options, report)
+    if (stat == HXS_OK) call shift_report_ids(report)
+  end subroutine hxs_quality_evaluate_with
+
+  !> One metric per hex into values(num_hexes); `required` is the length needed.
+  subroutine hxs_quality_per_hex(mesh, metric, values, required, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int32_t), intent(in) :: metric
+    real(c_double), intent(inout), contiguous :: values(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    required = 0
+    stat = c_hxs_quality_per_hex(mesh%p, metric, values, int(size(values), c_int64_t), required)
+  end subroutine hxs_quality_per_hex
+
+  subroutine hxs_quality_per_hex_with(mesh, metric, options, values, required, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int32_t), intent(in) :: metric
+    type(hxs_quality_options), intent(in) :: options
+    real(c_double), intent(inout), contiguous :: values(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    required = 0
+    stat = c_hxs_quality_per_hex_with(mesh%p, metric, options, values, int(size(values), c_int64_t), required)
+  end subroutine hxs_quality_per_hex_with
+
+  !> Every metric of every hex: values(num_hexes, HXS_METRIC_COUNT), column metric + 1.
+  subroutine hxs_quality_per_hex_all(mesh, options, values, required, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_quality_options), intent(in) :: options
+    real(c_double), intent(inout), contiguous :: values(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    required = 0
+    stat = c_hxs_quality_per_hex_all(mesh%p, options, values, int(size(values), c_int64_t), required)
+  end subroutine hxs_quality_per_hex_all
+
+  !> All 19 metrics of one hex given by its corners (3, 8) in VTK order.
+  subroutine hxs_quality_hex_metrics(corners, reference_volume, values, stat)
+    real(c_double), intent(in) :: corners(3, 8)
+    real(c_double), intent(in) :: reference_volume
+    real(c_double), intent(out) :: values(19)
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_quality_hex_metrics(corners, reference_volume, values)
+  end subroutine hxs_quality_hex_metrics
 
 end module hexstruct

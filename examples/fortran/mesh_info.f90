@@ -7,6 +7,7 @@ program mesh_info
   implicit none
   type(hxs_mesh) :: mesh, cube
   type(hxs_validation_report) :: report
+  type(hxs_quality_report) :: quality
   integer(c_int32_t) :: stat
   integer(hxs_id_kind) :: nv, nh, nb, required
   character(len=4096) :: path
@@ -38,6 +39,11 @@ program mesh_info
   write (*, '(a,i0)') 'boundary_quads ', nb
   write (*, '(a,i0)') 'genus ', report%genus
   write (*, '(a,a)') 'valid ', merge('yes', 'no ', report%valid == 1)
+  call hxs_quality_report_init(quality)
+  call hxs_quality_evaluate(mesh, quality, stat)
+  if (stat /= HXS_OK) stop 8
+  write (*, '(a,f6.4,a,i0)') 'min_scaled_jacobian ', quality%min(HXS_METRIC_SCALED_JACOBIAN + 1), &
+    ' at hex ', quality%min_hex(HXS_METRIC_SCALED_JACOBIAN + 1)
   call hxs_mesh_destroy(mesh)
 
   ! 1-based round trip: the unit cube with ids 1..8.
