@@ -174,7 +174,8 @@ void verdict_direct(const hxs::HexMesh& mesh, double reference_volume, std::vect
 }
 #endif
 
-void bench(const std::string& name, const hxs::HexMesh& mesh, int repeats, int all_threads, double floor_hexes_per_s) {
+void bench(const std::string& name, const hxs::HexMesh& mesh, int repeats, int all_threads, double floor_hexes_per_s,
+           double stream_read_1thread) {
   const double n = static_cast<double>(mesh.num_hexes());
   std::printf("\n== %s: %.0f hexes, %.0f vertices\n", name.c_str(), n, static_cast<double>(mesh.num_vertices()));
   auto rate = [&](double s) { return n / s / 1e6; };
@@ -211,8 +212,10 @@ void bench(const std::string& name, const hxs::HexMesh& mesh, int repeats, int a
               s_vtk / s_evalN, all_threads);
   std::printf("  ratio hexstruct / direct Verdict:  %.1fx (1 thread)\n", s_verdict / s_eval1);
 #endif
-  std::printf("  memory-bandwidth floor: %.0f M hexes/s (hexstruct 1 thread at %.0f%% of it)\n",
-              floor_hexes_per_s / 1e6, 100.0 * rate(s_eval1) * 1e6 / floor_hexes_per_s);
+  std::printf("  memory-bandwidth floor: %.0f M hexes/s (hexstruct 1 thread at %.0f%% of it); %.0f M hexes/s if all 8\n"
+              "    corners' 24 bytes came from memory every time (256 bytes per hex)\n",
+              floor_hexes_per_s / 1e6, 100.0 * rate(s_eval1) * 1e6 / floor_hexes_per_s,
+              stream_read_1thread / 256.0 / 1e6);
 }
 
 // The largest .mesh/.vtk file of the shared data (by size), if any.
@@ -250,14 +253,14 @@ int main(int argc, char** argv) {
   };
   std::printf("\ngrid %d^3 with jitter 0.3:\n", n);
   const double grid_floor = floor_of(grid);
-  bench("perturbed grid", grid, repeats, threads, grid_floor);
+  bench("perturbed grid", grid, repeats, threads, grid_floor, read_1);
 
   const std::string path = largest_shared_mesh();
   if (!path.empty()) {
     const hxs::HexMesh mesh = hxs::read_hex_mesh(path).mesh;
     std::printf("\n%s:\n", path.c_str());
     const double floor = floor_of(mesh);
-    bench(std::filesystem::path(path).filename().string(), mesh, std::max(repeats, 10), threads, floor);
+    bench(std::filesystem::path(path).filename().string(), mesh, std::max(repeats, 10), threads, floor, read_1);
   }
   return 0;
 }
