@@ -30,6 +30,23 @@ class _ValidationReport(ctypes.Structure):
                 ("boundary_components", _id), ("genus", _id)]
 
 
+class _StatisticInfo(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("key", ctypes.c_char_p), ("title", ctypes.c_char_p),
+                ("metric", ctypes.c_int32), ("kind", ctypes.c_int32), ("trend", ctypes.c_int32)]
+
+
+_METRICS = 19
+_STATISTICS = 38
+
+
+class _QualityReport(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("num_hexes", _id), ("reference_volume", ctypes.c_double),
+                ("min", ctypes.c_double * _METRICS), ("max", ctypes.c_double * _METRICS),
+                ("mean", ctypes.c_double * _METRICS), ("min_hex", _id * _METRICS), ("max_hex", _id * _METRICS),
+                ("num_degenerate", _id * _METRICS), ("statistics", ctypes.c_double * _STATISTICS),
+                ("statistic_hex", _id * _STATISTICS)]
+
+
 class HexstructError(RuntimeError):
     """A failed hexstruct call: .status is the hxs_status code, .message the library's text."""
 
@@ -78,6 +95,11 @@ _signatures = {
     "hxs_validation_report_init": (None, [ctypes.POINTER(_ValidationReport)]),
     "hxs_mesh_validate": (_status, [_P, ctypes.POINTER(_ValidationReport)]),
     "hxs_mesh_copy_problems": (_status, [_P, ctypes.c_int32, ctypes.POINTER(_id), _id, ctypes.POINTER(_id)]),
+    "hxs_statistic_info_init": (None, [ctypes.POINTER(_StatisticInfo)]),
+    "hxs_statistic_get_info": (_status, [ctypes.c_int32, ctypes.POINTER(_StatisticInfo)]),
+    "hxs_quality_report_init": (None, [ctypes.POINTER(_QualityReport)]),
+    "hxs_quality_evaluate": (_status, [_P, ctypes.POINTER(_QualityReport)]),
+    "hxs_quality_per_hex": (_status, [_P, ctypes.c_int32, ctypes.POINTER(ctypes.c_double), _id, ctypes.POINTER(_id)]),
 }
 for _name, (_res, _args) in _signatures.items():
     _f = getattr(_lib, _name)
@@ -101,6 +123,16 @@ def _copy(function, handle, ctype):
     buffer = (ctype * required.value)()
     _check(function(handle, buffer, required.value, ctypes.byref(required)))
     return list(buffer)
+
+
+def _statistic_keys():
+    keys = []
+    for k in range(_STATISTICS):
+        info = _StatisticInfo()
+        _lib.hxs_statistic_info_init(ctypes.byref(info))
+        _check(_lib.hxs_statistic_get_info(k, ctypes.byref(info)))
+        keys.append(info.key.decode())
+    return keys
 
 
 class Mesh:
@@ -183,6 +215,20 @@ class Mesh:
         box = (ctypes.c_double * 6)()
         _check(_lib.hxs_mesh_get_bounding_box(self._handle, box))
         return list(box)
+
+    def quality(self):
+        """The 38 statistics of Table 3.1 by JSON key ("min_scaled_jacobian", ...), plus "hexes"."""
+        report = _QualityReport()
+        _lib.hxs_quality_report_init(ctypes.byref(report))
+        _check(_lib.hxs_quality_evaluate(self._handle, ctypes.byref(report)))
+        out = dict(zip(_statistic_keys(), report.statistics))
+        out["hexes"] = report.num_hexes
+        return out
+
+    def quality_per_hex(self, metric):
+        """One metric (0..18, as HXS_METRIC_*) for every hex."""
+        function = lambda h, b, c, r: _lib.hxs_quality_per_hex(h, metric, b, c, r)  # noqa: E731
+        return _copy(function, self._handle, ctypes.c_double)
 
     def validate(self):
         """The validation report as a dict; problems maps each kind to its ids."""

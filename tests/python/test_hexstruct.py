@@ -45,6 +45,15 @@ class MeshTest(unittest.TestCase):
             hexstruct.Mesh.read("/nonexistent/mesh.vtk")
         self.assertIn(ctx.exception.status, (7, 8))
 
+    def test_quality_of_the_unit_cube(self):
+        with hexstruct.Mesh.create(CUBE, list(range(8))) as mesh:
+            q = mesh.quality()
+            self.assertEqual(len(q), 39)
+            self.assertEqual(q["hexes"], 1)
+            self.assertAlmostEqual(q["min_scaled_jacobian"], 1.0, places=15)
+            self.assertAlmostEqual(q["max_volume"], 1.0, places=15)
+            self.assertEqual(mesh.quality_per_hex(10), [1.0])
+
     def test_version(self):
         self.assertRegex(hexstruct.version(), r"^\d+\.\d+\.\d+$")
 
