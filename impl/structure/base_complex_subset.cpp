@@ -81,11 +81,17 @@ BaseComplexSubset make_subset(const BaseComplex& bc, bool is_sheet, std::vector<
   BaseComplexSubset s;
   s.is_sheet = is_sheet;
   s.middle = std::move(middle);
-  std::sort(s.middle.begin(), s.middle.end());
+  if (!std::is_sorted(s.middle.begin(), s.middle.end())) std::sort(s.middle.begin(), s.middle.end());
   const int32_t stamp = ++x.stamp_;
-  std::vector<std::pair<int32_t, int>> sorted_members(members);
-  std::sort(sorted_members.begin(), sorted_members.end());
-  for (const auto& [c, axis] : sorted_members) {
+  // The builders list members by component, so sorting is rarely needed.
+  std::vector<std::pair<int32_t, int>> sorted_copy;
+  const std::vector<std::pair<int32_t, int>>* sorted_members = &members;
+  if (!std::is_sorted(members.begin(), members.end())) {
+    sorted_copy = members;
+    std::sort(sorted_copy.begin(), sorted_copy.end());
+    sorted_members = &sorted_copy;
+  }
+  for (const auto& [c, axis] : *sorted_members) {
     if (s.components.empty() || s.components.back() != c) {
       s.components.push_back(c);
       s.component_axes.push_back(0);

@@ -215,6 +215,22 @@ TEST(ExtractStructure, RefusesNonManifoldMesh) {
   }
 }
 
+TEST(ExtractStructure, RefusesCubesTouchingAtAVertex) {
+  // Vertex 6 of the first cube is vertex 0 of the second: the edges and quads are manifold,
+  // the vertex is not (two half-balls).
+  std::vector<double> xyz = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1,
+                             2, 1, 1, 2, 2, 1, 1, 2, 1, 1, 1, 2, 2, 1, 2, 2, 2, 2, 1, 2, 2};
+  std::vector<int64_t> hexes = {0, 1, 2, 3, 4, 5, 6, 7, 6, 8, 9, 10, 11, 12, 13, 14};
+  const HexMesh mesh(std::move(xyz), std::move(hexes));
+  try {
+    extract_structure(mesh);
+    FAIL() << "accepted a non-manifold vertex";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidMesh);
+    EXPECT_NE(std::string(e.what()).find("vertex 6"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ExtractStructure, CancelsFromTheProgressCallback) {
   const HexMesh mesh = fixtures::pillowed_grid(2);
   int calls = 0;
