@@ -142,4 +142,15 @@ void AtomicFileWriter::commit() {
   committed_ = true;
 }
 
+void AtomicFileWriter::write_point_lines(const std::vector<double>& xyz, std::string_view line_end) {
+  for (size_t i = 0; i + 2 < xyz.size(); i += 3) {
+    write_double(xyz[i]);
+    write(' ');
+    write_double(xyz[i + 1]);
+    write(' ');
+    write_double(xyz[i + 2]);
+    write(line_end);
+  }
+}
+
 }  // namespace hxs

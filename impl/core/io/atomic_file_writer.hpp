@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace hxs {
 
@@ -30,6 +31,8 @@ class AtomicFileWriter {
   /// Formatted as printf's "%.17g": round-trip exact; nan and inf as "nan"/"inf".
   void write_double(double value);
   void write_int(int64_t value);
+  /// One line per point: "x y z" then line_end (e.g. " 0\n" for MEDIT's reference).
+  void write_point_lines(const std::vector<double>& xyz, std::string_view line_end);
   /// Raw bytes of a big-endian value (legacy VTK binary bodies).
   void write_big_endian_double(double value);
   void write_big_endian_int32(int32_t value);

@@ -10,15 +10,7 @@ void write_medit(const std::string& path, const HexMesh& mesh) {
   w.write("MeshVersionFormatted 2\n\nDimension 3\n\nVertices\n");
   w.write_int(mesh.num_vertices());
   w.write('\n');
-  const std::vector<double>& xyz = mesh.coordinates();
-  for (size_t i = 0; i < xyz.size(); i += 3) {
-    w.write_double(xyz[i]);
-    w.write(' ');
-    w.write_double(xyz[i + 1]);
-    w.write(' ');
-    w.write_double(xyz[i + 2]);
-    w.write(" 0\n");
-  }
+  w.write_point_lines(mesh.coordinates(), " 0\n");
   w.write("\nHexahedra\n");
   w.write_int(mesh.num_hexes());
   w.write('\n');

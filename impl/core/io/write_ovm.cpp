@@ -82,15 +82,7 @@ void write_ovm(const std::string& path, const HexMesh& mesh) {
   w.write("OVM ASCII\nVertices\n");
   w.write_int(mesh.num_vertices());
   w.write('\n');
-  const std::vector<double>& xyz = mesh.coordinates();
-  for (size_t i = 0; i < xyz.size(); i += 3) {
-    w.write_double(xyz[i]);
-    w.write(' ');
-    w.write_double(xyz[i + 1]);
-    w.write(' ');
-    w.write_double(xyz[i + 2]);
-    w.write('\n');
-  }
+  w.write_point_lines(mesh.coordinates(), "\n");
   w.write("Edges\n");
   w.write_int(topology.num_edges());
   w.write('\n');
