@@ -11,4 +11,19 @@ if(HXS_HAVE_FORTRAN)
   add_test(NAME example_fortran_mesh_info COMMAND example_fortran_mesh_info ${HXS_EXAMPLE_MESH})
   set_tests_properties(example_fortran_mesh_info PROPERTIES
     PASS_REGULAR_EXPRESSION "hexes 8\nboundary_quads 24\ngenus 0\nvalid yes\nmin_scaled_jacobian 1.0000 at hex 1\nfortran id round trip ok")
+  # The ellipsoid is a polycube ball: an inner block and 6 around it, so 16 nodes, 12+12+8 = 32
+  # edges, 6+6+12 = 24 patches, 12+8 = 20 singular edges (all interior, valence 3); the same
+  # numbers as `hexstruct structure --json` on the file. The 2x2x2 grid has the box's 1, 6, 12, 8, 12.
+  add_executable(example_fortran_structure_info fortran/structure_info.f90)
+  target_link_libraries(example_fortran_structure_info PRIVATE hexstruct::fortran)
+  add_test(NAME example_fortran_structure_info COMMAND example_fortran_structure_info
+    ${PROJECT_SOURCE_DIR}/tests/data/examples/ellipsoid.mesh ${CMAKE_CURRENT_BINARY_DIR}/ellipsoid_singular.vtk)
+  set_tests_properties(example_fortran_structure_info PROPERTIES PASS_REGULAR_EXPRESSION
+    "components 7\npatches 24\nedges 32\nnodes 16\nsingular_edges 20\nsingular_nodes 16\nsingular_edges_of_valence 3 20\nsheets 4\nchords 6\ndegenerate_components 0\nhex component ids in 1..num_components\nboundary_patches 6\n.*fortran structure round trip ok")
+  add_test(NAME example_fortran_structure_info_grid COMMAND example_fortran_structure_info ${HXS_EXAMPLE_MESH})
+  set_tests_properties(example_fortran_structure_info_grid PROPERTIES PASS_REGULAR_EXPRESSION
+    "components 1\npatches 6\nedges 12\nnodes 8\nsingular_edges 12\nsingular_nodes 8\nsingular_edges_of_valence 1 12\n.*boundary_patches 6\n.*fortran structure round trip ok")
+  foreach(example example_fortran_mesh_info example_fortran_structure_info)
+    target_compile_options(${example} PRIVATE -std=f2008 -Wall -Wextra -pedantic -fimplicit-none)
+  endforeach()
 endif()

@@ -3,7 +3,8 @@
 !>
 !> Conventions:
 !> - Ids are 1-based here and 0-based in C; only these wrappers shift them. HXS_ID_INVALID
-!>   (-1 in C) becomes 0. Counts are equal on both sides.
+!>   (-1 in C) becomes 0. Counts are equal on both sides. Positions (i,j,k) inside a structure
+!>   block are coordinates, not ids, and stay 0-based; ragged offsets are 1-based CSR.
 !> - Every public subroutine ends with `stat` (integer(c_int32_t), intent(out)), HXS_OK = 0;
 !>   on failure hxs_last_error() names the problem. Nothing stops the program.
 !> - Coordinates are real(c_double) arrays of shape (3, n); connectivity is (8, n): the C
@@ -82,6 +83,25 @@ module hexstruct
   integer(c_int32_t), parameter, public :: HXS_STATISTIC_MAX = 1
   integer(c_int32_t), parameter, public :: HXS_STATISTIC_AVERAGE = 2
   integer(c_int32_t), parameter, public :: HXS_STATISTIC_COUNT = 38
+
+  ! Sheet and chord configuration bits (hxs_configuration; 0 = regular).
+  integer(c_int32_t), parameter, public :: HXS_CONFIGURATION_REGULAR = 0
+  integer(c_int32_t), parameter, public :: HXS_CONFIGURATION_TANGENT_NODE = 1
+  integer(c_int32_t), parameter, public :: HXS_CONFIGURATION_TANGENT_EDGE = 2
+  integer(c_int32_t), parameter, public :: HXS_CONFIGURATION_TANGENT_PATCH = 4
+  integer(c_int32_t), parameter, public :: HXS_CONFIGURATION_TANGLED = 8
+  integer(c_int32_t), parameter, public :: HXS_CONFIGURATION_DEGENERATE = 16
+  ! Parts of a sheet or chord (hxs_member; enumerators, same values as in C).
+  integer(c_int32_t), parameter, public :: HXS_MEMBER_COMPONENTS = 0
+  integer(c_int32_t), parameter, public :: HXS_MEMBER_MIDDLE_EDGES = 1
+  integer(c_int32_t), parameter, public :: HXS_MEMBER_SIDE_EDGES = 2
+  integer(c_int32_t), parameter, public :: HXS_MEMBER_MIDDLE_PATCHES = 3
+  integer(c_int32_t), parameter, public :: HXS_MEMBER_SIDE_PATCHES = 4
+  integer(c_int32_t), parameter, public :: HXS_MEMBER_NODES = 5
+  integer(c_int32_t), parameter, public :: HXS_MEMBER_TANGLED_COMPONENTS = 6
+  integer(c_int32_t), parameter, public :: HXS_MEMBER_TANGENT_NODES = 7
+  integer(c_int32_t), parameter, public :: HXS_MEMBER_TANGENT_EDGES = 8
+  integer(c_int32_t), parameter, public :: HXS_MEMBER_TANGENT_PATCHES = 9
 
   !> A mesh handle; destroy with hxs_mesh_destroy.
   type, public :: hxs_mesh
@@ -179,6 +199,19 @@ module hexstruct
     integer(c_int64_t) :: statistic_hex(38) = 0
   end type hxs_quality_report
 
+  !> A structure handle (hxs_structure_extract); destroy with hxs_structure_destroy.
+  type, public :: hxs_structure
+    type(c_ptr) :: p = c_null_ptr
+  end type hxs_structure
+
+  !> Mirrors hxs_structure_options; progress is a c_funloc of a bind(C) function
+  !> integer(c_int32_t) function f(fraction, stage, user_data) (fraction by value).
+  type, public, bind(C) :: hxs_structure_options
+    integer(c_size_t) :: struct_size = 0
+    type(c_funptr) :: progress = c_null_funptr
+    type(c_ptr) :: user_data = c_null_ptr
+  end type hxs_structure_options
+
   public :: hxs_version, hxs_version_string, hxs_status_string, hxs_last_error, hxs_free, hxs_has_feature
   public :: hxs_mesh_create, hxs_mesh_read, hxs_mesh_read_with, hxs_read_options_init
   public :: hxs_mesh_write, hxs_write_options_init, hxs_mesh_destroy
@@ -194,6 +227,21 @@ module hexstruct
   public :: hxs_metric_info_init, hxs_metric_get_info, hxs_statistic_info_init, hxs_statistic_get_info
   public :: hxs_quality_options_init, hxs_quality_report_init, hxs_quality_evaluate, hxs_quality_evaluate_with
   public :: hxs_quality_per_hex, hxs_quality_per_hex_with, hxs_quality_per_hex_all, hxs_quality_hex_metrics
+  public :: hxs_structure_options_init, hxs_structure_extract, hxs_structure_extract_with, hxs_structure_destroy
+  public :: hxs_structure_num_singular_edges, hxs_structure_num_singular_nodes, hxs_structure_num_nodes
+  public :: hxs_structure_num_edges, hxs_structure_num_patches, hxs_structure_num_components
+  public :: hxs_structure_num_sheets, hxs_structure_num_chords, hxs_structure_num_degenerate_components
+  public :: hxs_structure_num_singular_edges_of_valence
+  public :: hxs_structure_copy_singular_edges, hxs_structure_copy_singular_edge_offsets
+  public :: hxs_structure_copy_singular_edge_vertices, hxs_structure_copy_singular_nodes, hxs_structure_copy_nodes
+  public :: hxs_structure_copy_edges, hxs_structure_copy_edge_offsets, hxs_structure_copy_edge_vertices
+  public :: hxs_structure_copy_patches, hxs_structure_copy_hex_components, hxs_structure_copy_hex_ijk
+  public :: hxs_structure_copy_component_dims, hxs_structure_copy_component_corners
+  public :: hxs_structure_copy_degenerate_components, hxs_structure_get_problems
+  public :: hxs_structure_copy_sheets, hxs_structure_copy_chords
+  public :: hxs_structure_copy_sheet_members, hxs_structure_copy_chord_members
+  public :: hxs_structure_copy_edge_sheets, hxs_structure_copy_patch_chords
+  public :: hxs_structure_write_singular_edges, hxs_structure_write_wireframe
 
   interface
     function c_hxs_version() bind(C, name="hxs_version") result(v)
@@ -501,10 +549,313 @@ module hexstruct
       real(c_double), intent(out) :: values(19)
       integer(c_int32_t) :: s
     end function
+    subroutine c_hxs_structure_options_init(options) bind(C, name="hxs_structure_options_init")
+      import :: hxs_structure_options
+      type(hxs_structure_options), intent(inout) :: options
+    end subroutine
+    function c_hxs_structure_extract(mesh, out_structure) bind(C, name="hxs_structure_extract") result(s)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: mesh
+      type(c_ptr), intent(out) :: out_structure
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_extract_with(mesh, options, out_structure) &
+        bind(C, name="hxs_structure_extract_with") result(s)
+      import :: c_ptr, c_int32_t, hxs_structure_options
+      type(c_ptr), value :: mesh
+      type(hxs_structure_options), intent(in) :: options
+      type(c_ptr), intent(out) :: out_structure
+      integer(c_int32_t) :: s
+    end function
+    subroutine c_hxs_structure_destroy(structure) bind(C, name="hxs_structure_destroy")
+      import :: c_ptr
+      type(c_ptr), value :: structure
+    end subroutine
+    function c_hxs_structure_num_singular_edges(structure, n) &
+        bind(C, name="hxs_structure_num_singular_edges") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_num_singular_nodes(structure, n) &
+        bind(C, name="hxs_structure_num_singular_nodes") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_num_nodes(structure, n) &
+        bind(C, name="hxs_structure_num_nodes") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_num_edges(structure, n) &
+        bind(C, name="hxs_structure_num_edges") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_num_patches(structure, n) &
+        bind(C, name="hxs_structure_num_patches") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_num_components(structure, n) &
+        bind(C, name="hxs_structure_num_components") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_num_sheets(structure, n) &
+        bind(C, name="hxs_structure_num_sheets") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_num_chords(structure, n) &
+        bind(C, name="hxs_structure_num_chords") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_num_degenerate_components(structure, n) &
+        bind(C, name="hxs_structure_num_degenerate_components") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_num_singular_edges_of_valence(structure, valence, n) &
+        bind(C, name="hxs_structure_num_singular_edges_of_valence") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      integer(c_int32_t), value :: valence
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_singular_edges(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_singular_edges") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_singular_edge_offsets(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_singular_edge_offsets") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_singular_edge_vertices(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_singular_edge_vertices") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_singular_nodes(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_singular_nodes") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_nodes(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_nodes") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_edges(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_edges") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_edge_offsets(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_edge_offsets") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_edge_vertices(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_edge_vertices") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_patches(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_patches") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_hex_components(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_hex_components") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_hex_ijk(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_hex_ijk") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_component_dims(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_component_dims") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_component_corners(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_component_corners") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_degenerate_components(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_degenerate_components") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_sheets(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_sheets") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_chords(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_chords") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_edge_sheets(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_edge_sheets") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_patch_chords(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_patch_chords") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_sheet_members(structure, sheet, kind, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_sheet_members") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      integer(c_int64_t), value :: sheet
+      integer(c_int32_t), value :: kind
+      type(c_ptr), value :: out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_chord_members(structure, chord, kind, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_chord_members") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      integer(c_int64_t), value :: chord
+      integer(c_int32_t), value :: kind
+      type(c_ptr), value :: out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_get_problems(structure, out, capacity, required) &
+        bind(C, name="hxs_structure_get_problems") result(s)
+      import :: c_ptr, c_int32_t, c_size_t
+      type(c_ptr), value :: structure, out
+      integer(c_size_t), value :: capacity
+      integer(c_size_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_write_singular_edges(structure, mesh, path) &
+        bind(C, name="hxs_structure_write_singular_edges") result(s)
+      import :: c_ptr, c_int32_t, c_char
+      type(c_ptr), value :: structure, mesh
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_write_wireframe(structure, mesh, path) &
+        bind(C, name="hxs_structure_write_wireframe") result(s)
+      import :: c_ptr, c_int32_t, c_char
+      type(c_ptr), value :: structure, mesh
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int32_t) :: s
+    end function
     function c_strlen(s) bind(C, name="strlen") result(n)
       import :: c_ptr, c_size_t
       type(c_ptr), value :: s
       integer(c_size_t) :: n
+    end function
+  end interface
+
+  abstract interface
+    !> The shape shared by the hxs_structure_copy_* functions.
+    function structure_copy_fn(structure, out, capacity, required) bind(C) result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure, out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    !> The shape of hxs_structure_copy_sheet_members / _chord_members.
+    function structure_members_fn(structure, id, kind, out, capacity, required) bind(C) result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      integer(c_int64_t), value :: id
+      integer(c_int32_t), value :: kind
+      type(c_ptr), value :: out
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
     end function
   end interface
 
@@ -749,6 +1100,7 @@ contains
     allocate(buffer(capacity))
     stat = c_hxs_mesh_get_read_notes(mesh%p, c_loc(buffer), capacity, required)
     if (stat /= HXS_OK) return
+    deallocate(text)
     allocate(character(len=required - 1) :: text)
     do i = 1, int(required) - 1
       text(i:i) = buffer(i)
@@ -987,5 +1339,418 @@ contains
     integer(c_int32_t), intent(out) :: stat
     stat = c_hxs_quality_hex_metrics(corners, reference_volume, values)
   end subroutine hxs_quality_hex_metrics
+
+
+  ! ---- structure
+  !
+  ! Every copy follows the C size-query protocol: pass an empty array to learn `required` (the
+  ! number of values, stat HXS_OK, nothing written), then an array of at least that size.
+  ! Ids (vertices, nodes, edges, patches, components, singular edges and nodes, sheets, chords)
+  ! are 1-based here, HXS_ID_INVALID becomes 0. Not shifted: counts, valences, 0/1 flags,
+  ! configuration bits, block dimensions and (i,j,k) positions inside a block (coordinates
+  ! starting at 0 as in C, not ids). Ragged offsets are 1-based CSR (C's offsets + 1).
+
+  !> One copy by the size-query protocol: an empty buffer passes NULL; then rows first..last
+  !> of every `stride` values are ids and become 1-based.
+  subroutine copy_structure_values(fn, structure, values, n, stride, first, last, required, stat)
+    procedure(structure_copy_fn) :: fn
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), target :: values(*)
+    integer(c_int64_t), intent(in) :: n
+    integer, intent(in) :: stride, first, last
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: buffer
+    integer :: r
+    buffer = c_null_ptr
+    if (n > 0) buffer = c_loc(values(1))
+    required = 0
+    stat = fn(structure%p, buffer, n, required)
+    if (stat /= HXS_OK .or. n == 0) return
+    do r = first, last
+      values(r:required:stride) = values(r:required:stride) + 1
+    end do
+  end subroutine copy_structure_values
+
+  !> Members of sheet or chord `id` (1-based), as copy_structure_values.
+  subroutine copy_subset_members(fn, structure, id, kind, ids, required, stat)
+    procedure(structure_members_fn) :: fn
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(in) :: id
+    integer(c_int32_t), intent(in) :: kind
+    integer(c_int64_t), intent(inout), contiguous, target :: ids(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: buffer
+    buffer = c_null_ptr
+    if (size(ids) > 0) buffer = c_loc(ids)
+    required = 0
+    stat = fn(structure%p, id - 1, kind, buffer, size(ids, kind=c_int64_t), required)
+    if (stat == HXS_OK .and. size(ids) > 0) call shift_up(ids(1:required))
+  end subroutine copy_subset_members
+
+  subroutine hxs_structure_options_init(options)
+    type(hxs_structure_options), intent(out) :: options
+    call c_hxs_structure_options_init(options)
+  end subroutine hxs_structure_options_init
+
+  !> Extract the singularity graph, base-complex, sheets and chords of a mesh.
+  subroutine hxs_structure_extract(mesh, structure, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_structure), intent(out) :: structure
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_structure_extract(mesh%p, structure%p)
+  end subroutine hxs_structure_extract
+
+  !> As hxs_structure_extract, with options (progress callback; HXS_ERROR_CANCELLED if it
+  !> returns non-zero).
+  subroutine hxs_structure_extract_with(mesh, options, structure, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_structure_options), intent(in) :: options
+    type(hxs_structure), intent(out) :: structure
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_structure_extract_with(mesh%p, options, structure%p)
+  end subroutine hxs_structure_extract_with
+
+  subroutine hxs_structure_destroy(structure)
+    type(hxs_structure), intent(inout) :: structure
+    call c_hxs_structure_destroy(structure%p)
+    structure%p = c_null_ptr
+  end subroutine hxs_structure_destroy
+
+  subroutine hxs_structure_num_singular_edges(structure, n, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_structure_num_singular_edges(structure%p, n)
+  end subroutine hxs_structure_num_singular_edges
+
+  subroutine hxs_structure_num_singular_nodes(structure, n, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_structure_num_singular_nodes(structure%p, n)
+  end subroutine hxs_structure_num_singular_nodes
+
+  subroutine hxs_structure_num_nodes(structure, n, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_structure_num_nodes(structure%p, n)
+  end subroutine hxs_structure_num_nodes
+
+  subroutine hxs_structure_num_edges(structure, n, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_structure_num_edges(structure%p, n)
+  end subroutine hxs_structure_num_edges
+
+  subroutine hxs_structure_num_patches(structure, n, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_structure_num_patches(structure%p, n)
+  end subroutine hxs_structure_num_patches
+
+  subroutine hxs_structure_num_components(structure, n, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_structure_num_components(structure%p, n)
+  end subroutine hxs_structure_num_components
+
+  subroutine hxs_structure_num_sheets(structure, n, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_structure_num_sheets(structure%p, n)
+  end subroutine hxs_structure_num_sheets
+
+  subroutine hxs_structure_num_chords(structure, n, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_structure_num_chords(structure%p, n)
+  end subroutine hxs_structure_num_chords
+
+  subroutine hxs_structure_num_degenerate_components(structure, n, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_structure_num_degenerate_components(structure%p, n)
+  end subroutine hxs_structure_num_degenerate_components
+
+  !> Number of singular edges of a valence (>= 1), interior and boundary ones together.
+  subroutine hxs_structure_num_singular_edges_of_valence(structure, valence, n, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int32_t), intent(in) :: valence
+    integer(c_int64_t), intent(out) :: n
+    integer(c_int32_t), intent(out) :: stat
+    n = 0
+    stat = c_hxs_structure_num_singular_edges_of_valence(structure%p, valence, n)
+  end subroutine hxs_structure_num_singular_edges_of_valence
+
+
+  !> The singular edges, values(5, num_singular_edges): valence, boundary (0/1), closed (0/1),
+  !> start and end singular node (1-based; 0 for a loop without node). Only rows 4:5 are ids.
+  subroutine hxs_structure_copy_singular_edges(structure, values, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: values(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_singular_edges, structure, values, &
+                               size(values, kind=c_int64_t), 5, 4, 5, required, stat)
+  end subroutine hxs_structure_copy_singular_edges
+
+  !> 1-based CSR offsets(num_singular_edges + 1) into hxs_structure_copy_singular_edge_vertices:
+  !> singular edge s has vertices(offsets(s) : offsets(s+1) - 1); offsets(1) = 1 (C's + 1).
+  subroutine hxs_structure_copy_singular_edge_offsets(structure, offsets, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: offsets(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_singular_edge_offsets, structure, offsets, &
+                               size(offsets, kind=c_int64_t), 1, 1, 1, required, stat)
+  end subroutine hxs_structure_copy_singular_edge_offsets
+
+  !> The 1-based mesh vertices of all singular edges, chain after chain (k+1 vertices for k mesh
+  !> edges, the first repeated at the end of a closed edge); index with the offsets above.
+  subroutine hxs_structure_copy_singular_edge_vertices(structure, vertices, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: vertices(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_singular_edge_vertices, structure, vertices, &
+                               size(vertices, kind=c_int64_t), 1, 1, 1, required, stat)
+  end subroutine hxs_structure_copy_singular_edge_vertices
+
+  !> The mesh vertex (1-based) of every singular node: vertices(num_singular_nodes).
+  subroutine hxs_structure_copy_singular_nodes(structure, vertices, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: vertices(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_singular_nodes, structure, vertices, &
+                               size(vertices, kind=c_int64_t), 1, 1, 1, required, stat)
+  end subroutine hxs_structure_copy_singular_nodes
+
+  !> The mesh vertex (1-based) of every base-complex node: vertices(num_nodes).
+  subroutine hxs_structure_copy_nodes(structure, vertices, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: vertices(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_nodes, structure, vertices, &
+                               size(vertices, kind=c_int64_t), 1, 1, 1, required, stat)
+  end subroutine hxs_structure_copy_nodes
+
+  !> The base-complex edges, values(4, num_edges): start node, end node, singular edge it lies
+  !> on (0 if regular), all 1-based, and boundary (0/1, not an id).
+  subroutine hxs_structure_copy_edges(structure, values, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: values(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_edges, structure, values, &
+                               size(values, kind=c_int64_t), 4, 1, 3, required, stat)
+  end subroutine hxs_structure_copy_edges
+
+  !> 1-based CSR offsets(num_edges + 1) into hxs_structure_copy_edge_vertices: edge e has
+  !> vertices(offsets(e) : offsets(e+1) - 1), from its start node to its end node.
+  subroutine hxs_structure_copy_edge_offsets(structure, offsets, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: offsets(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_edge_offsets, structure, offsets, &
+                               size(offsets, kind=c_int64_t), 1, 1, 1, required, stat)
+  end subroutine hxs_structure_copy_edge_offsets
+
+  !> The 1-based mesh vertices of all base-complex edges, chain after chain.
+  subroutine hxs_structure_copy_edge_vertices(structure, vertices, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: vertices(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_edge_vertices, structure, vertices, &
+                               size(vertices, kind=c_int64_t), 1, 1, 1, required, stat)
+  end subroutine hxs_structure_copy_edge_vertices
+
+  !> The patches, values(6, num_patches), all 1-based: 4 corner nodes in cyclic order (0 for a
+  !> degenerate patch), then its 2 components (the second 0 on the boundary).
+  subroutine hxs_structure_copy_patches(structure, values, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: values(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_patches, structure, values, &
+                               size(values, kind=c_int64_t), 6, 1, 6, required, stat)
+  end subroutine hxs_structure_copy_patches
+
+  !> The component (1-based, 1..num_components) of every hex: components(num_hexes).
+  subroutine hxs_structure_copy_hex_components(structure, components, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: components(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_hex_components, structure, components, &
+                               size(components, kind=c_int64_t), 1, 1, 1, required, stat)
+  end subroutine hxs_structure_copy_hex_components
+
+  !> Every hex's (i, j, k) inside its component's block: ijk(3, num_hexes). Positions, not ids,
+  !> so they stay 0-based as in C: 0 <= i < ni etc.; -1 -1 -1 for hexes of degenerate components.
+  subroutine hxs_structure_copy_hex_ijk(structure, ijk, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: ijk(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_hex_ijk, structure, ijk, &
+                               size(ijk, kind=c_int64_t), 3, 1, 0, required, stat)
+  end subroutine hxs_structure_copy_hex_ijk
+
+  !> Every component's block dimensions (ni, nj, nk): dims(3, num_components), 0 0 0 if degenerate.
+  subroutine hxs_structure_copy_component_dims(structure, dims, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: dims(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_component_dims, structure, dims, &
+                               size(dims, kind=c_int64_t), 3, 1, 0, required, stat)
+  end subroutine hxs_structure_copy_component_dims
+
+  !> Every component's 8 corner mesh vertices (1-based) in VTK_HEXAHEDRON order: vertices(8,
+  !> num_components); corner 1 at block position (0,0,0), 2 at (ni,0,0), ...; 0 if degenerate.
+  subroutine hxs_structure_copy_component_corners(structure, vertices, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: vertices(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_component_corners, structure, vertices, &
+                               size(vertices, kind=c_int64_t), 8, 1, 8, required, stat)
+  end subroutine hxs_structure_copy_component_corners
+
+  !> The 1-based ids of the degenerate components (not topological cubes), ascending.
+  subroutine hxs_structure_copy_degenerate_components(structure, ids, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: ids(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_degenerate_components, structure, ids, &
+                               size(ids, kind=c_int64_t), 1, 1, 1, required, stat)
+  end subroutine hxs_structure_copy_degenerate_components
+
+  !> The sheets, values(2, num_sheets): closed (0/1) and the HXS_CONFIGURATION_* bits.
+  subroutine hxs_structure_copy_sheets(structure, values, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: values(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_sheets, structure, values, &
+                               size(values, kind=c_int64_t), 2, 1, 0, required, stat)
+  end subroutine hxs_structure_copy_sheets
+
+  !> The chords, values(2, num_chords): closed (0/1) and the HXS_CONFIGURATION_* bits.
+  subroutine hxs_structure_copy_chords(structure, values, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: values(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_chords, structure, values, &
+                               size(values, kind=c_int64_t), 2, 1, 0, required, stat)
+  end subroutine hxs_structure_copy_chords
+
+  !> The sheet (1-based) of every base-complex edge: sheets(num_edges).
+  subroutine hxs_structure_copy_edge_sheets(structure, sheets, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: sheets(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_edge_sheets, structure, sheets, &
+                               size(sheets, kind=c_int64_t), 1, 1, 1, required, stat)
+  end subroutine hxs_structure_copy_edge_sheets
+
+  !> The chord (1-based) of every patch: chords(num_patches).
+  subroutine hxs_structure_copy_patch_chords(structure, chords, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(inout), contiguous :: chords(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_structure_values(c_hxs_structure_copy_patch_chords, structure, chords, &
+                               size(chords, kind=c_int64_t), 1, 1, 1, required, stat)
+  end subroutine hxs_structure_copy_patch_chords
+
+  !> The 1-based ids of one part (HXS_MEMBER_*) of sheet `sheet` (1-based), ascending.
+  subroutine hxs_structure_copy_sheet_members(structure, sheet, kind, ids, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(in) :: sheet
+    integer(c_int32_t), intent(in) :: kind
+    integer(c_int64_t), intent(inout), contiguous :: ids(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_subset_members(c_hxs_structure_copy_sheet_members, structure, sheet, kind, ids, required, stat)
+  end subroutine hxs_structure_copy_sheet_members
+
+  !> The 1-based ids of one part (HXS_MEMBER_*) of chord `chord` (1-based), ascending.
+  subroutine hxs_structure_copy_chord_members(structure, chord, kind, ids, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(in) :: chord
+    integer(c_int32_t), intent(in) :: kind
+    integer(c_int64_t), intent(inout), contiguous :: ids(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    call copy_subset_members(c_hxs_structure_copy_chord_members, structure, chord, kind, ids, required, stat)
+  end subroutine hxs_structure_copy_chord_members
+
+  !> Why components or patches are degenerate, one line each; "" if none. The ids in the
+  !> text are C's (0-based): it is the library's message, not translated.
+  subroutine hxs_structure_get_problems(structure, text, stat)
+    type(hxs_structure), intent(in) :: structure
+    character(len=:), allocatable, intent(out) :: text
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_size_t) :: required, capacity
+    character(kind=c_char), allocatable, target :: buffer(:)
+    integer :: i
+    text = ""
+    required = 0
+    stat = c_hxs_structure_get_problems(structure%p, c_null_ptr, 0_c_size_t, required)
+    if (stat /= HXS_OK) return
+    capacity = required
+    allocate(buffer(capacity))
+    stat = c_hxs_structure_get_problems(structure%p, c_loc(buffer), capacity, required)
+    if (stat /= HXS_OK) return
+    deallocate(text)
+    allocate(character(len=required - 1) :: text)
+    do i = 1, int(required) - 1
+      text(i:i) = buffer(i)
+    end do
+  end subroutine hxs_structure_get_problems
+
+  !> Write the singular edges as legacy VTK polylines; `mesh` is the one the structure came from.
+  subroutine hxs_structure_write_singular_edges(structure, mesh, path, stat)
+    type(hxs_structure), intent(in) :: structure
+    type(hxs_mesh), intent(in) :: mesh
+    character(len=*), intent(in) :: path
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_structure_write_singular_edges(structure%p, mesh%p, to_c_string(path))
+  end subroutine hxs_structure_write_singular_edges
+
+  !> Write the base-complex wireframe as legacy VTK polylines.
+  subroutine hxs_structure_write_wireframe(structure, mesh, path, stat)
+    type(hxs_structure), intent(in) :: structure
+    type(hxs_mesh), intent(in) :: mesh
+    character(len=*), intent(in) :: path
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_structure_write_wireframe(structure%p, mesh%p, to_c_string(path))
+  end subroutine hxs_structure_write_wireframe
 
 end module hexstruct

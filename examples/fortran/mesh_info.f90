@@ -60,6 +60,7 @@ program mesh_info
   hexes(8, 1) = 9
   call hxs_mesh_destroy(cube)
   call hxs_mesh_create(xyz, hexes, cube, stat)
-  if (stat /= HXS_ERROR_OUT_OF_RANGE .or. len(hxs_last_error()) == 0) stop 7
+  if (stat /= HXS_ERROR_OUT_OF_RANGE) stop 7
+  if (len(hxs_last_error()) == 0) stop 7
   write (*, '(a)') 'fortran id round trip ok'
 end program mesh_info
