@@ -8,6 +8,8 @@ HexstructError carrying the status code and the library's message.
     import hexstruct
     mesh = hexstruct.Mesh.read("part.vtk")
     print(mesh.num_hexes, mesh.validate()["valid"])
+    with mesh.structure() as s:
+        print(s.num_components, s.singular_edges_by_valence())
 """
 import ctypes
 import os
@@ -45,6 +47,21 @@ class _QualityReport(ctypes.Structure):
                 ("mean", ctypes.c_double * _METRICS), ("min_hex", _id * _METRICS), ("max_hex", _id * _METRICS),
                 ("num_degenerate", _id * _METRICS), ("statistics", ctypes.c_double * _STATISTICS),
                 ("statistic_hex", _id * _STATISTICS)]
+
+
+_ProgressFn = ctypes.CFUNCTYPE(ctypes.c_int32, ctypes.c_double, ctypes.c_char_p, ctypes.c_void_p)
+
+
+class _StructureOptions(ctypes.Structure):
+    _fields_ = [("struct_size", ctypes.c_size_t), ("progress", _ProgressFn), ("user_data", ctypes.c_void_p)]
+
+
+# Parts of a sheet or chord (hxs_member) and configuration bits (hxs_configuration).
+MEMBER_COMPONENTS, MEMBER_MIDDLE_EDGES, MEMBER_SIDE_EDGES, MEMBER_MIDDLE_PATCHES = 0, 1, 2, 3
+MEMBER_SIDE_PATCHES, MEMBER_NODES, MEMBER_TANGLED_COMPONENTS, MEMBER_TANGENT_NODES = 4, 5, 6, 7
+MEMBER_TANGENT_EDGES, MEMBER_TANGENT_PATCHES = 8, 9
+CONFIGURATION_REGULAR, CONFIGURATION_TANGENT_NODE, CONFIGURATION_TANGENT_EDGE = 0, 1, 2
+CONFIGURATION_TANGENT_PATCH, CONFIGURATION_TANGLED, CONFIGURATION_DEGENERATE = 4, 8, 16
 
 
 class HexstructError(RuntimeError):
@@ -100,7 +117,28 @@ _signatures = {
     "hxs_quality_report_init": (None, [ctypes.POINTER(_QualityReport)]),
     "hxs_quality_evaluate": (_status, [_P, ctypes.POINTER(_QualityReport)]),
     "hxs_quality_per_hex": (_status, [_P, ctypes.c_int32, ctypes.POINTER(ctypes.c_double), _id, ctypes.POINTER(_id)]),
+    "hxs_structure_options_init": (None, [ctypes.POINTER(_StructureOptions)]),
+    "hxs_structure_extract_with": (_status, [_P, ctypes.POINTER(_StructureOptions), ctypes.POINTER(_P)]),
+    "hxs_structure_destroy": (None, [_P]),
+    "hxs_structure_num_singular_edges_of_valence": (_status, [_P, ctypes.c_int32, ctypes.POINTER(_id)]),
+    "hxs_structure_copy_sheet_members": (_status, [_P, _id, ctypes.c_int32, ctypes.POINTER(_id), _id,
+                                                   ctypes.POINTER(_id)]),
+    "hxs_structure_copy_chord_members": (_status, [_P, _id, ctypes.c_int32, ctypes.POINTER(_id), _id,
+                                                   ctypes.POINTER(_id)]),
+    "hxs_structure_get_problems": (_status, [_P, ctypes.c_char_p, ctypes.c_size_t, ctypes.POINTER(ctypes.c_size_t)]),
+    "hxs_structure_write_singular_edges": (_status, [_P, _P, ctypes.c_char_p]),
+    "hxs_structure_write_wireframe": (_status, [_P, _P, ctypes.c_char_p]),
 }
+_STRUCTURE_COUNTS = ["singular_edges", "singular_nodes", "nodes", "edges", "patches", "components", "sheets",
+                     "chords", "degenerate_components"]
+_STRUCTURE_COPIES = ["singular_edges", "singular_edge_offsets", "singular_edge_vertices", "singular_nodes", "nodes",
+                     "edges", "edge_offsets", "edge_vertices", "patches", "hex_components", "hex_ijk",
+                     "component_dims", "component_corners", "degenerate_components", "sheets", "chords",
+                     "edge_sheets", "patch_chords"]
+for _name in _STRUCTURE_COUNTS:
+    _signatures["hxs_structure_num_" + _name] = (_status, [_P, ctypes.POINTER(_id)])
+for _name in _STRUCTURE_COPIES:
+    _signatures["hxs_structure_copy_" + _name] = (_status, [_P, ctypes.POINTER(_id), _id, ctypes.POINTER(_id)])
 for _name, (_res, _args) in _signatures.items():
     _f = getattr(_lib, _name)
     _f.restype = _res
@@ -230,6 +268,10 @@ class Mesh:
         function = lambda h, b, c, r: _lib.hxs_quality_per_hex(h, metric, b, c, r)  # noqa: E731
         return _copy(function, self._handle, ctypes.c_double)
 
+    def structure(self, progress=None):
+        """Extract the structure (Structure); progress(fraction, stage) returning True cancels."""
+        return Structure.extract(self, progress)
+
     def validate(self):
         """The validation report as a dict; problems maps each kind to its ids."""
         report = _ValidationReport()
@@ -245,4 +287,187 @@ class Mesh:
                 problems[name] = _copy(lambda h, b, c, r, k=kind: _lib.hxs_mesh_copy_problems(h, k, b, c, r),
                                        self._handle, _id)
         out["problems"] = problems
+        return out
+
+
+def _grouped(flat, width):
+    return [tuple(flat[i:i + width]) for i in range(0, len(flat), width)]
+
+
+def _ragged(offsets, values):
+    return [values[offsets[k]:offsets[k + 1]] for k in range(len(offsets) - 1)]
+
+
+class Structure:
+    """The global structure of a mesh (hxs_structure_t): singularity graph, base-complex
+    (nodes, edges, patches, components as structured blocks), sheets and chords.
+
+    Ids are 0-based and HXS_ID_INVALID stays -1, as in C. Immutable; owns its data and
+    outlives the mesh (only the write methods need the mesh again)."""
+
+    def __init__(self, handle):
+        self._handle = handle
+
+    @classmethod
+    def extract(cls, mesh, progress=None):
+        """progress(fraction, stage) may return True to cancel (HexstructError, status 12)."""
+        options = _StructureOptions()
+        _lib.hxs_structure_options_init(ctypes.byref(options))
+        if progress is not None:
+            def call(fraction, stage, _user_data):
+                return 1 if progress(fraction, stage.decode() if stage else "") else 0
+            options.progress = _ProgressFn(call)  # kept alive by `options` until the call returns
+        handle = _P()
+        _check(_lib.hxs_structure_extract_with(mesh._handle, ctypes.byref(options), ctypes.byref(handle)))
+        return cls(handle)
+
+    def close(self):
+        if self._handle:
+            _lib.hxs_structure_destroy(self._handle)
+            self._handle = None
+
+    def __del__(self):
+        self.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def _count(self, name):
+        n = _id(0)
+        _check(getattr(_lib, "hxs_structure_num_" + name)(self._handle, ctypes.byref(n)))
+        return n.value
+
+    def _copy(self, name):
+        return _copy(getattr(_lib, "hxs_structure_copy_" + name), self._handle, _id)
+
+    num_singular_edges = property(lambda self: self._count("singular_edges"))
+    num_singular_nodes = property(lambda self: self._count("singular_nodes"))
+    num_nodes = property(lambda self: self._count("nodes"))
+    num_edges = property(lambda self: self._count("edges"))
+    num_patches = property(lambda self: self._count("patches"))
+    num_components = property(lambda self: self._count("components"))
+    num_sheets = property(lambda self: self._count("sheets"))
+    num_chords = property(lambda self: self._count("chords"))
+    num_degenerate_components = property(lambda self: self._count("degenerate_components"))
+
+    def num_singular_edges_of_valence(self, valence):
+        n = _id(0)
+        _check(_lib.hxs_structure_num_singular_edges_of_valence(self._handle, valence, ctypes.byref(n)))
+        return n.value
+
+    def singular_edges(self):
+        """(valence, boundary, closed, start node, end node) per singular edge."""
+        return _grouped(self._copy("singular_edges"), 5)
+
+    def singular_edges_by_valence(self):
+        """{valence: number of singular edges}, valences ascending."""
+        counts = {}
+        for edge in self.singular_edges():
+            counts[edge[0]] = counts.get(edge[0], 0) + 1
+        return dict(sorted(counts.items()))
+
+    def singular_edge_chains(self):
+        """The mesh vertices of each singular edge (closed ones repeat their first vertex)."""
+        return _ragged(self._copy("singular_edge_offsets"), self._copy("singular_edge_vertices"))
+
+    def singular_nodes(self):
+        """The mesh vertex of each singular node."""
+        return self._copy("singular_nodes")
+
+    def nodes(self):
+        """The mesh vertex of each base-complex node."""
+        return self._copy("nodes")
+
+    def edges(self):
+        """(start node, end node, singular edge or -1, boundary) per base-complex edge."""
+        return _grouped(self._copy("edges"), 4)
+
+    def edge_chains(self):
+        """The mesh vertices of each base-complex edge, from its start to its end node."""
+        return _ragged(self._copy("edge_offsets"), self._copy("edge_vertices"))
+
+    def patches(self):
+        """(4 corner nodes in cyclic order or -1, 2 components, the second -1 on the boundary)."""
+        return [(p[:4], p[4:]) for p in _grouped(self._copy("patches"), 6)]
+
+    def hex_components(self):
+        """The component of every hex."""
+        return self._copy("hex_components")
+
+    def hex_ijk(self):
+        """(i, j, k) of every hex inside its block; (-1, -1, -1) in degenerate components."""
+        return _grouped(self._copy("hex_ijk"), 3)
+
+    def component_dims(self):
+        """(ni, nj, nk) per component; (0, 0, 0) if degenerate."""
+        return _grouped(self._copy("component_dims"), 3)
+
+    def component_corners(self):
+        """8 corner mesh vertices per component in VTK_HEXAHEDRON order (-1 if degenerate)."""
+        return _grouped(self._copy("component_corners"), 8)
+
+    def degenerate_components(self):
+        return self._copy("degenerate_components")
+
+    def problems(self):
+        """Why components or patches are degenerate, one line each; "" if none."""
+        size = ctypes.c_size_t(0)
+        _check(_lib.hxs_structure_get_problems(self._handle, None, 0, ctypes.byref(size)))
+        buffer = ctypes.create_string_buffer(size.value)
+        _check(_lib.hxs_structure_get_problems(self._handle, buffer, size.value, ctypes.byref(size)))
+        return buffer.value.decode("utf-8", "replace")
+
+    def sheets(self):
+        """(closed, configuration bits) per sheet."""
+        return _grouped(self._copy("sheets"), 2)
+
+    def chords(self):
+        """(closed, configuration bits) per chord."""
+        return _grouped(self._copy("chords"), 2)
+
+    def sheet_members(self, sheet, kind):
+        """One part (MEMBER_*) of a sheet, ids ascending."""
+        return _copy(lambda h, b, c, r: _lib.hxs_structure_copy_sheet_members(h, sheet, kind, b, c, r),
+                     self._handle, _id)
+
+    def chord_members(self, chord, kind):
+        """One part (MEMBER_*) of a chord, ids ascending."""
+        return _copy(lambda h, b, c, r: _lib.hxs_structure_copy_chord_members(h, chord, kind, b, c, r),
+                     self._handle, _id)
+
+    def edge_sheets(self):
+        """The sheet of every base-complex edge."""
+        return self._copy("edge_sheets")
+
+    def patch_chords(self):
+        """The chord of every patch."""
+        return self._copy("patch_chords")
+
+    def write_singular_edges(self, mesh, path):
+        """Legacy VTK polylines of the singular edges; mesh is the one extracted from."""
+        _check(_lib.hxs_structure_write_singular_edges(self._handle, mesh._handle, os.fsencode(path)))
+
+    def write_wireframe(self, mesh, path):
+        """Legacy VTK polylines of the base-complex edges."""
+        _check(_lib.hxs_structure_write_wireframe(self._handle, mesh._handle, os.fsencode(path)))
+
+    def summary(self):
+        """The counts under the keys of `hexstruct structure --json` (without file and hexes)."""
+        singular = self.singular_edges()
+        sheets, chords = self.sheets(), self.chords()
+        out = {"components": self.num_components, "patches": self.num_patches, "edges": self.num_edges,
+               "nodes": self.num_nodes, "singular_edges": self.num_singular_edges,
+               "singular_nodes": self.num_singular_nodes,
+               "singular_edges_by_valence": {str(v): n for v, n in self.singular_edges_by_valence().items()},
+               "closed_singular_edges": sum(e[2] for e in singular),
+               "sheets": len(sheets), "chords": len(chords)}
+        for name, parts in (("sheets", sheets), ("chords", chords)):
+            out["closed_" + name] = sum(closed for closed, _ in parts)
+            out["regular_" + name] = sum(bits == CONFIGURATION_REGULAR for _, bits in parts)
+            out["tangled_" + name] = sum(bool(bits & CONFIGURATION_TANGLED) for _, bits in parts)
+        out["degenerate_components"] = self.num_degenerate_components
+        out["problems"] = self.problems()
         return out
