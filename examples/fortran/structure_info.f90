@@ -205,6 +205,9 @@ program structure_info
   call one_hex_round_trip()
   call hxs_structure_destroy(s)
   call hxs_mesh_destroy(mesh)
+  ! Main-program allocatables live until exit; freeing them keeps valgrind's leak report clean.
+  deallocate(comp, ijk, dims, corners, per_comp, nodes, edges, eoff, ever, patches, sing, soff, snodes, sver)
+  deallocate(edge_sheet, patch_chord, members, problems)
   write (*, '(a)') 'fortran structure round trip ok'
 
 contains
@@ -212,7 +215,11 @@ contains
   subroutine fail(what, code)
     character(len=*), intent(in) :: what
     integer(c_int32_t), intent(in) :: code
-    write (*, '(a)') 'FAILED: '//what//': '//hxs_status_string(code)//': '//hxs_last_error()
+    if (code == HXS_OK) then
+      write (*, '(a)') 'FAILED: '//what
+    else
+      write (*, '(a)') 'FAILED: '//what//': '//hxs_status_string(code)//': '//hxs_last_error()
+    end if
     error stop 1
   end subroutine fail
 
