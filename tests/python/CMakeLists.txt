@@ -1,10 +1,17 @@
 # SPDX-License-Identifier: BSD-3-Clause
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
+  set(HXS_PYTHON_ENV "HEXSTRUCT_LIBRARY=$<TARGET_FILE:hexstruct>;HEXSTRUCT_CLI=$<TARGET_FILE:hexstruct_cli>;PYTHONDONTWRITEBYTECODE=1")
+  if(HXS_SANITIZE)
+    # The interpreter is not instrumented: the ASan runtime must be loaded first, and the
+    # interpreter's own allocations at exit are not ours to report.
+    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE HXS_LIBASAN
+      OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND HXS_PYTHON_ENV "LD_PRELOAD=${HXS_LIBASAN}" "ASAN_OPTIONS=detect_leaks=0")
+  endif()
   add_test(NAME python_binding COMMAND ${Python3_EXECUTABLE} -m unittest -v test_hexstruct
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(python_binding PROPERTIES LABELS unit
-    ENVIRONMENT "HEXSTRUCT_LIBRARY=$<TARGET_FILE:hexstruct>;HEXSTRUCT_CLI=$<TARGET_FILE:hexstruct_cli>;PYTHONDONTWRITEBYTECODE=1")
+  set_tests_properties(python_binding PROPERTIES LABELS unit ENVIRONMENT "${HXS_PYTHON_ENV}")
 else()
   message(STATUS "  Python binding test: skipped (no python3)")
 endif()
