@@ -3,11 +3,14 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   set(HXS_PYTHON_ENV "HEXSTRUCT_LIBRARY=$<TARGET_FILE:hexstruct>;HEXSTRUCT_CLI=$<TARGET_FILE:hexstruct_cli>;PYTHONDONTWRITEBYTECODE=1")
   if(HXS_SANITIZE)
-    # The interpreter is not instrumented: the ASan runtime must be loaded first, and the
-    # interpreter's own allocations at exit are not ours to report.
+    # The interpreter is not instrumented: the ASan runtime must be loaded first, with
+    # libstdc++ beside it so that ASan can intercept C++ throws, and the interpreter's own
+    # allocations at exit are not ours to report.
     execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE HXS_LIBASAN
       OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND HXS_PYTHON_ENV "LD_PRELOAD=${HXS_LIBASAN}" "ASAN_OPTIONS=detect_leaks=0")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so.6 OUTPUT_VARIABLE HXS_LIBSTDCXX
+      OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND HXS_PYTHON_ENV "LD_PRELOAD=${HXS_LIBASAN}:${HXS_LIBSTDCXX}" "ASAN_OPTIONS=detect_leaks=0")
   endif()
   add_test(NAME python_binding COMMAND ${Python3_EXECUTABLE} -m unittest -v test_hexstruct
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
