@@ -34,21 +34,24 @@ void parallel_chunks(int64_t num_chunks, int threads, const Progress& progress, 
   std::atomic<bool> stop{false};
   std::mutex failure_mutex;
   std::exception_ptr failure;
-  auto run = [&] {
-    for (;;) {
-      if (stop.load(std::memory_order_relaxed)) return;
-      const int64_t chunk = next.fetch_add(1, std::memory_order_relaxed);
-      if (chunk >= num_chunks) return;
-      try {
-        work(chunk);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        stop = true;
-        return;
-      }
-      done.fetch_add(1, std::memory_order_relaxed);
+  // Takes and runs the next chunk; false when none is left or the work stopped. The first
+  // failure is kept and stops everyone.
+  auto run_next_chunk = [&]() -> bool {
+    if (stop.load(std::memory_order_relaxed)) return false;
+    const int64_t chunk = next.fetch_add(1, std::memory_order_relaxed);
+    if (chunk >= num_chunks) return false;
+    try {
+      work(chunk);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      stop = true;
+      return false;
     }
+    return true;
+  };
+  auto run = [&] {
+    while (run_next_chunk()) done.fetch_add(1, std::memory_order_relaxed);
   };
 
   const int count = resolve_thread_count(threads, num_chunks);
@@ -64,18 +67,7 @@ void parallel_chunks(int64_t num_chunks, int threads, const Progress& progress, 
   // percent (the callback may be slow, e.g. in Python).
   int64_t reported_percent = 0;
   std::exception_ptr cancelled;
-  for (;;) {
-    if (stop.load(std::memory_order_relaxed)) break;
-    const int64_t chunk = next.fetch_add(1, std::memory_order_relaxed);
-    if (chunk >= num_chunks) break;
-    try {
-      work(chunk);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      stop = true;
-      break;
-    }
+  while (run_next_chunk()) {
     const int64_t finished = done.fetch_add(1, std::memory_order_relaxed) + 1;
     const int64_t percent = finished * 100 / num_chunks;
     if (percent > reported_percent) {

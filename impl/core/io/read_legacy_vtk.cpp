@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/io/keep_hex_cell_entries.hpp"
 #include "core/io/text_scanner.hpp"
 #include "core/io/unstructured_cell_types.hpp"
 
@@ -636,15 +637,7 @@ ReadResult LegacyVtkParser::assemble() {
   const int64_t num_hexes = static_cast<int64_t>(hexes.size() / 8);
   for (RawArray& raw : arrays_) {
     DataArray& a = raw.array;
-    if (a.on_cells && num_hexes != num_cells) {
-      // Keep the entries of the cells that became hexes, in order.
-      std::vector<double> kept;
-      kept.reserve(static_cast<size_t>(num_hexes * a.components));
-      for (int64_t c = 0; c < num_cells; ++c)
-        if (is_hex[static_cast<size_t>(c)])
-          kept.insert(kept.end(), a.values.begin() + c * a.components, a.values.begin() + (c + 1) * a.components);
-      a.values = std::move(kept);
-    }
+    if (num_hexes != num_cells) keep_hex_cell_entries(is_hex, a);
     out.arrays.push_back(std::move(a));
   }
   for (const auto& [type, count] : skipped)

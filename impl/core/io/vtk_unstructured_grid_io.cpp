@@ -26,6 +26,7 @@
 #include "core/error.hpp"
 #include "core/io/atomic_file_writer.hpp"
 #include "core/io/unstructured_cell_types.hpp"
+#include "core/io/keep_hex_cell_entries.hpp"
 
 namespace hxs {
 namespace {
@@ -179,14 +180,7 @@ ReadResult read_vtu(const std::string& file, std::string_view bytes, const ReadO
         continue;
       }
       DataArray d = to_data_array(a, std::string(on_cells ? "cell_array_" : "point_array_") + std::to_string(i), on_cells);
-      if (on_cells && num_hexes != num_cells) {
-        std::vector<double> kept;
-        kept.reserve(static_cast<size_t>(num_hexes * d.components));
-        for (vtkIdType c = 0; c < num_cells; ++c)
-          if (is_hex[static_cast<size_t>(c)])
-            kept.insert(kept.end(), d.values.begin() + c * d.components, d.values.begin() + (c + 1) * d.components);
-        d.values = std::move(kept);
-      }
+      if (num_hexes != num_cells) keep_hex_cell_entries(is_hex, d);
       out.arrays.push_back(std::move(d));
     }
   }
