@@ -69,7 +69,7 @@ void HexTopology::build_edges(const HexMesh& mesh) {
   const int64_t nh = mesh.num_hexes();
   hex_edges_.assign(12 * nh, -1);
   edge_vertices_.clear();
-  edge_vertices_.reserve(static_cast<size_t>(3.3 * static_cast<double>(nh)) + 16);
+  edge_vertices_.reserve(static_cast<size_t>(2 * 3.6 * static_cast<double>(nh)) + 64);  // #edges ≈ 3H + boundary
   // Edges are found from their smaller vertex v: the neighbours w > v among v's hexes,
   // deduplicated in a small list (a vertex has few neighbours), so the pass is linear.
   std::vector<std::pair<int64_t, int32_t>> local;
@@ -106,7 +106,7 @@ void HexTopology::build_quads(const HexMesh& mesh) {
   hex_quads_.assign(6 * nh, -1);
   quad_hexes_.clear();
   quad_faces_.clear();
-  quad_hexes_.reserve(static_cast<size_t>(6.6 * static_cast<double>(nh)) + 16);
+  quad_hexes_.reserve(static_cast<size_t>(2 * 3.4 * static_cast<double>(nh)) + 64);  // #quads ≈ 3H + boundary/2
   quad_faces_.reserve(quad_hexes_.capacity());
   struct LocalQuad {
     std::array<int64_t, 3> key;
@@ -121,14 +121,21 @@ void HexTopology::build_quads(const HexMesh& mesh) {
       const int64_t* hex = hex_vertices_ + 8 * h;
       const int c = corner_of(hex, v);
       for (int f : hex_ref::kCornerFaces[c]) {
-        std::array<int64_t, 4> fv;
-        for (int i = 0; i < 4; ++i) fv[i] = hex[hex_ref::kFaceCorners[f][i]];
-        if (*std::min_element(fv.begin(), fv.end()) != v) continue;
-        std::sort(fv.begin(), fv.end());
-        const std::array<int64_t, 3> key = {fv[1], fv[2], fv[3]};
+        // The quad belongs to its smallest vertex v. Its key — the corner opposite v, then
+        // v's two face neighbours in ascending order — is the same from either hex and needs
+        // no sort.
+        const auto& fc = hex_ref::kFaceCorners[f];
+        int k = 0;
+        while (fc[k] != c) ++k;
+        const int64_t a = hex[fc[(k + 1) % 4]], opposite = hex[fc[(k + 2) % 4]], b = hex[fc[(k + 3) % 4]];
+        if (a < v || b < v || opposite < v) continue;
+        const std::array<int64_t, 3> key = {opposite, std::min(a, b), std::max(a, b)};
         int32_t id = -1;
         for (const auto& lq : local)
-          if (lq.key == key) { id = lq.id; break; }
+          if (lq.key[0] == key[0] && lq.key[1] == key[1] && lq.key[2] == key[2]) {
+            id = lq.id;
+            break;
+          }
         if (id < 0) {
           require_compact(num_quads() + 1, "quads");
           id = static_cast<int32_t>(num_quads());

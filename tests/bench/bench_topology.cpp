@@ -1,16 +1,31 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Topology build time and memory on growing grids: shows linear scaling and the 1M-hex time.
-// Usage: bench_topology [max_n]   (grids n^3 for n = 25, 50, 100 by default)
+// Usage: bench_topology [max_n | MESH_FILE]   (grids n^3 for n = 25, 50, 100 by default; a
+// file is read, then its topology built 20 times and the best time printed)
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 
 #include "core/hex_mesh.hpp"
 #include "core/hex_topology.hpp"
+#include "core/io/mesh_io.hpp"
 #include "core/validate_mesh.hpp"
 #include "fixtures/mesh_fixtures.hpp"
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::atoi(argv[1]) == 0) {
+    const hxs::HexMesh mesh = hxs::read_hex_mesh(argv[1]).mesh;
+    double best = 1e30;
+    for (int run = 0; run < 20; ++run) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const hxs::HexTopology topology(mesh);
+      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::printf("%s: %lld hexes, topology best of 20 %.4f s, %.2f M hexes/s\n", argv[1],
+                static_cast<long long>(mesh.num_hexes()), best, static_cast<double>(mesh.num_hexes()) / best / 1e6);
+    return 0;
+  }
   const int max_n = argc > 1 ? std::atoi(argv[1]) : 100;
   std::printf("%10s %12s %12s %14s %12s %14s\n", "hexes", "topology s", "Mhex/s", "bytes/hex", "validate s",
               "t / t(prev)");
