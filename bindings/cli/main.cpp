@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
     return cli::kOk;
   }
   if (name == "--version") {
-    std::cout << "hexstruct " << hxs_version_string() << "\n";
+    std::cout << "hexstruct " << hxs_version_string() << "\nfeatures:" << (hxs_has_feature(HXS_FEATURE_VTU) ? " vtu" : "")
+              << (hxs_has_feature(HXS_FEATURE_SURFACES) ? " surfaces" : "") << "\n";
     return cli::kOk;
   }
   const cli::Command* command = nullptr;

@@ -120,8 +120,11 @@ class Convert(unittest.TestCase):
     def test_round_trip_through_every_format(self):
         src = os.path.join(EXAMPLES, "ellipsoid.mesh")
         base = json.loads(run("info", "--json", src).stdout)
+        formats = [(".vtk", []), (".vtk", ["--binary"]), (".mesh", []), (".ovm", [])]
+        if "vtu" in run("--version").stdout.split("features:")[1]:
+            formats.append((".vtu", []))
         with tempfile.TemporaryDirectory() as tmp:
-            for ext, extra in ((".vtk", []), (".vtk", ["--binary"]), (".vtu", []), (".mesh", []), (".ovm", [])):
+            for ext, extra in formats:
                 with self.subTest(ext=ext, extra=extra):
                     out = os.path.join(tmp, "out" + ext)
                     r = run("convert", src, out, *extra)
