@@ -173,11 +173,38 @@ def _statistic_keys():
     return keys
 
 
-class Mesh:
-    """An immutable hex mesh (vertex coordinates, hexes in VTK_HEXAHEDRON order)."""
+class _Handle:
+    """Owns one library handle: closed explicitly, by `with`, or when collected."""
+
+    _subject = None  # "mesh" or "structure": names hxs_<subject>_destroy and _num_*
 
     def __init__(self, handle):
         self._handle = handle
+
+    def close(self):
+        if self._handle:
+            getattr(_lib, "hxs_%s_destroy" % self._subject)(self._handle)
+            self._handle = None
+
+    def __del__(self):
+        self.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def _count(self, name):
+        n = _id(0)
+        _check(getattr(_lib, "hxs_%s_num_%s" % (self._subject, name))(self._handle, ctypes.byref(n)))
+        return n.value
+
+
+class Mesh(_Handle):
+    """An immutable hex mesh (vertex coordinates, hexes in VTK_HEXAHEDRON order)."""
+
+    _subject = "mesh"
 
     @classmethod
     def create(cls, coordinates, hexes):
@@ -199,44 +226,25 @@ class Mesh:
     def write(self, path):
         _check(_lib.hxs_mesh_write(self._handle, os.fsencode(path), None))
 
-    def close(self):
-        if self._handle:
-            _lib.hxs_mesh_destroy(self._handle)
-            self._handle = None
-
-    def __del__(self):
-        self.close()
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-
-    def _count(self, function):
-        n = _id(0)
-        _check(function(self._handle, ctypes.byref(n)))
-        return n.value
-
     @property
     def num_vertices(self):
-        return self._count(_lib.hxs_mesh_num_vertices)
+        return self._count("vertices")
 
     @property
     def num_hexes(self):
-        return self._count(_lib.hxs_mesh_num_hexes)
+        return self._count("hexes")
 
     @property
     def num_edges(self):
-        return self._count(_lib.hxs_mesh_num_edges)
+        return self._count("edges")
 
     @property
     def num_quads(self):
-        return self._count(_lib.hxs_mesh_num_quads)
+        return self._count("quads")
 
     @property
     def num_boundary_quads(self):
-        return self._count(_lib.hxs_mesh_num_boundary_quads)
+        return self._count("boundary_quads")
 
     def vertices(self):
         """Flat list of 3*num_vertices coordinates."""
@@ -298,15 +306,14 @@ def _ragged(offsets, values):
     return [values[offsets[k]:offsets[k + 1]] for k in range(len(offsets) - 1)]
 
 
-class Structure:
+class Structure(_Handle):
     """The global structure of a mesh (hxs_structure_t): singularity graph, base-complex
     (nodes, edges, patches, components as structured blocks), sheets and chords.
 
     Ids are 0-based and HXS_ID_INVALID stays -1, as in C. Immutable; owns its data and
     outlives the mesh (only the write methods need the mesh again)."""
 
-    def __init__(self, handle):
-        self._handle = handle
+    _subject = "structure"
 
     @classmethod
     def extract(cls, mesh, progress=None):
@@ -320,25 +327,6 @@ class Structure:
         handle = _P()
         _check(_lib.hxs_structure_extract_with(mesh._handle, ctypes.byref(options), ctypes.byref(handle)))
         return cls(handle)
-
-    def close(self):
-        if self._handle:
-            _lib.hxs_structure_destroy(self._handle)
-            self._handle = None
-
-    def __del__(self):
-        self.close()
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-
-    def _count(self, name):
-        n = _id(0)
-        _check(getattr(_lib, "hxs_structure_num_" + name)(self._handle, ctypes.byref(n)))
-        return n.value
 
     def _copy(self, name):
         return _copy(getattr(_lib, "hxs_structure_copy_" + name), self._handle, _id)
