@@ -122,6 +122,13 @@ void AtomicFileWriter::write_big_endian_int32(int32_t value) {
   write(std::string_view(bytes, 4));
 }
 
+void AtomicFileWriter::write_big_endian_int64(int64_t value) {
+  const uint64_t bits = static_cast<uint64_t>(value);
+  char bytes[8];
+  for (int i = 0; i < 8; ++i) bytes[i] = static_cast<char>((bits >> (56 - 8 * i)) & 0xffu);
+  write(std::string_view(bytes, 8));
+}
+
 void AtomicFileWriter::commit() {
   flush_buffer();
   if (::fsync(fd_) != 0 && errno != EINVAL) fail("sync", errno);  // EINVAL: fs without fsync
@@ -140,6 +147,15 @@ void AtomicFileWriter::commit() {
     throw Error(ErrorCode::Io, target_ + ": cannot replace: " + std::strerror(err));
   }
   committed_ = true;
+}
+
+void AtomicFileWriter::commit_written_file() {
+  if (fd_ < 0) throw Error(ErrorCode::Io, target_ + ": write after a failed or finished write");
+  ::close(fd_);  // our descriptor may name the file the library replaced; reopen by name
+  fd_ = ::open(temp_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd_ < 0) fail("reopen the written file", errno);
+  buffer_.clear();
+  commit();
 }
 
 void AtomicFileWriter::write_point_lines(const std::vector<double>& xyz, std::string_view line_end) {

@@ -36,10 +36,16 @@ class AtomicFileWriter {
   /// Raw bytes of a big-endian value (legacy VTK binary bodies).
   void write_big_endian_double(double value);
   void write_big_endian_int32(int32_t value);
+  void write_big_endian_int64(int64_t value);
 
   /// Flush, fsync, close and rename over the target. Throws Error(Io) naming the target and
   /// the failing step; the temporary file is removed and the target left as it was.
   void commit();
+
+  /// For files a library writes itself (Exodus, CGNS): the library has created or replaced
+  /// temporary_path() and closed it; nothing was written through this object. Syncs that
+  /// file and renames it over the target, with commit()'s guarantees.
+  void commit_written_file();
 
   const std::string& target() const { return target_; }
   const std::string& temporary_path() const { return temp_; }

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "core/hex_mesh.hpp"
+#include "core/io/mesh_sets.hpp"
 #include "core/triangle_surface.hpp"
 
 namespace hxs {
@@ -38,6 +39,18 @@ enum class MeshFormat {
   Vtu = 2,        ///< VTK XML unstructured grid (needs VTK)
   Medit = 3,      ///< MEDIT .mesh (Vertices / Hexahedra, 1-based)
   Ovm = 4,        ///< OpenVolumeMesh .ovm text
+  Gmsh = 5,       ///< Gmsh .msh ASCII, versions 2.2 and 4.1 (written as 4.1 unless gmsh_version = 2)
+  Exodus = 6,     ///< Exodus II .exo/.e/.g (needs libexodusii)
+  Cgns = 7,       ///< CGNS .cgns, one unstructured hex zone (needs libcgns)
+  Abaqus = 8,     ///< Abaqus .inp, written only
+};
+
+/// How the values of a DataArray are typed in files. Integer arrays hold whole numbers
+/// (exact in a double up to 2^53) and are written with an integer type.
+enum class DataType {
+  Float64 = 0,
+  Int32 = 1,
+  Int64 = 2,
 };
 
 /// A named per-vertex or per-hex array of `components` doubles per entry.
@@ -46,6 +59,7 @@ struct DataArray {
   bool on_cells = true;  ///< per hex if true, per vertex if false
   int components = 1;
   std::vector<double> values;  ///< #entries × components
+  DataType type = DataType::Float64;  ///< integer arrays read as Int32/Int64 and written so
 };
 
 struct ReadOptions {
@@ -61,6 +75,9 @@ struct ReadResult {
   /// Point and cell data found in the file, in file order. Cell data hold the entries of the
   /// hexes read only (skipped cells' entries are dropped), in hex order.
   std::vector<DataArray> arrays;
+  /// Node sets, side sets and element blocks the file carries (MEDIT refs, Gmsh physical
+  /// groups, Exodus sets and blocks, CGNS boundary conditions); empty for formats without.
+  MeshSets sets;
   /// What was skipped or interpreted ("skipped 836 cells of type 9 (quad)", "skipped 1200
   /// Quadrilaterals (line 3185)", "the file has no hexahedra: the mesh is empty").
   std::vector<std::string> notes;
@@ -75,6 +92,12 @@ struct WriteOptions {
   /// association, components >= 1, exactly #entries × components values, else
   /// Error(InvalidArgument).
   std::vector<DataArray> arrays;
+  /// Written by the formats that carry them (MEDIT, Gmsh, Exodus, CGNS, Abaqus; the VTK
+  /// formats write element blocks as an Int32 cell array "block_id"), checked by
+  /// validate_mesh_sets for every format.
+  MeshSets sets;
+  /// Gmsh only: 4 (default, writes 4.1) or 2 (writes 2.2).
+  int gmsh_version = 4;
 };
 
 /// Format from the file's first bytes ("# vtk DataFile", "<?xml"/"<VTKFile",

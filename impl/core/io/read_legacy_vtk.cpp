@@ -48,6 +48,13 @@ bool parse_value_type(std::string_view t, ValueType& out) {
   return false;
 }
 
+// How an array of this file type is kept: integer types as Int32 when every value fits.
+DataType data_type_of(const ValueType& t) {
+  if (t.kind == Kind::Float) return DataType::Float64;
+  if ((t.kind == Kind::Int && t.bytes <= 4) || (t.kind == Kind::UInt && t.bytes <= 2)) return DataType::Int32;
+  return DataType::Int64;
+}
+
 uint64_t load_big_endian(const char* p, int bytes) {
   uint64_t v = 0;
   for (int i = 0; i < bytes; ++i) v = (v << 8) | static_cast<unsigned char>(p[i]);
@@ -459,6 +466,7 @@ void LegacyVtkParser::parse_field(bool dataset_level) {
     raw.array.components = static_cast<int>(components);
     raw.array.on_cells = association_.on_cells;
     read_reals(t, tuples * components, "a FIELD value", false, raw.array.values);
+    raw.array.type = data_type_of(t);
     if (!dataset_level) arrays_.push_back(std::move(raw));
   }
   if (dataset_level)
@@ -534,6 +542,7 @@ void LegacyVtkParser::parse_attribute(std::string_view keyword) {
   read_reals(t, n * components, "an attribute value", false, raw.array.values);
   if (iequals(keyword, "COLOR_SCALARS") && binary_)
     for (double& v : raw.array.values) v /= 255.0;
+  if (!iequals(keyword, "COLOR_SCALARS")) raw.array.type = data_type_of(t);
   arrays_.push_back(std::move(raw));
 }
 

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "core/io/read_medit.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
 #include <vector>
 
 #include "core/error.hpp"
@@ -18,8 +21,6 @@ struct SkippedSection {
 constexpr SkippedSection kSkipped[] = {
     {"Edges", 3},
     {"Triangles", 4},
-    {"Quadrilaterals", 5},
-    {"Quads", 5},
     {"Tetrahedra", 5},
     {"Prisms", 7},
     {"Pentahedra", 7},
@@ -66,6 +67,9 @@ ReadResult read_medit(const std::string& file, std::string_view bytes) {
   std::vector<int64_t> hex_refs;
   bool have_vertices = false, have_hexes = false;
   size_t hex_data = 0;
+  std::vector<int64_t> quads;  // 4 ids + ref per quad with a non-zero ref
+  std::vector<size_t> quad_at;
+  int64_t unreferenced_quads = 0;
   bool ended = false;
   while (!s.at_end()) {
     const std::string_view kw = s.next_token("a MEDIT keyword");
@@ -118,6 +122,21 @@ ReadResult read_medit(const std::string& file, std::string_view bytes) {
       }
       continue;
     }
+    if (iequals(kw, "Quadrilaterals") || iequals(kw, "Quads")) {
+      const int64_t n = s.next_count("the quadrilateral count");
+      s.check_fits(n, 10, "quadrilateral");
+      for (int64_t i = 0; i < n; ++i) {
+        int64_t q[5];
+        for (int k = 0; k < 5; ++k) q[k] = s.next_int(k < 4 ? "a vertex id" : "a quadrilateral reference");
+        if (q[4] == 0) {
+          ++unreferenced_quads;
+          continue;
+        }
+        quads.insert(quads.end(), q, q + 5);
+        quad_at.push_back(s.token_start());
+      }
+      continue;
+    }
     const SkippedSection* skipped = nullptr;
     for (const SkippedSection& k : kSkipped)
       if (iequals(kw, k.keyword)) skipped = &k;
@@ -158,7 +177,42 @@ ReadResult read_medit(const std::string& file, std::string_view bytes) {
   add_refs(vertex_refs, false);
   add_refs(hex_refs, true);
   if (hexes.empty()) out.notes.push_back("the file has no hexahedra: the mesh is empty");
+  if (unreferenced_quads > 0)
+    out.notes.push_back("skipped " + std::to_string(unreferenced_quads) + " Quadrilaterals with reference 0");
   out.mesh = HexMesh(std::move(xyz), std::move(hexes));
+  // References become sets: non-zero vertex refs node sets, non-zero hex refs element blocks,
+  // referenced quadrilaterals side sets (each must be a face of a hexahedron).
+  std::map<int64_t, NodeSet> node_sets;
+  for (size_t v = 0; v < vertex_refs.size(); ++v)
+    if (vertex_refs[v] != 0) node_sets[vertex_refs[v]].vertices.push_back(static_cast<int64_t>(v));
+  std::map<int64_t, ElementBlock> blocks;
+  for (size_t h = 0; h < hex_refs.size(); ++h)
+    if (hex_refs[h] != 0) blocks[hex_refs[h]].hexes.push_back(static_cast<int64_t>(h));
+  std::map<int64_t, SideSet> side_sets;
+  for (size_t i = 0; i < quad_at.size(); ++i) {
+    std::array<int64_t, 4> q{};
+    for (int k = 0; k < 4; ++k) {
+      const int64_t id = quads[5 * i + static_cast<size_t>(k)];
+      if (id < 1 || id > nv)
+        s.fail_at(quad_at[i], "quadrilateral uses vertex " + std::to_string(id) + " of " + std::to_string(nv));
+      q[static_cast<size_t>(k)] = id - 1;
+    }
+    const std::optional<HexFace> f = find_hex_face(out.mesh, q);
+    if (!f) s.fail_at(quad_at[i], "quadrilateral with reference " + std::to_string(quads[5 * i + 4]) +
+                                      " is not a face of any hexahedron");
+    std::vector<HexFace>& sides = side_sets[quads[5 * i + 4]].sides;
+    if (std::find(sides.begin(), sides.end(), *f) == sides.end()) sides.push_back(*f);
+  }
+  auto take = [](auto& by_ref, auto& into) {
+    for (auto& [ref, set] : by_ref) {
+      if (ref < 1) continue;  // set ids are >= 1; negative refs stay in the "ref" arrays only
+      set.id = ref;
+      into.push_back(std::move(set));
+    }
+  };
+  take(node_sets, out.sets.node_sets);
+  take(side_sets, out.sets.side_sets);
+  take(blocks, out.sets.element_blocks);
   return out;
 }
 

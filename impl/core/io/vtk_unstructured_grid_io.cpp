@@ -6,6 +6,9 @@
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkSmartPointer.h>
+#include <vtkTypeInt64Array.h>
 #include <vtkExecutive.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
@@ -80,6 +83,26 @@ DataArray to_data_array(vtkDataArray* a, const std::string& fallback_name, bool 
   out.name = (a->GetName() && *a->GetName()) ? a->GetName() : fallback_name;
   out.on_cells = on_cells;
   out.components = a->GetNumberOfComponents();
+  switch (a->GetDataType()) {
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+    case VTK_UNSIGNED_CHAR:
+    case VTK_SHORT:
+    case VTK_UNSIGNED_SHORT:
+    case VTK_INT:
+      out.type = DataType::Int32;
+      break;
+    case VTK_UNSIGNED_INT:
+    case VTK_LONG:
+    case VTK_UNSIGNED_LONG:
+    case VTK_LONG_LONG:
+    case VTK_UNSIGNED_LONG_LONG:
+    case VTK_ID_TYPE:
+      out.type = DataType::Int64;
+      break;
+    default:
+      out.type = DataType::Float64;
+  }
   const vtkIdType tuples = a->GetNumberOfTuples();
   out.values.resize(static_cast<size_t>(tuples) * static_cast<size_t>(out.components));
   for (vtkIdType t = 0; t < tuples; ++t)
@@ -220,11 +243,19 @@ void write_vtu(const std::string& path, const HexMesh& mesh, const std::vector<D
   cells->SetData(offsets, connectivity);
   grid->SetCells(VTK_HEXAHEDRON, cells);
   for (const DataArray& a : arrays) {
-    vtkNew<vtkDoubleArray> values;
+    vtkSmartPointer<vtkDataArray> values;
+    if (a.type == DataType::Int32)
+      values = vtkSmartPointer<vtkIntArray>::New();
+    else if (a.type == DataType::Int64)
+      values = vtkSmartPointer<vtkTypeInt64Array>::New();
+    else
+      values = vtkSmartPointer<vtkDoubleArray>::New();
     values->SetName(a.name.c_str());
     values->SetNumberOfComponents(a.components);
     values->SetNumberOfTuples(static_cast<vtkIdType>(a.values.size() / static_cast<size_t>(a.components)));
-    std::copy(a.values.begin(), a.values.end(), values->GetPointer(0));
+    for (size_t i = 0; i < a.values.size(); ++i)
+      values->SetComponent(static_cast<vtkIdType>(i / static_cast<size_t>(a.components)),
+                           static_cast<int>(i % static_cast<size_t>(a.components)), a.values[i]);
     if (a.on_cells)
       grid->GetCellData()->AddArray(values);
     else

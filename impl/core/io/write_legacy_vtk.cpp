@@ -27,10 +27,29 @@ std::string encode_name(const std::string& name) {
   return out;
 }
 
-void write_values(AtomicFileWriter& w, const std::vector<double>& values, int per_line, bool binary) {
+const char* type_name(DataType t) {
+  return t == DataType::Int32 ? "int" : t == DataType::Int64 ? "vtktypeint64" : "double";
+}
+
+void write_values(AtomicFileWriter& w, const std::vector<double>& values, int per_line, bool binary,
+                  DataType type = DataType::Float64) {
   if (binary) {
-    for (const double v : values) w.write_big_endian_double(v);
+    for (const double v : values) {
+      if (type == DataType::Int32)
+        w.write_big_endian_int32(static_cast<int32_t>(v));
+      else if (type == DataType::Int64)
+        w.write_big_endian_int64(static_cast<int64_t>(v));
+      else
+        w.write_big_endian_double(v);
+    }
     w.write('\n');
+    return;
+  }
+  if (type != DataType::Float64) {
+    for (size_t i = 0; i < values.size(); ++i) {
+      w.write_int(static_cast<int64_t>(values[i]));
+      w.write((i + 1) % static_cast<size_t>(per_line) == 0 || i + 1 == values.size() ? '\n' : ' ');
+    }
     return;
   }
   for (size_t i = 0; i < values.size(); ++i) {
@@ -52,8 +71,10 @@ void write_association(AtomicFileWriter& w, const std::vector<DataArray>& arrays
     if (a.on_cells != on_cells || a.components != 1) continue;
     w.write("SCALARS ");
     w.write(encode_name(a.name));
-    w.write(" double 1\nLOOKUP_TABLE default\n");
-    write_values(w, a.values, 1, binary);
+    w.write(' ');
+    w.write(type_name(a.type));
+    w.write(" 1\nLOOKUP_TABLE default\n");
+    write_values(w, a.values, 1, binary, a.type);
   }
   if (fields == 0) return;
   w.write("FIELD FieldData ");
@@ -66,8 +87,10 @@ void write_association(AtomicFileWriter& w, const std::vector<DataArray>& arrays
     w.write_int(a.components);
     w.write(' ');
     w.write_int(count);
-    w.write(" double\n");
-    write_values(w, a.values, a.components, binary);
+    w.write(' ');
+    w.write(type_name(a.type));
+    w.write('\n');
+    write_values(w, a.values, a.components, binary, a.type);
   }
 }
 

@@ -40,7 +40,7 @@ ErrorCode code_of(const std::function<void()>& f, std::string* message = nullptr
 TEST(MeshIo, CountsOfEveryManifestMeshMatch) {
   const auto rows = io_test::read_manifest();
   ASSERT_GT(rows.size(), 100u);
-  int checked_vtk = 0, checked_medit = 0, checked_ovm = 0, refused = 0;
+  int checked_vtk = 0, checked_medit = 0, checked_ovm = 0, checked_gmsh = 0, refused = 0;
   for (const auto& row : rows) {
     if (row.file.rfind("hex/", 0) != 0) continue;
     const std::string path = shared(row.file);
@@ -56,13 +56,28 @@ TEST(MeshIo, CountsOfEveryManifestMeshMatch) {
       const ReadResult r = read_hex_mesh(path, options);
       EXPECT_EQ(r.mesh.num_vertices(), row.vertices) << path;
       EXPECT_EQ(r.mesh.num_hexes(), row.hexes + row.tets) << path;
-      if (row.quads > 0) EXPECT_TRUE(has_note(r, "skipped " + std::to_string(row.quads) + " Quad")) << path;
+      if (row.quads > 0) {
+        // Boundary quads with a reference become side sets; those with reference 0 are skipped.
+        int64_t sides = 0;
+        for (const SideSet& s : r.sets.side_sets) sides += static_cast<int64_t>(s.sides.size());
+        const int64_t skipped = row.quads - sides;
+        if (skipped > 0)
+          EXPECT_TRUE(has_note(r, "skipped " + std::to_string(skipped) + " Quad")) << path;
+        else
+          EXPECT_EQ(sides, row.quads) << path;
+      }
       const MeshFormat want = row.format == "vtk" ? MeshFormat::VtkLegacy
                               : row.format == "medit" ? MeshFormat::Medit
                                                       : MeshFormat::Ovm;
       EXPECT_EQ(r.format, want) << path;
       (row.format == "vtk" ? checked_vtk : row.format == "medit" ? checked_medit : checked_ovm)++;
-    } else if (row.format == "mfem" || row.format == "gmsh2.2") {
+    } else if (row.format == "gmsh2.2") {
+      const ReadResult r = read_hex_mesh(path);
+      EXPECT_EQ(r.format, MeshFormat::Gmsh) << path;
+      EXPECT_EQ(r.mesh.num_vertices(), row.vertices) << path;
+      EXPECT_EQ(r.mesh.num_hexes(), row.hexes) << path;
+      ++checked_gmsh;
+    } else if (row.format == "mfem") {
       std::string message;
       EXPECT_EQ(code_of([&] { read_hex_mesh(path); }, &message), ErrorCode::Unsupported) << path;
       EXPECT_NE(message.find(path), std::string::npos) << message;
@@ -72,7 +87,8 @@ TEST(MeshIo, CountsOfEveryManifestMeshMatch) {
   EXPECT_GE(checked_vtk, 20);
   EXPECT_GE(checked_medit, 20);
   EXPECT_EQ(checked_ovm, 1);
-  EXPECT_GE(refused, 5);
+  EXPECT_GE(refused, 4);
+  EXPECT_GE(checked_gmsh, 1);
 }
 
 TEST(MeshIo, OvmHalfFacesAreOutwardSoCylinderHexesArePositive) {
@@ -303,7 +319,7 @@ TEST(MeshIo, DetectsByContentBeforeExtension) {
   EXPECT_EQ(code_of([&] { detect_mesh_format(dir.file("blank.txt")); }, &message), ErrorCode::Format);
   EXPECT_NE(message.find("blank.txt"), std::string::npos);
   EXPECT_EQ(code_of([&] { detect_mesh_format(shared("hex/mfem/ref-cube.mesh")); }), ErrorCode::Unsupported);
-  EXPECT_EQ(code_of([&] { detect_mesh_format(shared("hex/mfem/unstructured_hex.v22.msh")); }), ErrorCode::Unsupported);
+  EXPECT_EQ(detect_mesh_format(shared("hex/mfem/unstructured_hex.v22.msh")), MeshFormat::Gmsh);
   EXPECT_EQ(code_of([&] { detect_mesh_format(dir.file("missing.vtk")); }), ErrorCode::Io);
 }
 
