@@ -30,6 +30,10 @@ inline std::array<int32_t, 3> unpack_ijk(uint64_t p) {
           static_cast<int32_t>((p >> (2 * kIjkBits)) & kIjkMask)};
 }
 
+/// Which block corner of its hex local corner `corner` is: bit a is 1 when the corner lies on
+/// the hex's +a side in block axis a (so the vertex sits at lattice (i + bit0, j + bit1, k + bit2)).
+int hex_block_corner_offset(uint16_t hex_frame, int corner);
+
 struct BaseComplex {
   // --- nodes (BV)
   std::vector<int32_t> node_vertex;     ///< mesh vertex of each node
@@ -63,6 +67,10 @@ struct BaseComplex {
   // --- components (BC)
   std::vector<int32_t> hex_component;  ///< #hexes
   std::vector<uint64_t> hex_ijk;       ///< #hexes, pack_ijk(i, j, k) inside its block (0 if degenerate)
+  /// #hexes: each hex's orientation in its block, the local faces (hex_reference numbering)
+  /// facing the block's -i, -j and -k sides, 3 bits each (face(-i) | face(-j) << 3 | face(-k)
+  /// << 6); 0 for hexes of degenerate components. See hex_block_corner_offset().
+  std::vector<uint16_t> hex_frame;
   std::vector<int64_t> component_hex_offsets;  ///< #components + 1
   std::vector<int32_t> component_hexes;        ///< hexes of each component, ascending
   std::vector<int64_t> component_patch_offsets;  ///< #components + 1

@@ -111,7 +111,10 @@ class Parameteriser {
       try {
         parameterise(id);
       } catch (const Failure& f) {
-        for (HexId h : hexes) bc_.hex_ijk[h.value()] = 0;
+        for (HexId h : hexes) {
+          bc_.hex_ijk[h.value()] = 0;
+          frame_[h.value()] = 0;
+        }
         bc_.component_degenerate[c] = 1;
         bc_.component_dims[c] = {0, 0, 0};
         bc_.component_corners[c].fill(-1);
@@ -121,6 +124,7 @@ class Parameteriser {
                                " hexes) is not a topological cube: " + f.reason);
       }
     }
+    bc_.hex_frame = std::move(frame_);
   }
 
  private:
