@@ -15,25 +15,13 @@ int run_convert(const Args& args) {
   const std::string& out = args.positional[1];
   MeshHandle mesh(read_mesh_or_throw(in, args));
 
-  // Carry the input's data arrays over.
-  hxs_id count = 0;
-  check(hxs_mesh_num_arrays(mesh.get(), &count), "arrays");
-  std::vector<std::vector<double>> values(static_cast<size_t>(count));
-  std::vector<hxs_data_array> arrays(static_cast<size_t>(count));
-  for (hxs_id i = 0; i < count; ++i) {
-    hxs_data_array& a = arrays[static_cast<size_t>(i)];
-    check(hxs_mesh_get_array_info(mesh.get(), i, &a.name, &a.on_cells, &a.components), "arrays");
-    hxs_id n = 0;
-    check(hxs_mesh_copy_array(mesh.get(), i, nullptr, 0, &n), "arrays");
-    values[static_cast<size_t>(i)].resize(static_cast<size_t>(n));
-    check(hxs_mesh_copy_array(mesh.get(), i, values[static_cast<size_t>(i)].data(), n, &n), "arrays");
-    a.values = values[static_cast<size_t>(i)].data();
-  }
   hxs_write_options wo;
   hxs_write_options_init(&wo);
   wo.binary = args.has("binary") ? 1 : 0;
-  wo.arrays = arrays.empty() ? nullptr : arrays.data();
-  wo.num_arrays = count;
+  wo.keep_read_arrays = 1;  // the input's point/cell data, with their types; sets always go along
+  if (args.has("gmsh22")) wo.gmsh_version = 2;
+  hxs_id count = 0;
+  check(hxs_mesh_num_arrays(mesh.get(), &count), "arrays");
   check(hxs_mesh_write(mesh.get(), out.c_str(), &wo), "writing " + out);
   if (args.json) {
     hxs_id nv = 0, nh = 0;
@@ -51,12 +39,14 @@ int run_convert(const Args& args) {
 }  // namespace
 
 extern const Command kConvertCommand = {
-    "convert", "convert between .vtk, .vtu, .mesh and .ovm",
-    "usage: hexstruct convert IN OUT [--binary] [--accept-cell-type-10] [--json] [--quiet]\n"
+    "convert", "convert between .vtk, .vtu, .mesh, .ovm, .msh, .exo, .cgns (and write .inp)",
+    "usage: hexstruct convert IN OUT [--binary] [--gmsh22] [--accept-cell-type-10] [--json] [--quiet]\n"
     "  Formats come from the content (IN) and the extension (OUT): .vtk (legacy VTK),\n"
-    "  .vtu (VTK XML), .mesh (MEDIT), .ovm (OpenVolumeMesh). Point and cell data are kept\n"
-    "  where the output format can hold them. --binary writes a binary legacy VTK body.\n"
+    "  .vtu (VTK XML), .mesh (MEDIT), .ovm (OpenVolumeMesh), .msh (Gmsh 4.1; --gmsh22 writes\n"
+    "  2.2), .exo/.e (Exodus II), .cgns (CGNS), .inp (Abaqus, output only). Point and cell\n"
+    "  data, node sets, side sets and element blocks are kept where the output format can\n"
+    "  hold them. --binary writes a binary legacy VTK body.\n"
     "  --accept-cell-type-10 reads 8-node cells stored under VTK type 10 as hexes.\n",
-    {}, {"binary"}, run_convert};
+    {}, {"binary", "gmsh22"}, run_convert};
 
 }  // namespace cli

@@ -127,7 +127,26 @@ module hexstruct
     integer(c_int32_t) :: binary = 0
     type(c_ptr) :: arrays = c_null_ptr
     integer(c_int64_t) :: num_arrays = 0
+    integer(c_int32_t) :: keep_read_arrays = 0
+    integer(c_int32_t) :: gmsh_version = 4
   end type hxs_write_options
+
+  !> Mirrors hxs_mesh_arrays (meshes from solver memory); filled by hxs_mesh_create_from_default.
+  type, public, bind(C) :: hxs_mesh_arrays
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int64_t) :: num_vertices = 0
+    integer(c_int64_t) :: num_hexes = 0
+    type(c_ptr) :: xyz = c_null_ptr
+    type(c_ptr) :: x = c_null_ptr
+    type(c_ptr) :: y = c_null_ptr
+    type(c_ptr) :: z = c_null_ptr
+    type(c_ptr) :: hexes32 = c_null_ptr
+    type(c_ptr) :: hexes64 = c_null_ptr
+    integer(c_int32_t) :: id_base = 0
+  end type hxs_mesh_arrays
+
+  !> Set kinds (hxs_set_kind).
+  integer(c_int32_t), parameter, public :: HXS_SET_NODE = 0, HXS_SET_SIDE = 1, HXS_SET_ELEMENT_BLOCK = 2
 
   !> Mirrors hxs_data_array: name is a NUL-terminated string (c_loc of a character array),
   !> values points to entries*components doubles.
@@ -220,6 +239,7 @@ module hexstruct
   public :: hxs_mesh_copy_vertices, hxs_mesh_copy_hexes, hxs_mesh_copy_boundary_quads
   public :: hxs_mesh_get_bounding_box, hxs_mesh_get_read_notes
   public :: hxs_mesh_num_arrays, hxs_mesh_get_array_info, hxs_mesh_copy_array
+  public :: hxs_mesh_copy_boundary_faces, hxs_mesh_num_sets, hxs_mesh_copy_set, hxs_mesh_create_from_default
   public :: hxs_validation_report_init, hxs_mesh_validate, hxs_mesh_copy_problems, hxs_problem_string
   public :: hxs_surface_read, hxs_surface_num_vertices, hxs_surface_num_triangles
   public :: hxs_surface_copy_vertices, hxs_surface_copy_triangles, hxs_surface_destroy
@@ -834,6 +854,78 @@ module hexstruct
       import :: c_ptr, c_size_t
       type(c_ptr), value :: s
       integer(c_size_t) :: n
+    end function
+    ! ---- solver integration (hexstruct.h section "Solver integration")
+    function c_hxs_mesh_copy_boundary_faces(mesh, out, capacity, required) &
+        bind(C, name="hxs_mesh_copy_boundary_faces") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_num_sets(mesh, kind, count) bind(C, name="hxs_mesh_num_sets") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int32_t), value :: kind
+      integer(c_int64_t), intent(out) :: count
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_get_set_info(mesh, kind, index, id, name, size) &
+        bind(C, name="hxs_mesh_get_set_info") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int32_t), value :: kind
+      integer(c_int64_t), value :: index
+      integer(c_int64_t), intent(out) :: id
+      type(c_ptr), intent(out) :: name
+      integer(c_int64_t), intent(out) :: size
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_copy_set(mesh, kind, index, out, capacity, required) &
+        bind(C, name="hxs_mesh_copy_set") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int32_t), value :: kind
+      integer(c_int64_t), value :: index
+      integer(c_int64_t), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_with_set(mesh, kind, id, name, values, count, out_mesh) &
+        bind(C, name="hxs_mesh_with_set") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int32_t), value :: kind
+      integer(c_int64_t), value :: id
+      type(c_ptr), value :: name
+      integer(c_int64_t), intent(in) :: values(*)
+      integer(c_int64_t), value :: count
+      type(c_ptr), intent(out) :: out_mesh
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_with_blocks_from_labels(mesh, labels, count, id_offset, name_prefix, out_mesh) &
+        bind(C, name="hxs_mesh_with_blocks_from_labels") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), intent(in) :: labels(*)
+      integer(c_int64_t), value :: count
+      integer(c_int64_t), value :: id_offset
+      type(c_ptr), value :: name_prefix
+      type(c_ptr), intent(out) :: out_mesh
+      integer(c_int32_t) :: s
+    end function
+    subroutine c_hxs_mesh_arrays_init(arrays) bind(C, name="hxs_mesh_arrays_init")
+      import :: hxs_mesh_arrays
+      type(hxs_mesh_arrays), intent(inout) :: arrays
+    end subroutine
+    function c_hxs_mesh_create_from(arrays, out_mesh) bind(C, name="hxs_mesh_create_from") result(s)
+      import :: c_ptr, c_int32_t, hxs_mesh_arrays
+      type(hxs_mesh_arrays), intent(in) :: arrays
+      type(c_ptr), intent(out) :: out_mesh
+      integer(c_int32_t) :: s
     end function
   end interface
 
@@ -1752,5 +1844,78 @@ contains
     integer(c_int32_t), intent(out) :: stat
     stat = c_hxs_structure_write_wireframe(structure%p, mesh%p, to_c_string(path))
   end subroutine hxs_structure_write_wireframe
+
+
+  ! ---- solver integration
+
+  !> The boundary as (hex, local face) pairs in faces(2, nq): hex ids 1-based, local faces
+  !> 0..5 as in hexstruct.h (a face number, not an id, so not shifted).
+  subroutine hxs_mesh_copy_boundary_faces(mesh, faces, required, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int64_t), intent(inout), contiguous :: faces(:, :)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    required = 0
+    stat = c_hxs_mesh_copy_boundary_faces(mesh%p, faces, int(size(faces), c_int64_t), required)
+    if (stat == HXS_OK .and. size(faces) > 0) faces(1, 1:required / 2) = faces(1, 1:required / 2) + 1
+  end subroutine hxs_mesh_copy_boundary_faces
+
+  !> Number of sets of one kind (HXS_SET_NODE, HXS_SET_SIDE, HXS_SET_ELEMENT_BLOCK).
+  subroutine hxs_mesh_num_sets(mesh, kind, count, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int32_t), intent(in) :: kind
+    integer(c_int64_t), intent(out) :: count
+    integer(c_int32_t), intent(out) :: stat
+    count = 0
+    stat = c_hxs_mesh_num_sets(mesh%p, kind, count)
+  end subroutine hxs_mesh_num_sets
+
+  !> Set `index` (1-based) of one kind: its id and its entries, 1-based (side sets: pairs
+  !> hex, local face 0..5, in values(1:2*n) as (2, n)).
+  subroutine hxs_mesh_copy_set(mesh, kind, index, id, values, required, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int32_t), intent(in) :: kind
+    integer(c_int64_t), intent(in) :: index
+    integer(c_int64_t), intent(out) :: id
+    integer(c_int64_t), intent(inout), contiguous :: values(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: name
+    integer(c_int64_t) :: n
+    required = 0
+    id = 0
+    stat = c_hxs_mesh_get_set_info(mesh%p, kind, index - 1, id, name, n)
+    if (stat /= HXS_OK) return
+    stat = c_hxs_mesh_copy_set(mesh%p, kind, index - 1, values, int(size(values), c_int64_t), required)
+    if (stat /= HXS_OK .or. size(values) == 0) return
+    if (kind == HXS_SET_SIDE) then
+      values(1:required:2) = values(1:required:2) + 1
+    else
+      values(1:required) = values(1:required) + 1
+    end if
+  end subroutine hxs_mesh_copy_set
+
+  !> A mesh from a solver's default-integer arrays: coordinates(3, nv), hexes(8, nh) 1-based
+  !> (Fortran convention), VTK_HEXAHEDRON corner order. Only the C side copies (once).
+  subroutine hxs_mesh_create_from_default(coordinates, hexes, mesh, stat)
+    real(c_double), intent(in), contiguous, target :: coordinates(:, :)
+    integer, intent(in), contiguous, target :: hexes(:, :)
+    type(hxs_mesh), intent(out) :: mesh
+    integer(c_int32_t), intent(out) :: stat
+    type(hxs_mesh_arrays) :: a
+    call c_hxs_mesh_arrays_init(a)
+    a%num_vertices = int(size(coordinates, 2), c_int64_t)
+    a%num_hexes = int(size(hexes, 2), c_int64_t)
+    if (size(coordinates) > 0) a%xyz = c_loc(coordinates)
+    if (size(hexes) > 0) then
+      if (storage_size(hexes(1, 1)) == 64) then
+        a%hexes64 = c_loc(hexes)
+      else
+        a%hexes32 = c_loc(hexes)
+      end if
+    end if
+    a%id_base = 1
+    stat = c_hxs_mesh_create_from(a, mesh%p)
+  end subroutine hxs_mesh_create_from_default
 
 end module hexstruct

@@ -18,6 +18,7 @@ struct hxs_mesh_s {
   uint64_t magic = kMagic;
   hxs::HexMesh mesh;
   std::vector<hxs::DataArray> arrays;
+  hxs::MeshSets sets;
   std::string read_notes;
 
   explicit hxs_mesh_s(hxs::HexMesh m) : mesh(std::move(m)) {}

@@ -51,6 +51,12 @@ int32_t hxs_has_feature(hxs_feature feature) {
 #ifdef HXS_HAVE_OPENMESH
     case HXS_FEATURE_SURFACES: return 1;
 #endif
+#ifdef HXS_HAVE_EXODUS
+    case HXS_FEATURE_EXODUS: return 1;
+#endif
+#ifdef HXS_HAVE_CGNS
+    case HXS_FEATURE_CGNS: return 1;
+#endif
     default: return 0;
   }
 }

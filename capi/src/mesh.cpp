@@ -14,7 +14,7 @@ using hxs::capi::require;
 namespace {
 
 hxs::MeshFormat to_format(hxs_format f) {
-  if (f < HXS_FORMAT_AUTO || f > HXS_FORMAT_OVM)
+  if (f < HXS_FORMAT_AUTO || f > HXS_FORMAT_ABAQUS)
     fail(ErrorCode::InvalidArgument, "unknown format " + std::to_string(f));
   return static_cast<hxs::MeshFormat>(f);
 }
@@ -31,6 +31,8 @@ hxs_write_options default_write_options() {
   hxs_write_options o{};
   o.struct_size = sizeof(o);
   o.format = HXS_FORMAT_AUTO;
+  o.keep_read_arrays = 0;
+  o.gmsh_version = 4;
   return o;
 }
 
@@ -66,6 +68,7 @@ hxs_status read_mesh(const char* path, const hxs_read_options* options, hxs_mesh
     hxs::ReadResult result = hxs::read_hex_mesh(path, ro);
     auto handle = std::make_unique<hxs_mesh_s>(std::move(result.mesh));
     handle->arrays = std::move(result.arrays);
+    handle->sets = std::move(result.sets);
     for (const std::string& note : result.notes) handle->read_notes += note + "\n";
     *out_mesh = handle.release();
   });
@@ -115,6 +118,9 @@ hxs_status hxs_mesh_write(const hxs_mesh_t* mesh, const char* path, const hxs_wr
     wo.format = to_format(o.format);
     wo.binary = o.binary != 0;
     wo.arrays = to_arrays(o, m.mesh);
+    if (o.keep_read_arrays) wo.arrays.insert(wo.arrays.end(), m.arrays.begin(), m.arrays.end());
+    wo.sets = m.sets;
+    wo.gmsh_version = o.gmsh_version;
     hxs::write_hex_mesh(path, m.mesh, wo);
   });
 }

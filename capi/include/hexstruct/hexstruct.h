@@ -98,7 +98,9 @@ HXS_API void hxs_free(void* pointer);
 typedef int32_t hxs_feature;
 enum {
   HXS_FEATURE_VTU = 1,      /* .vtu reading and writing (the VTK part) */
-  HXS_FEATURE_SURFACES = 2  /* OFF/OBJ/STL/PLY triangle surfaces (the OpenMesh part) */
+  HXS_FEATURE_SURFACES = 2, /* OFF/OBJ/STL/PLY triangle surfaces (the OpenMesh part) */
+  HXS_FEATURE_EXODUS = 3,   /* Exodus II reading and writing (libexodusii) */
+  HXS_FEATURE_CGNS = 4      /* CGNS reading and writing (libcgns) */
 };
 
 /** 1 if the optional part is compiled in, 0 if not or unknown. A call that needs a missing
@@ -122,7 +124,11 @@ enum {
   HXS_FORMAT_VTK_LEGACY = 1, /* legacy .vtk unstructured grid, ASCII or binary */
   HXS_FORMAT_VTU = 2,        /* VTK XML unstructured grid .vtu (needs the VTK part) */
   HXS_FORMAT_MEDIT = 3,      /* MEDIT .mesh, Vertices + Hexahedra, 1-based on disk */
-  HXS_FORMAT_OVM = 4         /* OpenVolumeMesh .ovm text */
+  HXS_FORMAT_OVM = 4,        /* OpenVolumeMesh .ovm text */
+  HXS_FORMAT_GMSH = 5,       /* Gmsh .msh ASCII 2.2 / 4.1 (physical groups = sets) */
+  HXS_FORMAT_EXODUS = 6,     /* Exodus II .exo/.e (needs HXS_FEATURE_EXODUS) */
+  HXS_FORMAT_CGNS = 7,       /* CGNS .cgns unstructured zone (needs HXS_FEATURE_CGNS) */
+  HXS_FORMAT_ABAQUS = 8      /* Abaqus .inp, writing only */
 };
 
 /** Create a mesh from caller arrays, which are copied.
@@ -186,6 +192,12 @@ typedef struct hxs_write_options {
   const hxs_data_array* arrays; /* point/cell data for .vtk and .vtu (MEDIT and OVM files
                                    cannot hold them and ignore them); default NULL */
   hxs_id num_arrays;            /* default 0 */
+  /* 1: also write the data arrays the mesh was read with (with their integer or real type),
+   * after `arrays`; 0 (default): only `arrays`. Sets are always written where the format
+   * can carry them. Since 0.1 */
+  int32_t keep_read_arrays;
+  /* Gmsh only: 4 (default, writes 4.1) or 2 (writes 2.2). Since 0.1 */
+  int32_t gmsh_version;
 } hxs_write_options;
 
 /** Set struct_size and every default. NULL is a no-op. Thread safety: any. Since: 0.1 */
@@ -256,6 +268,108 @@ HXS_API hxs_status hxs_mesh_get_array_info(const hxs_mesh_t* mesh, hxs_id index,
  *  also HXS_ERROR_OUT_OF_RANGE. Since: 0.1 */
 HXS_API hxs_status hxs_mesh_copy_array(const hxs_mesh_t* mesh, hxs_id index, double* out_values, hxs_id capacity,
                                        hxs_id* out_required);
+
+/* ======================================================================================
+ * Solver integration: boundary faces, sets, meshes from solver memory
+ *
+ * A mesh handle carries sets beside its hexes, as solvers label meshes: node sets (vertex
+ * ids), side sets (hex faces, each a pair hex id, local face 0..5) and element blocks
+ * (disjoint groups of hexes). Each has an integer id >= 1, unique per kind, and a name.
+ * Readers fill them from the file (MEDIT references, Gmsh physical groups, Exodus II blocks
+ * and sets, CGNS sections and boundary conditions, a VTK integer cell array "block_id");
+ * hxs_mesh_write writes them to every format that can hold them (VTK: blocks only, as
+ * "block_id"; OVM: none). Sets never change a handle: the hxs_mesh_with_* calls return a
+ * new mesh. Local face numbers (u, v, w the hex's parametric axes of the corner figure above):
+ * 0: u=0 (corners 0 4 7 3), 1: u=1 (1 2 6 5), 2: v=0 (0 1 5 4), 3: v=1 (3 7 6 2),
+ * 4: w=0 (0 3 2 1), 5: w=1 (4 5 6 7), each counter-clockwise seen from outside the hex.
+ * ====================================================================================== */
+
+/** Set kinds. */
+typedef int32_t hxs_set_kind;
+enum {
+  HXS_SET_NODE = 0,          /* vertex ids */
+  HXS_SET_SIDE = 1,          /* (hex id, local face) pairs */
+  HXS_SET_ELEMENT_BLOCK = 2  /* hex ids, ascending */
+};
+
+/** Copy the boundary as (owning hex, local face) pairs: 2*num_boundary_quads ids, in the
+ *  order of hxs_mesh_copy_boundary_quads (so pair q is boundary quad q). Protocol as
+ *  hxs_mesh_copy_vertices().
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT,
+ *          HXS_ERROR_BUFFER_TOO_SMALL, HXS_ERROR_INVALID_MESH (a hex repeats a vertex)
+ *  Ownership: caller owns out_faces. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_mesh_copy_boundary_faces(const hxs_mesh_t* mesh, hxs_id* out_faces, hxs_id capacity,
+                                                hxs_id* out_required);
+
+/** Number of sets of one kind.
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (NULL out_count,
+ *          unknown kind). Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_mesh_num_sets(const hxs_mesh_t* mesh, hxs_set_kind kind, hxs_id* out_count);
+
+/** Id, name and size of set `index` (0-based, < hxs_mesh_num_sets) of one kind. The size
+ *  counts entries: vertices, sides or hexes. Any out pointer may be NULL.
+ *  @param[out] out_name handle-owned UTF-8, valid until the mesh is destroyed; "" if unnamed
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT, HXS_ERROR_OUT_OF_RANGE
+ *  Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_mesh_get_set_info(const hxs_mesh_t* mesh, hxs_set_kind kind, hxs_id index, hxs_id* out_id,
+                                         const char** out_name, hxs_id* out_size);
+
+/** Copy set `index` of one kind: size ids (node sets, blocks) or 2*size (side sets: hex,
+ *  face pairs). Protocol as hxs_mesh_copy_vertices(); also HXS_ERROR_OUT_OF_RANGE. Since: 0.1 */
+HXS_API hxs_status hxs_mesh_copy_set(const hxs_mesh_t* mesh, hxs_set_kind kind, hxs_id index, hxs_id* out_values,
+                                     hxs_id capacity, hxs_id* out_required);
+
+/** A new mesh: `mesh` plus one set (replacing a set of the same kind and id).
+ *  @param[in] name    UTF-8 or NULL (unnamed)
+ *  @param[in] values  count entries: vertex ids, hex ids, or 2*count ids (hex, face) for sides
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (unknown kind, id < 1,
+ *          an id out of range, a face outside 0..5, a repeat, a hex already in another block,
+ *          NULL pointers), HXS_ERROR_OUT_OF_MEMORY
+ *  Ownership: the caller destroys *out_mesh (NULL on failure). Thread safety: per handle.
+ *  Since: 0.1 */
+HXS_API hxs_status hxs_mesh_with_set(const hxs_mesh_t* mesh, hxs_set_kind kind, hxs_id id, const char* name,
+                                     const hxs_id* values, hxs_id count, hxs_mesh_t** out_mesh);
+
+/** A new mesh whose element blocks come from one label per hex (a component id from
+ *  hxs_structure_copy_hex_components, a material id): one block per distinct label, block
+ *  id = label + id_offset (must be >= 1), name = name_prefix followed by the label. Replaces
+ *  the mesh's blocks; other sets are kept.
+ *  @param[in] labels      num_hexes labels
+ *  @param[in] name_prefix UTF-8 or NULL ("")
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (count != num_hexes,
+ *          an id < 1, NULL pointers), HXS_ERROR_OUT_OF_MEMORY
+ *  Ownership: the caller destroys *out_mesh. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_mesh_with_blocks_from_labels(const hxs_mesh_t* mesh, const hxs_id* labels, hxs_id count,
+                                                    hxs_id id_offset, const char* name_prefix, hxs_mesh_t** out_mesh);
+
+/** Solver arrays for hxs_mesh_create_from(): ids as int32 or int64, 0- or 1-based,
+ *  coordinates interleaved (xyz) or as three separate arrays (x, y, z). Exactly one of
+ *  hexes32/hexes64 and exactly one of xyz / (x, y, z) must be set. */
+typedef struct hxs_mesh_arrays {
+  size_t struct_size;     /* set by hxs_mesh_arrays_init() */
+  hxs_id num_vertices;    /* >= 0; default 0 */
+  hxs_id num_hexes;       /* >= 0; default 0 */
+  const double* xyz;      /* 3*num_vertices, interleaved; default NULL */
+  const double* x;        /* num_vertices each, when xyz is NULL; default NULL */
+  const double* y;
+  const double* z;
+  const int32_t* hexes32; /* 8*num_hexes ids, VTK_HEXAHEDRON order; default NULL */
+  const int64_t* hexes64; /* same, 64-bit; default NULL */
+  int32_t id_base;        /* 0 (C, default) or 1 (Fortran, Exodus, MEDIT): the first vertex's id */
+} hxs_mesh_arrays;
+
+/** Set struct_size and every default. NULL is a no-op. Thread safety: any. Since: 0.1 */
+HXS_API void hxs_mesh_arrays_init(hxs_mesh_arrays* arrays);
+
+/** Create a mesh from solver arrays, converting ids and coordinates in one pass into the
+ *  mesh's own storage (one copy; the caller's arrays are not kept).
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL arrays or out_mesh, both or neither id
+ *          array, both or neither coordinate layout, negative counts, id_base not 0 or 1),
+ *          HXS_ERROR_OUT_OF_RANGE (an id outside [id_base, num_vertices + id_base)),
+ *          HXS_ERROR_INVALID_MESH (NaN or infinite coordinate), HXS_ERROR_VERSION_MISMATCH,
+ *          HXS_ERROR_OUT_OF_MEMORY
+ *  Ownership: the caller destroys *out_mesh (NULL on failure). Thread safety: any. Since: 0.1 */
+HXS_API hxs_status hxs_mesh_create_from(const hxs_mesh_arrays* arrays, hxs_mesh_t** out_mesh);
 
 /* --------------------------------------------------------------------------------------
  * Validation
