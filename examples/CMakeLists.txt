@@ -5,6 +5,19 @@ add_executable(example_c_mesh_info c/mesh_info.c)
 target_link_libraries(example_c_mesh_info PRIVATE hexstruct::hexstruct)
 add_test(NAME example_c_mesh_info COMMAND example_c_mesh_info ${HXS_EXAMPLE_MESH})
 set_tests_properties(example_c_mesh_info PROPERTIES PASS_REGULAR_EXPRESSION "hexes 8\nboundary_quads 24\ngenus 0\nvalid yes")
+# A complete small FE Poisson solver on the C API: second-order L2 convergence on refined cubes
+# (analytic solution), the harmonic quadratic on a shared mesh, and refusal of an inverted mesh.
+add_executable(example_c_poisson c/poisson/poisson.c)
+target_link_libraries(example_c_poisson PRIVATE hexstruct::hexstruct m)
+target_compile_options(example_c_poisson PRIVATE -Wall -Wextra -pedantic)
+add_test(NAME example_c_poisson COMMAND example_c_poisson)
+set_tests_properties(example_c_poisson PROPERTIES PASS_REGULAR_EXPRESSION "second-order L2 convergence ok")
+add_test(NAME example_c_poisson_sphere COMMAND example_c_poisson
+  ${HXS_SHARED_DATA_DIR}/hex/pz_hexalab_copies/sphere_small_inner.vtk)
+set_tests_properties(example_c_poisson_sphere PROPERTIES PASS_REGULAR_EXPRESSION "relative_l2_error [0-9.]+e-0[2-9]")
+add_test(NAME example_c_poisson_refuses_inverted COMMAND example_c_poisson
+  ${HXS_SHARED_DATA_DIR}/hex/livesu2015_edgecone/block_in.mesh)
+set_tests_properties(example_c_poisson_refuses_inverted PROPERTIES WILL_FAIL TRUE)
 if(HXS_HAVE_FORTRAN)
   add_executable(example_fortran_mesh_info fortran/mesh_info.f90)
   target_link_libraries(example_fortran_mesh_info PRIVATE hexstruct::fortran)
