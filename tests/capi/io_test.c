@@ -175,11 +175,18 @@ static void test_read_notes_report_skipped_sections(void** state) {
   char text[4096];
   size_t required = 0;
   (void)state;
-  assert_status(hxs_mesh_read(HXS_SHARED_DATA_DIR "/hex/livesu2015_edgecone/block_in.mesh", &mesh), HXS_OK);
+  hxs_id sides = 0;
+  /* knob.mesh's 708 boundary quads have reference 0: skipped and noted. */
+  assert_status(hxs_mesh_read(HXS_SHARED_DATA_DIR "/hex/pz_hexalab_copies/knob.mesh", &mesh), HXS_OK);
   assert_status(hxs_mesh_get_read_notes(mesh, NULL, 0, &required), HXS_OK);
   assert_true(required > 1);
   assert_status(hxs_mesh_get_read_notes(mesh, text, sizeof text, &required), HXS_OK);
-  assert_non_null(strstr(text, "1200"));
+  assert_non_null(strstr(text, "708"));
+  hxs_mesh_destroy(mesh);
+  /* block_in.mesh's 1200 quads have reference 1: they become side set 1. */
+  assert_status(hxs_mesh_read(HXS_SHARED_DATA_DIR "/hex/livesu2015_edgecone/block_in.mesh", &mesh), HXS_OK);
+  assert_status(hxs_mesh_get_set_info(mesh, HXS_SET_SIDE, 0, NULL, NULL, &sides), HXS_OK);
+  assert_int_equal(sides, 1200);
   hxs_mesh_destroy(mesh);
 }
 
