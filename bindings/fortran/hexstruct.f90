@@ -240,6 +240,7 @@ module hexstruct
   public :: hxs_mesh_get_bounding_box, hxs_mesh_get_read_notes
   public :: hxs_mesh_num_arrays, hxs_mesh_get_array_info, hxs_mesh_copy_array
   public :: hxs_mesh_copy_boundary_faces, hxs_mesh_num_sets, hxs_mesh_copy_set, hxs_mesh_create_from_default
+  public :: hxs_structure_copy_lattice_hexes, hxs_structure_copy_lattice_vertices
   public :: hxs_validation_report_init, hxs_mesh_validate, hxs_mesh_copy_problems, hxs_problem_string
   public :: hxs_surface_read, hxs_surface_num_vertices, hxs_surface_num_triangles
   public :: hxs_surface_copy_vertices, hxs_surface_copy_triangles, hxs_surface_destroy
@@ -854,6 +855,52 @@ module hexstruct
       import :: c_ptr, c_size_t
       type(c_ptr), value :: s
       integer(c_size_t) :: n
+    end function
+    function c_hxs_structure_copy_lattice_hexes(structure, component, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_lattice_hexes") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      integer(c_int64_t), value :: component
+      integer(c_int64_t), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_lattice_vertices(structure, mesh, component, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_lattice_vertices") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), value :: component
+      integer(c_int64_t), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_num_block_interfaces(structure, mesh, count) &
+        bind(C, name="hxs_structure_num_block_interfaces") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), intent(out) :: count
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_copy_block_interfaces(structure, mesh, out, capacity, required) &
+        bind(C, name="hxs_structure_copy_block_interfaces") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: structure
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), intent(out) :: out(*)
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: required
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_structure_write_blocks(structure, mesh, path) bind(C, name="hxs_structure_write_blocks") result(s)
+      import :: c_ptr, c_int32_t, c_char
+      type(c_ptr), value :: structure
+      type(c_ptr), value :: mesh
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int32_t) :: s
     end function
     ! ---- solver integration (hexstruct.h section "Solver integration")
     function c_hxs_mesh_copy_boundary_faces(mesh, out, capacity, required) &
@@ -1917,5 +1964,32 @@ contains
     a%id_base = 1
     stat = c_hxs_mesh_create_from(a, mesh%p)
   end subroutine hxs_mesh_create_from_default
+
+
+  !> Component `component` (1-based) as a block: its hexes(ni*nj*nk) and
+  !> vertices((ni+1)*(nj+1)*(nk+1)) in lattice order, i fastest, ids 1-based.
+  subroutine hxs_structure_copy_lattice_hexes(structure, component, hexes, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), intent(in) :: component
+    integer(c_int64_t), intent(inout), contiguous :: hexes(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    required = 0
+    stat = c_hxs_structure_copy_lattice_hexes(structure%p, component - 1, hexes, int(size(hexes), c_int64_t), required)
+    if (stat == HXS_OK .and. size(hexes) > 0) hexes(1:required) = hexes(1:required) + 1
+  end subroutine hxs_structure_copy_lattice_hexes
+
+  subroutine hxs_structure_copy_lattice_vertices(structure, mesh, component, vertices, required, stat)
+    type(hxs_structure), intent(in) :: structure
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int64_t), intent(in) :: component
+    integer(c_int64_t), intent(inout), contiguous :: vertices(:)
+    integer(c_int64_t), intent(out) :: required
+    integer(c_int32_t), intent(out) :: stat
+    required = 0
+    stat = c_hxs_structure_copy_lattice_vertices(structure%p, mesh%p, component - 1, vertices, &
+                                                 int(size(vertices), c_int64_t), required)
+    if (stat == HXS_OK .and. size(vertices) > 0) vertices(1:required) = vertices(1:required) + 1
+  end subroutine hxs_structure_copy_lattice_vertices
 
 end module hexstruct

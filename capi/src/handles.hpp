@@ -11,6 +11,7 @@
 #include "core/io/mesh_io.hpp"
 #include "core/triangle_surface.hpp"
 #include "core/validate_mesh.hpp"
+#include "structure/structure.hpp"
 
 struct hxs_mesh_s {
   static constexpr uint64_t kMagic = 0x6878736d65736831ull;  // "hxsmesh1"
@@ -38,4 +39,12 @@ struct hxs_surface_s {
   static constexpr const char* kTypeName = "surface";
   uint64_t magic = kMagic;
   hxs::TriangleSurface surface;
+};
+
+struct hxs_structure_s {
+  static constexpr uint64_t kMagic = 0x6878737374727531ull;  // "hxsstru1"
+  static constexpr const char* kTypeName = "structure";
+  uint64_t magic = kMagic;
+  hxs::Structure structure;
+  explicit hxs_structure_s(hxs::Structure s) : structure(std::move(s)) {}
 };

@@ -10,14 +10,6 @@
 #include "structure/extract_structure.hpp"
 #include "structure/write_structure_polylines.hpp"
 
-struct hxs_structure_s {
-  static constexpr uint64_t kMagic = 0x6878737374727531ull;  // "hxsstru1"
-  static constexpr const char* kTypeName = "structure";
-  uint64_t magic = kMagic;
-  hxs::Structure structure;
-  explicit hxs_structure_s(hxs::Structure s) : structure(std::move(s)) {}
-};
-
 using hxs::ErrorCode;
 using hxs::capi::fail;
 using hxs::capi::require;

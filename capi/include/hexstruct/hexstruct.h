@@ -873,6 +873,52 @@ HXS_API hxs_status hxs_structure_write_singular_edges(const hxs_structure_t* str
 HXS_API hxs_status hxs_structure_write_wireframe(const hxs_structure_t* structure, const hxs_mesh_t* mesh,
                                                  const char* path);
 
+/* Block lattices (solver integration): each non-degenerate component as a structured block
+ * with its hexes and vertices in lattice order (each hex's orientation in its block
+ * resolved), and the face-to-face connectivity between blocks. The calls that need vertex
+ * ids take the mesh the structure was extracted from (HXS_ERROR_INVALID_ARGUMENT if its
+ * counts differ). */
+
+/** Values per block interface in hxs_structure_copy_block_interfaces(). */
+#define HXS_BLOCK_INTERFACE_VALUES 20
+
+/** Copy component `component`'s hexes in lattice order: ni*nj*nk hex ids, i fastest
+ *  (dims from hxs_structure_copy_component_dims). Protocol as hxs_mesh_copy_vertices().
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (degenerate component,
+ *          NULL pointers), HXS_ERROR_OUT_OF_RANGE, HXS_ERROR_BUFFER_TOO_SMALL
+ *  Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_lattice_hexes(const hxs_structure_t* structure, hxs_id component,
+                                                    hxs_id* out_hexes, hxs_id capacity, hxs_id* out_required);
+
+/** Copy component `component`'s vertices in lattice order: (ni+1)(nj+1)(nk+1) vertex ids,
+ *  vertex (i,j,k) at index i + (ni+1)(j + (nj+1)k). Protocol and errors as
+ *  hxs_structure_copy_lattice_hexes(). Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_lattice_vertices(const hxs_structure_t* structure, const hxs_mesh_t* mesh,
+                                                       hxs_id component, hxs_id* out_vertices, hxs_id capacity,
+                                                       hxs_id* out_required);
+
+/** Number of block interfaces: patches between two non-degenerate components.
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT. Since: 0.1 */
+HXS_API hxs_status hxs_structure_num_block_interfaces(const hxs_structure_t* structure, const hxs_mesh_t* mesh,
+                                                      hxs_id* out_count);
+
+/** Copy the block interfaces, HXS_BLOCK_INTERFACE_VALUES per interface: patch, block a,
+ *  block b, side of a, side of b (0..5 = -i, +i, -j, +j, -k, +k), a's vertex index range
+ *  begin (i, j, k) and end (inclusive), b's begin and end, and the CGNS transform t[3]
+ *  (a's axis d runs along b's axis |t[d]|-1, sign = direction: b = begin_b + T (x - begin_a)).
+ *  Protocol as hxs_mesh_copy_vertices(). Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_structure_copy_block_interfaces(const hxs_structure_t* structure, const hxs_mesh_t* mesh,
+                                                       hxs_id* out_values, hxs_id capacity, hxs_id* out_required);
+
+/** Write the block lattices: .vtm (VTK multiblock of structured grids, one .vts per block in
+ *  "<path without .vtm>_blocks/") or .cgns (one structured zone per block, interfaces as 1-to-1
+ *  connections; needs HXS_FEATURE_CGNS). Degenerate components are left out.
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (another extension,
+ *          a mismatched mesh), HXS_ERROR_UNSUPPORTED, HXS_ERROR_IO
+ *  Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_structure_write_blocks(const hxs_structure_t* structure, const hxs_mesh_t* mesh,
+                                              const char* path);
+
 /* ======================================================================================
  * Structure — section ends
  * ====================================================================================== */
