@@ -18,6 +18,17 @@ set_tests_properties(example_c_poisson_sphere PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME example_c_poisson_refuses_inverted COMMAND example_c_poisson
   ${HXS_SHARED_DATA_DIR}/hex/livesu2015_edgecone/block_in.mesh)
 set_tests_properties(example_c_poisson_refuses_inverted PROPERTIES WILL_FAIL TRUE)
+# Tricubic B-spline volumes per block lattice: a cubic polynomial map is reproduced to rounding
+# error (analytic), and the ellipsoid's 7 blocks are fitted within 1% of its size.
+add_executable(example_spline_fit spline/spline_fit.c)
+target_link_libraries(example_spline_fit PRIVATE hexstruct::hexstruct m)
+target_compile_options(example_spline_fit PRIVATE -Wall -Wextra -pedantic)
+add_test(NAME example_spline_fit COMMAND example_spline_fit)
+set_tests_properties(example_spline_fit PROPERTIES PASS_REGULAR_EXPRESSION "patches 1 hexes 1728.*cubic map reproduced exactly")
+add_test(NAME example_spline_fit_ellipsoid COMMAND example_spline_fit
+  ${PROJECT_SOURCE_DIR}/tests/data/examples/ellipsoid.mesh ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(example_spline_fit_ellipsoid PROPERTIES PASS_REGULAR_EXPRESSION
+  "patches 7 hexes 6816\nmax_fit_error [0-9.e+-]+ relative [0-9.]+e-0[3-9]")
 if(HXS_HAVE_FORTRAN)
   add_executable(example_fortran_mesh_info fortran/mesh_info.f90)
   target_link_libraries(example_fortran_mesh_info PRIVATE hexstruct::fortran)
