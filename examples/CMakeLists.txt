@@ -47,7 +47,15 @@ if(HXS_HAVE_FORTRAN)
   add_test(NAME example_fortran_structure_info_grid COMMAND example_fortran_structure_info ${HXS_EXAMPLE_MESH})
   set_tests_properties(example_fortran_structure_info_grid PROPERTIES PASS_REGULAR_EXPRESSION
     "components 1\npatches 6\nedges 12\nnodes 8\nsingular_edges 12\nsingular_nodes 8\nsingular_edges_of_valence 1 12\n.*boundary_patches 6\n.*fortran structure round trip ok")
-  foreach(example example_fortran_mesh_info example_fortran_structure_info)
+  # Cantilever beam with the example's own FE code; tip deflection against Timoshenko theory;
+  # the ellipsoid's 7 components as material ids.
+  add_executable(example_fortran_elasticity fortran/elasticity/elasticity.f90)
+  target_link_libraries(example_fortran_elasticity PRIVATE hexstruct::fortran)
+  add_test(NAME example_fortran_elasticity COMMAND example_fortran_elasticity
+    ${PROJECT_SOURCE_DIR}/tests/data/examples/ellipsoid.mesh)
+  set_tests_properties(example_fortran_elasticity PROPERTIES PASS_REGULAR_EXPRESSION
+    "materials 7 hexes 6816 first_material 1 last_material 7\n.*beam hexes 640 vertices 1025 materials 1\n.*tip deflection within 10% of beam theory")
+  foreach(example example_fortran_mesh_info example_fortran_structure_info example_fortran_elasticity)
     target_compile_options(${example} PRIVATE -std=f2008 -Wall -Wextra -pedantic -fimplicit-none)
   endforeach()
 endif()
