@@ -63,6 +63,11 @@ class MeshHandle {
   MeshHandle& operator=(const MeshHandle&) = delete;
   ~MeshHandle() { hxs_mesh_destroy(mesh_); }
   const hxs_mesh_t* get() const { return mesh_; }
+  /// Takes `mesh` (a derived mesh, e.g. with sets added), destroying the one held.
+  void reset(hxs_mesh_t* mesh) {
+    hxs_mesh_destroy(mesh_);
+    mesh_ = mesh;
+  }
 
  private:
   hxs_mesh_t* mesh_;

@@ -89,6 +89,14 @@ class Blocks(unittest.TestCase):
                 ext = text.split('WholeExtent="')[1].split('"')[0].split()
                 cells += int(ext[1]) * int(ext[3]) * int(ext[5])
             self.assertEqual(cells, 6816)  # every hex in exactly one block (MANIFEST.md count)
+            # Components as element blocks, through Gmsh physical volumes.
+            msh = os.path.join(d, "e.msh")
+            r = run("convert", src, msh, "--component-blocks")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            text = open(msh).read()
+            names = text.split("$PhysicalNames\n")[1].split("$EndPhysicalNames")[0].splitlines()[1:]
+            self.assertEqual(sorted(n for n in names if n.startswith("3 ")),
+                             sorted('3 %d "component_%d"' % (c + 1, c) for c in range(7)))
             r = run("blocks", src, os.path.join(d, "e.txt"))
             self.assertNotEqual(r.returncode, 0)
 
