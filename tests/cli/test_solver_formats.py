@@ -69,6 +69,42 @@ class ConvertThroughSolverFormats(unittest.TestCase):
             self.assertIn("cut.msh:", r.stderr)
 
 
+MESHIO_CHECK = r"""
+import sys, meshio
+m = meshio.read(sys.argv[1])
+cells = {c.type: len(c.data) for c in m.cells}
+print(len(m.points), cells.get("hexahedron", 0), cells.get("quad", 0))
+"""
+
+
+def python_with_meshio():
+    """An interpreter that has meshio (Debian's python3-meshio lives in /usr/bin/python3)."""
+    import sys
+    for exe in (sys.executable, "/usr/bin/python3"):
+        if os.path.exists(exe) and subprocess.run([exe, "-c", "import meshio"], capture_output=True).returncode == 0:
+            return exe
+    return None
+
+
+class IndependentReader(unittest.TestCase):
+    """meshio (which we did not write) reads our Gmsh 4.1, Gmsh 2.2 and Abaqus files."""
+
+    def test_meshio_reads_our_files(self):
+        exe = python_with_meshio()
+        src = os.path.join(SHARED, "hex", "livesu2015_edgecone", "block_in.mesh")
+        if exe is None or not os.path.exists(src):
+            self.skipTest("meshio (python3-meshio) or ../shared/data missing")
+        with tempfile.TemporaryDirectory() as d:
+            for name, extra, quads in (("a.msh", [], 1200), ("b.msh", ["--gmsh22"], 1200), ("c.inp", [], 0)):
+                out = os.path.join(d, name)
+                r = run("convert", src, out, *extra)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                r = subprocess.run([exe, "-c", MESHIO_CHECK, out], capture_output=True, text=True, timeout=300)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                # MANIFEST.md: 3180 vertices, 2520 hexes, 1200 boundary quads (its side set).
+                self.assertEqual(r.stdout.split(), ["3180", "2520", str(quads)], name)
+
+
 class Blocks(unittest.TestCase):
     def test_ellipsoid_blocks(self):
         src = os.path.join(SHARED, "hex", "cinolib", "ellipsoid.mesh")
