@@ -111,8 +111,9 @@ HXS_API int32_t hxs_has_feature(hxs_feature feature);
  * Meshes
  *
  * An hxs_mesh_t holds vertex coordinates and hex connectivity, immutable once created,
- * plus any data arrays read from its file. Topology (edges, quads, boundary) is derived on
- * first use and cached inside the handle, so const queries from several threads are safe.
+ * plus any data arrays and sets (see "Solver integration") read from its file. Topology
+ * (edges, quads, boundary) is derived on first use and cached inside the handle, so const
+ * queries from several threads are safe.
  * ====================================================================================== */
 
 typedef struct hxs_mesh_s hxs_mesh_t;
@@ -167,7 +168,8 @@ HXS_API void hxs_read_options_init(hxs_read_options* options);
  *          HXS_ERROR_FORMAT (malformed, truncated, a hex using a missing vertex, a NaN/Inf
  *          coordinate, an unknown cell type, 8-node cells under VTK type 10 without the
  *          option: the message names file, line and problem), HXS_ERROR_UNSUPPORTED (.vtu
- *          without the VTK part; MFEM and Gmsh files), HXS_ERROR_OUT_OF_MEMORY
+ *          without the VTK part, Exodus or CGNS without theirs; MFEM files; binary Gmsh;
+ *          Abaqus, which is written only), HXS_ERROR_OUT_OF_MEMORY
  *  Ownership: the caller destroys *out_mesh. Thread safety: any. Since: 0.1 */
 HXS_API hxs_status hxs_mesh_read(const char* path, hxs_mesh_t** out_mesh);
 

@@ -21,6 +21,12 @@
 //   .mesh MEDIT ASCII (Vertices, Hexahedra, End; other sections skipped with a note). No data
 //         arrays are written; vertex/hex references are read as "ref" arrays when non-zero.
 //   .ovm  OpenVolumeMesh ASCII. No data arrays are read or written.
+//   .msh  Gmsh ASCII 2.2 / 4.1 (gmsh_io.hpp): physical groups as sets.
+//   .exo/.e Exodus II (exodus_mesh_io.hpp, needs libexodusii): blocks, sets, variables.
+//   .cgns CGNS (cgns_mesh_io.hpp, needs libcgns): unstructured hex zone, BCs as sets.
+//   .inp  Abaqus (write_abaqus.hpp), written only.
+// Sets (mesh_sets.hpp: node sets, side sets as (hex, face), element blocks) travel in
+// ReadResult::sets and WriteOptions::sets wherever the format can carry them.
 // Files may hold other cells (boundary quads, lines, tets, ...): they are skipped and counted
 // in ReadResult::notes; a file with no hexahedra gives an empty mesh and a note.
 #pragma once
@@ -102,12 +108,15 @@ struct WriteOptions {
 
 /// Format from the file's first bytes ("# vtk DataFile", "<?xml"/"<VTKFile",
 /// "MeshVersionFormatted" after any '#' comment lines, "OVM"), falling back to its extension.
+/// "$MeshFormat" (Gmsh), NetCDF "CDF" (Exodus), HDF5 (CGNS for .cgns, else Exodus), ADF (CGNS).
 /// Throws Error(Io) if the file cannot be read, Error(Unsupported) for formats recognised but
-/// not read (MFEM, Gmsh, binary .meshb), Error(Format) if neither content nor extension tells.
+/// not read (MFEM, binary .meshb), Error(Format) if neither content nor extension tells.
 MeshFormat detect_mesh_format(const std::string& path);
-/// Format from the extension (case-insensitive .vtk .vtu .mesh .ovm); Auto if unknown.
+/// Format from the extension (case-insensitive .vtk .vtu .mesh .ovm .msh .exo .e .ex2 .g .gen
+/// .cgns .inp); Auto if unknown.
 MeshFormat mesh_format_from_extension(const std::string& path);
-/// "vtk", "vtu", "medit", "ovm", "auto"; "unknown" for values outside the enum.
+/// "vtk", "vtu", "medit", "ovm", "gmsh", "exodus", "cgns", "abaqus", "auto"; "unknown" for
+/// values outside the enum.
 const char* mesh_format_name(MeshFormat format);
 
 /// Reads a hex mesh (format from options, else detected). Errors as described above;
