@@ -9,10 +9,12 @@
 #   core <- core/io <- quality, structure <- param <- optimize <- simplify, align
 #   study (core, quality)      generate: its own shared library (TetGen, CGAL), see generate/
 
+set(HXS_IMPL_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
 # hxs_add_concept(NAME FOLDER [DEPENDS targets...]): the folder's *.cpp as target NAME.
 function(hxs_add_concept name folder)
   cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  file(GLOB sources CONFIGURE_DEPENDS ${HXS_IMPL_DIR}/${folder}/*.cpp)
   if(NOT HXS_HAVE_VTK)
     list(FILTER sources EXCLUDE REGEX "/vtk_[^/]*\\.cpp$")
   endif()
@@ -20,7 +22,7 @@ function(hxs_add_concept name folder)
     list(FILTER sources EXCLUDE REGEX "/openmesh_[^/]*\\.cpp$")
   endif()
   add_library(${name} STATIC ${sources})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PUBLIC ${HXS_IMPL_DIR})
   target_link_libraries(${name} PUBLIC Eigen3::Eigen Threads::Threads ${ARG_DEPENDS})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
@@ -44,7 +46,7 @@ hxs_add_concept(hxs_structure structure DEPENDS hxs_core hxs_io)
 
 # Round-2 folders join as they appear; each lists what it may use.
 set(HXS_CONCEPT_TARGETS hxs_core hxs_io hxs_quality hxs_structure)
-foreach(concept param optimize simplify align study)
+foreach(concept optimize param simplify align study)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${concept}/CMakeLists.txt)
     add_subdirectory(${concept})
     list(APPEND HXS_CONCEPT_TARGETS hxs_${concept})

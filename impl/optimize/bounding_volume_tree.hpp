@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace hxs {
+
+using Point3 = std::array<double, 3>;
+
+/// An axis-aligned bounding-box tree over primitives (triangles, segments) for exact
+/// closest-point queries. Built top-down by splitting at the median of the longest axis of the
+/// primitives' centres: O(n log n) build, O(log n) typical query. Immutable after building;
+/// queries are const and safe from many threads.
+class BoundingVolumeTree {
+ public:
+  /// Closest point of primitive `index` to `query`: fills `closest`, returns squared distance.
+  using ClosestPointFn = std::function<double(int64_t index, const Point3& query, Point3& closest)>;
+
+  BoundingVolumeTree() = default;
+  /// boxes: 6 doubles per primitive (min xyz, max xyz).
+  explicit BoundingVolumeTree(const std::vector<double>& boxes);
+
+  struct Hit {
+    int64_t primitive = -1;  ///< -1 when the tree is empty
+    Point3 point{};
+    double squared_distance = 0;
+  };
+  /// The closest primitive to `query` (ties: the one met first, deterministically).
+  Hit closest(const Point3& query, const ClosestPointFn& closest_point) const;
+
+  bool empty() const { return nodes_.empty(); }
+
+ private:
+  struct Node {
+    double box[6];
+    int64_t first = 0, count = 0;  ///< leaf: primitives order_[first, first+count)
+    int64_t left = -1, right = -1;
+  };
+  int64_t build(const std::vector<double>& boxes, std::vector<double>& centres, int64_t first, int64_t count);
+  std::vector<Node> nodes_;
+  std::vector<int64_t> order_;
+};
+
+/// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection §5.1.5).
+Point3 closest_point_on_triangle(const Point3& p, const Point3& a, const Point3& b, const Point3& c);
+/// Closest point on segment ab to p.
+Point3 closest_point_on_segment(const Point3& p, const Point3& a, const Point3& b);
+
+}  // namespace hxs

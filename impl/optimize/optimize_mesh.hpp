@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/hex_mesh.hpp"
+#include "core/progress.hpp"
+#include "optimize/surface_model.hpp"
+
+namespace hxs {
+
+/// What may happen to boundary vertices.
+enum class BoundaryMode : int {
+  Fixed = 0,         ///< they do not move
+  Surface = 1,       ///< they slide on the input surface
+  SurfaceFeatures = 2,  ///< they slide on the surface; feature-curve vertices on their curve; corners fixed
+};
+
+struct OptimizeOptions {
+  BoundaryMode boundary = BoundaryMode::SurfaceFeatures;
+  double feature_angle_degrees = 35.0;  ///< for SurfaceFeatures, see SurfaceModelOptions
+  int max_iterations = 4000;            ///< L-BFGS iterations in all (≥ 1)
+  double time_limit_seconds = 0;        ///< 0 = none; else stop (keeping the best so far) after this
+  int threads = 0;                      ///< 0 = all cores; results do not depend on it
+  Progress progress;
+};
+
+struct OptimizeReport {
+  double min_scaled_jacobian_before = 0, avg_scaled_jacobian_before = 0;
+  int64_t inverted_before = 0;  ///< hexes with scaled Jacobian ≤ 0
+  double min_scaled_jacobian = 0, avg_scaled_jacobian = 0;
+  int64_t inverted = 0;
+  double hausdorff_relative = 0;  ///< symmetric boundary distance / input bounding-box diagonal
+  int64_t iterations = 0;         ///< L-BFGS iterations done
+  double seconds = 0;
+  bool stopped_by_limit = false;  ///< the iteration or time limit ended it
+};
+
+struct OptimizeResult {
+  HexMesh mesh;
+  OptimizeReport report;
+};
+
+/// How each vertex of the mesh to optimise is held, against `surface` (per vertex: role and,
+/// for Curve, the surface model's curve id).
+struct BoundaryConstraints {
+  std::vector<SurfaceRole> roles;
+  std::vector<int32_t> curves;
+};
+
+/// Untangles and improves a hex mesh with the same connectivity, its boundary kept on its own
+/// input surface (options.boundary). Stage 1 minimises the foldover-free energy
+/// (HexFoldoverFreeEnergy) with Garanzha et al.'s ε schedule until no corner is inverted and
+/// the energy settles; boundary vertices are held on tangent planes / lines of the surface,
+/// re-projected between rounds, and snapped exactly at the end (then polished with the
+/// boundary fixed). Requires a manifold mesh with a closed boundary (Error(InvalidMesh) names
+/// the problem otherwise); inverted input is fine. The result may still have inverted hexes
+/// (report.inverted > 0) when the mesh cannot be untangled within the limits: callers decide.
+/// Each L-BFGS iteration is O(#hexes + #boundary vertices · log #boundary faces).
+OptimizeResult optimize_mesh(const HexMesh& mesh, const OptimizeOptions& options = {});
+
+/// The same for a mesh laid over another mesh's surface (remesh, simplify): constraints per
+/// vertex of `mesh` against `surface`. options.boundary == Fixed fixes every non-Interior vertex.
+OptimizeResult optimize_mesh(const HexMesh& mesh, const SurfaceModel& surface, const BoundaryConstraints& constraints,
+                             const OptimizeOptions& options);
+
+}  // namespace hxs
