@@ -143,8 +143,32 @@ class ConstrainedOptimiser {
     targets_.assign(static_cast<size_t>(3 * nv), 0.0);
     directions_.assign(static_cast<size_t>(3 * nv), 0.0);
     anchors_.assign(static_cast<size_t>(3 * nv), 0.0);
+    // A feature corner or curve vertex in an inverted corner that cannot otherwise move (all its
+    // vertices held): the input boundary folds there, so its "features" are artefacts of the
+    // fold. Let those vertices slide on the surface.
+    if (options.boundary != BoundaryMode::Fixed) {
+      const auto& hv = mesh.hexes();
+      for (int64_t h = 0; h < nh; ++h)
+        for (int c = 0; c < 8; ++c) {
+          const auto& tri = hex_ref::kCornerTripod[c];
+          const int64_t q[4] = {hv[8 * h + c], hv[8 * h + tri[0]], hv[8 * h + tri[1]], hv[8 * h + tri[2]]};
+          bool pinned = true;
+          for (int64_t v : q) pinned = pinned && (roles_[v] == SurfaceRole::Corner || roles_[v] == SurfaceRole::Curve);
+          if (!pinned) continue;
+          double e[3][3];
+          for (int i = 0; i < 3; ++i)
+            for (int a = 0; a < 3; ++a) e[i][a] = xyz[3 * q[i + 1] + a] - xyz[3 * q[0] + a];
+          const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                             e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                             e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+          if (det > 0) continue;
+          for (int64_t v : q) roles_[v] = SurfaceRole::Surface, curves_[v] = -1;
+        }
+    }
     for (int64_t v = 0; v < nv; ++v)
       if (roles_[v] == SurfaceRole::Surface || roles_[v] == SurfaceRole::Curve) held_.push_back(v);
+    // An untangled input starts in the barrier regime: no round is spent relaxing ε.
+    if (energy_->evaluate(x_, 1.0, nullptr).min_det > 0) eps_ = 1e-10;
   }
 
   OptimizeResult run() {
@@ -159,7 +183,7 @@ class ConstrainedOptimiser {
     const std::vector<SurfaceRole> sliding = roles_;
     const std::vector<int64_t> sliding_held = held_;
     fix_boundary();
-    untangle(false, 0.0, 0.4);
+    if (!pinned_inversion()) untangle(false, 0.0, 0.4);
     const bool untangled = energy_->evaluate(x_, eps_, nullptr).min_det > 0;
     // B. Let the boundary slide on the surface (from an untangled mesh the barrier keeps it
     //    untangled; from a tangled one — a folded input boundary — sliding may be what frees it).
@@ -221,6 +245,28 @@ class ConstrainedOptimiser {
     for (int64_t v : held_) { double d = surface_.distance(original(v)); if (d > mx) mx = d, worst = v; }
     std::fprintf(stderr, "%s: max held distance %.3e (rel) vertex %lld role %d curve %d size %.3f\n", what, mx / surface_.diagonal(), (long long)worst, worst >= 0 ? (int)roles_[worst] : -1, worst >= 0 ? curves_[worst] : -1, worst >= 0 ? vertex_size_[worst] : 0.0);
   }
+  // Whether some inverted corner has all four of its vertices fixed (untangling with the
+  // boundary fixed cannot help it; the boundary must slide).
+  bool pinned_inversion() const {
+    const auto& hexes = mesh_.hexes();
+    for (int64_t h = 0; h < mesh_.num_hexes(); ++h)
+      for (int c = 0; c < 8; ++c) {
+        const auto& tri = hex_ref::kCornerTripod[c];
+        const int64_t* hv = &hexes[static_cast<size_t>(8 * h)];
+        bool all_fixed = roles_[hv[c]] == SurfaceRole::Corner;
+        for (int i = 0; i < 3; ++i) all_fixed = all_fixed && roles_[hv[tri[i]]] == SurfaceRole::Corner;
+        if (!all_fixed) continue;
+        double e[3][3];
+        for (int i = 0; i < 3; ++i)
+          for (int a = 0; a < 3; ++a) e[i][a] = x_[3 * hv[tri[i]] + a] - x_[3 * hv[c] + a];
+        const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                           e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                           e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+        if (!(det > 0)) return true;
+      }
+    return false;
+  }
+
   void fix_boundary() {
     for (auto& r : roles_)
       if (r != SurfaceRole::Interior) r = SurfaceRole::Corner;
@@ -406,6 +452,16 @@ void check_options(const OptimizeOptions& options) {
 }
 
 }  // namespace
+
+OptimizeReport measure_mesh(const HexMesh& mesh, const SurfaceModel& surface, int threads) {
+  const SjStats s = scaled_jacobian_stats(mesh, threads);
+  OptimizeReport r;
+  r.min_scaled_jacobian_before = r.min_scaled_jacobian = s.min;
+  r.avg_scaled_jacobian_before = r.avg_scaled_jacobian = s.avg;
+  r.inverted_before = r.inverted = s.inverted;
+  r.hausdorff_relative = relative_boundary_distance(mesh, surface, threads);
+  return r;
+}
 
 OptimizeResult optimize_mesh(const HexMesh& mesh, const OptimizeOptions& options) {
   check_options(options);

@@ -48,6 +48,10 @@ struct BoundaryConstraints {
   std::vector<int32_t> curves;
 };
 
+/// The report of a mesh as it is (before = after, no iterations): scaled Jacobian statistics
+/// and the boundary distance to `surface`.
+OptimizeReport measure_mesh(const HexMesh& mesh, const SurfaceModel& surface, int threads = 0);
+
 /// Untangles and improves a hex mesh with the same connectivity, its boundary kept on its own
 /// input surface (options.boundary). Stage 1 minimises the foldover-free energy
 /// (HexFoldoverFreeEnergy) with Garanzha et al.'s ε schedule until no corner is inverted and

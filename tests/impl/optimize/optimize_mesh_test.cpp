@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Untangling and optimisation against closed forms: a tangled grid whose optimum is the
+// regular grid, a box whose corners and edges must stay put, a cylinder whose boundary must
+// stay on the analytic surface; a published input of Livesu et al. 2015 against its published
+// output; determinism, cancellation, bad input.
+#include "optimize/optimize_mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/hex_topology.hpp"
+#include "core/io/mesh_io.hpp"
+#include "fixtures/mesh_fixtures.hpp"
+#include "fixtures/shape_fixtures.hpp"
+#include "quality/evaluate_per_hex_metrics.hpp"
+#include "quality/hex_metric.hpp"
+
+namespace hxs {
+namespace {
+
+double min_sj(const HexMesh& mesh) {
+  double m = 1e300;
+  for (double v : evaluate_per_hex_metrics(mesh, {HexMetric::ScaledJacobian})) m = std::min(m, v);
+  return m;
+}
+
+TEST(OptimizeMesh, UntanglesARandomlyTangledGrid) {
+  const HexMesh tangled = fixtures::perturb_interior(fixtures::grid(6, 6, 6), 0.9, 3);
+  ASSERT_LT(min_sj(tangled), 0.0) << "the fixture must be tangled";
+  const OptimizeResult r = optimize_mesh(tangled);
+  EXPECT_GT(r.report.inverted_before, 0);
+  EXPECT_EQ(r.report.inverted, 0);
+  // With the boundary of a box, the optimum is the regular grid.
+  EXPECT_GT(r.report.min_scaled_jacobian, 0.95);
+  EXPECT_NEAR(r.report.min_scaled_jacobian, min_sj(r.mesh), 1e-12);
+  EXPECT_LT(r.report.hausdorff_relative, 1e-9);
+  EXPECT_EQ(r.mesh.hexes(), tangled.hexes());
+}
+
+TEST(OptimizeMesh, BoxCornersAndEdgesStayOnTheirFeatures) {
+  // A 2 × 3 × 4 box of 4 × 6 × 8 hexes, stretched and with a tangled interior.
+  HexMesh g = fixtures::perturb_interior(fixtures::grid(4, 6, 8), 0.7, 5);
+  std::vector<double> xyz = g.coordinates();
+  for (double& c : xyz) c *= 0.5;
+  const HexMesh box(xyz, g.hexes());
+  const OptimizeResult r = optimize_mesh(box);
+  EXPECT_EQ(r.report.inverted, 0);
+  EXPECT_GT(r.report.min_scaled_jacobian, 0.9);
+  EXPECT_LT(r.report.hausdorff_relative, 1e-9);
+  const HexTopology& t = box.topology();
+  const double ext[3] = {2.0, 3.0, 4.0};
+  for (VertexId v : t.boundary_vertices()) {
+    const auto p = box.point(v), q = r.mesh.point(v);
+    int on_sides = 0;
+    for (int a = 0; a < 3; ++a) {
+      const bool on = std::abs(p[a]) < 1e-12 || std::abs(p[a] - ext[a]) < 1e-12;
+      on_sides += on;
+      if (on) EXPECT_NEAR(q[a], p[a], 1e-9) << "vertex " << v.value() << " left its side";
+    }
+    if (on_sides == 3)
+      for (int a = 0; a < 3; ++a) EXPECT_DOUBLE_EQ(q[a], p[a]) << "corner " << v.value() << " moved";
+  }
+}
+
+TEST(OptimizeMesh, CylinderBoundaryStaysOnTheAnalyticSurface) {
+  const HexMesh input = fixtures::perturb_interior(fixtures::cylinder(8, 6, 1.5), 0.12, 11);
+  const OptimizeResult r = optimize_mesh(input);
+  EXPECT_EQ(r.report.inverted, 0);
+  EXPECT_GT(r.report.min_scaled_jacobian, r.report.min_scaled_jacobian_before);
+  const HexTopology& t = input.topology();
+  // The input surface is the polyhedral boundary; its facets sag below the circle by at most
+  // 1 - cos(π/16) for 32 boundary edges around.
+  const double sag = 1.0 - std::cos(M_PI / 16.0);
+  for (VertexId v : t.boundary_vertices()) {
+    const auto p = input.point(v), q = r.mesh.point(v);
+    const double rin = std::hypot(p[0], p[1]);
+    if (std::abs(rin - 1.0) < 1e-12) {  // on the mantle
+      EXPECT_LE(std::abs(std::hypot(q[0], q[1]) - 1.0), sag + 1e-9) << "vertex " << v.value();
+    } else {  // on a cap
+      EXPECT_NEAR(q[2], p[2], 1e-9) << "vertex " << v.value();
+    }
+  }
+}
+
+TEST(OptimizeMesh, PublishedLivesuInputReachesThePublishedMinimum) {
+  const std::string dir = std::string(HXS_SHARED_DATA_DIR) + "/hex/livesu2015_edgecone/";
+  const HexMesh in = read_hex_mesh(dir + "block_in.mesh").mesh;
+  const HexMesh published = read_hex_mesh(dir + "block_out.mesh").mesh;
+  const OptimizeResult r = optimize_mesh(in);
+  EXPECT_EQ(r.report.inverted, 0);
+  EXPECT_GE(r.report.min_scaled_jacobian, min_sj(published));
+  EXPECT_LT(r.report.hausdorff_relative, 0.02);
+}
+
+TEST(OptimizeMesh, SameResultForAnyThreadCount) {
+  const HexMesh tangled = fixtures::perturb_interior(fixtures::grid(5, 5, 5), 0.8, 7);
+  OptimizeOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  EXPECT_EQ(optimize_mesh(tangled, one).mesh.coordinates(), optimize_mesh(tangled, two).mesh.coordinates());
+}
+
+TEST(OptimizeMesh, CancelledByTheProgressCallback) {
+  const HexMesh tangled = fixtures::perturb_interior(fixtures::grid(5, 5, 5), 0.8, 7);
+  OptimizeOptions o;
+  int calls = 0;
+  o.progress = Progress([&calls](double, const char*) { return ++calls > 3; });
+  try {
+    optimize_mesh(tangled, o);
+    FAIL() << "not cancelled";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Cancelled);
+  }
+}
+
+TEST(OptimizeMesh, RefusesBadInput) {
+  auto code_of = [](const HexMesh& m, const OptimizeOptions& o) {
+    try {
+      optimize_mesh(m, o);
+    } catch (const Error& e) {
+      return e.code();
+    }
+    return ErrorCode::Internal;
+  };
+  EXPECT_EQ(code_of(HexMesh(), {}), ErrorCode::InvalidMesh);
+  // Two cubes sharing only an edge: a non-manifold edge.
+  std::vector<double> xyz = fixtures::unit_cube().coordinates();
+  for (int v = 0; v < 8; ++v) {
+    const auto& c = fixtures::unit_cube().coordinates();
+    xyz.insert(xyz.end(), {c[3 * v] + 1.0, c[3 * v + 1] + 1.0, c[3 * v + 2]});
+  }
+  // Second cube's vertices 8..15; make it share the first cube's edge 2-6 (x=1, y=1).
+  std::vector<int64_t> hexes = {0, 1, 2, 3, 4, 5, 6, 7};
+  std::vector<int64_t> second = {8, 9, 10, 11, 12, 13, 14, 15};
+  second[0] = 2;  // (1,1,0)
+  second[4] = 6;  // (1,1,1)
+  hexes.insert(hexes.end(), second.begin(), second.end());
+  EXPECT_EQ(code_of(HexMesh(xyz, hexes), {}), ErrorCode::InvalidMesh);
+  OptimizeOptions bad;
+  bad.max_iterations = 0;
+  EXPECT_EQ(code_of(fixtures::grid(2, 2, 2), bad), ErrorCode::InvalidArgument);
+  bad = {};
+  bad.feature_angle_degrees = 0;
+  EXPECT_EQ(code_of(fixtures::grid(2, 2, 2), bad), ErrorCode::InvalidArgument);
+}
+
+TEST(OptimizeMesh, InputIsNotModified) {
+  const HexMesh tangled = fixtures::perturb_interior(fixtures::grid(4, 4, 4), 0.8, 9);
+  const std::vector<double> before = tangled.coordinates();
+  optimize_mesh(tangled);
+  EXPECT_EQ(tangled.coordinates(), before);
+}
+
+}  // namespace
+}  // namespace hxs
