@@ -14,135 +14,30 @@ HexstructError carrying the status code and the library's message.
 import ctypes
 import os
 
-_id = ctypes.c_int64
-_status = ctypes.c_int32
+import hexstruct_capi as capi
+from hexstruct_capi import HexstructError  # noqa: F401  (part of this module's interface)
 
-STATUS_NAMES = {}
+_id = ctypes.c_int64
+_P = ctypes.c_void_p
+_lib = capi.library()
+_STATISTICS = capi.HXS_STATISTIC_COUNT
+_ValidationReport = capi.hxs_validation_report
+_StatisticInfo = capi.hxs_statistic_info
+_QualityReport = capi.hxs_quality_report
+_StructureOptions = capi.hxs_structure_options
+_ProgressFn = capi.hxs_progress_fn
+
+STATUS_NAMES = capi.STATUS_NAMES
 PROBLEMS = ["degenerate_hexes", "inverted_hexes", "duplicate_hexes", "duplicate_vertices",
             "unreferenced_vertices", "non_manifold_quads", "non_manifold_edges",
             "non_manifold_vertices", "open_boundary_edges", "inconsistent_quads"]
 
-
-class _ValidationReport(ctypes.Structure):
-    _fields_ = [("struct_size", ctypes.c_size_t), ("valid", ctypes.c_int32),
-                ("topology_checked", ctypes.c_int32), ("num_problems", _id * 10),
-                ("num_vertices", _id), ("num_edges", _id), ("num_quads", _id), ("num_hexes", _id),
-                ("num_boundary_vertices", _id), ("num_boundary_edges", _id),
-                ("num_boundary_quads", _id), ("euler_volume", _id), ("euler_boundary", _id),
-                ("boundary_components", _id), ("genus", _id)]
-
-
-class _StatisticInfo(ctypes.Structure):
-    _fields_ = [("struct_size", ctypes.c_size_t), ("key", ctypes.c_char_p), ("title", ctypes.c_char_p),
-                ("metric", ctypes.c_int32), ("kind", ctypes.c_int32), ("trend", ctypes.c_int32)]
-
-
-_METRICS = 19
-_STATISTICS = 38
-
-
-class _QualityReport(ctypes.Structure):
-    _fields_ = [("struct_size", ctypes.c_size_t), ("num_hexes", _id), ("reference_volume", ctypes.c_double),
-                ("min", ctypes.c_double * _METRICS), ("max", ctypes.c_double * _METRICS),
-                ("mean", ctypes.c_double * _METRICS), ("min_hex", _id * _METRICS), ("max_hex", _id * _METRICS),
-                ("num_degenerate", _id * _METRICS), ("statistics", ctypes.c_double * _STATISTICS),
-                ("statistic_hex", _id * _STATISTICS)]
-
-
-_ProgressFn = ctypes.CFUNCTYPE(ctypes.c_int32, ctypes.c_double, ctypes.c_char_p, ctypes.c_void_p)
-
-
-class _StructureOptions(ctypes.Structure):
-    _fields_ = [("struct_size", ctypes.c_size_t), ("progress", _ProgressFn), ("user_data", ctypes.c_void_p)]
-
-
-# Parts of a sheet or chord (hxs_member) and configuration bits (hxs_configuration).
-MEMBER_COMPONENTS, MEMBER_MIDDLE_EDGES, MEMBER_SIDE_EDGES, MEMBER_MIDDLE_PATCHES = 0, 1, 2, 3
-MEMBER_SIDE_PATCHES, MEMBER_NODES, MEMBER_TANGLED_COMPONENTS, MEMBER_TANGENT_NODES = 4, 5, 6, 7
-MEMBER_TANGENT_EDGES, MEMBER_TANGENT_PATCHES = 8, 9
-CONFIGURATION_REGULAR, CONFIGURATION_TANGENT_NODE, CONFIGURATION_TANGENT_EDGE = 0, 1, 2
-CONFIGURATION_TANGENT_PATCH, CONFIGURATION_TANGLED, CONFIGURATION_DEGENERATE = 4, 8, 16
-
-
-class HexstructError(RuntimeError):
-    """A failed hexstruct call: .status is the hxs_status code, .message the library's text."""
-
-    def __init__(self, status, message):
-        self.status = status
-        self.message = message
-        super().__init__("%s: %s" % (_lib.hxs_status_string(status).decode(), message))
-
-
-def _load():
-    candidates = [os.environ.get("HEXSTRUCT_LIBRARY"),
-                  os.path.join(os.path.dirname(os.path.abspath(__file__)), "libhexstruct.so.0"),
-                  "libhexstruct.so.0"]
-    errors = []
-    for path in candidates:
-        if not path:
-            continue
-        try:
-            return ctypes.CDLL(path)
-        except OSError as e:
-            errors.append(str(e))
-    raise ImportError("cannot load libhexstruct: " + "; ".join(errors))
-
-
-_lib = _load()
-_P = ctypes.c_void_p
-_signatures = {
-    "hxs_version": (ctypes.c_int32, []),
-    "hxs_version_string": (ctypes.c_char_p, []),
-    "hxs_status_string": (ctypes.c_char_p, [_status]),
-    "hxs_last_error": (ctypes.c_char_p, []),
-    "hxs_mesh_create": (_status, [ctypes.POINTER(ctypes.c_double), _id, ctypes.POINTER(_id), _id,
-                                  ctypes.POINTER(_P)]),
-    "hxs_mesh_read": (_status, [ctypes.c_char_p, ctypes.POINTER(_P)]),
-    "hxs_mesh_write": (_status, [_P, ctypes.c_char_p, _P]),
-    "hxs_mesh_destroy": (None, [_P]),
-    "hxs_mesh_num_vertices": (_status, [_P, ctypes.POINTER(_id)]),
-    "hxs_mesh_num_hexes": (_status, [_P, ctypes.POINTER(_id)]),
-    "hxs_mesh_num_edges": (_status, [_P, ctypes.POINTER(_id)]),
-    "hxs_mesh_num_quads": (_status, [_P, ctypes.POINTER(_id)]),
-    "hxs_mesh_num_boundary_quads": (_status, [_P, ctypes.POINTER(_id)]),
-    "hxs_mesh_copy_vertices": (_status, [_P, ctypes.POINTER(ctypes.c_double), _id, ctypes.POINTER(_id)]),
-    "hxs_mesh_copy_hexes": (_status, [_P, ctypes.POINTER(_id), _id, ctypes.POINTER(_id)]),
-    "hxs_mesh_copy_boundary_quads": (_status, [_P, ctypes.POINTER(_id), _id, ctypes.POINTER(_id)]),
-    "hxs_mesh_get_bounding_box": (_status, [_P, ctypes.POINTER(ctypes.c_double)]),
-    "hxs_validation_report_init": (None, [ctypes.POINTER(_ValidationReport)]),
-    "hxs_mesh_validate": (_status, [_P, ctypes.POINTER(_ValidationReport)]),
-    "hxs_mesh_copy_problems": (_status, [_P, ctypes.c_int32, ctypes.POINTER(_id), _id, ctypes.POINTER(_id)]),
-    "hxs_statistic_info_init": (None, [ctypes.POINTER(_StatisticInfo)]),
-    "hxs_statistic_get_info": (_status, [ctypes.c_int32, ctypes.POINTER(_StatisticInfo)]),
-    "hxs_quality_report_init": (None, [ctypes.POINTER(_QualityReport)]),
-    "hxs_quality_evaluate": (_status, [_P, ctypes.POINTER(_QualityReport)]),
-    "hxs_quality_per_hex": (_status, [_P, ctypes.c_int32, ctypes.POINTER(ctypes.c_double), _id, ctypes.POINTER(_id)]),
-    "hxs_structure_options_init": (None, [ctypes.POINTER(_StructureOptions)]),
-    "hxs_structure_extract_with": (_status, [_P, ctypes.POINTER(_StructureOptions), ctypes.POINTER(_P)]),
-    "hxs_structure_destroy": (None, [_P]),
-    "hxs_structure_num_singular_edges_of_valence": (_status, [_P, ctypes.c_int32, ctypes.POINTER(_id)]),
-    "hxs_structure_copy_sheet_members": (_status, [_P, _id, ctypes.c_int32, ctypes.POINTER(_id), _id,
-                                                   ctypes.POINTER(_id)]),
-    "hxs_structure_copy_chord_members": (_status, [_P, _id, ctypes.c_int32, ctypes.POINTER(_id), _id,
-                                                   ctypes.POINTER(_id)]),
-    "hxs_structure_get_problems": (_status, [_P, ctypes.c_char_p, ctypes.c_size_t, ctypes.POINTER(ctypes.c_size_t)]),
-    "hxs_structure_write_singular_edges": (_status, [_P, _P, ctypes.c_char_p]),
-    "hxs_structure_write_wireframe": (_status, [_P, _P, ctypes.c_char_p]),
-}
-_STRUCTURE_COUNTS = ["singular_edges", "singular_nodes", "nodes", "edges", "patches", "components", "sheets",
-                     "chords", "degenerate_components"]
-_STRUCTURE_COPIES = ["singular_edges", "singular_edge_offsets", "singular_edge_vertices", "singular_nodes", "nodes",
-                     "edges", "edge_offsets", "edge_vertices", "patches", "hex_components", "hex_ijk",
-                     "component_dims", "component_corners", "degenerate_components", "sheets", "chords",
-                     "edge_sheets", "patch_chords"]
-for _name in _STRUCTURE_COUNTS:
-    _signatures["hxs_structure_num_" + _name] = (_status, [_P, ctypes.POINTER(_id)])
-for _name in _STRUCTURE_COPIES:
-    _signatures["hxs_structure_copy_" + _name] = (_status, [_P, ctypes.POINTER(_id), _id, ctypes.POINTER(_id)])
-for _name, (_res, _args) in _signatures.items():
-    _f = getattr(_lib, _name)
-    _f.restype = _res
-    _f.argtypes = _args
+# Parts of a sheet or chord (hxs_member) and configuration bits (hxs_configuration), by name
+# without the HXS_ prefix (MEMBER_COMPONENTS, CONFIGURATION_TANGLED, ...); likewise statuses,
+# metrics, formats, problems and features.
+for _name in dir(capi):
+    if _name.startswith("HXS_") and isinstance(getattr(capi, _name), int):
+        globals()[_name[4:]] = getattr(capi, _name)
 
 
 def _check(status):

@@ -43,6 +43,11 @@ const char* hxs_version_string(void) { return HXS_VERSION_STRING; }
 const char* hxs_last_error(void) { return hxs::capi::last_error_text(); }
 void hxs_free(void* pointer) { std::free(pointer); }
 
+hxs_status hxs_set_error(hxs_status status, const char* message) {
+  hxs::capi::set_last_error(message ? message : "");
+  return status;
+}
+
 int32_t hxs_has_feature(hxs_feature feature) {
   switch (feature) {
 #ifdef HXS_HAVE_VTK

@@ -9,10 +9,11 @@ program mesh_info
   type(hxs_validation_report) :: report
   type(hxs_quality_report) :: quality
   integer(c_int32_t) :: stat
-  integer(hxs_id_kind) :: nv, nh, nb, required
+  integer(hxs_id_kind) :: nv, nh, nb
   character(len=4096) :: path
   real(c_double) :: xyz(3, 8)
-  integer(hxs_id_kind) :: hexes(8, 1), back(8, 1), quads(4, 6)
+  integer(hxs_id_kind) :: hexes(8, 1)
+  integer(hxs_id_kind), allocatable :: back(:, :), quads(:, :)
 
   if (command_argument_count() /= 1) then
     write (*, '(a)') 'usage: mesh_info FILE'
@@ -42,8 +43,8 @@ program mesh_info
   call hxs_quality_report_init(quality)
   call hxs_quality_evaluate(mesh, quality, stat)
   if (stat /= HXS_OK) stop 8
-  write (*, '(a,f6.4,a,i0)') 'min_scaled_jacobian ', quality%min(HXS_METRIC_SCALED_JACOBIAN + 1), &
-    ' at hex ', quality%min_hex(HXS_METRIC_SCALED_JACOBIAN + 1)
+  write (*, '(a,f6.4,a,i0)') 'min_scaled_jacobian ', quality%min(HXS_METRIC_SCALED_JACOBIAN), &
+    ' at hex ', quality%min_hex(HXS_METRIC_SCALED_JACOBIAN)
   call hxs_mesh_destroy(mesh)
 
   ! 1-based round trip: the unit cube with ids 1..8.
@@ -52,15 +53,19 @@ program mesh_info
   hexes(:, 1) = [1, 2, 3, 4, 5, 6, 7, 8]
   call hxs_mesh_create(xyz, hexes, cube, stat)
   if (stat /= HXS_OK) stop 4
-  call hxs_mesh_copy_hexes(cube, back, required, stat)
-  if (stat /= HXS_OK .or. required /= 8 .or. any(back /= hexes)) stop 5
-  call hxs_mesh_copy_boundary_quads(cube, quads, required, stat)
-  if (stat /= HXS_OK .or. required /= 24 .or. minval(quads) /= 1 .or. maxval(quads) /= 8) stop 6
+  ! Results are allocated by the wrappers, (width, n) as in C, ids 1-based.
+  call hxs_mesh_copy_hexes(cube, back, stat)
+  if (stat /= HXS_OK .or. size(back, 1) /= 8 .or. size(back, 2) /= 1 .or. any(back /= hexes)) stop 5
+  call hxs_mesh_copy_boundary_quads(cube, quads, stat)
+  if (stat /= HXS_OK .or. size(quads, 2) /= 6 .or. minval(quads) /= 1 .or. maxval(quads) /= 8) stop 6
   ! An out-of-range id (9 of 8) must fail with a message, not stop the program.
   hexes(8, 1) = 9
   call hxs_mesh_destroy(cube)
   call hxs_mesh_create(xyz, hexes, cube, stat)
   if (stat /= HXS_ERROR_OUT_OF_RANGE) stop 7
   if (len(hxs_last_error()) == 0) stop 7
+  ! A wrong-shape array is refused with a message about its shape.
+  call hxs_mesh_create(xyz(1:2, :), hexes, cube, stat)
+  if (stat /= HXS_ERROR_INVALID_ARGUMENT .or. index(hxs_last_error(), 'shape (2, 8)') == 0) stop 9
   write (*, '(a)') 'fortran id round trip ok'
 end program mesh_info

@@ -45,7 +45,6 @@ program structure_info
   integer(hxs_id_kind), allocatable :: comp(:), ijk(:, :), dims(:, :), corners(:, :), patches(:, :)
   integer(hxs_id_kind), allocatable :: edges(:, :), eoff(:), ever(:), nodes(:), sing(:, :), soff(:), sver(:)
   integer(hxs_id_kind), allocatable :: snodes(:), edge_sheet(:), patch_chord(:), members(:), per_comp(:)
-  integer(hxs_id_kind) :: empty(0)
   character(len=4096) :: path, out
   character(len=:), allocatable :: problems
 
@@ -104,22 +103,21 @@ program structure_info
   write (*, '(a,i0)') 'degenerate_components ', ndeg
 
   ! Per-hex component ids: 1-based, every component used, as many hexes as its block holds.
-  ! The size query (an empty array) reports the length without writing.
-  call hxs_structure_copy_hex_components(s, empty, required, stat)
-  if (stat /= HXS_OK .or. required /= nh) call fail('size query of the hex components', stat)
-  allocate(comp(nh), ijk(3, nh), dims(3, nc), corners(8, nc), per_comp(nc))
-  call hxs_structure_copy_hex_components(s, comp, required, stat)
-  if (stat /= HXS_OK) call fail('hex components', stat)
+  ! The wrappers allocate their results: (width, n), as in C.
+  call hxs_structure_copy_hex_components(s, comp, stat)
+  if (stat /= HXS_OK .or. size(comp) /= nh) call fail('hex components', stat)
+  allocate(per_comp(nc))
   if (minval(comp) < 1 .or. maxval(comp) > nc) call fail('a hex component id outside 1..num_components', stat)
-  call hxs_structure_copy_hex_ijk(s, ijk, required, stat)
-  call hxs_structure_copy_component_dims(s, dims, required, stat)
-  call hxs_structure_copy_component_corners(s, corners, required, stat)
-  if (stat /= HXS_OK) call fail('blocks', stat)
+  call hxs_structure_copy_hex_ijk(s, ijk, stat)
+  call hxs_structure_copy_component_dims(s, dims, stat)
+  call hxs_structure_copy_component_corners(s, corners, stat)
+  if (stat /= HXS_OK .or. size(ijk, 2) /= nh .or. size(dims, 2) /= nc) call fail('blocks', stat)
   per_comp = 0
   do v = 1, nh
     c = comp(v)
     per_comp(c) = per_comp(c) + 1
-    if (dims(1, c) > 0 .and. (any(ijk(:, v) < 0) .or. any(ijk(:, v) >= dims(:, c)))) &
+    ! Block positions are 1-based too: 1 <= i <= ni.
+    if (dims(1, c) > 0 .and. (any(ijk(:, v) < 1) .or. any(ijk(:, v) > dims(:, c)))) &
       call fail('a hex (i,j,k) outside its block', stat)
   end do
   do c = 1, nc
@@ -129,14 +127,12 @@ program structure_info
 
   ! Base-complex nodes, edges and their vertex chains: a chain runs from its start node's
   ! vertex to its end node's vertex (1-based CSR offsets into 1-based vertex ids).
-  allocate(nodes(nn), edges(4, ne), eoff(ne + 1))
-  call hxs_structure_copy_nodes(s, nodes, required, stat)
-  call hxs_structure_copy_edges(s, edges, required, stat)
-  call hxs_structure_copy_edge_offsets(s, eoff, required, stat)
-  if (stat /= HXS_OK) call fail('edges', stat)
-  allocate(ever(eoff(ne + 1) - 1))
-  call hxs_structure_copy_edge_vertices(s, ever, required, stat)
-  if (stat /= HXS_OK .or. eoff(1) /= 1 .or. required /= size(ever)) call fail('edge chains', stat)
+  call hxs_structure_copy_nodes(s, nodes, stat)
+  call hxs_structure_copy_edges(s, edges, stat)
+  call hxs_structure_copy_edge_offsets(s, eoff, stat)
+  if (stat /= HXS_OK .or. size(eoff) /= ne + 1) call fail('edges', stat)
+  call hxs_structure_copy_edge_vertices(s, ever, stat)
+  if (stat /= HXS_OK .or. eoff(1) /= 1 .or. eoff(ne + 1) - 1 /= size(ever)) call fail('edge chains', stat)
   do e = 1, ne
     if (any(edges(1:2, e) < 1) .or. any(edges(1:2, e) > nn) .or. edges(3, e) < 0 .or. edges(3, e) > nse) &
       call fail('an edge id out of range', stat)
@@ -149,21 +145,18 @@ program structure_info
   end do
 
   ! Patches: 4 nodes in 1..num_nodes (0 if degenerate), components in 1..nc (0 outside).
-  allocate(patches(6, np))
-  call hxs_structure_copy_patches(s, patches, required, stat)
+  call hxs_structure_copy_patches(s, patches, stat)
   if (stat /= HXS_OK) call fail('patches', stat)
   if (minval(patches(1:4, :)) < 0 .or. maxval(patches(1:4, :)) > nn .or. minval(patches(5, :)) < 1 .or. &
       minval(patches(6, :)) < 0 .or. maxval(patches(5:6, :)) > nc) call fail('a patch id out of range', stat)
   write (*, '(a,i0)') 'boundary_patches ', count(patches(6, :) == 0)
 
   ! Singular edges: an open one starts at its start node's vertex.
-  allocate(sing(5, nse), soff(nse + 1), snodes(nsn))
-  call hxs_structure_copy_singular_edges(s, sing, required, stat)
-  call hxs_structure_copy_singular_edge_offsets(s, soff, required, stat)
-  call hxs_structure_copy_singular_nodes(s, snodes, required, stat)
-  if (stat /= HXS_OK) call fail('singular edges', stat)
-  allocate(sver(soff(nse + 1) - 1))
-  call hxs_structure_copy_singular_edge_vertices(s, sver, required, stat)
+  call hxs_structure_copy_singular_edges(s, sing, stat)
+  call hxs_structure_copy_singular_edge_offsets(s, soff, stat)
+  call hxs_structure_copy_singular_nodes(s, snodes, stat)
+  if (stat /= HXS_OK .or. size(sing, 2) /= nse .or. size(snodes) /= nsn) call fail('singular edges', stat)
+  call hxs_structure_copy_singular_edge_vertices(s, sver, stat)
   if (stat /= HXS_OK .or. soff(1) /= 1) call fail('singular edge chains', stat)
   do e = 1, nse
     if (sing(3, e) == 0 .and. (sver(soff(e)) /= snodes(sing(4, e)) .or. &
@@ -174,24 +167,17 @@ program structure_info
   end do
 
   ! Sheets: the 1-based sheet of edge 1 lists edge 1 among its middle edges; chords likewise.
-  allocate(edge_sheet(ne), patch_chord(np))
-  call hxs_structure_copy_edge_sheets(s, edge_sheet, required, stat)
-  call hxs_structure_copy_patch_chords(s, patch_chord, required, stat)
+  call hxs_structure_copy_edge_sheets(s, edge_sheet, stat)
+  call hxs_structure_copy_patch_chords(s, patch_chord, stat)
   if (stat /= HXS_OK) call fail('edge sheets', stat)
   if (minval(edge_sheet) < 1 .or. maxval(edge_sheet) > nsheets .or. minval(patch_chord) < 1 .or. &
       maxval(patch_chord) > nchords) call fail('a sheet or chord id out of range', stat)
-  call hxs_structure_copy_sheet_members(s, edge_sheet(1), HXS_MEMBER_MIDDLE_EDGES, empty, required, stat)
-  if (stat /= HXS_OK) call fail('sheet members size query', stat)
-  allocate(members(required))
-  call hxs_structure_copy_sheet_members(s, edge_sheet(1), HXS_MEMBER_MIDDLE_EDGES, members, required, stat)
+  call hxs_structure_copy_sheet_members(s, edge_sheet(1), HXS_MEMBER_MIDDLE_EDGES, members, stat)
   if (stat /= HXS_OK .or. .not. any(members == 1)) call fail('edge 1 is not in its sheet', stat)
-  deallocate(members)
-  call hxs_structure_copy_chord_members(s, patch_chord(np), HXS_MEMBER_MIDDLE_PATCHES, empty, required, stat)
-  allocate(members(required))
-  call hxs_structure_copy_chord_members(s, patch_chord(np), HXS_MEMBER_MIDDLE_PATCHES, members, required, stat)
+  call hxs_structure_copy_chord_members(s, patch_chord(np), HXS_MEMBER_MIDDLE_PATCHES, members, stat)
   if (stat /= HXS_OK .or. .not. any(members == np)) call fail('the last patch is not in its chord', stat)
   ! Sheet 0 does not exist on the 1-based side.
-  call hxs_structure_copy_sheet_members(s, 0_hxs_id_kind, HXS_MEMBER_COMPONENTS, empty, required, stat)
+  call hxs_structure_copy_sheet_members(s, 0_hxs_id_kind, HXS_MEMBER_COMPONENTS, members, stat)
   if (stat /= HXS_ERROR_OUT_OF_RANGE) call fail('sheet 0 accepted', stat)
   if (len(hxs_last_error()) == 0) call fail('no message for sheet 0', stat)
 
@@ -224,13 +210,14 @@ contains
   end subroutine fail
 
   !> One hex with 1-based vertex ids: one component whose corners are vertices 1..8, at
-  !> block position (0,0,0) of a 1x1x1 block; 12 singular edges of 2 vertices each.
+  !> block position (1,1,1) of a 1x1x1 block; 12 singular edges of 2 vertices each.
   subroutine one_hex_round_trip()
     type(hxs_mesh) :: cube
     type(hxs_structure) :: t
     real(c_double) :: xyz(3, 8)
-    integer(hxs_id_kind) :: hexes(8, 1), one(1), pos(3, 1), block(3, 1), corner(8, 1), offs(13), chain(24)
-    integer(hxs_id_kind) :: k, m
+    integer(hxs_id_kind) :: hexes(8, 1)
+    integer(hxs_id_kind), allocatable :: one(:), pos(:, :), block(:, :), corner(:, :), offs(:), chain(:)
+    integer(hxs_id_kind) :: k
     xyz = reshape([0d0, 0d0, 0d0, 1d0, 0d0, 0d0, 1d0, 1d0, 0d0, 0d0, 1d0, 0d0, &
                    0d0, 0d0, 1d0, 1d0, 0d0, 1d0, 1d0, 1d0, 1d0, 0d0, 1d0, 1d0], [3, 8])
     hexes(:, 1) = [1, 2, 3, 4, 5, 6, 7, 8]
@@ -238,24 +225,21 @@ contains
     if (stat /= HXS_OK) call fail('creating the cube', stat)
     call hxs_structure_extract(cube, t, stat)
     if (stat /= HXS_OK) call fail('cube structure', stat)
-    call hxs_structure_copy_hex_components(t, one, m, stat)
-    if (stat /= HXS_OK .or. m /= 1 .or. one(1) /= 1) call fail('cube component id', stat)
-    call hxs_structure_copy_hex_ijk(t, pos, m, stat)
-    call hxs_structure_copy_component_dims(t, block, m, stat)
-    if (stat /= HXS_OK .or. any(pos /= 0) .or. any(block /= 1)) call fail('cube block', stat)
-    call hxs_structure_copy_component_corners(t, corner, m, stat)
+    call hxs_structure_copy_hex_components(t, one, stat)
+    if (stat /= HXS_OK .or. size(one) /= 1 .or. one(1) /= 1) call fail('cube component id', stat)
+    call hxs_structure_copy_hex_ijk(t, pos, stat)
+    call hxs_structure_copy_component_dims(t, block, stat)
+    if (stat /= HXS_OK .or. any(pos /= 1) .or. any(block /= 1)) call fail('cube block', stat)
+    call hxs_structure_copy_component_corners(t, corner, stat)
     if (stat /= HXS_OK) call fail('cube corners', stat)
     do k = 1, 8
       if (count(corner(:, 1) == k) /= 1) call fail('cube corners are not vertices 1..8', stat)
     end do
-    call hxs_structure_copy_singular_edge_offsets(t, offs, m, stat)
-    call hxs_structure_copy_singular_edge_vertices(t, chain, m, stat)
-    if (stat /= HXS_OK .or. any(offs /= [(2 * k + 1, k = 0, 12)]) .or. minval(chain) /= 1 .or. maxval(chain) /= 8) &
+    call hxs_structure_copy_singular_edge_offsets(t, offs, stat)
+    call hxs_structure_copy_singular_edge_vertices(t, chain, stat)
+    if (stat /= HXS_OK .or. size(offs) /= 13 .or. size(chain) /= 24) call fail('cube singular edge chain sizes', stat)
+    if (any(offs /= [(2 * k + 1, k = 0, 12)]) .or. minval(chain) /= 1 .or. maxval(chain) /= 8) &
       call fail('cube singular edge chains', stat)
-    ! A too-small buffer fails, tells the size and is left untouched.
-    chain(1:23) = -7
-    call hxs_structure_copy_singular_edge_vertices(t, chain(1:23), m, stat)
-    if (stat /= HXS_ERROR_BUFFER_TOO_SMALL .or. m /= 24 .or. any(chain(1:23) /= -7)) call fail('small buffer', stat)
     ! Writing with another mesh than the structure's (the file's) fails with a message.
     if (nh > 1) then
       call hxs_structure_write_wireframe(t, mesh, 'never_written.vtk', stat)

@@ -38,3 +38,22 @@ if(HXS_HAVE_FORTRAN)
     ${PROJECT_SOURCE_DIR}/capi/include/hexstruct/hexstruct.h ${PROJECT_SOURCE_DIR}/bindings/fortran/hexstruct.f90)
   set_tests_properties(abi_fortran_coverage PROPERTIES LABELS unit)
 endif()
+
+# The API description (capi/api/, scripts/generate_api.py): the generated files are current, and
+# every struct has the same size and field offsets in C, in the Fortran mirrors and in ctypes.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME api_generated_files_current
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/generate_api.py --check)
+  add_executable(api_layout_c api_layout.c)
+  target_link_libraries(api_layout_c PRIVATE hexstruct::hexstruct)
+  set(HXS_LAYOUT_PROGRAMS $<TARGET_FILE:api_layout_c>)
+  if(HXS_HAVE_FORTRAN)
+    add_executable(api_layout_fortran api_layout.f90)
+    target_link_libraries(api_layout_fortran PRIVATE hexstruct::fortran)
+    list(APPEND HXS_LAYOUT_PROGRAMS $<TARGET_FILE:api_layout_fortran>)
+  endif()
+  add_test(NAME api_struct_layouts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_layouts.py
+    ${PROJECT_SOURCE_DIR}/bindings/python ${HXS_LAYOUT_PROGRAMS})
+  set_tests_properties(api_generated_files_current api_struct_layouts PROPERTIES LABELS unit)
+endif()

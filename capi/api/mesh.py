@@ -1,0 +1,122 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Meshes: creation, files, counts, copies, data arrays.
+from hexstruct_api import *
+
+HEADER = "hexstruct"
+ORDER = 10
+
+section("Meshes",
+        "An hxs_mesh_t holds vertex coordinates and hex connectivity, immutable once created,\n"
+        "plus any data arrays read from its file. Topology (edges, quads, boundary) is derived on\n"
+        "first use and cached inside the handle, so const queries from several threads are safe.")
+
+handle("mesh", "A hex mesh; destroy with hxs_mesh_destroy.")
+
+enum("hxs_format", "File formats.", [
+    ("HXS_FORMAT_AUTO", 0, "reading: by content, then extension; writing: by extension"),
+    ("HXS_FORMAT_VTK_LEGACY", 1, "legacy .vtk unstructured grid, ASCII or binary"),
+    ("HXS_FORMAT_VTU", 2, "VTK XML unstructured grid .vtu (needs the VTK part)"),
+    ("HXS_FORMAT_MEDIT", 3, "MEDIT .mesh, Vertices + Hexahedra, 1-based on disk"),
+    ("HXS_FORMAT_OVM", 4, "OpenVolumeMesh .ovm text"),
+])
+
+function("hxs_mesh_create", "Create a mesh from caller arrays, which are copied.", [
+    ArrayIn("double", "coordinates", 3, "num_vertices", "3*num_vertices doubles (xyz); finite values only"),
+    Value("hxs_id", "num_vertices", ">= 0", test="8"),
+    ArrayIn("hxs_id", "hexes", 8, "num_hexes", "8*num_hexes vertex ids, VTK_HEXAHEDRON order", ids=True),
+    Value("hxs_id", "num_hexes", ">= 0", test="1"),
+    HandleOut("mesh"),
+], statuses=[("INVALID_ARGUMENT", "NULL pointer with a non-zero count, negative count"),
+             ("OUT_OF_RANGE", "a vertex id outside [0, num_vertices)"),
+             ("INVALID_MESH", "NaN or infinite coordinate"), ("OUT_OF_MEMORY", "")],
+   ownership="the caller destroys *out_mesh with hxs_mesh_destroy", threads="any")
+
+struct("hxs_read_options", "Options for hxs_mesh_read_with().", [
+    field("hxs_format", "format", "HXS_FORMAT_AUTO (default) or a fixed format", default="HXS_FORMAT_AUTO"),
+    field("int32_t", "accept_hex_as_cell_type_10",
+          "Some published VTK files store 8-node hexes under cell type 10 (VTK_TETRA). 0 (default):\n"
+          "refuse them with HXS_ERROR_FORMAT saying so; 1: read them as hexes.", default="0"),
+])
+
+function("hxs_mesh_read",
+         "Read a hex mesh; the format is detected from the content, then the extension.\n"
+         "Cells other than hexes are skipped and reported in the read notes; the readers are strict\n"
+         "and bounded (declared sizes are checked against the file size before allocating).", [
+             Text("path", "UTF-8 file name", test="HXS_TEST_DATA_DIR \"/examples/grid_2x2x2.vtk\""),
+             HandleOut("mesh"),
+         ], statuses=[("IO", "cannot open or read"),
+                      ("FORMAT", "malformed, truncated, a hex using a missing vertex, a NaN/Inf coordinate, an\n"
+                       "unknown cell type, 8-node cells under VTK type 10 without the option: the message\n"
+                       "names file, line and problem"),
+                      ("UNSUPPORTED", ".vtu without the VTK part; MFEM and Gmsh files"), ("OUT_OF_MEMORY", "")],
+         ownership="the caller destroys *out_mesh", threads="any")
+
+function("hxs_mesh_read_with", "hxs_mesh_read() with options.", [
+    Text("path", "UTF-8 file name", test="HXS_TEST_DATA_DIR \"/examples/grid_2x2x2.vtk\""),
+    Options("hxs_read_options"),
+    HandleOut("mesh"),
+], statuses=[("IO", ""), ("FORMAT", ""), ("UNSUPPORTED", ""), ("OUT_OF_MEMORY", "")],
+   ownership="the caller destroys *out_mesh", threads="any")
+
+struct("hxs_data_array", "A named data array to write beside a mesh.", [
+    field("const char*", "name", "UTF-8; legacy VTK escapes whitespace as %XX"),
+    field("int32_t", "on_cells", "1: one entry per hex; 0: one entry per vertex"),
+    field("int32_t", "components", "values per entry, 1..9"),
+    field("const double*", "values", "entries * components doubles"),
+], role="plain")
+
+struct("hxs_write_options", "Options for hxs_mesh_write().", [
+    field("hxs_format", "format", "HXS_FORMAT_AUTO (default): from the file extension", default="HXS_FORMAT_AUTO"),
+    field("int32_t", "binary", "legacy .vtk only: 1 = binary body; default 0 (ASCII)", default="0"),
+    field("const hxs_data_array*", "arrays", "point/cell data for .vtk and .vtu (MEDIT and OVM files\n"
+          "cannot hold them and ignore them); default NULL", default="NULL"),
+    field("hxs_id", "num_arrays", "default 0", default="0"),
+])
+
+function("hxs_mesh_write", "Write a mesh atomically (temporary file beside the target, then rename).", [
+    Handle("mesh"),
+    Text("path", "UTF-8 file name; the extension picks the format with HXS_FORMAT_AUTO",
+         test="HXS_TEST_OUTPUT_DIR \"/api_args.vtk\""),
+    Options("hxs_write_options"),
+], statuses=[("INVALID_ARGUMENT", "NULL path, unknown extension, array of the wrong length"), ("IO", ""),
+             ("UNSUPPORTED", "")])
+
+function("hxs_mesh_destroy", "Destroy a mesh. NULL is a no-op.", [Handle("mesh", mutable=True)],
+         returns="void", threads="per handle (never while the mesh is in use)")
+
+for what, detail in [("vertices", ""), ("hexes", ""),
+                     ("edges", "unique edges; topology is built on first use"),
+                     ("quads", "unique quads; topology is built on first use"),
+                     ("boundary_quads", "quads in exactly one hex")]:
+    function("hxs_mesh_num_" + what, "Number of %s%s." % (what.replace("_", " "), " (" + detail + ")" if detail else ""),
+             [Handle("mesh"), Count()],
+             statuses=[("INVALID_MESH", "a hex repeats a vertex")] if detail else [])
+
+function("hxs_mesh_copy_vertices", "Copy the coordinates: 3*num_vertices doubles, xyz interleaved.",
+         [Handle("mesh"), Copy("double", "out_coordinates", width=3)])
+function("hxs_mesh_copy_hexes", "Copy hex connectivity: 8*num_hexes vertex ids, VTK_HEXAHEDRON order.",
+         [Handle("mesh"), Copy("hxs_id", "out_ids", width=8, ids="all")])
+function("hxs_mesh_copy_boundary_quads",
+         "Copy the boundary quads: 4 vertex ids each, counter-clockwise seen from outside the volume.",
+         [Handle("mesh"), Copy("hxs_id", "out_ids", width=4, ids="all")],
+         statuses=[("INVALID_MESH", "a hex repeats a vertex")])
+function("hxs_mesh_get_bounding_box",
+         "Axis-aligned bounding box {xmin, ymin, zmin, xmax, ymax, zmax}; all zero for an empty mesh.",
+         [Handle("mesh"), FixedOut("double", "out_box", 6, "the box")])
+function("hxs_mesh_get_read_notes",
+         "What the reader noted about the file (skipped sections etc.), one note per line; \"\" for\n"
+         "meshes not read from a file.", [Handle("mesh"), TextOut()])
+function("hxs_mesh_num_arrays", "Number of data arrays read with the mesh (point and cell data of VTK files).",
+         [Handle("mesh"), Count()])
+function("hxs_mesh_get_array_info", "Name, association and width of a data array read with the mesh.", [
+    Handle("mesh"),
+    Value("hxs_id", "index", "0 <= index < hxs_mesh_num_arrays()", index="arrays"),
+    StaticTextOut("out_name", "the array's name, valid until the mesh is destroyed"),
+    ScalarOut("int32_t", "out_on_cells", "1: one entry per hex; 0: per vertex"),
+    ScalarOut("int32_t", "out_components", "values per entry"),
+], tests=False)
+function("hxs_mesh_copy_array", "Copy a data array read with the mesh: entries*components doubles.", [
+    Handle("mesh"),
+    Value("hxs_id", "index", "0 <= index < hxs_mesh_num_arrays()", index="arrays"),
+    Copy("double", "out_values"),
+], tests=False)
