@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "core/error.hpp"
+#include "core/progress.hpp"
 #include "hexstruct/hexstruct.h"
 
 namespace hxs::capi {
@@ -89,6 +90,15 @@ void check_report(const Report* report, const char* name) {
     fail(hxs::ErrorCode::VersionMismatch, std::string(name) + "->struct_size is " +
                                               std::to_string(report->struct_size) + ", this library knows " +
                                               std::to_string(sizeof(Report)) + " (call the _init function first)");
+}
+
+/// The one adaptor from a C progress callback (hxs_progress_fn + user_data) to hxs::Progress:
+/// a non-zero return cancels. A NULL callback gives an empty Progress.
+inline hxs::Progress to_progress(hxs_progress_fn callback, void* user_data) {
+  if (!callback) return hxs::Progress();
+  return hxs::Progress([callback, user_data](double fraction, const char* stage) {
+    return callback(fraction, stage, user_data) != 0;
+  });
 }
 
 /// Converts a caller count, refusing negatives.

@@ -31,9 +31,7 @@ hxs::QualityOptions to_impl(const hxs_quality_options* given) {
     fail(ErrorCode::InvalidArgument, "options.threads is negative (" + std::to_string(o.threads) + ")");
   hxs::QualityOptions q;
   q.threads = o.threads;
-  if (o.progress)
-    q.progress = hxs::Progress(
-        [o](double fraction, const char* stage) { return o.progress(fraction, stage, o.user_data) != 0; });
+  q.progress = hxs::capi::to_progress(o.progress, o.user_data);
   if (o.use_reference_volume) q.reference_volume = o.reference_volume;
   return q;
 }

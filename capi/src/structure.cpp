@@ -96,10 +96,8 @@ hxs_status extract(const hxs_mesh_t* mesh, const hxs_structure_options* options,
     const auto& m = hxs::capi::deref(mesh);
     require(out_structure, "out_structure");
     const hxs_structure_options o = hxs::capi::read_options(options, default_options(), "options");
-    hxs::Progress progress;
-    if (o.progress)
-      progress = hxs::Progress([o](double fraction, const char* stage) { return o.progress(fraction, stage, o.user_data) != 0; });
-    auto handle = std::make_unique<hxs_structure_s>(hxs::extract_structure(m.mesh, progress));
+    auto handle = std::make_unique<hxs_structure_s>(
+        hxs::extract_structure(m.mesh, hxs::capi::to_progress(o.progress, o.user_data)));
     *out_structure = handle.release();
   });
 }

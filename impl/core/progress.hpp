@@ -21,6 +21,18 @@ class Progress {
       throw Error(ErrorCode::Cancelled, std::string("cancelled by the progress callback during ") + stage);
   }
 
+  /// The slice [begin, end] of this progress, for one step of a longer operation: fraction f
+  /// (clamped to [0,1]) of the step reports begin + f * (end - begin), so the overall fraction
+  /// never runs backwards. The slice keeps its own copy of the callback; slices of slices
+  /// compose. The one progress-slicing helper of impl/.
+  Progress slice(double begin, double end) const {
+    if (!callback_) return Progress();
+    return Progress([callback = callback_, begin, end](double fraction, const char* stage) {
+      const double f = fraction < 0 ? 0 : fraction > 1 ? 1 : fraction;
+      return callback(begin + (end - begin) * f, stage);
+    });
+  }
+
  private:
   Callback callback_;
 };

@@ -10,7 +10,10 @@
 #include "core/error.hpp"
 #include "core/find_duplicates.hpp"
 #include "core/hex_reference.hpp"
+#include "core/disjoint_sets.hpp"
+#include "core/find_non_manifold_vertices.hpp"
 #include "core/hex_topology.hpp"
+#include "core/vertex_edges.hpp"
 
 namespace hxs {
 namespace {
@@ -30,19 +33,6 @@ bool has_repeated_vertex(const HexMesh& mesh, int64_t h) {
       if (c[i] == c[j]) return true;
   return false;
 }
-
-struct UnionFind {
-  std::vector<int64_t> parent;
-  explicit UnionFind(int64_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int64_t find(int64_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int64_t a, int64_t b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 void check_geometry(const HexMesh& mesh, ValidationReport& r) {
   for (int64_t h = 0; h < mesh.num_hexes(); ++h) {
@@ -126,55 +116,6 @@ void check_orientation(const HexMesh& mesh, const HexTopology& t, ValidationRepo
   }
 }
 
-// A vertex is manifold when its hexes are connected through quads at the vertex and, on the
-// boundary, its boundary quads form one fan (one cycle through its boundary edges).
-void check_vertices(const HexMesh& mesh, const HexTopology& t, ValidationReport& r) {
-  std::vector<int64_t> local_hexes;
-  std::vector<int64_t> stack;
-  std::vector<uint8_t> seen;
-  std::vector<int64_t> boundary_quads_at(t.num_vertices(), 0);
-  for (QuadId q : t.boundary_quads())
-    for (VertexId v : t.quad_vertices(q)) ++boundary_quads_at[v.value()];
-  std::vector<int64_t> boundary_edges_at(t.num_vertices(), 0);
-  for (EdgeId e : t.boundary_edges())
-    for (VertexId v : t.edge_vertices(e)) ++boundary_edges_at[v.value()];
-  for (int64_t v = 0; v < t.num_vertices(); ++v) {
-    const auto hexes = t.vertex_hexes(VertexId(v));
-    if (hexes.empty()) continue;
-    bool manifold = true;
-    // Face-connectivity of the hexes around v (BFS over at most a few dozen hexes).
-    local_hexes.clear();
-    for (HexId h : hexes) local_hexes.push_back(h.value());
-    seen.assign(local_hexes.size(), 0);
-    stack.assign(1, 0);
-    seen[0] = 1;
-    size_t reached = 1;
-    while (!stack.empty()) {
-      const int64_t i = stack.back();
-      stack.pop_back();
-      const HexId h(local_hexes[i]);
-      for (int f = 0; f < 6; ++f) {
-        const auto& fc = hex_ref::kFaceCorners[f];
-        bool at_v = false;
-        for (int c : fc) at_v |= mesh.hex_vertex(h, c).value() == v;
-        if (!at_v) continue;
-        const HexId n = t.hex_neighbor(h, f);
-        if (!n.valid()) continue;
-        const size_t j = std::lower_bound(local_hexes.begin(), local_hexes.end(), n.value()) - local_hexes.begin();
-        if (j < local_hexes.size() && local_hexes[j] == n.value() && !seen[j]) {
-          seen[j] = 1;
-          ++reached;
-          stack.push_back(static_cast<int64_t>(j));
-        }
-      }
-    }
-    if (reached != local_hexes.size()) manifold = false;
-    // On the boundary the quads and edges at v form one cycle: as many edges as quads.
-    if (t.is_boundary_vertex(VertexId(v)) && boundary_quads_at[v] != boundary_edges_at[v]) manifold = false;
-    if (!manifold) r.non_manifold_vertices.push_back(VertexId(v));
-  }
-}
-
 void check_boundary(const HexTopology& t, ValidationReport& r) {
   std::vector<int64_t> count(t.num_edges(), 0);
   for (QuadId q : t.boundary_quads())
@@ -182,7 +123,7 @@ void check_boundary(const HexTopology& t, ValidationReport& r) {
   for (EdgeId e : t.boundary_edges())
     if (count[e.value()] != 2) r.open_boundary_edges.push_back(e);
 
-  UnionFind uf(t.num_vertices());
+  DisjointSets64 uf(static_cast<size_t>(t.num_vertices()));
   for (EdgeId e : t.boundary_edges()) {
     const auto ends = t.edge_vertices(e);
     uf.unite(ends[0].value(), ends[1].value());
@@ -230,7 +171,7 @@ ValidationReport validate_mesh(const HexMesh& mesh) {
   r.non_manifold_quads = t.non_manifold_quads();
   r.non_manifold_edges = t.non_manifold_edges();
   check_orientation(mesh, t, r);
-  check_vertices(mesh, t, r);
+  r.non_manifold_vertices = find_non_manifold_vertices(mesh, VertexEdges(t));
   check_boundary(t, r);
   const int64_t referenced = r.num_vertices - static_cast<int64_t>(r.unreferenced_vertices.size());
   r.euler_volume = referenced - r.num_edges + r.num_quads - r.num_hexes;

@@ -11,7 +11,7 @@
 #include "core/huge_page_allocator.hpp"
 #include "quality/evaluate_hex_metrics.hpp"
 #include "quality/hex_metric_kernel.hpp"
-#include "quality/parallel_chunks.hpp"
+#include "core/parallel_chunks.hpp"
 #include "quality/quality_statistic.hpp"
 
 namespace hxs {
@@ -150,8 +150,7 @@ QualityReport evaluate_mesh_quality(const HexMesh& mesh, const QualityOptions& o
   double* const shear = kept.get() + 3 * un;
   const int64_t chunks = (n + kQualityChunkHexes - 1) / kQualityChunkHexes;
   std::vector<ChunkPartials> partials(static_cast<size_t>(chunks));
-  const Progress pass1 = progress_range(options.progress, 0.0, 0.95),
-                 pass2 = progress_range(options.progress, 0.95, 1.0);
+  const Progress pass1 = options.progress.slice(0.0, 0.95), pass2 = options.progress.slice(0.95, 1.0);
   parallel_chunks(chunks, options.threads, pass1, "hex metrics", [&](int64_t chunk) {
     const int64_t end = std::min(n, (chunk + 1) * kQualityChunkHexes);
     HexCornerBlock block;

@@ -7,7 +7,7 @@
 
 #include "core/huge_page_allocator.hpp"
 #include "quality/hex_metric_kernel.hpp"
-#include "quality/parallel_chunks.hpp"
+#include "core/parallel_chunks.hpp"
 
 namespace hxs {
 
@@ -34,8 +34,8 @@ void evaluate_per_hex_metrics(const HexMesh& mesh, const std::vector<HexMetric>&
     volume = kept.get(), det_sum = volume + un, shape = volume + 2 * un, shear = volume + 3 * un;
   }
   const double given_detw = verdict_reference_determinant(options.reference_volume.value_or(0.0));
-  const Progress pass1 = progress_range(options.progress, 0.0, need_mean ? 0.95 : 1.0);
-  const Progress pass2 = progress_range(options.progress, 0.95, 1.0);
+  const Progress pass1 = options.progress.slice(0.0, need_mean ? 0.95 : 1.0);
+  const Progress pass2 = options.progress.slice(0.95, 1.0);
   const int64_t chunks = (n + kQualityChunkHexes - 1) / kQualityChunkHexes;
   parallel_chunks(chunks, options.threads, pass1, "hex metrics", [&](int64_t chunk) {
     const int64_t end = std::min(n, (chunk + 1) * kQualityChunkHexes);

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "quality/hex_metric_kernel.hpp"
-#include "quality/parallel_chunks.hpp"
+#include "core/parallel_chunks.hpp"
 
 namespace hxs {
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "structure/base_complex_chords.hpp"
 
-#include "structure/disjoint_sets.hpp"
+#include "core/disjoint_sets.hpp"
 
 namespace hxs {
 

@@ -2,7 +2,7 @@
 #include "structure/base_complex_sheets.hpp"
 
 #include "core/hex_reference.hpp"
-#include "structure/disjoint_sets.hpp"
+#include "core/disjoint_sets.hpp"
 
 namespace hxs {
 namespace {

@@ -95,7 +95,7 @@ class Parameteriser {
     std::sort(nodes_.begin(), nodes_.end());
   }
 
-  void run(const StageProgress& progress) {
+  void run(const Progress& progress) {
     const int64_t nc = bc_.num_components();
     bc_.hex_ijk.assign(static_cast<size_t>(t_.num_hexes()), kUnset);
     bc_.component_dims.assign(static_cast<size_t>(nc), {0, 0, 0});
@@ -322,7 +322,7 @@ class Parameteriser {
 }  // namespace
 
 void parameterise_components(const HexMesh& mesh, const HexTopology& topology, const std::vector<int32_t>& quad_patch,
-                             const std::vector<int32_t>& edge_of_mesh_edge, BaseComplex& bc, const StageProgress& progress) {
+                             const std::vector<int32_t>& edge_of_mesh_edge, BaseComplex& bc, const Progress& progress) {
   Parameteriser(mesh, topology, quad_patch, edge_of_mesh_edge, bc).run(progress);
 }
 

@@ -5,7 +5,7 @@
 
 #include "core/hex_mesh.hpp"
 #include "core/hex_topology.hpp"
-#include "structure/stage_progress.hpp"
+#include "core/progress.hpp"
 #include "structure/base_complex.hpp"
 
 namespace hxs {
@@ -22,6 +22,6 @@ namespace hxs {
 /// reason in bc.problems (its hexes get (0,0,0)). Every walk is bounded by the component's size.
 /// Linear in the number of hexes.
 void parameterise_components(const HexMesh& mesh, const HexTopology& topology, const std::vector<int32_t>& quad_patch,
-                             const std::vector<int32_t>& edge_of_mesh_edge, BaseComplex& bc, const StageProgress& progress);
+                             const std::vector<int32_t>& edge_of_mesh_edge, BaseComplex& bc, const Progress& progress);
 
 }  // namespace hxs

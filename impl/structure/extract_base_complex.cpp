@@ -34,7 +34,7 @@ void classify_edges(const HexTopology& t, const SingularityGraph& g, BaseComplex
 }  // namespace
 
 BaseComplex extract_base_complex(const HexMesh& mesh, const HexTopology& topology, const VertexEdges& vertex_edges,
-                                 const SingularityGraph& graph, const StageProgress& progress) {
+                                 const SingularityGraph& graph, const Progress& progress) {
   progress.report(0.0, "placing nodes on closed singular edges");
   const std::vector<VertexId> loop_nodes = place_loop_nodes(mesh, topology, vertex_edges, graph);
   progress.report(0.05, "tracing base-complex edges");

@@ -2,10 +2,10 @@
 #pragma once
 #include "core/hex_mesh.hpp"
 #include "core/hex_topology.hpp"
-#include "structure/stage_progress.hpp"
+#include "core/progress.hpp"
 #include "structure/base_complex.hpp"
 #include "structure/singularity_graph.hpp"
-#include "structure/vertex_edges.hpp"
+#include "core/vertex_edges.hpp"
 
 namespace hxs {
 
@@ -17,6 +17,6 @@ namespace hxs {
 /// patches and components are marked and described in BaseComplex::problems, never fatal. Linear time.
 /// Throws Error(Cancelled) when the progress callback asks to; progress runs from 0 to 1.
 BaseComplex extract_base_complex(const HexMesh& mesh, const HexTopology& topology, const VertexEdges& vertex_edges,
-                                 const SingularityGraph& graph, const StageProgress& progress);
+                                 const SingularityGraph& graph, const Progress& progress);
 
 }  // namespace hxs

@@ -7,7 +7,7 @@
 namespace hxs {
 namespace {
 
-void flood(const HexTopology& t, const std::vector<int32_t>& quad_patch, BaseComplex& bc, const StageProgress& progress) {
+void flood(const HexTopology& t, const std::vector<int32_t>& quad_patch, BaseComplex& bc, const Progress& progress) {
   const int64_t nh = t.num_hexes();
   bc.hex_component.assign(static_cast<size_t>(nh), -1);
   std::vector<int32_t> patch_stamp(static_cast<size_t>(bc.num_patches()), -1);
@@ -125,7 +125,7 @@ void edge_fans(const HexTopology& t, const std::vector<int32_t>& quad_patch, Bas
 }  // namespace
 
 void extract_components(const HexTopology& topology, const std::vector<int32_t>& quad_patch, BaseComplex& bc,
-                        const StageProgress& progress) {
+                        const Progress& progress) {
   flood(topology, quad_patch, bc, progress);
   patch_components(topology, bc);
   edge_fans(topology, quad_patch, bc);

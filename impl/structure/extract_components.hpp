@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/hex_topology.hpp"
-#include "structure/stage_progress.hpp"
+#include "core/progress.hpp"
 #include "structure/base_complex.hpp"
 
 namespace hxs {
@@ -16,6 +16,6 @@ namespace hxs {
 /// patch_components and the fans around every base-complex edge (edge_patch_offsets/patches,
 /// edge_component_offsets/components). `quad_patch` is extract_patches()'s result. Linear.
 void extract_components(const HexTopology& topology, const std::vector<int32_t>& quad_patch, BaseComplex& bc,
-                        const StageProgress& progress);
+                        const Progress& progress);
 
 }  // namespace hxs

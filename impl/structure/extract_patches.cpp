@@ -38,7 +38,7 @@ bool order_cycle(const BaseComplex& bc, int32_t* edges, int32_t* nodes) {
 }  // namespace
 
 std::vector<int32_t> extract_patches(const HexTopology& t, const std::vector<int32_t>& edge_of_mesh_edge,
-                                     BaseComplex& bc, const StageProgress& progress) {
+                                     BaseComplex& bc, const Progress& progress) {
   std::vector<int32_t> quad_patch(static_cast<size_t>(t.num_quads()), -1);
   std::vector<int32_t> edge_stamp(static_cast<size_t>(bc.num_edges()), -1);
   bc.patch_quad_offsets.assign(1, 0);

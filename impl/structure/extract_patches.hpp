@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/hex_topology.hpp"
-#include "structure/stage_progress.hpp"
+#include "core/progress.hpp"
 #include "structure/base_complex.hpp"
 
 namespace hxs {
@@ -20,6 +20,6 @@ namespace hxs {
 /// `edge_of_mesh_edge` is the base-complex edge of every mesh edge (-1: none). Linear in the
 /// quads visited.
 std::vector<int32_t> extract_patches(const HexTopology& topology, const std::vector<int32_t>& edge_of_mesh_edge,
-                                     BaseComplex& bc, const StageProgress& progress);
+                                     BaseComplex& bc, const Progress& progress);
 
 }  // namespace hxs

@@ -2,7 +2,7 @@
 #pragma once
 #include "core/hex_topology.hpp"
 #include "structure/singularity_graph.hpp"
-#include "structure/vertex_edges.hpp"
+#include "core/vertex_edges.hpp"
 
 namespace hxs {
 

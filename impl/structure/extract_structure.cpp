@@ -4,16 +4,17 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/find_non_manifold_vertices.hpp"
 #include "core/hex_topology.hpp"
 #include "structure/extract_base_complex.hpp"
 #include "structure/extract_singularity_graph.hpp"
-#include "structure/stage_progress.hpp"
-#include "structure/vertex_edges.hpp"
+#include "core/progress.hpp"
+#include "core/vertex_edges.hpp"
 
 namespace hxs {
 namespace {
 
-void require_manifold(const HexTopology& t, const VertexEdges& ve) {
+void require_manifold(const HexMesh& mesh, const HexTopology& t, const VertexEdges& ve) {
   if (!t.non_manifold_quads().empty()) {
     const QuadId q = t.non_manifold_quads().front();
     throw Error(ErrorCode::InvalidMesh, "the mesh is not manifold: quad " + std::to_string(q.value()) +
@@ -28,26 +29,13 @@ void require_manifold(const HexTopology& t, const VertexEdges& ve) {
                                             std::to_string(v[1].value()) + ") do not form a disc or half-disc (" +
                                             std::to_string(t.non_manifold_edges().size()) + " such edges)");
   }
-  // The link of a vertex (vertices = its edges, edges = its quads, faces = its hexes) is a
-  // sphere inside and a disc on the boundary: Euler characteristic 2 or 1. With every quad in
-  // one or two hexes, a vertex's quads number (3·hexes + boundary quads) / 2, so only the
-  // boundary quads need counting.
-  std::vector<int32_t> boundary_quads_at(static_cast<size_t>(t.num_vertices()), 0);
-  for (QuadId q : t.boundary_quads())
-    for (VertexId v : t.quad_vertices(q)) ++boundary_quads_at[v.value()];
-  for (int64_t v = 0; v < t.num_vertices(); ++v) {
-    const VertexId id(v);
-    const int64_t hexes = t.vertex_valence(id);
-    if (hexes == 0) continue;
-    const int64_t quads2 = 3 * hexes + boundary_quads_at[v];  // twice the number of quads
-    const int64_t chi2 = 2 * ve.degree(id) - quads2 + 2 * hexes;
-    const int64_t want = t.is_boundary_vertex(id) ? 1 : 2;
-    if (chi2 != 2 * want)
-      throw Error(ErrorCode::InvalidMesh, "the mesh is not manifold at vertex " + std::to_string(v) +
-                                              ": its hexes do not form a " +
-                                              (want == 1 ? "half-ball" : "ball") + " (link Euler characteristic " +
-                                              (chi2 % 2 == 0 ? std::to_string(chi2 / 2) : std::to_string(chi2) + "/2") + ", expected " +
-                                              std::to_string(want) + ")");
+  const std::vector<VertexId> vertices = find_non_manifold_vertices(mesh, ve);
+  if (!vertices.empty()) {
+    const VertexId v = vertices.front();
+    throw Error(ErrorCode::InvalidMesh, "the mesh is not manifold at vertex " + std::to_string(v.value()) +
+                                            ": its hexes do not form a " +
+                                            (t.is_boundary_vertex(v) ? "half-ball" : "ball") + " (" +
+                                            std::to_string(vertices.size()) + " such vertices)");
   }
 }
 
@@ -62,11 +50,11 @@ size_t Structure::memory_bytes() const {
 }
 
 Structure extract_structure(const HexMesh& mesh, const Progress& progress) {
-  const StageProgress stages(progress, 0.0, 1.0);
+  const Progress& stages = progress;
   stages.report(0.0, "building topology");
   const HexTopology& topology = mesh.topology();
   const VertexEdges vertex_edges(topology);
-  require_manifold(topology, vertex_edges);
+  require_manifold(mesh, topology, vertex_edges);
   Structure s;
   s.num_vertices = mesh.num_vertices();
   s.num_hexes = mesh.num_hexes();

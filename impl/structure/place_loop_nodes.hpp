@@ -5,7 +5,7 @@
 #include "core/hex_mesh.hpp"
 #include "core/hex_topology.hpp"
 #include "structure/singularity_graph.hpp"
-#include "structure/vertex_edges.hpp"
+#include "core/vertex_edges.hpp"
 
 namespace hxs {
 

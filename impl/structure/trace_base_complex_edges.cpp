@@ -89,7 +89,7 @@ class Tracer {
     return EdgeId::invalid();
   }
 
-  void trace_all(const StageProgress& progress) {
+  void trace_all(const Progress& progress) {
     for (size_t next_node = 0; next_node < chains_.node_vertex.size(); ++next_node) {
       if ((next_node & 1023) == 1023)
         progress.report(static_cast<double>(next_node) / static_cast<double>(chains_.node_vertex.size()),
@@ -200,7 +200,7 @@ class Tracer {
 
 BaseEdgeChains trace_base_complex_edges(const HexMesh& mesh, const HexTopology& topology,
                                         const VertexEdges& vertex_edges, const SingularityGraph& graph,
-                                        const std::vector<VertexId>& loop_nodes, const StageProgress& progress) {
+                                        const std::vector<VertexId>& loop_nodes, const Progress& progress) {
   Tracer tracer(mesh, topology, vertex_edges, graph);
   for (int32_t v : graph.node_vertices) tracer.add_node(v);
   for (VertexId v : loop_nodes) tracer.add_node(v.value());

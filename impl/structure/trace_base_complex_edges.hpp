@@ -5,9 +5,9 @@
 
 #include "core/hex_mesh.hpp"
 #include "core/hex_topology.hpp"
-#include "structure/stage_progress.hpp"
+#include "core/progress.hpp"
 #include "structure/singularity_graph.hpp"
-#include "structure/vertex_edges.hpp"
+#include "core/vertex_edges.hpp"
 
 namespace hxs {
 
@@ -36,6 +36,6 @@ struct BaseEdgeChains {
 /// Throws Error(Cancelled) if the progress callback asks to.
 BaseEdgeChains trace_base_complex_edges(const HexMesh& mesh, const HexTopology& topology,
                                         const VertexEdges& vertex_edges, const SingularityGraph& graph,
-                                        const std::vector<VertexId>& loop_nodes, const StageProgress& progress);
+                                        const std::vector<VertexId>& loop_nodes, const Progress& progress);
 
 }  // namespace hxs

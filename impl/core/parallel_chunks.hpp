@@ -10,10 +10,6 @@
 
 namespace hxs {
 
-/// A Progress that reports fraction f of a sub-task as begin + f * (end - begin) to `whole`,
-/// for operations of several passes. It refers to `whole`, which must outlive it.
-Progress progress_range(const Progress& whole, double begin, double end);
-
 /// The number of threads `requested` means (0 = all hardware threads), at most `num_chunks`
 /// and at least 1.
 int resolve_thread_count(int requested, int64_t num_chunks);

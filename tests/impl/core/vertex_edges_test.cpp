@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "structure/vertex_edges.hpp"
+#include "core/vertex_edges.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "quality/parallel_chunks.hpp"
+#include "core/parallel_chunks.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -9,13 +9,6 @@
 #include <vector>
 
 namespace hxs {
-
-Progress progress_range(const Progress& whole, double begin, double end) {
-  return Progress([&whole, begin, end](double fraction, const char* stage) {
-    whole.report(begin + fraction * (end - begin), stage);  // throws if the callback cancels
-    return false;
-  });
-}
 
 int resolve_thread_count(int requested, int64_t num_chunks) {
   int64_t n = requested > 0 ? requested : static_cast<int64_t>(std::thread::hardware_concurrency());

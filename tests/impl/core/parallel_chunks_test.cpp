@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "quality/parallel_chunks.hpp"
+#include "core/parallel_chunks.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "core/find_non_manifold_vertices.hpp"
+
+#include <algorithm>
+#include <cstdint>
+
+#include "core/hex_reference.hpp"
+#include "core/hex_topology.hpp"
+
+namespace hxs {
+namespace {
+
+/// Whether the hexes around v are connected through the quads at v (a BFS over at most a few
+/// dozen hexes). `local` holds v's hexes, ascending.
+bool hexes_face_connected(const HexMesh& mesh, const HexTopology& t, int64_t v, const std::vector<int64_t>& local,
+                          std::vector<uint8_t>& seen, std::vector<int64_t>& stack) {
+  seen.assign(local.size(), 0);
+  stack.assign(1, 0);
+  seen[0] = 1;
+  size_t reached = 1;
+  while (!stack.empty()) {
+    const HexId h(local[static_cast<size_t>(stack.back())]);
+    stack.pop_back();
+    for (int f = 0; f < 6; ++f) {
+      bool at_v = false;
+      for (int c : hex_ref::kFaceCorners[f]) at_v |= mesh.hex_vertex(h, c).value() == v;
+      if (!at_v) continue;
+      const HexId n = t.hex_neighbor(h, f);
+      if (!n.valid()) continue;
+      const size_t j = static_cast<size_t>(std::lower_bound(local.begin(), local.end(), n.value()) - local.begin());
+      if (j < local.size() && local[j] == n.value() && !seen[j]) {
+        seen[j] = 1;
+        ++reached;
+        stack.push_back(static_cast<int64_t>(j));
+      }
+    }
+  }
+  return reached == local.size();
+}
+
+}  // namespace
+
+std::vector<VertexId> find_non_manifold_vertices(const HexMesh& mesh, const VertexEdges& vertex_edges) {
+  const HexTopology& t = mesh.topology();
+  const size_t nv = static_cast<size_t>(t.num_vertices());
+  std::vector<int64_t> boundary_quads_at(nv, 0), boundary_edges_at(nv, 0);
+  for (QuadId q : t.boundary_quads())
+    for (VertexId v : t.quad_vertices(q)) ++boundary_quads_at[static_cast<size_t>(v.value())];
+  for (EdgeId e : t.boundary_edges())
+    for (VertexId v : t.edge_vertices(e)) ++boundary_edges_at[static_cast<size_t>(v.value())];
+  std::vector<VertexId> out;
+  std::vector<int64_t> local, stack;
+  std::vector<uint8_t> seen;
+  for (int64_t v = 0; v < t.num_vertices(); ++v) {
+    const VertexId id(v);
+    const auto hexes = t.vertex_hexes(id);
+    if (hexes.empty()) continue;
+    local.clear();
+    for (HexId h : hexes) local.push_back(h.value());
+    const bool boundary = t.is_boundary_vertex(id);
+    const size_t k = static_cast<size_t>(v);
+    const int64_t n = static_cast<int64_t>(local.size());
+    const int64_t quads2 = 3 * n + boundary_quads_at[k];  // twice the number of quads at v
+    const int64_t chi2 = 2 * vertex_edges.degree(id) - quads2 + 2 * n;
+    const bool manifold = (!boundary || boundary_quads_at[k] == boundary_edges_at[k]) &&
+                          chi2 == (boundary ? 2 : 4) && hexes_face_connected(mesh, t, v, local, seen, stack);
+    if (!manifold) out.push_back(id);
+  }
+  return out;
+}
+
+}  // namespace hxs
