@@ -18,7 +18,7 @@
 #include "fixtures/mesh_fixtures.hpp"
 #include "quality/evaluate_mesh_quality.hpp"
 #include "quality/evaluate_per_hex_metrics.hpp"
-#include "quality/parallel_chunks.hpp"
+#include "core/parallel_chunks.hpp"
 
 #ifdef HXS_BENCH_HAVE_VTK
 #include <vtkIdList.h>
