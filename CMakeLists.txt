@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.18)
-project(hexstruct VERSION 0.1.0 LANGUAGES C CXX
+project(hexstruct VERSION 0.2.0 LANGUAGES C CXX
         DESCRIPTION "Hexahedral meshes with simple global structure")
 
 set(CMAKE_CXX_STANDARD 17)

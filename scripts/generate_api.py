@@ -58,6 +58,7 @@ class Api:
         self.enums = {i.name: i for i in self.items if i.kind == "enum" and i.name}
         self.structs = {i.name: i for i in self.items if i.kind == "struct"}
         self.handles = {i.name: i for i in self.items if i.kind == "handle"}
+        self.typedefs = {i.name: i.ctype for i in self.items if i.kind == "typedef"}
         self.constants = {}
         for i in self.items:
             if i.kind == "enum":
@@ -379,6 +380,7 @@ F_SCALAR = {"hxs_id": "integer(c_int64_t)", "int32_t": "integer(c_int32_t)", "in
 
 
 def f_type(api, ctype):
+    ctype = api.typedefs.get(ctype, ctype)
     if ctype in F_SCALAR:
         return F_SCALAR[ctype]
     if ctype in api.enums:
@@ -564,6 +566,9 @@ def f_wrapper(api, fn):
     if fn.returns == "status":
         dummies.append("stat")
         decls.append("integer(c_int32_t), intent(out) :: stat")
+    # Optional options go last, after stat, so calls without them need no keywords.
+    opts = [a.name for a in fn.args if a.kind == "options"]
+    dummies = [d for d in dummies if d not in opts] + opts
     body = []
     copy = next((a for a in fn.args if a.kind == "copy"), None)
     text = next((a for a in fn.args if a.kind == "text_out"), None)
@@ -689,8 +694,8 @@ def gen_fortran(api, header, modules):
            "!>   the program.",
            "!> - Bulk results are allocatable arrays the wrapper sizes: (width, n), the C layout;",
            "!>   text results are allocatable strings.",
-           "!> - Options are optional arguments (absent = defaults); initialise them with the matching",
-           "!>   hxs_*_init subroutine, then edit fields.",
+           "!> - Options are the optional last argument (absent = defaults), after stat; initialise",
+           "!>   them with the matching hxs_*_init subroutine, then edit fields.",
            "module %s" % name, "  use, intrinsic :: iso_c_binding"]
     if header != "hexstruct":
         out.append("  use hexstruct")
@@ -749,6 +754,7 @@ PY_SCALAR = {"hxs_id": "ctypes.c_int64", "int32_t": "ctypes.c_int32", "int64_t":
 
 
 def py_type(api, ctype):
+    ctype = api.typedefs.get(ctype, ctype)
     if ctype in PY_SCALAR:
         return PY_SCALAR[ctype]
     if ctype in api.enums or ctype == "hxs_status":
@@ -1179,8 +1185,8 @@ def gen_args_test(api):
             "static int setup(void** state) {",
             "  (void)state;",
             "  memset(&fx, 0, sizeof fx);",
-            '  if (hxs_mesh_read(HXS_TEST_DATA_DIR "/examples/grid_2x2x2.vtk", &fx.mesh) != HXS_OK) return -1;',
-            "  if (hxs_structure_extract(fx.mesh, &fx.structure) != HXS_OK) return -1;",
+            '  if (hxs_mesh_read(HXS_TEST_DATA_DIR "/examples/grid_2x2x2.vtk", NULL, &fx.mesh) != HXS_OK) return -1;',
+            "  if (hxs_structure_extract(fx.mesh, NULL, &fx.structure) != HXS_OK) return -1;",
             "#if HXS_EXPECT_SURFACES",
             '  if (hxs_surface_read(HXS_TEST_DATA_DIR "/cube.off", &fx.surface) != HXS_OK) return -1;',
             "#endif",
@@ -1242,6 +1248,92 @@ def gen_args_test(api):
     return "\n".join(out) + "\n"
 
 
+# ---- capi/src: struct defaults and shipped sizes ------------------------------------------
+
+def versions_of(s):
+    """The releases whose layout of struct s differs: each release that added a field."""
+    vs = sorted({f.since for f in s.fields if f.name != "struct_size"} | {s.since}, key=lambda v: tuple(map(int, v.split("."))))
+    return [v for v in vs if tuple(map(int, v.split("."))) >= tuple(map(int, s.since.split(".")))]
+
+
+def ver(v):
+    return tuple(map(int, v.split(".")))
+
+
+def gen_capi_structs(api):
+    """The _init functions (defaults from the description) and, per options/report struct, the
+    sizes every release has shipped, so the library accepts older callers' structs."""
+    out = [generated_line("// %s", "capi"), "// SPDX-License-Identifier: BSD-3-Clause",
+           "// The options/report structs' _init functions (every default as described) and the",
+           "// struct sizes each release shipped (hxs::capi::shipped_sizes), read by guard.hpp.",
+           "#pragma once", "#include <cstddef>", "#include <cstring>", ""]
+    out += ['#include "hexstruct/%s.h"' % h for h in sorted({m.header for m in api.modules})]
+    out += ["", "// The size of struct T up to and including field F, padded as the compiler pads T.",
+            "#define HXS_SIZE_THROUGH(T, F) \\",
+            "  ((offsetof(T, F) + sizeof(((T*)0)->F) + alignof(T) - 1) / alignof(T) * alignof(T))", "",
+            "namespace hxs::capi {", "",
+            "struct ShippedSize {", "  const char* version;", "  size_t size;", "};", ""]
+    for st in api.structs.values():
+        if st.role not in ("options", "report"):
+            continue
+        entries = []
+        for v in versions_of(st):
+            last = [f for f in st.fields if ver(f.since) <= ver(v)][-1]
+            entries.append("{\"%s\", HXS_SIZE_THROUGH(%s, %s)}" % (v, st.name, last.name))
+        out.append("inline const ShippedSize* shipped_sizes(const %s*, size_t* count) {" % st.name)
+        out.append("  static const ShippedSize sizes[] = {%s};" % ", ".join(entries))
+        out.append("  *count = sizeof sizes / sizeof sizes[0];")
+        out.append("  return sizes;")
+        out.append("}")
+        out.append("")
+    out += ["}  // namespace hxs::capi", ""]
+    return "\n".join(out) + "\n"
+
+
+def gen_capi_init(api):
+    out = [generated_line("// %s", "capi"), "// SPDX-License-Identifier: BSD-3-Clause",
+           "// The _init functions of the options and report structs: struct_size and every default.",
+           '#include "api_structs.hpp"', "", 'extern "C" {', ""]
+    for st in api.structs.values():
+        if st.role not in ("options", "report"):
+            continue
+        arg = "options" if st.role == "options" else "report"
+        out.append("void %s_init(%s* %s) {" % (st.name, st.name, arg))
+        out.append("  if (!%s) return;" % arg)
+        out.append("  std::memset(%s, 0, sizeof(*%s));" % (arg, arg))
+        out.append("  %s->struct_size = sizeof(*%s);" % (arg, arg))
+        for f in st.fields:
+            if f.default not in (None, "0", "NULL") and f.count is None:
+                out.append("  %s->%s = %s;" % (arg, f.name, f.default))
+        out.append("}")
+        out.append("")
+    out.append('}  // extern "C"')
+    return "\n".join(out) + "\n"
+
+
+def gen_old_structs(api):
+    """Each options/report struct as every earlier release shipped it (tests of old callers)."""
+    out = [generated_line("/* %s */", "tests"), "/* SPDX-License-Identifier: BSD-3-Clause */",
+           "/* The options and report structs as older releases shipped them, <name>_<major>_<minor>,",
+           " * so tests can build callers against a shorter, older struct. */",
+           "#ifndef HEXSTRUCT_API_OLD_STRUCTS_H", "#define HEXSTRUCT_API_OLD_STRUCTS_H", ""]
+    out += ['#include "hexstruct/%s.h"' % h for h in sorted({m.header for m in api.modules})]
+    out.append("")
+    for st in api.structs.values():
+        if st.role not in ("options", "report"):
+            continue
+        for v in versions_of(st)[:-1]:
+            name = "%s_%s" % (st.name, v.replace(".", "_"))
+            out.append("typedef struct %s {" % name)
+            for f in st.fields:
+                if ver(f.since) <= ver(v):
+                    out.append("  %s %s%s;" % (f.ctype, f.name, "[%s]" % f.count if f.count is not None else ""))
+            out.append("} %s;" % name)
+            out.append("")
+    out.append("#endif")
+    return "\n".join(out) + "\n"
+
+
 # ---- driver ------------------------------------------------------------------------------
 
 def outputs(api):
@@ -1255,6 +1347,9 @@ def outputs(api):
     files["tests/capi/api_layout.c"] = gen_layout_c(api)
     files["tests/capi/api_layout.f90"] = gen_layout_fortran(api)
     files["tests/capi/api_args_test.c"] = gen_args_test(api)
+    files["tests/capi/api_old_structs.h"] = gen_old_structs(api)
+    files["capi/src/api_structs.hpp"] = gen_capi_structs(api)
+    files["capi/src/api_structs_init.cpp"] = gen_capi_init(api)
     return files
 
 

@@ -73,7 +73,7 @@ hxs_mesh_t* read_mesh_or_throw(const std::string& path, const Args& args) {
   hxs_read_options_init(&options);
   options.accept_hex_as_cell_type_10 = args.accept_cell_type_10 ? 1 : 0;
   hxs_mesh_t* mesh = nullptr;
-  check(hxs_mesh_read_with(path.c_str(), &options, &mesh), "reading " + path);
+  check(hxs_mesh_read(path.c_str(), &options, &mesh), "reading " + path);
   return mesh;
 }
 

@@ -36,9 +36,9 @@ int run_info(const Args& args) {
   hxs_validation_report_init(&r);
   check(hxs_mesh_validate(mesh.get(), &r), "validating " + path);
   size_t notes_size = 0;
-  check(hxs_mesh_get_read_notes(mesh.get(), nullptr, 0, &notes_size), "notes");
+  check(hxs_mesh_copy_read_notes(mesh.get(), nullptr, 0, &notes_size), "notes");
   std::string notes(notes_size, '\0');
-  check(hxs_mesh_get_read_notes(mesh.get(), &notes[0], notes_size, &notes_size), "notes");
+  check(hxs_mesh_copy_read_notes(mesh.get(), &notes[0], notes_size, &notes_size), "notes");
   notes.resize(notes_size - 1);
 
   std::vector<std::string> problem_lines;

@@ -118,7 +118,7 @@ int run_quality(const Args& args) {
   options.user_data = &quiet;
   hxs_quality_report r;
   hxs_quality_report_init(&r);
-  check(hxs_quality_evaluate_with(mesh.get(), &options, &r), "evaluating the quality of " + path);
+  check(hxs_quality_evaluate(mesh.get(), &options, &r), "evaluating the quality of " + path);
 
   // Per-hex values (one more pass) only when a histogram or a file needs them.
   std::vector<double> per_hex;
@@ -128,9 +128,9 @@ int run_quality(const Args& args) {
     options.use_reference_volume = 1;  // the same reference as the report, without recomputing it
     options.reference_volume = r.reference_volume;
     hxs_id n = 0;
-    check(hxs_quality_per_hex_all(mesh.get(), &options, nullptr, 0, &n), "per-hex values");
+    check(hxs_quality_copy_per_hex_all(mesh.get(), &options, nullptr, 0, &n), "per-hex values");
     per_hex.resize(static_cast<size_t>(n));
-    if (n > 0) check(hxs_quality_per_hex_all(mesh.get(), &options, per_hex.data(), n, &n), "per-hex values");
+    if (n > 0) check(hxs_quality_copy_per_hex_all(mesh.get(), &options, per_hex.data(), n, &n), "per-hex values");
   }
   auto values = [&](hxs_metric m) {
     return per_hex.data() + static_cast<size_t>(m) * static_cast<size_t>(r.num_hexes);
@@ -140,7 +140,7 @@ int run_quality(const Args& args) {
     std::vector<hxs_metric_info> infos;
     std::vector<hxs_data_array> arrays;
     for (hxs_metric m : shown) infos.push_back(metric_info(m));
-    for (size_t k = 0; k < shown.size(); ++k) arrays.push_back({infos[k].name, 1, 1, values(shown[k])});
+    for (size_t k = 0; k < shown.size(); ++k) arrays.push_back({infos[k].name, 1, 1, r.num_hexes, values(shown[k])});
     hxs_write_options wo;
     hxs_write_options_init(&wo);
     wo.arrays = arrays.data();

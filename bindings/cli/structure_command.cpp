@@ -54,7 +54,10 @@ void write_outputs(const hxs_mesh_t* mesh, const hxs_structure_t* s, const std::
   const std::vector<hxs_id> comp = copy_all(s, hxs_structure_copy_hex_components, "components");
   const std::vector<hxs_id> ijk = copy_all(s, hxs_structure_copy_hex_ijk, "ijk");
   std::vector<double> comp_values(comp.begin(), comp.end()), ijk_values(ijk.begin(), ijk.end());
-  hxs_data_array arrays[2] = {{"component_id", 1, 1, comp_values.data()}, {"ijk", 1, 3, ijk_values.data()}};
+  hxs_id num_hexes = 0;
+  check(hxs_mesh_num_hexes(mesh, &num_hexes), "counting");
+  hxs_data_array arrays[2] = {{"component_id", 1, 1, num_hexes, comp_values.data()},
+                              {"ijk", 1, 3, num_hexes, ijk_values.data()}};
   hxs_write_options wo;
   hxs_write_options_init(&wo);
   wo.arrays = arrays;
@@ -76,44 +79,29 @@ int run_structure(const Args& args) {
   options.progress = progress_line;
   options.user_data = &quiet;
   StructureHandle s;
-  check(hxs_structure_extract_with(mesh.get(), &options, s.out()), "extracting the structure of " + path);
+  check(hxs_structure_extract(mesh.get(), &options, s.out()), "extracting the structure of " + path);
 
+  hxs_structure_summary sum;
+  hxs_structure_summary_init(&sum);
+  check(hxs_structure_get_summary(s.get(), &sum), "summarising the structure");
   std::map<int64_t, int64_t> by_valence;
-  int64_t closed = 0;
-  const std::vector<hxs_id> singular = copy_all(s.get(), hxs_structure_copy_singular_edges, "singular edges");
-  for (size_t i = 0; i + 4 < singular.size(); i += 5) {
-    ++by_valence[singular[i]];
-    closed += singular[i + 2];
+  for (int32_t valence = 1; valence <= sum.max_singular_valence; ++valence) {
+    hxs_id n = 0;
+    check(hxs_structure_num_singular_edges_of_valence(s.get(), valence, &n), "singular edges by valence");
+    if (n > 0) by_valence[valence] = n;
   }
-  auto kinds = [&](CopyFn fn) {
-    const std::vector<hxs_id> v = copy_all(s.get(), fn, "sheets and chords");
-    int64_t closed_count = 0, regular = 0, tangled = 0;
-    for (size_t i = 0; i + 1 < v.size(); i += 2) {
-      closed_count += v[i];
-      regular += v[i + 1] == HXS_CONFIGURATION_REGULAR;
-      tangled += (v[i + 1] & HXS_CONFIGURATION_TANGLED) != 0;
-    }
-    return std::array<int64_t, 3>{closed_count, regular, tangled};
-  };
-  const auto sheet_kinds = kinds(hxs_structure_copy_sheets);
-  const auto chord_kinds = kinds(hxs_structure_copy_chords);
   size_t problems_size = 0;
-  check(hxs_structure_get_problems(s.get(), nullptr, 0, &problems_size), "problems");
+  check(hxs_structure_copy_problems(s.get(), nullptr, 0, &problems_size), "problems");
   std::string problems(problems_size, '\0');
-  check(hxs_structure_get_problems(s.get(), &problems[0], problems_size, &problems_size), "problems");
+  check(hxs_structure_copy_problems(s.get(), &problems[0], problems_size, &problems_size), "problems");
   problems.resize(problems_size - 1);
-
-  const int64_t components = count(hxs_structure_num_components, s.get());
-  const int64_t patches = count(hxs_structure_num_patches, s.get());
-  const int64_t edges = count(hxs_structure_num_edges, s.get());
-  const int64_t nodes = count(hxs_structure_num_nodes, s.get());
-  const int64_t singular_edges = count(hxs_structure_num_singular_edges, s.get());
-  const int64_t singular_nodes = count(hxs_structure_num_singular_nodes, s.get());
-  const int64_t sheets = count(hxs_structure_num_sheets, s.get());
-  const int64_t chords = count(hxs_structure_num_chords, s.get());
-  const int64_t degenerate = count(hxs_structure_num_degenerate_components, s.get());
-  hxs_id hexes = 0;
-  check(hxs_mesh_num_hexes(mesh.get(), &hexes), "counting");
+  const int64_t components = sum.num_components, patches = sum.num_patches, edges = sum.num_edges;
+  const int64_t nodes = sum.num_nodes, singular_edges = sum.num_singular_edges;
+  const int64_t singular_nodes = sum.num_singular_nodes, closed = sum.num_closed_singular_edges;
+  const int64_t sheets = sum.num_sheets, chords = sum.num_chords, degenerate = sum.num_degenerate_components;
+  const int64_t hexes = sum.num_hexes;
+  const std::array<int64_t, 3> sheet_kinds = {sum.num_closed_sheets, sum.num_regular_sheets, sum.num_tangled_sheets};
+  const std::array<int64_t, 3> chord_kinds = {sum.num_closed_chords, sum.num_regular_chords, sum.num_tangled_chords};
 
   if (args.has("out")) write_outputs(mesh.get(), s.get(), args.get("out"));
 
@@ -122,7 +110,7 @@ int run_structure(const Args& args) {
     for (const auto& [valence, n] : by_valence) valences.add(std::to_string(valence), n);
     std::vector<std::string> lines;
     Json j;
-    j.add("file", path).add("hexes", static_cast<int64_t>(hexes));
+    j.add("file", path).add("hexes", hexes);
     j.add("components", components).add("patches", patches).add("edges", edges).add("nodes", nodes);
     j.add("singular_edges", singular_edges).add("singular_nodes", singular_nodes);
     j.add_raw("singular_edges_by_valence", valences.str());

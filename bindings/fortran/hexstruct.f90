@@ -12,8 +12,8 @@
 !>   the program.
 !> - Bulk results are allocatable arrays the wrapper sizes: (width, n), the C layout;
 !>   text results are allocatable strings.
-!> - Options are optional arguments (absent = defaults); initialise them with the matching
-!>   hxs_*_init subroutine, then edit fields.
+!> - Options are the optional last argument (absent = defaults), after stat; initialise
+!>   them with the matching hxs_*_init subroutine, then edit fields.
 module hexstruct
   use, intrinsic :: iso_c_binding
   implicit none
@@ -60,6 +60,7 @@ module hexstruct
     integer(c_size_t) :: struct_size = 0
     integer(c_int32_t) :: format = 0
     integer(c_int32_t) :: accept_hex_as_cell_type_10 = 0
+    integer(c_int32_t) :: keep_arrays = 0
   end type hxs_read_options
 
   !> Mirrors hxs_data_array.
@@ -67,6 +68,7 @@ module hexstruct
     type(c_ptr) :: name = c_null_ptr
     integer(c_int32_t) :: on_cells = 0
     integer(c_int32_t) :: components = 0
+    integer(c_int64_t) :: num_entries = 0
     type(c_ptr) :: values = c_null_ptr
   end type hxs_data_array
 
@@ -93,12 +95,15 @@ module hexstruct
   integer(c_int32_t), parameter, public :: HXS_PROBLEM_INCONSISTENT_QUAD = 10
   integer(c_int32_t), parameter, public :: HXS_PROBLEM_COUNT = 10
 
+  ! The capacity of hxs_validation_report.num_problems, fixed forever: kinds beyond it (none
+  integer(c_int32_t), parameter, public :: HXS_PROBLEM_CAPACITY = 16
+
   !> Mirrors hxs_validation_report.
   type, public, bind(C) :: hxs_validation_report
     integer(c_size_t) :: struct_size = 0
     integer(c_int32_t) :: valid = 0
     integer(c_int32_t) :: topology_checked = 0
-    integer(c_int64_t) :: num_problems(10) = 0
+    integer(c_int64_t) :: num_problems(16) = 0
     integer(c_int64_t) :: num_vertices = 0
     integer(c_int64_t) :: num_edges = 0
     integer(c_int64_t) :: num_quads = 0
@@ -140,6 +145,9 @@ module hexstruct
   integer(c_int32_t), parameter, public :: HXS_METRIC_VOLUME = 19
   integer(c_int32_t), parameter, public :: HXS_METRIC_COUNT = 19
 
+  ! The capacity of the per-metric arrays of hxs_quality_report, fixed forever (metrics beyond it
+  integer(c_int32_t), parameter, public :: HXS_METRIC_CAPACITY = 32
+
   ! Kinds of statistic.
   integer(c_int32_t), parameter, public :: HXS_STATISTIC_MIN = 0
   integer(c_int32_t), parameter, public :: HXS_STATISTIC_MAX = 1
@@ -147,8 +155,9 @@ module hexstruct
 
   ! The statistics of Table 3.1 are numbered 0..37: statistic 2m is the worst value of metric
   integer(c_int32_t), parameter, public :: HXS_STATISTIC_COUNT = 38
+  integer(c_int32_t), parameter, public :: HXS_STATISTIC_CAPACITY = 64
 
-  !> Mirrors hxs_metric_info.
+  !> Mirrors hxs_metric_info. Id fields are 1-based after the call that fills it.
   type, public, bind(C) :: hxs_metric_info
     integer(c_size_t) :: struct_size = 0
     type(c_ptr) :: name = c_null_ptr
@@ -167,6 +176,8 @@ module hexstruct
     real(c_double) :: full_min = 0
     real(c_double) :: full_max = 0
     real(c_double) :: unit_cube_value = 0
+    integer(c_int32_t) :: worst_statistic = 0
+    integer(c_int32_t) :: average_statistic = 0
   end type hxs_metric_info
 
   !> Mirrors hxs_statistic_info. Id fields are 1-based after the call that fills it.
@@ -194,14 +205,14 @@ module hexstruct
     integer(c_size_t) :: struct_size = 0
     integer(c_int64_t) :: num_hexes = 0
     real(c_double) :: reference_volume = 0
-    real(c_double) :: min(19) = 0
-    real(c_double) :: max(19) = 0
-    real(c_double) :: mean(19) = 0
-    integer(c_int64_t) :: min_hex(19) = 0
-    integer(c_int64_t) :: max_hex(19) = 0
-    integer(c_int64_t) :: num_degenerate(19) = 0
-    real(c_double) :: statistics(38) = 0
-    integer(c_int64_t) :: statistic_hex(38) = 0
+    real(c_double) :: min(32) = 0
+    real(c_double) :: max(32) = 0
+    real(c_double) :: mean(32) = 0
+    integer(c_int64_t) :: min_hex(32) = 0
+    integer(c_int64_t) :: max_hex(32) = 0
+    integer(c_int64_t) :: num_degenerate(32) = 0
+    real(c_double) :: statistics(64) = 0
+    integer(c_int64_t) :: statistic_hex(64) = 0
   end type hxs_quality_report
 
   !> A mesh's structure (hxs_structure_extract); destroy with hxs_structure_destroy.
@@ -215,6 +226,30 @@ module hexstruct
     type(c_funptr) :: progress = c_null_funptr
     type(c_ptr) :: user_data = c_null_ptr
   end type hxs_structure_options
+
+  !> Mirrors hxs_structure_summary.
+  type, public, bind(C) :: hxs_structure_summary
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int64_t) :: num_hexes = 0
+    integer(c_int64_t) :: num_singular_edges = 0
+    integer(c_int64_t) :: num_closed_singular_edges = 0
+    integer(c_int64_t) :: num_singular_nodes = 0
+    integer(c_int32_t) :: max_singular_valence = 0
+    integer(c_int32_t) :: reserved = 0
+    integer(c_int64_t) :: num_nodes = 0
+    integer(c_int64_t) :: num_edges = 0
+    integer(c_int64_t) :: num_patches = 0
+    integer(c_int64_t) :: num_components = 0
+    integer(c_int64_t) :: num_degenerate_components = 0
+    integer(c_int64_t) :: num_sheets = 0
+    integer(c_int64_t) :: num_closed_sheets = 0
+    integer(c_int64_t) :: num_regular_sheets = 0
+    integer(c_int64_t) :: num_tangled_sheets = 0
+    integer(c_int64_t) :: num_chords = 0
+    integer(c_int64_t) :: num_closed_chords = 0
+    integer(c_int64_t) :: num_regular_chords = 0
+    integer(c_int64_t) :: num_tangled_chords = 0
+  end type hxs_structure_summary
 
   ! Sheet and chord configurations (§6.1.2.1), a bit set; 0 = regular.
   integer(c_int32_t), parameter, public :: HXS_CONFIGURATION_REGULAR = 0
@@ -241,40 +276,41 @@ module hexstruct
   public :: hxs_free, hxs_has_feature
   public :: hxs_set_error, hxs_mesh_create
   public :: hxs_read_options_init, hxs_mesh_read
-  public :: hxs_mesh_read_with, hxs_write_options_init
-  public :: hxs_mesh_write, hxs_mesh_destroy
-  public :: hxs_mesh_num_vertices, hxs_mesh_num_hexes
-  public :: hxs_mesh_num_edges, hxs_mesh_num_quads
-  public :: hxs_mesh_num_boundary_quads, hxs_mesh_copy_vertices
-  public :: hxs_mesh_copy_hexes, hxs_mesh_copy_boundary_quads
-  public :: hxs_mesh_get_bounding_box, hxs_mesh_get_read_notes
-  public :: hxs_mesh_num_arrays, hxs_mesh_get_array_info
-  public :: hxs_mesh_copy_array, hxs_validation_report_init
-  public :: hxs_mesh_validate, hxs_mesh_copy_problems
-  public :: hxs_problem_string, hxs_surface_read
-  public :: hxs_surface_num_vertices, hxs_surface_num_triangles
-  public :: hxs_surface_copy_vertices, hxs_surface_copy_triangles
-  public :: hxs_surface_destroy, hxs_metric_info_init
-  public :: hxs_metric_get_info, hxs_statistic_info_init
-  public :: hxs_statistic_get_info, hxs_quality_options_init
-  public :: hxs_quality_report_init, hxs_quality_evaluate
-  public :: hxs_quality_evaluate_with, hxs_quality_per_hex
-  public :: hxs_quality_per_hex_with, hxs_quality_per_hex_all
-  public :: hxs_quality_hex_metrics, hxs_structure_options_init
-  public :: hxs_structure_extract, hxs_structure_extract_with
+  public :: hxs_write_options_init, hxs_mesh_write
+  public :: hxs_mesh_destroy, hxs_mesh_num_vertices
+  public :: hxs_mesh_num_hexes, hxs_mesh_num_edges
+  public :: hxs_mesh_num_quads, hxs_mesh_num_boundary_quads
+  public :: hxs_mesh_copy_vertices, hxs_mesh_copy_hexes
+  public :: hxs_mesh_copy_boundary_quads, hxs_mesh_get_bounding_box
+  public :: hxs_mesh_copy_read_notes, hxs_mesh_num_arrays
+  public :: hxs_mesh_get_array_info, hxs_mesh_copy_array
+  public :: hxs_validation_report_init, hxs_mesh_validate
+  public :: hxs_mesh_copy_problems, hxs_problem_string
+  public :: hxs_surface_read, hxs_surface_num_vertices
+  public :: hxs_surface_num_triangles, hxs_surface_copy_vertices
+  public :: hxs_surface_copy_triangles, hxs_surface_destroy
+  public :: hxs_metric_info_init, hxs_metric_get_info
+  public :: hxs_statistic_info_init, hxs_statistic_get_info
+  public :: hxs_quality_options_init, hxs_quality_report_init
+  public :: hxs_quality_evaluate, hxs_quality_copy_per_hex
+  public :: hxs_quality_copy_per_hex_all, hxs_quality_hex_metrics
+  public :: hxs_structure_options_init, hxs_structure_extract
   public :: hxs_structure_destroy, hxs_structure_num_singular_edges
   public :: hxs_structure_num_singular_nodes, hxs_structure_num_nodes
   public :: hxs_structure_num_edges, hxs_structure_num_patches
   public :: hxs_structure_num_components, hxs_structure_num_sheets
   public :: hxs_structure_num_chords, hxs_structure_num_degenerate_components
-  public :: hxs_structure_num_singular_edges_of_valence, hxs_structure_copy_singular_edges
-  public :: hxs_structure_copy_singular_edge_offsets, hxs_structure_copy_singular_edge_vertices
-  public :: hxs_structure_copy_singular_nodes, hxs_structure_copy_nodes
-  public :: hxs_structure_copy_edges, hxs_structure_copy_edge_offsets
-  public :: hxs_structure_copy_edge_vertices, hxs_structure_copy_patches
+  public :: hxs_structure_summary_init, hxs_structure_get_summary
+  public :: hxs_structure_num_singular_edges_of_valence, hxs_structure_copy_singular_edge_values
+  public :: hxs_structure_copy_singular_edge_nodes, hxs_structure_copy_singular_edge_offsets
+  public :: hxs_structure_copy_singular_edge_vertices, hxs_structure_copy_singular_nodes
+  public :: hxs_structure_copy_nodes, hxs_structure_copy_edge_nodes
+  public :: hxs_structure_copy_edge_singular_edges, hxs_structure_copy_edge_boundary
+  public :: hxs_structure_copy_edge_offsets, hxs_structure_copy_edge_vertices
+  public :: hxs_structure_copy_patch_nodes, hxs_structure_copy_patch_components
   public :: hxs_structure_copy_hex_components, hxs_structure_copy_hex_ijk
   public :: hxs_structure_copy_component_dims, hxs_structure_copy_component_corners
-  public :: hxs_structure_copy_degenerate_components, hxs_structure_get_problems
+  public :: hxs_structure_copy_degenerate_components, hxs_structure_copy_problems
   public :: hxs_structure_copy_sheets, hxs_structure_copy_chords
   public :: hxs_structure_copy_sheet_members, hxs_structure_copy_chord_members
   public :: hxs_structure_copy_edge_sheets, hxs_structure_copy_patch_chords
@@ -328,13 +364,7 @@ module hexstruct
       import
       type(hxs_read_options), intent(inout) :: options
     end subroutine
-    function c_hxs_mesh_read(path, out_mesh) bind(C, name="hxs_mesh_read") result(r)
-      import
-      character(kind=c_char), intent(in) :: path(*)
-      type(c_ptr), intent(out) :: out_mesh
-      integer(c_int32_t) :: r
-    end function
-    function c_hxs_mesh_read_with(path, options, out_mesh) bind(C, name="hxs_mesh_read_with") result(r)
+    function c_hxs_mesh_read(path, options, out_mesh) bind(C, name="hxs_mesh_read") result(r)
       import
       character(kind=c_char), intent(in) :: path(*)
       type(c_ptr), value :: options
@@ -418,8 +448,8 @@ module hexstruct
       real(c_double), intent(out) :: out_box(6)
       integer(c_int32_t) :: r
     end function
-    function c_hxs_mesh_get_read_notes(mesh, out_text, capacity, out_required) bind(C, &
-      name="hxs_mesh_get_read_notes") result(r)
+    function c_hxs_mesh_copy_read_notes(mesh, out_text, capacity, out_required) bind(C, &
+      name="hxs_mesh_copy_read_notes") result(r)
       import
       type(c_ptr), value :: mesh
       type(c_ptr), value :: out_text
@@ -546,31 +576,15 @@ module hexstruct
       import
       type(hxs_quality_report), intent(inout) :: report
     end subroutine
-    function c_hxs_quality_evaluate(mesh, report) bind(C, name="hxs_quality_evaluate") result(r)
-      import
-      type(c_ptr), value :: mesh
-      type(hxs_quality_report), intent(inout) :: report
-      integer(c_int32_t) :: r
-    end function
-    function c_hxs_quality_evaluate_with(mesh, options, report) bind(C, name="hxs_quality_evaluate_with") result(r)
+    function c_hxs_quality_evaluate(mesh, options, report) bind(C, name="hxs_quality_evaluate") result(r)
       import
       type(c_ptr), value :: mesh
       type(c_ptr), value :: options
       type(hxs_quality_report), intent(inout) :: report
       integer(c_int32_t) :: r
     end function
-    function c_hxs_quality_per_hex(mesh, metric, out_values, capacity, out_required) bind(C, &
-      name="hxs_quality_per_hex") result(r)
-      import
-      type(c_ptr), value :: mesh
-      integer(c_int32_t), value :: metric
-      type(c_ptr), value :: out_values
-      integer(c_int64_t), value :: capacity
-      integer(c_int64_t), intent(out) :: out_required
-      integer(c_int32_t) :: r
-    end function
-    function c_hxs_quality_per_hex_with(mesh, metric, options, out_values, capacity, out_required) bind(C, &
-      name="hxs_quality_per_hex_with") result(r)
+    function c_hxs_quality_copy_per_hex(mesh, metric, options, out_values, capacity, out_required) bind(C, &
+      name="hxs_quality_copy_per_hex") result(r)
       import
       type(c_ptr), value :: mesh
       integer(c_int32_t), value :: metric
@@ -580,8 +594,8 @@ module hexstruct
       integer(c_int64_t), intent(out) :: out_required
       integer(c_int32_t) :: r
     end function
-    function c_hxs_quality_per_hex_all(mesh, options, out_values, capacity, out_required) bind(C, &
-      name="hxs_quality_per_hex_all") result(r)
+    function c_hxs_quality_copy_per_hex_all(mesh, options, out_values, capacity, out_required) bind(C, &
+      name="hxs_quality_copy_per_hex_all") result(r)
       import
       type(c_ptr), value :: mesh
       type(c_ptr), value :: options
@@ -602,14 +616,7 @@ module hexstruct
       import
       type(hxs_structure_options), intent(inout) :: options
     end subroutine
-    function c_hxs_structure_extract(mesh, out_structure) bind(C, name="hxs_structure_extract") result(r)
-      import
-      type(c_ptr), value :: mesh
-      type(c_ptr), intent(out) :: out_structure
-      integer(c_int32_t) :: r
-    end function
-    function c_hxs_structure_extract_with(mesh, options, out_structure) bind(C, &
-      name="hxs_structure_extract_with") result(r)
+    function c_hxs_structure_extract(mesh, options, out_structure) bind(C, name="hxs_structure_extract") result(r)
       import
       type(c_ptr), value :: mesh
       type(c_ptr), value :: options
@@ -677,6 +684,16 @@ module hexstruct
       integer(c_int64_t), intent(out) :: out_count
       integer(c_int32_t) :: r
     end function
+    subroutine c_hxs_structure_summary_init(report) bind(C, name="hxs_structure_summary_init")
+      import
+      type(hxs_structure_summary), intent(inout) :: report
+    end subroutine
+    function c_hxs_structure_get_summary(structure, out_summary) bind(C, name="hxs_structure_get_summary") result(r)
+      import
+      type(c_ptr), value :: structure
+      type(hxs_structure_summary), intent(inout) :: out_summary
+      integer(c_int32_t) :: r
+    end function
     function c_hxs_structure_num_singular_edges_of_valence(structure, valence, out_count) bind(C, &
       name="hxs_structure_num_singular_edges_of_valence") result(r)
       import
@@ -685,11 +702,20 @@ module hexstruct
       integer(c_int64_t), intent(out) :: out_count
       integer(c_int32_t) :: r
     end function
-    function c_hxs_structure_copy_singular_edges(structure, out_values, capacity, out_required) bind(C, &
-      name="hxs_structure_copy_singular_edges") result(r)
+    function c_hxs_structure_copy_singular_edge_values(structure, out_values, capacity, out_required) bind(C, &
+      name="hxs_structure_copy_singular_edge_values") result(r)
       import
       type(c_ptr), value :: structure
       type(c_ptr), value :: out_values
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: out_required
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_structure_copy_singular_edge_nodes(structure, out_nodes, capacity, out_required) bind(C, &
+      name="hxs_structure_copy_singular_edge_nodes") result(r)
+      import
+      type(c_ptr), value :: structure
+      type(c_ptr), value :: out_nodes
       integer(c_int64_t), value :: capacity
       integer(c_int64_t), intent(out) :: out_required
       integer(c_int32_t) :: r
@@ -730,11 +756,29 @@ module hexstruct
       integer(c_int64_t), intent(out) :: out_required
       integer(c_int32_t) :: r
     end function
-    function c_hxs_structure_copy_edges(structure, out_values, capacity, out_required) bind(C, &
-      name="hxs_structure_copy_edges") result(r)
+    function c_hxs_structure_copy_edge_nodes(structure, out_nodes, capacity, out_required) bind(C, &
+      name="hxs_structure_copy_edge_nodes") result(r)
       import
       type(c_ptr), value :: structure
-      type(c_ptr), value :: out_values
+      type(c_ptr), value :: out_nodes
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: out_required
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_structure_copy_edge_singular_edges(structure, out_singular_edges, capacity, &
+      out_required) bind(C, name="hxs_structure_copy_edge_singular_edges") result(r)
+      import
+      type(c_ptr), value :: structure
+      type(c_ptr), value :: out_singular_edges
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: out_required
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_structure_copy_edge_boundary(structure, out_flags, capacity, out_required) bind(C, &
+      name="hxs_structure_copy_edge_boundary") result(r)
+      import
+      type(c_ptr), value :: structure
+      type(c_ptr), value :: out_flags
       integer(c_int64_t), value :: capacity
       integer(c_int64_t), intent(out) :: out_required
       integer(c_int32_t) :: r
@@ -757,11 +801,20 @@ module hexstruct
       integer(c_int64_t), intent(out) :: out_required
       integer(c_int32_t) :: r
     end function
-    function c_hxs_structure_copy_patches(structure, out_values, capacity, out_required) bind(C, &
-      name="hxs_structure_copy_patches") result(r)
+    function c_hxs_structure_copy_patch_nodes(structure, out_nodes, capacity, out_required) bind(C, &
+      name="hxs_structure_copy_patch_nodes") result(r)
       import
       type(c_ptr), value :: structure
-      type(c_ptr), value :: out_values
+      type(c_ptr), value :: out_nodes
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: out_required
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_structure_copy_patch_components(structure, out_components, capacity, out_required) bind(C, &
+      name="hxs_structure_copy_patch_components") result(r)
+      import
+      type(c_ptr), value :: structure
+      type(c_ptr), value :: out_components
       integer(c_int64_t), value :: capacity
       integer(c_int64_t), intent(out) :: out_required
       integer(c_int32_t) :: r
@@ -811,8 +864,8 @@ module hexstruct
       integer(c_int64_t), intent(out) :: out_required
       integer(c_int32_t) :: r
     end function
-    function c_hxs_structure_get_problems(structure, out_text, capacity, out_required) bind(C, &
-      name="hxs_structure_get_problems") result(r)
+    function c_hxs_structure_copy_problems(structure, out_text, capacity, out_required) bind(C, &
+      name="hxs_structure_copy_problems") result(r)
       import
       type(c_ptr), value :: structure
       type(c_ptr), value :: out_text
@@ -1027,16 +1080,8 @@ contains
     call c_hxs_read_options_init(options)
   end subroutine hxs_read_options_init
 
-  !> Read a hex mesh; the format is detected from the content, then the extension.
-  subroutine hxs_mesh_read(path, out_mesh, stat)
-    character(len=*), intent(in) :: path
-    type(hxs_mesh), intent(out) :: out_mesh
-    integer(c_int32_t), intent(out) :: stat
-    stat = c_hxs_mesh_read(trim(path) // c_null_char, out_mesh%p)
-  end subroutine hxs_mesh_read
-
-  !> hxs_mesh_read() with options.
-  subroutine hxs_mesh_read_with(path, options, out_mesh, stat)
+  !> Read a hex mesh; the format is detected from the content, then the extension, unless the
+  subroutine hxs_mesh_read(path, out_mesh, stat, options)
     character(len=*), intent(in) :: path
     type(hxs_read_options), intent(in), optional, target :: options
     type(hxs_mesh), intent(out) :: out_mesh
@@ -1044,8 +1089,8 @@ contains
     type(c_ptr) :: options_p
     options_p = c_null_ptr
     if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_mesh_read_with(trim(path) // c_null_char, options_p, out_mesh%p)
-  end subroutine hxs_mesh_read_with
+    stat = c_hxs_mesh_read(trim(path) // c_null_char, options_p, out_mesh%p)
+  end subroutine hxs_mesh_read
 
   !> Set struct_size and every default. NULL is a no-op.
   subroutine hxs_write_options_init(options)
@@ -1054,7 +1099,7 @@ contains
   end subroutine hxs_write_options_init
 
   !> Write a mesh atomically (temporary file beside the target, then rename).
-  subroutine hxs_mesh_write(mesh, path, options, stat)
+  subroutine hxs_mesh_write(mesh, path, stat, options)
     type(hxs_mesh), intent(in) :: mesh
     character(len=*), intent(in) :: path
     type(hxs_write_options), intent(in), optional, target :: options
@@ -1177,19 +1222,19 @@ contains
   end subroutine hxs_mesh_get_bounding_box
 
   !> What the reader noted about the file (skipped sections etc.), one note per line; "" for
-  subroutine hxs_mesh_get_read_notes(mesh, out_text, stat)
+  subroutine hxs_mesh_copy_read_notes(mesh, out_text, stat)
     type(hxs_mesh), intent(in) :: mesh
     character(len=:), allocatable, intent(out) :: out_text
     integer(c_int32_t), intent(out) :: stat
     integer(c_size_t) :: required
     character(kind=c_char), allocatable, target :: buffer(:)
     out_text = ""
-    stat = c_hxs_mesh_get_read_notes(mesh%p, c_null_ptr, 0_c_size_t, required)
+    stat = c_hxs_mesh_copy_read_notes(mesh%p, c_null_ptr, 0_c_size_t, required)
     if (stat /= HXS_OK) return
     allocate(buffer(required))
-    stat = c_hxs_mesh_get_read_notes(mesh%p, c_loc(buffer), required, required)
+    stat = c_hxs_mesh_copy_read_notes(mesh%p, c_loc(buffer), required, required)
     if (stat == HXS_OK) out_text = from_c_chars(buffer)
-  end subroutine hxs_mesh_get_read_notes
+  end subroutine hxs_mesh_copy_read_notes
 
   !> Number of data arrays read with the mesh (point and cell data of VTK files).
   subroutine hxs_mesh_num_arrays(mesh, out_count, stat)
@@ -1350,6 +1395,8 @@ contains
     type(hxs_metric_info), intent(inout) :: out_info
     integer(c_int32_t), intent(out) :: stat
     stat = c_hxs_metric_get_info(metric - 1, out_info)
+    if (stat == HXS_OK) out_info%worst_statistic = out_info%worst_statistic + 1
+    if (stat == HXS_OK) out_info%average_statistic = out_info%average_statistic + 1
   end subroutine hxs_metric_get_info
 
   !> Set struct_size; zero the rest. NULL is a no-op.
@@ -1379,51 +1426,23 @@ contains
     call c_hxs_quality_report_init(report)
   end subroutine hxs_quality_report_init
 
-  !> Evaluate all metrics on every hex and summarise them, with default options.
-  subroutine hxs_quality_evaluate(mesh, report, stat)
+  !> Evaluate all metrics on every hex and summarise them.
+  subroutine hxs_quality_evaluate(mesh, report, stat, options)
     type(hxs_mesh), intent(in) :: mesh
+    type(hxs_quality_options), intent(in), optional, target :: options
     type(hxs_quality_report), intent(inout) :: report
     integer(c_int32_t), intent(out) :: stat
-    stat = c_hxs_quality_evaluate(mesh%p, report)
+    type(c_ptr) :: options_p
+    options_p = c_null_ptr
+    if (present(options)) options_p = c_loc(options)
+    stat = c_hxs_quality_evaluate(mesh%p, options_p, report)
     if (stat == HXS_OK) report%min_hex = report%min_hex + 1
     if (stat == HXS_OK) report%max_hex = report%max_hex + 1
     if (stat == HXS_OK) report%statistic_hex = report%statistic_hex + 1
   end subroutine hxs_quality_evaluate
 
-  !> hxs_quality_evaluate() with options.
-  subroutine hxs_quality_evaluate_with(mesh, options, report, stat)
-    type(hxs_mesh), intent(in) :: mesh
-    type(hxs_quality_options), intent(in), optional, target :: options
-    type(hxs_quality_report), intent(inout) :: report
-    integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_quality_evaluate_with(mesh%p, options_p, report)
-    if (stat == HXS_OK) report%min_hex = report%min_hex + 1
-    if (stat == HXS_OK) report%max_hex = report%max_hex + 1
-    if (stat == HXS_OK) report%statistic_hex = report%statistic_hex + 1
-  end subroutine hxs_quality_evaluate_with
-
   !> Copy one metric of every hex: num_hexes doubles, in hex order.
-  subroutine hxs_quality_per_hex(mesh, metric, out_values, stat)
-    type(hxs_mesh), intent(in) :: mesh
-    integer(c_int32_t), intent(in) :: metric
-    real(c_double), allocatable, target, intent(out) :: out_values(:)
-    integer(c_int32_t), intent(out) :: stat
-    integer(c_int64_t) :: required
-    allocate(out_values(0))
-    stat = c_hxs_quality_per_hex(mesh%p, metric - 1, c_null_ptr, 0_c_int64_t, required)
-    if (stat /= HXS_OK) return
-    deallocate(out_values)
-    allocate(out_values(required))
-    if (required == 0) return
-    stat = c_hxs_quality_per_hex(mesh%p, metric - 1, c_loc(out_values(1)), required, required)
-    if (stat /= HXS_OK) return
-  end subroutine hxs_quality_per_hex
-
-  !> hxs_quality_per_hex() with options.
-  subroutine hxs_quality_per_hex_with(mesh, metric, options, out_values, stat)
+  subroutine hxs_quality_copy_per_hex(mesh, metric, out_values, stat, options)
     type(hxs_mesh), intent(in) :: mesh
     integer(c_int32_t), intent(in) :: metric
     type(hxs_quality_options), intent(in), optional, target :: options
@@ -1434,17 +1453,17 @@ contains
     options_p = c_null_ptr
     if (present(options)) options_p = c_loc(options)
     allocate(out_values(0))
-    stat = c_hxs_quality_per_hex_with(mesh%p, metric - 1, options_p, c_null_ptr, 0_c_int64_t, required)
+    stat = c_hxs_quality_copy_per_hex(mesh%p, metric - 1, options_p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_values)
     allocate(out_values(required))
     if (required == 0) return
-    stat = c_hxs_quality_per_hex_with(mesh%p, metric - 1, options_p, c_loc(out_values(1)), required, required)
+    stat = c_hxs_quality_copy_per_hex(mesh%p, metric - 1, options_p, c_loc(out_values(1)), required, required)
     if (stat /= HXS_OK) return
-  end subroutine hxs_quality_per_hex_with
+  end subroutine hxs_quality_copy_per_hex
 
   !> Copy all metrics of every hex: HXS_METRIC_COUNT*num_hexes doubles, metric-major (the value
-  subroutine hxs_quality_per_hex_all(mesh, options, out_values, stat)
+  subroutine hxs_quality_copy_per_hex_all(mesh, out_values, stat, options)
     type(hxs_mesh), intent(in) :: mesh
     type(hxs_quality_options), intent(in), optional, target :: options
     real(c_double), allocatable, target, intent(out) :: out_values(:)
@@ -1454,14 +1473,14 @@ contains
     options_p = c_null_ptr
     if (present(options)) options_p = c_loc(options)
     allocate(out_values(0))
-    stat = c_hxs_quality_per_hex_all(mesh%p, options_p, c_null_ptr, 0_c_int64_t, required)
+    stat = c_hxs_quality_copy_per_hex_all(mesh%p, options_p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_values)
     allocate(out_values(required))
     if (required == 0) return
-    stat = c_hxs_quality_per_hex_all(mesh%p, options_p, c_loc(out_values(1)), required, required)
+    stat = c_hxs_quality_copy_per_hex_all(mesh%p, options_p, c_loc(out_values(1)), required, required)
     if (stat /= HXS_OK) return
-  end subroutine hxs_quality_per_hex_all
+  end subroutine hxs_quality_copy_per_hex_all
 
   !> All metrics of one hexahedron given by its corners, no mesh needed.
   subroutine hxs_quality_hex_metrics(corners, reference_volume, out_values, stat)
@@ -1480,15 +1499,7 @@ contains
   end subroutine hxs_structure_options_init
 
   !> Extract the singularity graph, base-complex, sheets and chords of a mesh.
-  subroutine hxs_structure_extract(mesh, out_structure, stat)
-    type(hxs_mesh), intent(in) :: mesh
-    type(hxs_structure), intent(out) :: out_structure
-    integer(c_int32_t), intent(out) :: stat
-    stat = c_hxs_structure_extract(mesh%p, out_structure%p)
-  end subroutine hxs_structure_extract
-
-  !> hxs_structure_extract() with options.
-  subroutine hxs_structure_extract_with(mesh, options, out_structure, stat)
+  subroutine hxs_structure_extract(mesh, out_structure, stat, options)
     type(hxs_mesh), intent(in) :: mesh
     type(hxs_structure_options), intent(in), optional, target :: options
     type(hxs_structure), intent(out) :: out_structure
@@ -1496,8 +1507,8 @@ contains
     type(c_ptr) :: options_p
     options_p = c_null_ptr
     if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_structure_extract_with(mesh%p, options_p, out_structure%p)
-  end subroutine hxs_structure_extract_with
+    stat = c_hxs_structure_extract(mesh%p, options_p, out_structure%p)
+  end subroutine hxs_structure_extract
 
   !> Destroy a structure. NULL is a no-op.
   subroutine hxs_structure_destroy(structure)
@@ -1587,6 +1598,20 @@ contains
     stat = c_hxs_structure_num_degenerate_components(structure%p, out_count)
   end subroutine hxs_structure_num_degenerate_components
 
+  !> Set struct_size; zero the rest. NULL is a no-op.
+  subroutine hxs_structure_summary_init(report)
+    type(hxs_structure_summary), intent(out) :: report
+    call c_hxs_structure_summary_init(report)
+  end subroutine hxs_structure_summary_init
+
+  !> All counts of a structure.
+  subroutine hxs_structure_get_summary(structure, out_summary, stat)
+    type(hxs_structure), intent(in) :: structure
+    type(hxs_structure_summary), intent(inout) :: out_summary
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_structure_get_summary(structure%p, out_summary)
+  end subroutine hxs_structure_get_summary
+
   !> Number of singular edges of a valence (interior and boundary ones together).
   subroutine hxs_structure_num_singular_edges_of_valence(structure, valence, out_count, stat)
     type(hxs_structure), intent(in) :: structure
@@ -1597,23 +1622,38 @@ contains
     stat = c_hxs_structure_num_singular_edges_of_valence(structure%p, valence, out_count)
   end subroutine hxs_structure_num_singular_edges_of_valence
 
-  !> Copy the singular edges: 5 values each: valence, boundary (0/1), closed (0/1), start and
-  subroutine hxs_structure_copy_singular_edges(structure, out_values, stat)
+  !> Copy the singular edges' values: 3 each: valence, boundary (0/1), closed (0/1).
+  subroutine hxs_structure_copy_singular_edge_values(structure, out_values, stat)
     type(hxs_structure), intent(in) :: structure
     integer(c_int64_t), allocatable, target, intent(out) :: out_values(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
-    allocate(out_values(5, 0))
-    stat = c_hxs_structure_copy_singular_edges(structure%p, c_null_ptr, 0_c_int64_t, required)
+    allocate(out_values(3, 0))
+    stat = c_hxs_structure_copy_singular_edge_values(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_values)
-    allocate(out_values(5, required / 5))
+    allocate(out_values(3, required / 3))
     if (required == 0) return
-    stat = c_hxs_structure_copy_singular_edges(structure%p, c_loc(out_values(1, 1)), required, required)
+    stat = c_hxs_structure_copy_singular_edge_values(structure%p, c_loc(out_values(1, 1)), required, required)
     if (stat /= HXS_OK) return
-        out_values(4, :) = out_values(4, :) + 1
-        out_values(5, :) = out_values(5, :) + 1
-  end subroutine hxs_structure_copy_singular_edges
+  end subroutine hxs_structure_copy_singular_edge_values
+
+  !> Copy the singular edges' end nodes: 2 singular node ids each, start and end (HXS_ID_INVALID
+  subroutine hxs_structure_copy_singular_edge_nodes(structure, out_nodes, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), allocatable, target, intent(out) :: out_nodes(:, :)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    allocate(out_nodes(2, 0))
+    stat = c_hxs_structure_copy_singular_edge_nodes(structure%p, c_null_ptr, 0_c_int64_t, required)
+    if (stat /= HXS_OK) return
+    deallocate(out_nodes)
+    allocate(out_nodes(2, required / 2))
+    if (required == 0) return
+    stat = c_hxs_structure_copy_singular_edge_nodes(structure%p, c_loc(out_nodes(1, 1)), required, required)
+    if (stat /= HXS_OK) return
+        out_nodes = out_nodes + 1
+  end subroutine hxs_structure_copy_singular_edge_nodes
 
   !> The singular edges as vertex chains (ragged): num_singular_edges+1 offsets; edge s has the
   subroutine hxs_structure_copy_singular_edge_offsets(structure, out_offsets, stat)
@@ -1683,24 +1723,55 @@ contains
         out_vertices = out_vertices + 1
   end subroutine hxs_structure_copy_nodes
 
-  !> Copy the base-complex edges: 4 values each: start node, end node, the singular edge it
-  subroutine hxs_structure_copy_edges(structure, out_values, stat)
+  !> Copy the base-complex edges' end nodes: 2 node ids each, start and end.
+  subroutine hxs_structure_copy_edge_nodes(structure, out_nodes, stat)
     type(hxs_structure), intent(in) :: structure
-    integer(c_int64_t), allocatable, target, intent(out) :: out_values(:, :)
+    integer(c_int64_t), allocatable, target, intent(out) :: out_nodes(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
-    allocate(out_values(4, 0))
-    stat = c_hxs_structure_copy_edges(structure%p, c_null_ptr, 0_c_int64_t, required)
+    allocate(out_nodes(2, 0))
+    stat = c_hxs_structure_copy_edge_nodes(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
-    deallocate(out_values)
-    allocate(out_values(4, required / 4))
+    deallocate(out_nodes)
+    allocate(out_nodes(2, required / 2))
     if (required == 0) return
-    stat = c_hxs_structure_copy_edges(structure%p, c_loc(out_values(1, 1)), required, required)
+    stat = c_hxs_structure_copy_edge_nodes(structure%p, c_loc(out_nodes(1, 1)), required, required)
     if (stat /= HXS_OK) return
-        out_values(1, :) = out_values(1, :) + 1
-        out_values(2, :) = out_values(2, :) + 1
-        out_values(3, :) = out_values(3, :) + 1
-  end subroutine hxs_structure_copy_edges
+        out_nodes = out_nodes + 1
+  end subroutine hxs_structure_copy_edge_nodes
+
+  !> Copy the singular edge every base-complex edge lies on (num_edges ids; HXS_ID_INVALID if regular).
+  subroutine hxs_structure_copy_edge_singular_edges(structure, out_singular_edges, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), allocatable, target, intent(out) :: out_singular_edges(:)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    allocate(out_singular_edges(0))
+    stat = c_hxs_structure_copy_edge_singular_edges(structure%p, c_null_ptr, 0_c_int64_t, required)
+    if (stat /= HXS_OK) return
+    deallocate(out_singular_edges)
+    allocate(out_singular_edges(required))
+    if (required == 0) return
+    stat = c_hxs_structure_copy_edge_singular_edges(structure%p, c_loc(out_singular_edges(1)), required, required)
+    if (stat /= HXS_OK) return
+        out_singular_edges = out_singular_edges + 1
+  end subroutine hxs_structure_copy_edge_singular_edges
+
+  !> Copy whether each base-complex edge is on the boundary (num_edges 0/1 values).
+  subroutine hxs_structure_copy_edge_boundary(structure, out_flags, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), allocatable, target, intent(out) :: out_flags(:)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    allocate(out_flags(0))
+    stat = c_hxs_structure_copy_edge_boundary(structure%p, c_null_ptr, 0_c_int64_t, required)
+    if (stat /= HXS_OK) return
+    deallocate(out_flags)
+    allocate(out_flags(required))
+    if (required == 0) return
+    stat = c_hxs_structure_copy_edge_boundary(structure%p, c_loc(out_flags(1)), required, required)
+    if (stat /= HXS_OK) return
+  end subroutine hxs_structure_copy_edge_boundary
 
   !> The base-complex edges as vertex chains (ragged), as the singular-edge pair: num_edges+1
   subroutine hxs_structure_copy_edge_offsets(structure, out_offsets, stat)
@@ -1736,22 +1807,39 @@ contains
         out_vertices = out_vertices + 1
   end subroutine hxs_structure_copy_edge_vertices
 
-  !> Copy the patches: 6 values each: its 4 corner nodes in cyclic order (HXS_ID_INVALID for a
-  subroutine hxs_structure_copy_patches(structure, out_values, stat)
+  !> Copy the patches' corners: 4 node ids each in cyclic order (HXS_ID_INVALID for a degenerate patch).
+  subroutine hxs_structure_copy_patch_nodes(structure, out_nodes, stat)
     type(hxs_structure), intent(in) :: structure
-    integer(c_int64_t), allocatable, target, intent(out) :: out_values(:, :)
+    integer(c_int64_t), allocatable, target, intent(out) :: out_nodes(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
-    allocate(out_values(6, 0))
-    stat = c_hxs_structure_copy_patches(structure%p, c_null_ptr, 0_c_int64_t, required)
+    allocate(out_nodes(4, 0))
+    stat = c_hxs_structure_copy_patch_nodes(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
-    deallocate(out_values)
-    allocate(out_values(6, required / 6))
+    deallocate(out_nodes)
+    allocate(out_nodes(4, required / 4))
     if (required == 0) return
-    stat = c_hxs_structure_copy_patches(structure%p, c_loc(out_values(1, 1)), required, required)
+    stat = c_hxs_structure_copy_patch_nodes(structure%p, c_loc(out_nodes(1, 1)), required, required)
     if (stat /= HXS_OK) return
-        out_values = out_values + 1
-  end subroutine hxs_structure_copy_patches
+        out_nodes = out_nodes + 1
+  end subroutine hxs_structure_copy_patch_nodes
+
+  !> Copy the patches' components: 2 component ids each (the second HXS_ID_INVALID on the boundary).
+  subroutine hxs_structure_copy_patch_components(structure, out_components, stat)
+    type(hxs_structure), intent(in) :: structure
+    integer(c_int64_t), allocatable, target, intent(out) :: out_components(:, :)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    allocate(out_components(2, 0))
+    stat = c_hxs_structure_copy_patch_components(structure%p, c_null_ptr, 0_c_int64_t, required)
+    if (stat /= HXS_OK) return
+    deallocate(out_components)
+    allocate(out_components(2, required / 2))
+    if (required == 0) return
+    stat = c_hxs_structure_copy_patch_components(structure%p, c_loc(out_components(1, 1)), required, required)
+    if (stat /= HXS_OK) return
+        out_components = out_components + 1
+  end subroutine hxs_structure_copy_patch_components
 
   !> Copy the component of every hex (num_hexes values).
   subroutine hxs_structure_copy_hex_components(structure, out_components, stat)
@@ -1838,19 +1926,19 @@ contains
   end subroutine hxs_structure_copy_degenerate_components
 
   !> Why components or patches are degenerate, one line each ("component 7 (12 hexes) is not a
-  subroutine hxs_structure_get_problems(structure, out_text, stat)
+  subroutine hxs_structure_copy_problems(structure, out_text, stat)
     type(hxs_structure), intent(in) :: structure
     character(len=:), allocatable, intent(out) :: out_text
     integer(c_int32_t), intent(out) :: stat
     integer(c_size_t) :: required
     character(kind=c_char), allocatable, target :: buffer(:)
     out_text = ""
-    stat = c_hxs_structure_get_problems(structure%p, c_null_ptr, 0_c_size_t, required)
+    stat = c_hxs_structure_copy_problems(structure%p, c_null_ptr, 0_c_size_t, required)
     if (stat /= HXS_OK) return
     allocate(buffer(required))
-    stat = c_hxs_structure_get_problems(structure%p, c_loc(buffer), required, required)
+    stat = c_hxs_structure_copy_problems(structure%p, c_loc(buffer), required, required)
     if (stat == HXS_OK) out_text = from_c_chars(buffer)
-  end subroutine hxs_structure_get_problems
+  end subroutine hxs_structure_copy_problems
 
   !> Copy the sheets: 2 values each: closed (0/1: no middle edge on the boundary) and the
   subroutine hxs_structure_copy_sheets(structure, out_values, stat)

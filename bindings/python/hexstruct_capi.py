@@ -47,6 +47,7 @@ HXS_PROBLEM_OPEN_BOUNDARY_EDGE = 8
 HXS_PROBLEM_INCONSISTENT_QUAD = 9
 HXS_PROBLEM_COUNT = 10
 ENUMS['hxs_problem'] = {'HXS_PROBLEM_DEGENERATE_HEX': 0, 'HXS_PROBLEM_INVERTED_HEX': 1, 'HXS_PROBLEM_DUPLICATE_HEX': 2, 'HXS_PROBLEM_DUPLICATE_VERTEX': 3, 'HXS_PROBLEM_UNREFERENCED_VERTEX': 4, 'HXS_PROBLEM_NON_MANIFOLD_QUAD': 5, 'HXS_PROBLEM_NON_MANIFOLD_EDGE': 6, 'HXS_PROBLEM_NON_MANIFOLD_VERTEX': 7, 'HXS_PROBLEM_OPEN_BOUNDARY_EDGE': 8, 'HXS_PROBLEM_INCONSISTENT_QUAD': 9, 'HXS_PROBLEM_COUNT': 10}
+HXS_PROBLEM_CAPACITY = 16
 HXS_METRIC_DIAGONAL = 0
 HXS_METRIC_DIMENSION = 1
 HXS_METRIC_DISTORTION = 2
@@ -68,11 +69,13 @@ HXS_METRIC_TAPER = 17
 HXS_METRIC_VOLUME = 18
 HXS_METRIC_COUNT = 19
 ENUMS['hxs_metric'] = {'HXS_METRIC_DIAGONAL': 0, 'HXS_METRIC_DIMENSION': 1, 'HXS_METRIC_DISTORTION': 2, 'HXS_METRIC_EDGE_RATIO': 3, 'HXS_METRIC_JACOBIAN': 4, 'HXS_METRIC_MAX_EDGE_RATIO': 5, 'HXS_METRIC_ASPECT_FROBENIUS': 6, 'HXS_METRIC_MEAN_ASPECT_FROBENIUS': 7, 'HXS_METRIC_ODDY': 8, 'HXS_METRIC_RELATIVE_SIZE_SQUARED': 9, 'HXS_METRIC_SCALED_JACOBIAN': 10, 'HXS_METRIC_SHAPE': 11, 'HXS_METRIC_SHAPE_AND_SIZE': 12, 'HXS_METRIC_SHEAR': 13, 'HXS_METRIC_SHEAR_AND_SIZE': 14, 'HXS_METRIC_SKEW': 15, 'HXS_METRIC_STRETCH': 16, 'HXS_METRIC_TAPER': 17, 'HXS_METRIC_VOLUME': 18, 'HXS_METRIC_COUNT': 19}
+HXS_METRIC_CAPACITY = 32
 HXS_STATISTIC_MIN = 0
 HXS_STATISTIC_MAX = 1
 HXS_STATISTIC_AVERAGE = 2
 ENUMS['hxs_statistic_kind'] = {'HXS_STATISTIC_MIN': 0, 'HXS_STATISTIC_MAX': 1, 'HXS_STATISTIC_AVERAGE': 2}
 HXS_STATISTIC_COUNT = 38
+HXS_STATISTIC_CAPACITY = 64
 HXS_CONFIGURATION_REGULAR = 0
 HXS_CONFIGURATION_TANGENT_NODE = 1
 HXS_CONFIGURATION_TANGENT_EDGE = 2
@@ -99,13 +102,13 @@ hxs_progress_fn = ctypes.CFUNCTYPE(ctypes.c_int32, ctypes.c_double, ctypes.c_cha
 class hxs_read_options(ctypes.Structure):
     """Mirrors the C struct hxs_read_options."""
     _fields_ = [('struct_size', ctypes.c_size_t), ('format', ctypes.c_int32),
-                ('accept_hex_as_cell_type_10', ctypes.c_int32)]
+                ('accept_hex_as_cell_type_10', ctypes.c_int32), ('keep_arrays', ctypes.c_int32)]
 
 
 class hxs_data_array(ctypes.Structure):
     """Mirrors the C struct hxs_data_array."""
     _fields_ = [('name', ctypes.c_char_p), ('on_cells', ctypes.c_int32), ('components', ctypes.c_int32),
-                ('values', ctypes.c_void_p)]
+                ('num_entries', ctypes.c_int64), ('values', ctypes.c_void_p)]
 
 
 class hxs_write_options(ctypes.Structure):
@@ -117,7 +120,7 @@ class hxs_write_options(ctypes.Structure):
 class hxs_validation_report(ctypes.Structure):
     """Mirrors the C struct hxs_validation_report."""
     _fields_ = [('struct_size', ctypes.c_size_t), ('valid', ctypes.c_int32),
-                ('topology_checked', ctypes.c_int32), ('num_problems', ctypes.c_int64 * 10),
+                ('topology_checked', ctypes.c_int32), ('num_problems', ctypes.c_int64 * 16),
                 ('num_vertices', ctypes.c_int64), ('num_edges', ctypes.c_int64),
                 ('num_quads', ctypes.c_int64), ('num_hexes', ctypes.c_int64),
                 ('num_boundary_vertices', ctypes.c_int64), ('num_boundary_edges', ctypes.c_int64),
@@ -135,7 +138,8 @@ class hxs_metric_info(ctypes.Structure):
                 ('bounds_max', ctypes.c_double), ('acceptable_min', ctypes.c_double),
                 ('acceptable_max', ctypes.c_double), ('normal_min', ctypes.c_double),
                 ('normal_max', ctypes.c_double), ('full_min', ctypes.c_double), ('full_max', ctypes.c_double),
-                ('unit_cube_value', ctypes.c_double)]
+                ('unit_cube_value', ctypes.c_double), ('worst_statistic', ctypes.c_int32),
+                ('average_statistic', ctypes.c_int32)]
 
 
 class hxs_statistic_info(ctypes.Structure):
@@ -154,17 +158,31 @@ class hxs_quality_options(ctypes.Structure):
 class hxs_quality_report(ctypes.Structure):
     """Mirrors the C struct hxs_quality_report."""
     _fields_ = [('struct_size', ctypes.c_size_t), ('num_hexes', ctypes.c_int64),
-                ('reference_volume', ctypes.c_double), ('min', ctypes.c_double * 19),
-                ('max', ctypes.c_double * 19), ('mean', ctypes.c_double * 19),
-                ('min_hex', ctypes.c_int64 * 19), ('max_hex', ctypes.c_int64 * 19),
-                ('num_degenerate', ctypes.c_int64 * 19), ('statistics', ctypes.c_double * 38),
-                ('statistic_hex', ctypes.c_int64 * 38)]
+                ('reference_volume', ctypes.c_double), ('min', ctypes.c_double * 32),
+                ('max', ctypes.c_double * 32), ('mean', ctypes.c_double * 32),
+                ('min_hex', ctypes.c_int64 * 32), ('max_hex', ctypes.c_int64 * 32),
+                ('num_degenerate', ctypes.c_int64 * 32), ('statistics', ctypes.c_double * 64),
+                ('statistic_hex', ctypes.c_int64 * 64)]
 
 
 class hxs_structure_options(ctypes.Structure):
     """Mirrors the C struct hxs_structure_options."""
     _fields_ = [('struct_size', ctypes.c_size_t), ('progress', hxs_progress_fn),
                 ('user_data', ctypes.c_void_p)]
+
+
+class hxs_structure_summary(ctypes.Structure):
+    """Mirrors the C struct hxs_structure_summary."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('num_hexes', ctypes.c_int64),
+                ('num_singular_edges', ctypes.c_int64), ('num_closed_singular_edges', ctypes.c_int64),
+                ('num_singular_nodes', ctypes.c_int64), ('max_singular_valence', ctypes.c_int32),
+                ('reserved', ctypes.c_int32), ('num_nodes', ctypes.c_int64), ('num_edges', ctypes.c_int64),
+                ('num_patches', ctypes.c_int64), ('num_components', ctypes.c_int64),
+                ('num_degenerate_components', ctypes.c_int64), ('num_sheets', ctypes.c_int64),
+                ('num_closed_sheets', ctypes.c_int64), ('num_regular_sheets', ctypes.c_int64),
+                ('num_tangled_sheets', ctypes.c_int64), ('num_chords', ctypes.c_int64),
+                ('num_closed_chords', ctypes.c_int64), ('num_regular_chords', ctypes.c_int64),
+                ('num_tangled_chords', ctypes.c_int64)]
 
 
 PROTOTYPES = {
@@ -177,8 +195,7 @@ PROTOTYPES = {
     'hxs_set_error': ('hexstruct', ctypes.c_int32, [ctypes.c_int32, ctypes.c_char_p]),
     'hxs_mesh_create': ('hexstruct', ctypes.c_int32, [ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_void_p)]),
     'hxs_read_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_read_options)]),
-    'hxs_mesh_read': ('hexstruct', ctypes.c_int32, [ctypes.c_char_p, ctypes.POINTER(ctypes.c_void_p)]),
-    'hxs_mesh_read_with': ('hexstruct', ctypes.c_int32, [ctypes.c_char_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p)]),
+    'hxs_mesh_read': ('hexstruct', ctypes.c_int32, [ctypes.c_char_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p)]),
     'hxs_write_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_write_options)]),
     'hxs_mesh_write': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_void_p]),
     'hxs_mesh_destroy': ('hexstruct', None, [ctypes.c_void_p]),
@@ -191,7 +208,7 @@ PROTOTYPES = {
     'hxs_mesh_copy_hexes': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_mesh_copy_boundary_quads': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_mesh_get_bounding_box': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_double)]),
-    'hxs_mesh_get_read_notes': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_size_t, ctypes.POINTER(ctypes.c_size_t)]),
+    'hxs_mesh_copy_read_notes': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_size_t, ctypes.POINTER(ctypes.c_size_t)]),
     'hxs_mesh_num_arrays': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_mesh_get_array_info': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.POINTER(ctypes.c_char_p), ctypes.POINTER(ctypes.c_int32), ctypes.POINTER(ctypes.c_int32)]),
     'hxs_mesh_copy_array': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
@@ -211,15 +228,12 @@ PROTOTYPES = {
     'hxs_statistic_get_info': ('hexstruct', ctypes.c_int32, [ctypes.c_int32, ctypes.POINTER(hxs_statistic_info)]),
     'hxs_quality_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_quality_options)]),
     'hxs_quality_report_init': ('hexstruct', None, [ctypes.POINTER(hxs_quality_report)]),
-    'hxs_quality_evaluate': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(hxs_quality_report)]),
-    'hxs_quality_evaluate_with': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(hxs_quality_report)]),
-    'hxs_quality_per_hex': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int32, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
-    'hxs_quality_per_hex_with': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int32, ctypes.c_void_p, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
-    'hxs_quality_per_hex_all': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_quality_evaluate': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(hxs_quality_report)]),
+    'hxs_quality_copy_per_hex': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int32, ctypes.c_void_p, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_quality_copy_per_hex_all': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_quality_hex_metrics': ('hexstruct', ctypes.c_int32, [ctypes.POINTER(ctypes.c_double), ctypes.c_double, ctypes.POINTER(ctypes.c_double)]),
     'hxs_structure_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_structure_options)]),
-    'hxs_structure_extract': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p)]),
-    'hxs_structure_extract_with': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p)]),
+    'hxs_structure_extract': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p)]),
     'hxs_structure_destroy': ('hexstruct', None, [ctypes.c_void_p]),
     'hxs_structure_num_singular_edges': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_num_singular_nodes': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64)]),
@@ -230,22 +244,28 @@ PROTOTYPES = {
     'hxs_structure_num_sheets': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_num_chords': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_num_degenerate_components': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_structure_summary_init': ('hexstruct', None, [ctypes.POINTER(hxs_structure_summary)]),
+    'hxs_structure_get_summary': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(hxs_structure_summary)]),
     'hxs_structure_num_singular_edges_of_valence': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int32, ctypes.POINTER(ctypes.c_int64)]),
-    'hxs_structure_copy_singular_edges': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_structure_copy_singular_edge_values': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_structure_copy_singular_edge_nodes': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_singular_edge_offsets': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_singular_edge_vertices': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_singular_nodes': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_nodes': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
-    'hxs_structure_copy_edges': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_structure_copy_edge_nodes': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_structure_copy_edge_singular_edges': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_structure_copy_edge_boundary': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_edge_offsets': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_edge_vertices': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
-    'hxs_structure_copy_patches': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_structure_copy_patch_nodes': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_structure_copy_patch_components': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_hex_components': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_hex_ijk': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_component_dims': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_component_corners': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_degenerate_components': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
-    'hxs_structure_get_problems': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_size_t, ctypes.POINTER(ctypes.c_size_t)]),
+    'hxs_structure_copy_problems': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_size_t, ctypes.POINTER(ctypes.c_size_t)]),
     'hxs_structure_copy_sheets': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_chords': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_sheet_members': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int32, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
@@ -395,17 +415,10 @@ def read_options_init(options):
     library('hexstruct').hxs_read_options_init(ctypes.byref(options))
 
 
-def mesh_read(path):
-    """Read a hex mesh; the format is detected from the content, then the extension."""
+def mesh_read(path, options=None):
+    """Read a hex mesh; the format is detected from the content, then the extension, unless the"""
     out_mesh = ctypes.c_void_p()
-    check(library('hexstruct').hxs_mesh_read(os.fsencode(path), ctypes.byref(out_mesh)))
-    return out_mesh.value
-
-
-def mesh_read_with(path, options=None):
-    """hxs_mesh_read() with options."""
-    out_mesh = ctypes.c_void_p()
-    check(library('hexstruct').hxs_mesh_read_with(os.fsencode(path), _struct_arg(options, hxs_read_options), ctypes.byref(out_mesh)))
+    check(library('hexstruct').hxs_mesh_read(os.fsencode(path), _struct_arg(options, hxs_read_options), ctypes.byref(out_mesh)))
     return out_mesh.value
 
 
@@ -488,9 +501,9 @@ def mesh_get_bounding_box(mesh):
     return out_box
 
 
-def mesh_get_read_notes(mesh):
+def mesh_copy_read_notes(mesh):
     """What the reader noted about the file (skipped sections etc.), one note per line; "" for"""
-    out_text = _text(library('hexstruct').hxs_mesh_get_read_notes, (mesh,))
+    out_text = _text(library('hexstruct').hxs_mesh_copy_read_notes, (mesh,))
     return out_text
 
 
@@ -619,40 +632,25 @@ def quality_report_init(report):
     library('hexstruct').hxs_quality_report_init(ctypes.byref(report))
 
 
-def quality_evaluate(mesh):
-    """Evaluate all metrics on every hex and summarise them, with default options."""
+def quality_evaluate(mesh, options=None):
+    """Evaluate all metrics on every hex and summarise them."""
     report = hxs_quality_report()
     hxs_quality_report_init(report)
-    check(library('hexstruct').hxs_quality_evaluate(mesh, ctypes.byref(report)))
+    check(library('hexstruct').hxs_quality_evaluate(mesh, _struct_arg(options, hxs_quality_options), ctypes.byref(report)))
     return report
 
 
-def quality_evaluate_with(mesh, options=None):
-    """hxs_quality_evaluate() with options."""
-    report = hxs_quality_report()
-    hxs_quality_report_init(report)
-    check(library('hexstruct').hxs_quality_evaluate_with(mesh, _struct_arg(options, hxs_quality_options), ctypes.byref(report)))
-    return report
-
-
-def quality_per_hex(mesh, metric):
+def quality_copy_per_hex(mesh, metric, options=None):
     """Copy one metric of every hex: num_hexes doubles, in hex order."""
     import numpy as np
-    out_values = _copy(library('hexstruct').hxs_quality_per_hex, (mesh, metric,), ctypes.c_double, 1, np)
+    out_values = _copy(library('hexstruct').hxs_quality_copy_per_hex, (mesh, metric, _struct_arg(options, hxs_quality_options),), ctypes.c_double, 1, np)
     return out_values
 
 
-def quality_per_hex_with(mesh, metric, options=None):
-    """hxs_quality_per_hex() with options."""
-    import numpy as np
-    out_values = _copy(library('hexstruct').hxs_quality_per_hex_with, (mesh, metric, _struct_arg(options, hxs_quality_options),), ctypes.c_double, 1, np)
-    return out_values
-
-
-def quality_per_hex_all(mesh, options=None):
+def quality_copy_per_hex_all(mesh, options=None):
     """Copy all metrics of every hex: HXS_METRIC_COUNT*num_hexes doubles, metric-major (the value"""
     import numpy as np
-    out_values = _copy(library('hexstruct').hxs_quality_per_hex_all, (mesh, _struct_arg(options, hxs_quality_options),), ctypes.c_double, 1, np)
+    out_values = _copy(library('hexstruct').hxs_quality_copy_per_hex_all, (mesh, _struct_arg(options, hxs_quality_options),), ctypes.c_double, 1, np)
     return out_values
 
 
@@ -670,17 +668,10 @@ def structure_options_init(options):
     library('hexstruct').hxs_structure_options_init(ctypes.byref(options))
 
 
-def structure_extract(mesh):
+def structure_extract(mesh, options=None):
     """Extract the singularity graph, base-complex, sheets and chords of a mesh."""
     out_structure = ctypes.c_void_p()
-    check(library('hexstruct').hxs_structure_extract(mesh, ctypes.byref(out_structure)))
-    return out_structure.value
-
-
-def structure_extract_with(mesh, options=None):
-    """hxs_structure_extract() with options."""
-    out_structure = ctypes.c_void_p()
-    check(library('hexstruct').hxs_structure_extract_with(mesh, _struct_arg(options, hxs_structure_options), ctypes.byref(out_structure)))
+    check(library('hexstruct').hxs_structure_extract(mesh, _struct_arg(options, hxs_structure_options), ctypes.byref(out_structure)))
     return out_structure.value
 
 
@@ -752,6 +743,19 @@ def structure_num_degenerate_components(structure):
     return out_count.value
 
 
+def structure_summary_init(report):
+    """Set struct_size; zero the rest. NULL is a no-op."""
+    library('hexstruct').hxs_structure_summary_init(ctypes.byref(report))
+
+
+def structure_get_summary(structure):
+    """All counts of a structure."""
+    out_summary = hxs_structure_summary()
+    hxs_structure_summary_init(out_summary)
+    check(library('hexstruct').hxs_structure_get_summary(structure, ctypes.byref(out_summary)))
+    return out_summary
+
+
 def structure_num_singular_edges_of_valence(structure, valence):
     """Number of singular edges of a valence (interior and boundary ones together)."""
     out_count = ctypes.c_int64()
@@ -759,11 +763,18 @@ def structure_num_singular_edges_of_valence(structure, valence):
     return out_count.value
 
 
-def structure_copy_singular_edges(structure):
-    """Copy the singular edges: 5 values each: valence, boundary (0/1), closed (0/1), start and"""
+def structure_copy_singular_edge_values(structure):
+    """Copy the singular edges' values: 3 each: valence, boundary (0/1), closed (0/1)."""
     import numpy as np
-    out_values = _copy(library('hexstruct').hxs_structure_copy_singular_edges, (structure,), ctypes.c_int64, 5, np)
+    out_values = _copy(library('hexstruct').hxs_structure_copy_singular_edge_values, (structure,), ctypes.c_int64, 3, np)
     return out_values
+
+
+def structure_copy_singular_edge_nodes(structure):
+    """Copy the singular edges' end nodes: 2 singular node ids each, start and end (HXS_ID_INVALID"""
+    import numpy as np
+    out_nodes = _copy(library('hexstruct').hxs_structure_copy_singular_edge_nodes, (structure,), ctypes.c_int64, 2, np)
+    return out_nodes
 
 
 def structure_copy_singular_edge_offsets(structure):
@@ -794,11 +805,25 @@ def structure_copy_nodes(structure):
     return out_vertices
 
 
-def structure_copy_edges(structure):
-    """Copy the base-complex edges: 4 values each: start node, end node, the singular edge it"""
+def structure_copy_edge_nodes(structure):
+    """Copy the base-complex edges' end nodes: 2 node ids each, start and end."""
     import numpy as np
-    out_values = _copy(library('hexstruct').hxs_structure_copy_edges, (structure,), ctypes.c_int64, 4, np)
-    return out_values
+    out_nodes = _copy(library('hexstruct').hxs_structure_copy_edge_nodes, (structure,), ctypes.c_int64, 2, np)
+    return out_nodes
+
+
+def structure_copy_edge_singular_edges(structure):
+    """Copy the singular edge every base-complex edge lies on (num_edges ids; HXS_ID_INVALID if regular)."""
+    import numpy as np
+    out_singular_edges = _copy(library('hexstruct').hxs_structure_copy_edge_singular_edges, (structure,), ctypes.c_int64, 1, np)
+    return out_singular_edges
+
+
+def structure_copy_edge_boundary(structure):
+    """Copy whether each base-complex edge is on the boundary (num_edges 0/1 values)."""
+    import numpy as np
+    out_flags = _copy(library('hexstruct').hxs_structure_copy_edge_boundary, (structure,), ctypes.c_int64, 1, np)
+    return out_flags
 
 
 def structure_copy_edge_offsets(structure):
@@ -815,11 +840,18 @@ def structure_copy_edge_vertices(structure):
     return out_vertices
 
 
-def structure_copy_patches(structure):
-    """Copy the patches: 6 values each: its 4 corner nodes in cyclic order (HXS_ID_INVALID for a"""
+def structure_copy_patch_nodes(structure):
+    """Copy the patches' corners: 4 node ids each in cyclic order (HXS_ID_INVALID for a degenerate patch)."""
     import numpy as np
-    out_values = _copy(library('hexstruct').hxs_structure_copy_patches, (structure,), ctypes.c_int64, 6, np)
-    return out_values
+    out_nodes = _copy(library('hexstruct').hxs_structure_copy_patch_nodes, (structure,), ctypes.c_int64, 4, np)
+    return out_nodes
+
+
+def structure_copy_patch_components(structure):
+    """Copy the patches' components: 2 component ids each (the second HXS_ID_INVALID on the boundary)."""
+    import numpy as np
+    out_components = _copy(library('hexstruct').hxs_structure_copy_patch_components, (structure,), ctypes.c_int64, 2, np)
+    return out_components
 
 
 def structure_copy_hex_components(structure):
@@ -857,9 +889,9 @@ def structure_copy_degenerate_components(structure):
     return out_ids
 
 
-def structure_get_problems(structure):
+def structure_copy_problems(structure):
     """Why components or patches are degenerate, one line each ("component 7 (12 hexes) is not a"""
-    out_text = _text(library('hexstruct').hxs_structure_get_problems, (structure,))
+    out_text = _text(library('hexstruct').hxs_structure_copy_problems, (structure,))
     return out_text
 
 

@@ -31,38 +31,36 @@ function("hxs_mesh_create", "Create a mesh from caller arrays, which are copied.
              ("INVALID_MESH", "NaN or infinite coordinate"), ("OUT_OF_MEMORY", "")],
    ownership="the caller destroys *out_mesh with hxs_mesh_destroy", threads="any")
 
-struct("hxs_read_options", "Options for hxs_mesh_read_with().", [
+struct("hxs_read_options", "Options for hxs_mesh_read().", [
     field("hxs_format", "format", "HXS_FORMAT_AUTO (default) or a fixed format", default="HXS_FORMAT_AUTO"),
     field("int32_t", "accept_hex_as_cell_type_10",
           "Some published VTK files store 8-node hexes under cell type 10 (VTK_TETRA). 0 (default):\n"
           "refuse them with HXS_ERROR_FORMAT saying so; 1: read them as hexes.", default="0"),
+    field("int32_t", "keep_arrays", "1 (default): keep the point and cell data arrays read with the\n"
+          "mesh (hxs_mesh_num_arrays); 0: drop them after reading, to save memory", default="1", since="0.2"),
 ])
 
 function("hxs_mesh_read",
-         "Read a hex mesh; the format is detected from the content, then the extension.\n"
-         "Cells other than hexes are skipped and reported in the read notes; the readers are strict\n"
-         "and bounded (declared sizes are checked against the file size before allocating).", [
+         "Read a hex mesh; the format is detected from the content, then the extension, unless the\n"
+         "options fix it. Cells other than hexes are skipped and reported in the read notes; the\n"
+         "readers are strict and bounded (declared sizes are checked against the file size before\n"
+         "allocating).", [
              Text("path", "UTF-8 file name", test="HXS_TEST_DATA_DIR \"/examples/grid_2x2x2.vtk\""),
+             Options("hxs_read_options"),
              HandleOut("mesh"),
-         ], statuses=[("IO", "cannot open or read"),
+         ], statuses=[("OUT_OF_RANGE", "unknown options->format"), ("IO", "cannot open or read"),
                       ("FORMAT", "malformed, truncated, a hex using a missing vertex, a NaN/Inf coordinate, an\n"
                        "unknown cell type, 8-node cells under VTK type 10 without the option: the message\n"
                        "names file, line and problem"),
                       ("UNSUPPORTED", ".vtu without the VTK part; MFEM and Gmsh files"), ("OUT_OF_MEMORY", "")],
-         ownership="the caller destroys *out_mesh", threads="any")
-
-function("hxs_mesh_read_with", "hxs_mesh_read() with options.", [
-    Text("path", "UTF-8 file name", test="HXS_TEST_DATA_DIR \"/examples/grid_2x2x2.vtk\""),
-    Options("hxs_read_options"),
-    HandleOut("mesh"),
-], statuses=[("IO", ""), ("FORMAT", ""), ("UNSUPPORTED", ""), ("OUT_OF_MEMORY", "")],
-   ownership="the caller destroys *out_mesh", threads="any")
+         ownership="the caller destroys *out_mesh", threads="any", since="0.2")
 
 struct("hxs_data_array", "A named data array to write beside a mesh.", [
     field("const char*", "name", "UTF-8; legacy VTK escapes whitespace as %XX"),
     field("int32_t", "on_cells", "1: one entry per hex; 0: one entry per vertex"),
     field("int32_t", "components", "values per entry, 1..9"),
-    field("const double*", "values", "entries * components doubles"),
+    field("hxs_id", "num_entries", "entries: must be the mesh's hexes (on_cells 1) or vertices (0)"),
+    field("const double*", "values", "num_entries * components doubles"),
 ], role="plain")
 
 struct("hxs_write_options", "Options for hxs_mesh_write().", [
@@ -78,7 +76,8 @@ function("hxs_mesh_write", "Write a mesh atomically (temporary file beside the t
     Text("path", "UTF-8 file name; the extension picks the format with HXS_FORMAT_AUTO",
          test="HXS_TEST_OUTPUT_DIR \"/api_args.vtk\""),
     Options("hxs_write_options"),
-], statuses=[("INVALID_ARGUMENT", "NULL path, unknown extension, array of the wrong length"), ("IO", ""),
+], statuses=[("INVALID_ARGUMENT", "NULL path, unknown extension, an array whose num_entries is not\n"
+              "the mesh's number of hexes or vertices"), ("OUT_OF_RANGE", "unknown options->format"), ("IO", ""),
              ("UNSUPPORTED", "")])
 
 function("hxs_mesh_destroy", "Destroy a mesh. NULL is a no-op.", [Handle("mesh", mutable=True)],
@@ -103,9 +102,9 @@ function("hxs_mesh_copy_boundary_quads",
 function("hxs_mesh_get_bounding_box",
          "Axis-aligned bounding box {xmin, ymin, zmin, xmax, ymax, zmax}; all zero for an empty mesh.",
          [Handle("mesh"), FixedOut("double", "out_box", 6, "the box")])
-function("hxs_mesh_get_read_notes",
+function("hxs_mesh_copy_read_notes",
          "What the reader noted about the file (skipped sections etc.), one note per line; \"\" for\n"
-         "meshes not read from a file.", [Handle("mesh"), TextOut()])
+         "meshes not read from a file.", [Handle("mesh"), TextOut()], since="0.2")
 function("hxs_mesh_num_arrays", "Number of data arrays read with the mesh (point and cell data of VTK files).",
          [Handle("mesh"), Count()])
 function("hxs_mesh_get_array_info", "Name, association and width of a data array read with the mesh.", [

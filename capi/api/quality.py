@@ -38,8 +38,11 @@ enum("hxs_metric", "Metric ids, in the order of Table 3.1; values pinned.", [
     ("HXS_METRIC_STRETCH", 16, ""),
     ("HXS_METRIC_TAPER", 17, ""),
     ("HXS_METRIC_VOLUME", 18, ""),
-    ("HXS_METRIC_COUNT", 19, "the metrics of 0.1; the report arrays keep this size forever"),
+    ("HXS_METRIC_COUNT", 19, "the number of metrics today; new ones are appended"),
 ], index=True)
+enum(None, "The capacity of the per-metric arrays of hxs_quality_report, fixed forever (metrics beyond it\n"
+     "would be reported only through hxs_quality_copy_per_hex()); entries past HXS_METRIC_COUNT are 0.",
+     [("HXS_METRIC_CAPACITY", 32, "")])
 
 enum("hxs_statistic_kind", "Kinds of statistic.", [
     ("HXS_STATISTIC_MIN", 0, ""), ("HXS_STATISTIC_MAX", 1, ""), ("HXS_STATISTIC_AVERAGE", 2, ""),
@@ -55,8 +58,10 @@ enum(None,
      "min_relative_size_squared avg_relative_size_squared min_scaled_jacobian avg_scaled_jacobian\n"
      "min_shape avg_shape min_shape_and_size avg_shape_and_size min_shear avg_shear\n"
      "min_shear_and_size avg_shear_and_size max_skew avg_skew min_stretch avg_stretch max_taper\n"
-     "avg_taper min_volume max_volume.",
-     [("HXS_STATISTIC_COUNT", 38, "")])
+     "avg_taper min_volume max_volume. HXS_STATISTIC_CAPACITY is the capacity of the report's arrays,\n"
+     "fixed forever; entries past HXS_STATISTIC_COUNT are 0.",
+     [("HXS_STATISTIC_COUNT", 38, "the number of statistics today"), ("HXS_STATISTIC_CAPACITY", 64, "")])
+typedef("hxs_statistic", "int32_t", "A statistic of Table 3.1: 0 <= statistic < HXS_STATISTIC_COUNT.")
 
 struct("hxs_metric_info", "What is known about a metric. Strings are static. Unbounded range ends are +-INFINITY.", [
     field("const char*", "name", "\"scaled_jacobian\": the stem of the statistics' keys"),
@@ -75,6 +80,10 @@ struct("hxs_metric_info", "What is known about a metric. Strings are static. Unb
     field("double", "full_min", "Verdict manual: all elements"),
     field("double", "full_max", ""),
     field("double", "unit_cube_value", "the value on the unit cube (reference volume 1)"),
+    field("hxs_statistic", "worst_statistic", "the statistic of Table 3.1 holding its worst value", ids=True,
+          since="0.2"),
+    field("hxs_statistic", "average_statistic", "the statistic holding its average (for the volume: its\n"
+          "maximum)", ids=True, since="0.2"),
 ], role="report")
 
 function("hxs_metric_get_info", "Describe a metric.", [
@@ -91,7 +100,7 @@ struct("hxs_statistic_info", "What is known about a statistic. Strings are stati
 ], role="report")
 
 function("hxs_statistic_get_info", "Describe a statistic of Table 3.1.", [
-    Value("int32_t", "statistic", "0 <= statistic < HXS_STATISTIC_COUNT", index="statistics"),
+    Value("hxs_statistic", "statistic", "0 <= statistic < HXS_STATISTIC_COUNT", index="statistics"),
     Report("hxs_statistic_info", "out_info"),
 ], ownership="the strings are static", threads="any")
 
@@ -112,40 +121,37 @@ struct("hxs_quality_report",
        "are 0 and all ids HXS_ID_INVALID.", [
            field("hxs_id", "num_hexes", ""),
            field("double", "reference_volume", "of the size metrics"),
-           field("double", "min", "indexed by hxs_metric", count="HXS_METRIC_COUNT"),
-           field("double", "max", "", count="HXS_METRIC_COUNT"),
-           field("double", "mean", "", count="HXS_METRIC_COUNT"),
-           field("hxs_id", "min_hex", "first hex with the minimum", count="HXS_METRIC_COUNT", ids=True),
-           field("hxs_id", "max_hex", "first hex with the maximum", count="HXS_METRIC_COUNT", ids=True),
+           field("double", "min", "indexed by hxs_metric", count="HXS_METRIC_CAPACITY"),
+           field("double", "max", "", count="HXS_METRIC_CAPACITY"),
+           field("double", "mean", "", count="HXS_METRIC_CAPACITY"),
+           field("hxs_id", "min_hex", "first hex with the minimum", count="HXS_METRIC_CAPACITY", ids=True),
+           field("hxs_id", "max_hex", "first hex with the maximum", count="HXS_METRIC_CAPACITY", ids=True),
            field("hxs_id", "num_degenerate",
                  "Hexes whose value is a degenerate-element outcome: Verdict's +-1e30 sentinel or clamp, a\n"
                  "non-finite value, or for the two aspect Frobenius metrics a 1e30 corner hidden in the\n"
                  "maximum/mean (a corner Jacobian <= 1e-30). Shape and shear of such hexes are 0, which is\n"
-                 "not counted.", count="HXS_METRIC_COUNT"),
-           field("double", "statistics", "Table 3.1, see HXS_STATISTIC_COUNT", count="HXS_STATISTIC_COUNT"),
+                 "not counted.", count="HXS_METRIC_CAPACITY"),
+           field("double", "statistics", "Table 3.1, see HXS_STATISTIC_COUNT", count="HXS_STATISTIC_CAPACITY"),
            field("hxs_id", "statistic_hex", "the hex attaining it; HXS_ID_INVALID for averages",
-                 count="HXS_STATISTIC_COUNT", ids=True),
+                 count="HXS_STATISTIC_CAPACITY", ids=True),
        ], role="report")
 
-function("hxs_quality_evaluate", "Evaluate all metrics on every hex and summarise them, with default options.",
-         [Handle("mesh"), Report("hxs_quality_report")], statuses=[("OUT_OF_MEMORY", "")])
-function("hxs_quality_evaluate_with", "hxs_quality_evaluate() with options.",
+function("hxs_quality_evaluate", "Evaluate all metrics on every hex and summarise them.",
          [Handle("mesh"), Options("hxs_quality_options"), Report("hxs_quality_report")],
          statuses=[("INVALID_ARGUMENT", "negative threads"),
                    ("CANCELLED", "the progress callback returned non-zero; *report is untouched"),
-                   ("OUT_OF_MEMORY", "")])
-function("hxs_quality_per_hex", "Copy one metric of every hex: num_hexes doubles, in hex order.", [
-    Handle("mesh"), Value("hxs_metric", "metric", "an HXS_METRIC_* id"), Copy("double", "out_values"),
-], statuses=[("OUT_OF_MEMORY", "")])
-function("hxs_quality_per_hex_with", "hxs_quality_per_hex() with options.", [
+                   ("OUT_OF_MEMORY", "")], since="0.2")
+function("hxs_quality_copy_per_hex", "Copy one metric of every hex: num_hexes doubles, in hex order.", [
     Handle("mesh"), Value("hxs_metric", "metric", "an HXS_METRIC_* id"), Options("hxs_quality_options"),
     Copy("double", "out_values"),
-], statuses=[("CANCELLED", "nothing written"), ("OUT_OF_MEMORY", "")])
-function("hxs_quality_per_hex_all",
+], statuses=[("INVALID_ARGUMENT", "negative threads"), ("CANCELLED", "nothing written"), ("OUT_OF_MEMORY", "")],
+   since="0.2")
+function("hxs_quality_copy_per_hex_all",
          "Copy all metrics of every hex: HXS_METRIC_COUNT*num_hexes doubles, metric-major (the value\n"
          "of metric m on hex h at out_values[m*num_hexes + h]), from one pass.", [
              Handle("mesh"), Options("hxs_quality_options"), Copy("double", "out_values"),
-         ], statuses=[("CANCELLED", "nothing written"), ("OUT_OF_MEMORY", "")])
+         ], statuses=[("INVALID_ARGUMENT", "negative threads"), ("CANCELLED", "nothing written"),
+                      ("OUT_OF_MEMORY", "")], since="0.2")
 function("hxs_quality_hex_metrics", "All metrics of one hexahedron given by its corners, no mesh needed.", [
     FixedIn("double", "corners", 24, "the 8 corners' xyz in VTK_HEXAHEDRON order"),
     Value("double", "reference_volume", "of the size metrics (0 makes them 0, as in Verdict)", test="1.0"),

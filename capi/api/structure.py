@@ -25,7 +25,7 @@ section("Structure",
 
 handle("structure", "A mesh's structure (hxs_structure_extract); destroy with hxs_structure_destroy.")
 
-struct("hxs_structure_options", "Options for hxs_structure_extract_with().", [
+struct("hxs_structure_options", "Options for hxs_structure_extract().", [
     field("hxs_progress_fn", "progress", "called with fractions 0..1; non-zero return cancels; default NULL",
           default="NULL"),
     field("void*", "user_data", "passed to progress; default NULL", default="NULL"),
@@ -36,13 +36,11 @@ EXTRACT_STATUSES = [
      "quad, edge, vertex or hex"),
     ("UNSUPPORTED", "more than 2^31-1 elements"), ("OUT_OF_MEMORY", "")]
 function("hxs_structure_extract", "Extract the singularity graph, base-complex, sheets and chords of a mesh.",
-         [Handle("mesh", doc="a manifold hex mesh (inverted or poor elements are fine)"), HandleOut("structure")],
-         statuses=EXTRACT_STATUSES, ownership="the caller destroys *out_structure with hxs_structure_destroy",
-         threads="per handle (the mesh may be used concurrently by const calls)")
-function("hxs_structure_extract_with", "hxs_structure_extract() with options.",
-         [Handle("mesh", doc="a manifold hex mesh"), Options("hxs_structure_options"), HandleOut("structure")],
+         [Handle("mesh", doc="a manifold hex mesh (inverted or poor elements are fine)"), Options("hxs_structure_options"),
+          HandleOut("structure")],
          statuses=EXTRACT_STATUSES + [("CANCELLED", "the progress callback returned non-zero; no structure")],
-         ownership="the caller destroys *out_structure with hxs_structure_destroy")
+         ownership="the caller destroys *out_structure with hxs_structure_destroy",
+         threads="per handle (the mesh may be used concurrently by const calls)", since="0.2")
 function("hxs_structure_destroy", "Destroy a structure. NULL is a no-op.", [Handle("structure", mutable=True)],
          returns="void", threads="per handle (never while the structure is in use)")
 
@@ -55,16 +53,46 @@ for what, doc in [("singular_edges", "singular edges of the singularity graph"),
                   ("degenerate_components", "components that are not topological cubes")]:
     function("hxs_structure_num_" + what, "Number of %s." % doc, [Handle("structure"), Count()])
 
+struct("hxs_structure_summary",
+       "The counts of a structure in one call (what `hexstruct structure --json` prints). Set\n"
+       "struct_size (hxs_structure_summary_init) before the call.", [
+           field("hxs_id", "num_hexes", "hexes of the mesh it was extracted from"),
+           field("hxs_id", "num_singular_edges", ""),
+           field("hxs_id", "num_closed_singular_edges", "singular edges that are loops"),
+           field("hxs_id", "num_singular_nodes", ""),
+           field("int32_t", "max_singular_valence", "the largest valence of a singular edge, 0 if none\n"
+                 "(hxs_structure_num_singular_edges_of_valence() counts each)"),
+           field("int32_t", "reserved", "0"),
+           field("hxs_id", "num_nodes", "base-complex nodes"),
+           field("hxs_id", "num_edges", "base-complex edges"),
+           field("hxs_id", "num_patches", ""),
+           field("hxs_id", "num_components", "|BC|"),
+           field("hxs_id", "num_degenerate_components", "components that are not topological cubes"),
+           field("hxs_id", "num_sheets", ""),
+           field("hxs_id", "num_closed_sheets", "sheets with no middle edge on the boundary"),
+           field("hxs_id", "num_regular_sheets", "configuration HXS_CONFIGURATION_REGULAR"),
+           field("hxs_id", "num_tangled_sheets", "configuration bit HXS_CONFIGURATION_TANGLED"),
+           field("hxs_id", "num_chords", ""),
+           field("hxs_id", "num_closed_chords", "chords with no middle patch on the boundary"),
+           field("hxs_id", "num_regular_chords", ""),
+           field("hxs_id", "num_tangled_chords", ""),
+       ], role="report", since="0.2")
+function("hxs_structure_get_summary", "All counts of a structure.",
+         [Handle("structure"), Report("hxs_structure_summary", "out_summary")], since="0.2")
+
 function("hxs_structure_num_singular_edges_of_valence",
          "Number of singular edges of a valence (interior and boundary ones together).", [
              Handle("structure"),
              Value("int32_t", "valence", "hexes around each of the edge's mesh edges, >= 1", test="1"),
              Count()], statuses=[("INVALID_ARGUMENT", "valence < 1")])
 
-function("hxs_structure_copy_singular_edges",
-         "Copy the singular edges: 5 values each: valence, boundary (0/1), closed (0/1), start and\n"
-         "end singular node (HXS_ID_INVALID for a loop without node; a loop through one node has it\n"
-         "at both ends).", [Handle("structure"), Copy("hxs_id", "out_values", width=5, ids=[3, 4])])
+function("hxs_structure_copy_singular_edge_values",
+         "Copy the singular edges' values: 3 each: valence, boundary (0/1), closed (0/1).",
+         [Handle("structure"), Copy("hxs_id", "out_values", width=3)], since="0.2")
+function("hxs_structure_copy_singular_edge_nodes",
+         "Copy the singular edges' end nodes: 2 singular node ids each, start and end (HXS_ID_INVALID\n"
+         "for a loop without node; a loop through one node has it at both ends).",
+         [Handle("structure"), Copy("hxs_id", "out_nodes", width=2, ids="all")], since="0.2")
 function("hxs_structure_copy_singular_edge_offsets",
          "The singular edges as vertex chains (ragged): num_singular_edges+1 offsets; edge s has the\n"
          "mesh vertices offsets[s] .. offsets[s+1]-1 of hxs_structure_copy_singular_edge_vertices(),\n"
@@ -77,10 +105,13 @@ function("hxs_structure_copy_singular_nodes", "Copy the mesh vertex of every sin
          [Handle("structure"), Copy("hxs_id", "out_vertices", ids="all")])
 function("hxs_structure_copy_nodes", "Copy the mesh vertex of every base-complex node (num_nodes values).",
          [Handle("structure"), Copy("hxs_id", "out_vertices", ids="all")])
-function("hxs_structure_copy_edges",
-         "Copy the base-complex edges: 4 values each: start node, end node, the singular edge it\n"
-         "lies on (HXS_ID_INVALID if regular), boundary (0/1).",
-         [Handle("structure"), Copy("hxs_id", "out_values", width=4, ids=[0, 1, 2])])
+function("hxs_structure_copy_edge_nodes", "Copy the base-complex edges' end nodes: 2 node ids each, start and end.",
+         [Handle("structure"), Copy("hxs_id", "out_nodes", width=2, ids="all")], since="0.2")
+function("hxs_structure_copy_edge_singular_edges",
+         "Copy the singular edge every base-complex edge lies on (num_edges ids; HXS_ID_INVALID if regular).",
+         [Handle("structure"), Copy("hxs_id", "out_singular_edges", ids="all")], since="0.2")
+function("hxs_structure_copy_edge_boundary", "Copy whether each base-complex edge is on the boundary (num_edges 0/1 values).",
+         [Handle("structure"), Copy("hxs_id", "out_flags")], since="0.2")
 function("hxs_structure_copy_edge_offsets",
          "The base-complex edges as vertex chains (ragged), as the singular-edge pair: num_edges+1\n"
          "offsets into hxs_structure_copy_edge_vertices().",
@@ -88,10 +119,12 @@ function("hxs_structure_copy_edge_offsets",
 function("hxs_structure_copy_edge_vertices",
          "The mesh vertices of each base-complex edge's chain, from its start node to its end node.",
          [Handle("structure"), Copy("hxs_id", "out_vertices", ids="all")])
-function("hxs_structure_copy_patches",
-         "Copy the patches: 6 values each: its 4 corner nodes in cyclic order (HXS_ID_INVALID for a\n"
-         "degenerate patch), its 2 components (the second HXS_ID_INVALID on the boundary).",
-         [Handle("structure"), Copy("hxs_id", "out_values", width=6, ids="all")])
+function("hxs_structure_copy_patch_nodes",
+         "Copy the patches' corners: 4 node ids each in cyclic order (HXS_ID_INVALID for a degenerate patch).",
+         [Handle("structure"), Copy("hxs_id", "out_nodes", width=4, ids="all")], since="0.2")
+function("hxs_structure_copy_patch_components",
+         "Copy the patches' components: 2 component ids each (the second HXS_ID_INVALID on the boundary).",
+         [Handle("structure"), Copy("hxs_id", "out_components", width=2, ids="all")], since="0.2")
 function("hxs_structure_copy_hex_components", "Copy the component of every hex (num_hexes values).",
          [Handle("structure"), Copy("hxs_id", "out_components", ids="all")])
 function("hxs_structure_copy_hex_ijk",
@@ -109,9 +142,9 @@ function("hxs_structure_copy_component_corners",
 function("hxs_structure_copy_degenerate_components",
          "Copy the ids of the degenerate components (not topological cubes), ascending.",
          [Handle("structure"), Copy("hxs_id", "out_ids", ids="all")])
-function("hxs_structure_get_problems",
+function("hxs_structure_copy_problems",
          "Why components or patches are degenerate, one line each (\"component 7 (12 hexes) is not a\n"
-         "topological cube: ...\"); \"\" if none.", [Handle("structure"), TextOut()])
+         "topological cube: ...\"); \"\" if none.", [Handle("structure"), TextOut()], since="0.2")
 
 enum("hxs_configuration", "Sheet and chord configurations (§6.1.2.1), a bit set; 0 = regular.", [
     ("HXS_CONFIGURATION_REGULAR", 0, ""),

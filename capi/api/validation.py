@@ -21,13 +21,16 @@ enum("hxs_problem", "Kinds of problems validation reports; each has a list of id
     ("HXS_PROBLEM_NON_MANIFOLD_VERTEX", 7, "vertex ids: hexes around it not one (half-)ball"),
     ("HXS_PROBLEM_OPEN_BOUNDARY_EDGE", 8, "edge ids: not in exactly 2 boundary quads"),
     ("HXS_PROBLEM_INCONSISTENT_QUAD", 9, "quad ids: same winding from both of its hexes"),
-    ("HXS_PROBLEM_COUNT", 10, "the number of kinds"),
+    ("HXS_PROBLEM_COUNT", 10, "the number of kinds today; new kinds are appended"),
 ], index=True)
+enum(None, "The capacity of hxs_validation_report.num_problems, fixed forever: kinds beyond it (none\n"
+     "yet) are counted only through hxs_mesh_copy_problems(); unused entries are 0.",
+     [("HXS_PROBLEM_CAPACITY", 16, "")])
 
 struct("hxs_validation_report", "The validation report. Set struct_size (hxs_validation_report_init) before the call.", [
     field("int32_t", "valid", "1: manifold, oriented, no inverted/degenerate/duplicate hex"),
     field("int32_t", "topology_checked", "0 when a hex repeats a vertex: topological checks skipped"),
-    field("hxs_id", "num_problems", "indexed by hxs_problem", count="HXS_PROBLEM_COUNT"),
+    field("hxs_id", "num_problems", "indexed by hxs_problem", count="HXS_PROBLEM_CAPACITY"),
     field("hxs_id", "num_vertices", ""),
     field("hxs_id", "num_edges", ""),
     field("hxs_id", "num_quads", ""),

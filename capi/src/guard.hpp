@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/progress.hpp"
+#include "api_structs.hpp"
 #include "hexstruct/hexstruct.h"
 
 namespace hxs::capi {
@@ -69,27 +70,49 @@ void copy_out(const U* source, size_t count, T* out, hxs_id capacity, hxs_id* ou
 /// Copies a string into a caller buffer by the same protocol (the size includes the NUL).
 void copy_string(const std::string& text, char* out, size_t capacity, size_t* out_required);
 
-/// Options structs: the caller's fields inside struct_size over our defaults. NULL = defaults.
+/// The sizes of T this library accepts: every size a release has shipped (api_structs.hpp).
+/// Anything else is HXS_ERROR_VERSION_MISMATCH, with the sizes known.
+template <class T>
+void check_struct_size(const T* given, const char* name) {
+  size_t count = 0;
+  const ShippedSize* sizes = shipped_sizes(given, &count);
+  for (size_t i = 0; i < count; ++i)
+    if (given->struct_size == sizes[i].size) return;
+  std::string known;
+  for (size_t i = 0; i < count; ++i)
+    known += (i ? ", " : "") + std::to_string(sizes[i].size) + " (" + sizes[i].version + ")";
+  fail(hxs::ErrorCode::VersionMismatch, std::string(name) + "->struct_size is " + std::to_string(given->struct_size) +
+                                            "; this library accepts " + known + " (call the _init function first)");
+}
+
+/// Options structs: the caller's fields inside struct_size over the defaults of the matching
+/// _init function, so an older caller's shorter struct gets defaults for the newer fields.
+/// NULL = all defaults.
 template <class Options>
-Options read_options(const Options* given, const Options& defaults, const char* name) {
-  Options result = defaults;
+Options read_options(const Options* given, void (*init)(Options*), const char* name) {
+  Options result;
+  init(&result);
   if (!given) return result;
-  if (given->struct_size != sizeof(Options))
-    fail(hxs::ErrorCode::VersionMismatch, std::string(name) + ".struct_size is " + std::to_string(given->struct_size) +
-                                              ", this library knows " + std::to_string(sizeof(Options)) +
-                                              " (call the _init function first)");
-  std::memcpy(&result, given, sizeof(Options));
+  check_struct_size(given, name);
+  std::memcpy(static_cast<void*>(&result), given, given->struct_size);
+  result.struct_size = sizeof(Options);
   return result;
 }
 
-/// Report structs: checks the caller's struct_size before anything is written.
+/// Report structs: checks the caller's struct_size before anything is computed or written.
 template <class Report>
 void check_report(const Report* report, const char* name) {
   require(report, name);
-  if (report->struct_size != sizeof(Report))
-    fail(hxs::ErrorCode::VersionMismatch, std::string(name) + "->struct_size is " +
-                                              std::to_string(report->struct_size) + ", this library knows " +
-                                              std::to_string(sizeof(Report)) + " (call the _init function first)");
+  check_struct_size(report, name);
+}
+
+/// Writes `full` into the caller's report, only its struct_size bytes (an older caller's
+/// shorter struct gets the fields it knows); struct_size itself is left as the caller set it.
+template <class Report>
+void write_report(Report* report, const Report& full) {
+  const size_t size = report->struct_size;
+  std::memcpy(static_cast<void*>(report), &full, size);
+  report->struct_size = size;
 }
 
 /// The one adaptor from a C progress callback (hxs_progress_fn + user_data) to hxs::Progress:

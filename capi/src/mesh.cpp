@@ -15,23 +15,8 @@ namespace {
 
 hxs::MeshFormat to_format(hxs_format f) {
   if (f < HXS_FORMAT_AUTO || f > HXS_FORMAT_OVM)
-    fail(ErrorCode::InvalidArgument, "unknown format " + std::to_string(f));
+    fail(ErrorCode::OutOfRange, "unknown format " + std::to_string(f));
   return static_cast<hxs::MeshFormat>(f);
-}
-
-hxs_read_options default_read_options() {
-  hxs_read_options o{};
-  o.struct_size = sizeof(o);
-  o.format = HXS_FORMAT_AUTO;
-  o.accept_hex_as_cell_type_10 = 0;
-  return o;
-}
-
-hxs_write_options default_write_options() {
-  hxs_write_options o{};
-  o.struct_size = sizeof(o);
-  o.format = HXS_FORMAT_AUTO;
-  return o;
 }
 
 std::vector<hxs::DataArray> to_arrays(const hxs_write_options& o, const hxs::HexMesh& mesh) {
@@ -45,35 +30,39 @@ std::vector<hxs::DataArray> to_arrays(const hxs_write_options& o, const hxs::Hex
     if (a.components < 1 || a.components > 9)
       fail(ErrorCode::InvalidArgument, std::string("array ") + a.name + " has " + std::to_string(a.components) +
                                            " components; 1..9 are allowed");
-    const size_t entries = static_cast<size_t>(a.on_cells ? mesh.num_hexes() : mesh.num_vertices());
+    const int64_t entries = a.on_cells ? mesh.num_hexes() : mesh.num_vertices();
+    if (a.num_entries != entries)
+      fail(ErrorCode::InvalidArgument, std::string("array ") + a.name + " has " + std::to_string(a.num_entries) +
+                                           " entries; the mesh has " + std::to_string(entries) +
+                                           (a.on_cells ? " hexes" : " vertices"));
     out[i].name = a.name;
     out[i].on_cells = a.on_cells != 0;
     out[i].components = a.components;
-    out[i].values.assign(a.values, a.values + entries * static_cast<size_t>(a.components));
+    out[i].values.assign(a.values, a.values + static_cast<size_t>(entries) * static_cast<size_t>(a.components));
   }
   return out;
-}
-
-hxs_status read_mesh(const char* path, const hxs_read_options* options, hxs_mesh_t** out_mesh) {
-  if (out_mesh) *out_mesh = nullptr;
-  return hxs::capi::guarded([&] {
-    require(out_mesh, "out_mesh");
-    require(path, "path");
-    const hxs_read_options o = hxs::capi::read_options(options, default_read_options(), "options");
-    hxs::ReadOptions ro;
-    ro.format = to_format(o.format);
-    ro.accept_hex_as_cell_type_10 = o.accept_hex_as_cell_type_10 != 0;
-    hxs::ReadResult result = hxs::read_hex_mesh(path, ro);
-    auto handle = std::make_unique<hxs_mesh_s>(std::move(result.mesh));
-    handle->arrays = std::move(result.arrays);
-    for (const std::string& note : result.notes) handle->read_notes += note + "\n";
-    *out_mesh = handle.release();
-  });
 }
 
 }  // namespace
 
 extern "C" {
+
+hxs_status hxs_mesh_read(const char* path, const hxs_read_options* options, hxs_mesh_t** out_mesh) {
+  if (out_mesh) *out_mesh = nullptr;
+  return hxs::capi::guarded([&] {
+    require(out_mesh, "out_mesh");
+    require(path, "path");
+    const hxs_read_options o = hxs::capi::read_options(options, hxs_read_options_init, "options");
+    hxs::ReadOptions ro;
+    ro.format = to_format(o.format);
+    ro.accept_hex_as_cell_type_10 = o.accept_hex_as_cell_type_10 != 0;
+    hxs::ReadResult result = hxs::read_hex_mesh(path, ro);
+    auto handle = std::make_unique<hxs_mesh_s>(std::move(result.mesh));
+    if (o.keep_arrays) handle->arrays = std::move(result.arrays);
+    for (const std::string& note : result.notes) handle->read_notes += note + "\n";
+    *out_mesh = handle.release();
+  });
+}
 
 hxs_status hxs_mesh_create(const double* coordinates, hxs_id num_vertices, const hxs_id* hexes, hxs_id num_hexes,
                            hxs_mesh_t** out_mesh) {
@@ -92,25 +81,11 @@ hxs_status hxs_mesh_create(const double* coordinates, hxs_id num_vertices, const
   });
 }
 
-void hxs_read_options_init(hxs_read_options* options) {
-  if (options) *options = default_read_options();
-}
-
-void hxs_write_options_init(hxs_write_options* options) {
-  if (options) *options = default_write_options();
-}
-
-hxs_status hxs_mesh_read(const char* path, hxs_mesh_t** out_mesh) { return read_mesh(path, nullptr, out_mesh); }
-
-hxs_status hxs_mesh_read_with(const char* path, const hxs_read_options* options, hxs_mesh_t** out_mesh) {
-  return read_mesh(path, options, out_mesh);
-}
-
 hxs_status hxs_mesh_write(const hxs_mesh_t* mesh, const char* path, const hxs_write_options* options) {
   return hxs::capi::guarded([&] {
     const auto& m = hxs::capi::deref(mesh);
     require(path, "path");
-    const hxs_write_options o = hxs::capi::read_options(options, default_write_options(), "options");
+    const hxs_write_options o = hxs::capi::read_options(options, hxs_write_options_init, "options");
     hxs::WriteOptions wo;
     wo.format = to_format(o.format);
     wo.binary = o.binary != 0;
@@ -206,7 +181,7 @@ hxs_status hxs_mesh_get_bounding_box(const hxs_mesh_t* mesh, double out_box[6]) 
   });
 }
 
-hxs_status hxs_mesh_get_read_notes(const hxs_mesh_t* mesh, char* out_text, size_t capacity, size_t* out_required) {
+hxs_status hxs_mesh_copy_read_notes(const hxs_mesh_t* mesh, char* out_text, size_t capacity, size_t* out_required) {
   return hxs::capi::guarded([&] {
     hxs::capi::copy_string(hxs::capi::deref(mesh).read_notes, out_text, capacity, out_required);
   });

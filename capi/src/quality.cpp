@@ -19,14 +19,8 @@ using hxs::capi::require;
 
 namespace {
 
-hxs_quality_options default_options() {
-  hxs_quality_options o{};
-  o.struct_size = sizeof(o);
-  return o;
-}
-
 hxs::QualityOptions to_impl(const hxs_quality_options* given) {
-  const hxs_quality_options o = hxs::capi::read_options(given, default_options(), "options");
+  const hxs_quality_options o = hxs::capi::read_options(given, hxs_quality_options_init, "options");
   if (o.threads < 0)
     fail(ErrorCode::InvalidArgument, "options.threads is negative (" + std::to_string(o.threads) + ")");
   hxs::QualityOptions q;
@@ -61,12 +55,6 @@ void per_hex(const hxs_mesh_t* mesh, const std::vector<hxs::HexMetric>& metrics,
 
 extern "C" {
 
-void hxs_metric_info_init(hxs_metric_info* info) {
-  if (!info) return;
-  *info = hxs_metric_info{};
-  info->struct_size = sizeof(*info);
-}
-
 hxs_status hxs_metric_get_info(hxs_metric metric, hxs_metric_info* out_info) {
   return hxs::capi::guarded([&] {
     hxs::capi::check_report(out_info, "out_info");
@@ -84,17 +72,13 @@ hxs_status hxs_metric_get_info(hxs_metric metric, hxs_metric_info* out_info) {
     o.normal_min = i.normal.lower, o.normal_max = i.normal.upper;
     o.full_min = i.full.lower, o.full_max = i.full.upper;
     o.unit_cube_value = i.unit_cube_value;
-    *out_info = o;
+    o.worst_statistic = 2 * metric;  // Table 3.1: statistic 2m is the worst value of metric m,
+    o.average_statistic = 2 * metric + 1;  // 2m+1 its average
+    hxs::capi::write_report(out_info, o);
   });
 }
 
-void hxs_statistic_info_init(hxs_statistic_info* info) {
-  if (!info) return;
-  *info = hxs_statistic_info{};
-  info->struct_size = sizeof(*info);
-}
-
-hxs_status hxs_statistic_get_info(int32_t statistic, hxs_statistic_info* out_info) {
+hxs_status hxs_statistic_get_info(hxs_statistic statistic, hxs_statistic_info* out_info) {
   return hxs::capi::guarded([&] {
     hxs::capi::check_report(out_info, "out_info");
     const hxs::QualityStatisticInfo& i = hxs::quality_statistic_info(statistic);
@@ -105,21 +89,12 @@ hxs_status hxs_statistic_get_info(int32_t statistic, hxs_statistic_info* out_inf
     o.metric = static_cast<hxs_metric>(i.metric);
     o.kind = static_cast<hxs_statistic_kind>(i.kind);
     o.trend = i.trend;
-    *out_info = o;
+    hxs::capi::write_report(out_info, o);
   });
 }
 
-void hxs_quality_options_init(hxs_quality_options* options) {
-  if (options) *options = default_options();
-}
 
-void hxs_quality_report_init(hxs_quality_report* report) {
-  if (!report) return;
-  *report = hxs_quality_report{};
-  report->struct_size = sizeof(*report);
-}
-
-hxs_status hxs_quality_evaluate_with(const hxs_mesh_t* mesh, const hxs_quality_options* options,
+hxs_status hxs_quality_evaluate(const hxs_mesh_t* mesh, const hxs_quality_options* options,
                                      hxs_quality_report* report) {
   return hxs::capi::guarded([&] {
     const hxs::HexMesh& m = hxs::capi::deref(mesh).mesh;
@@ -139,25 +114,16 @@ hxs_status hxs_quality_evaluate_with(const hxs_mesh_t* mesh, const hxs_quality_o
       out.statistics[k] = r.statistic(k);
       out.statistic_hex[k] = r.statistic_hex(k).value();
     }
-    *report = out;
+    hxs::capi::write_report(report, out);
   });
 }
 
-hxs_status hxs_quality_evaluate(const hxs_mesh_t* mesh, hxs_quality_report* report) {
-  return hxs_quality_evaluate_with(mesh, nullptr, report);
-}
-
-hxs_status hxs_quality_per_hex_with(const hxs_mesh_t* mesh, hxs_metric metric, const hxs_quality_options* options,
+hxs_status hxs_quality_copy_per_hex(const hxs_mesh_t* mesh, hxs_metric metric, const hxs_quality_options* options,
                                     double* out_values, hxs_id capacity, hxs_id* out_required) {
   return hxs::capi::guarded([&] { per_hex(mesh, {to_metric(metric)}, options, out_values, capacity, out_required); });
 }
 
-hxs_status hxs_quality_per_hex(const hxs_mesh_t* mesh, hxs_metric metric, double* out_values, hxs_id capacity,
-                               hxs_id* out_required) {
-  return hxs_quality_per_hex_with(mesh, metric, nullptr, out_values, capacity, out_required);
-}
-
-hxs_status hxs_quality_per_hex_all(const hxs_mesh_t* mesh, const hxs_quality_options* options, double* out_values,
+hxs_status hxs_quality_copy_per_hex_all(const hxs_mesh_t* mesh, const hxs_quality_options* options, double* out_values,
                                    hxs_id capacity, hxs_id* out_required) {
   return hxs::capi::guarded([&] {
     std::vector<hxs::HexMetric> all;

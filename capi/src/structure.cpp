@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // hxs_structure_*: extraction, counts, copies, viewing files.
+#include <algorithm>
 #include <memory>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -23,12 +25,6 @@ using hxs::capi::fail;
 using hxs::capi::require;
 
 namespace {
-
-hxs_structure_options default_options() {
-  hxs_structure_options o{};
-  o.struct_size = sizeof(o);
-  return o;
-}
 
 const hxs::Structure& get(const hxs_structure_t* structure) { return hxs::capi::deref(structure).structure; }
 
@@ -90,33 +86,21 @@ std::vector<hxs_id> kinds(const std::vector<hxs::BaseComplexSubset>& all) {
 // Ragged offsets (#chains + 1) into a chain vertex array, as hxs_id.
 std::vector<hxs_id> offsets(const std::vector<int64_t>& offsets) { return std::vector<hxs_id>(offsets.begin(), offsets.end()); }
 
-hxs_status extract(const hxs_mesh_t* mesh, const hxs_structure_options* options, hxs_structure_t** out_structure) {
-  if (out_structure) *out_structure = nullptr;
-  return hxs::capi::guarded([&] {
-    const auto& m = hxs::capi::deref(mesh);
-    require(out_structure, "out_structure");
-    const hxs_structure_options o = hxs::capi::read_options(options, default_options(), "options");
-    auto handle = std::make_unique<hxs_structure_s>(
-        hxs::extract_structure(m.mesh, hxs::capi::to_progress(o.progress, o.user_data)));
-    *out_structure = handle.release();
-  });
-}
-
 }  // namespace
 
 extern "C" {
 
-void hxs_structure_options_init(hxs_structure_options* options) {
-  if (options) *options = default_options();
-}
-
-hxs_status hxs_structure_extract(const hxs_mesh_t* mesh, hxs_structure_t** out_structure) {
-  return extract(mesh, nullptr, out_structure);
-}
-
-hxs_status hxs_structure_extract_with(const hxs_mesh_t* mesh, const hxs_structure_options* options,
-                                      hxs_structure_t** out_structure) {
-  return extract(mesh, options, out_structure);
+hxs_status hxs_structure_extract(const hxs_mesh_t* mesh, const hxs_structure_options* options,
+                                 hxs_structure_t** out_structure) {
+  if (out_structure) *out_structure = nullptr;
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    require(out_structure, "out_structure");
+    const hxs_structure_options o = hxs::capi::read_options(options, hxs_structure_options_init, "options");
+    auto handle = std::make_unique<hxs_structure_s>(
+        hxs::extract_structure(m.mesh, hxs::capi::to_progress(o.progress, o.user_data)));
+    *out_structure = handle.release();
+  });
 }
 
 void hxs_structure_destroy(hxs_structure_t* structure) {
@@ -157,6 +141,36 @@ hxs_status hxs_structure_num_degenerate_components(const hxs_structure_t* struct
   });
 }
 
+hxs_status hxs_structure_get_summary(const hxs_structure_t* structure, hxs_structure_summary* out_summary) {
+  return hxs::capi::guarded([&] {
+    const hxs::Structure& st = get(structure);
+    hxs::capi::check_report(out_summary, "out_summary");
+    hxs_structure_summary o{};
+    o.num_hexes = st.num_hexes;
+    o.num_singular_edges = st.singularity.num_edges();
+    o.num_singular_nodes = st.singularity.num_nodes();
+    for (const auto& e : st.singularity.edges) {
+      o.num_closed_singular_edges += e.closed ? 1 : 0;
+      o.max_singular_valence = std::max<int32_t>(o.max_singular_valence, e.valence);
+    }
+    const auto& bc = st.base_complex;
+    o.num_nodes = bc.num_nodes(), o.num_edges = bc.num_edges(), o.num_patches = bc.num_patches();
+    o.num_components = bc.num_components();
+    for (uint8_t d : bc.component_degenerate) o.num_degenerate_components += d;
+    hxs_id* sheet_counts[] = {&o.num_sheets, &o.num_closed_sheets, &o.num_regular_sheets, &o.num_tangled_sheets};
+    hxs_id* chord_counts[] = {&o.num_chords, &o.num_closed_chords, &o.num_regular_chords, &o.num_tangled_chords};
+    for (auto [all, counts] : {std::pair(&st.sheets.sheets, sheet_counts), std::pair(&st.chords.chords, chord_counts)})
+      for (const hxs::BaseComplexSubset& x : *all) {
+        const hxs_id bits = configuration(x);
+        ++*counts[0];
+        *counts[1] += x.closed ? 1 : 0;
+        *counts[2] += bits == HXS_CONFIGURATION_REGULAR ? 1 : 0;
+        *counts[3] += (bits & HXS_CONFIGURATION_TANGLED) ? 1 : 0;
+      }
+    hxs::capi::write_report(out_summary, o);
+  });
+}
+
 hxs_status hxs_structure_num_singular_edges_of_valence(const hxs_structure_t* structure, int32_t valence,
                                                        hxs_id* out_count) {
   return hxs::capi::guarded([&] {
@@ -166,13 +180,21 @@ hxs_status hxs_structure_num_singular_edges_of_valence(const hxs_structure_t* st
   });
 }
 
-hxs_status hxs_structure_copy_singular_edges(const hxs_structure_t* structure, hxs_id* out_values, hxs_id capacity,
-                                             hxs_id* out_required) {
+hxs_status hxs_structure_copy_singular_edge_values(const hxs_structure_t* structure, hxs_id* out_values,
+                                                  hxs_id capacity, hxs_id* out_required) {
   return hxs::capi::guarded([&] {
     std::vector<hxs_id> v;
-    for (const auto& e : get(structure).singularity.edges)
-      v.insert(v.end(), {e.valence, e.boundary ? 1 : 0, e.closed ? 1 : 0, e.start_node, e.end_node});
+    for (const auto& e : get(structure).singularity.edges) v.insert(v.end(), {e.valence, e.boundary ? 1 : 0, e.closed ? 1 : 0});
     copy_ids(v, out_values, capacity, out_required);
+  });
+}
+
+hxs_status hxs_structure_copy_singular_edge_nodes(const hxs_structure_t* structure, hxs_id* out_nodes, hxs_id capacity,
+                                                 hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    std::vector<hxs_id> v;
+    for (const auto& e : get(structure).singularity.edges) v.insert(v.end(), {e.start_node, e.end_node});
+    copy_ids(v, out_nodes, capacity, out_required);
   });
 }
 
@@ -197,16 +219,19 @@ hxs_status hxs_structure_copy_nodes(const hxs_structure_t* structure, hxs_id* ou
       [&] { copy_ids(get(structure).base_complex.node_vertex, out_vertices, capacity, out_required); });
 }
 
-hxs_status hxs_structure_copy_edges(const hxs_structure_t* structure, hxs_id* out_values, hxs_id capacity,
-                                    hxs_id* out_required) {
-  return hxs::capi::guarded([&] {
-    const auto& bc = get(structure).base_complex;
-    std::vector<hxs_id> v;
-    v.reserve(static_cast<size_t>(4 * bc.num_edges()));
-    for (int64_t b = 0; b < bc.num_edges(); ++b)
-      v.insert(v.end(), {bc.edge_nodes[2 * b], bc.edge_nodes[2 * b + 1], bc.edge_singular[b], bc.edge_boundary[b]});
-    copy_ids(v, out_values, capacity, out_required);
-  });
+hxs_status hxs_structure_copy_edge_nodes(const hxs_structure_t* structure, hxs_id* out_nodes, hxs_id capacity,
+                                        hxs_id* out_required) {
+  return hxs::capi::guarded([&] { copy_ids(get(structure).base_complex.edge_nodes, out_nodes, capacity, out_required); });
+}
+hxs_status hxs_structure_copy_edge_singular_edges(const hxs_structure_t* structure, hxs_id* out_singular_edges,
+                                                  hxs_id capacity, hxs_id* out_required) {
+  return hxs::capi::guarded(
+      [&] { copy_ids(get(structure).base_complex.edge_singular, out_singular_edges, capacity, out_required); });
+}
+hxs_status hxs_structure_copy_edge_boundary(const hxs_structure_t* structure, hxs_id* out_flags, hxs_id capacity,
+                                           hxs_id* out_required) {
+  return hxs::capi::guarded(
+      [&] { copy_ids(get(structure).base_complex.edge_boundary, out_flags, capacity, out_required); });
 }
 hxs_status hxs_structure_copy_edge_offsets(const hxs_structure_t* structure, hxs_id* out_offsets, hxs_id capacity,
                                            hxs_id* out_required) {
@@ -219,19 +244,14 @@ hxs_status hxs_structure_copy_edge_vertices(const hxs_structure_t* structure, hx
       [&] { copy_ids(get(structure).base_complex.edge_chain_vertices, out_vertices, capacity, out_required); });
 }
 
-hxs_status hxs_structure_copy_patches(const hxs_structure_t* structure, hxs_id* out_values, hxs_id capacity,
-                                      hxs_id* out_required) {
-  return hxs::capi::guarded([&] {
-    const auto& bc = get(structure).base_complex;
-    std::vector<hxs_id> v;
-    v.reserve(static_cast<size_t>(6 * bc.num_patches()));
-    for (int64_t p = 0; p < bc.num_patches(); ++p) {
-      for (int k = 0; k < 4; ++k) v.push_back(bc.patch_nodes[4 * p + k]);
-      v.push_back(bc.patch_components[2 * p]);
-      v.push_back(bc.patch_components[2 * p + 1]);
-    }
-    copy_ids(v, out_values, capacity, out_required);
-  });
+hxs_status hxs_structure_copy_patch_nodes(const hxs_structure_t* structure, hxs_id* out_nodes, hxs_id capacity,
+                                         hxs_id* out_required) {
+  return hxs::capi::guarded([&] { copy_ids(get(structure).base_complex.patch_nodes, out_nodes, capacity, out_required); });
+}
+hxs_status hxs_structure_copy_patch_components(const hxs_structure_t* structure, hxs_id* out_components,
+                                              hxs_id capacity, hxs_id* out_required) {
+  return hxs::capi::guarded(
+      [&] { copy_ids(get(structure).base_complex.patch_components, out_components, capacity, out_required); });
 }
 
 hxs_status hxs_structure_copy_hex_components(const hxs_structure_t* structure, hxs_id* out_components,
@@ -289,7 +309,7 @@ hxs_status hxs_structure_copy_degenerate_components(const hxs_structure_t* struc
   });
 }
 
-hxs_status hxs_structure_get_problems(const hxs_structure_t* structure, char* out_text, size_t capacity,
+hxs_status hxs_structure_copy_problems(const hxs_structure_t* structure, char* out_text, size_t capacity,
                                       size_t* out_required) {
   return hxs::capi::guarded([&] {
     std::string text;

@@ -35,12 +35,6 @@ std::vector<hxs_id> problem_ids(const hxs::ValidationReport& r, hxs_problem kind
 
 extern "C" {
 
-void hxs_validation_report_init(hxs_validation_report* report) {
-  if (!report) return;
-  *report = hxs_validation_report{};
-  report->struct_size = sizeof(*report);
-}
-
 hxs_status hxs_mesh_validate(const hxs_mesh_t* mesh, hxs_validation_report* report) {
   return hxs::capi::guarded([&] {
     const auto& m = hxs::capi::deref(mesh);
@@ -62,7 +56,7 @@ hxs_status hxs_mesh_validate(const hxs_mesh_t* mesh, hxs_validation_report* repo
     out.euler_boundary = r.euler_boundary;
     out.boundary_components = r.boundary_components;
     out.genus = r.genus;
-    *report = out;
+    hxs::capi::write_report(report, out);
   });
 }
 

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
     fprintf(stderr, "header %s but library %s\n", HXS_VERSION_STRING, hxs_version_string());
     return 1;
   }
-  status = hxs_mesh_read(argv[1], &mesh);
+  status = hxs_mesh_read(argv[1], NULL, &mesh);
   if (status != HXS_OK) {
     fprintf(stderr, "%s: %s (%s)\n", argv[1], hxs_last_error(), hxs_status_string(status));
     return 3;

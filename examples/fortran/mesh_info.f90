@@ -11,6 +11,7 @@ program mesh_info
   integer(c_int32_t) :: stat
   integer(hxs_id_kind) :: nv, nh, nb
   character(len=4096) :: path
+  character(len=:), allocatable :: message
   real(c_double) :: xyz(3, 8)
   integer(hxs_id_kind) :: hexes(8, 1)
   integer(hxs_id_kind), allocatable :: back(:, :), quads(:, :)
@@ -66,6 +67,7 @@ program mesh_info
   if (len(hxs_last_error()) == 0) stop 7
   ! A wrong-shape array is refused with a message about its shape.
   call hxs_mesh_create(xyz(1:2, :), hexes, cube, stat)
-  if (stat /= HXS_ERROR_INVALID_ARGUMENT .or. index(hxs_last_error(), 'shape (2, 8)') == 0) stop 9
+  message = hxs_last_error()
+  if (stat /= HXS_ERROR_INVALID_ARGUMENT .or. index(message, 'shape (2, 8)') == 0) stop 9
   write (*, '(a)') 'fortran id round trip ok'
 end program mesh_info

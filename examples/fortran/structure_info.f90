@@ -4,7 +4,7 @@
 ! 1-based; then check a round trip on a one-hex mesh built in Fortran.
 ! Usage: structure_info FILE [SINGULAR.vtk]   (the optional file gets the singular edges)
 
-!> A progress callback for hxs_structure_extract_with (bind(C), so it lives in a module).
+!> A progress callback for hxs_structure_extract (bind(C), so it lives in a module).
 module structure_info_progress
   use, intrinsic :: iso_c_binding
   implicit none
@@ -44,6 +44,7 @@ program structure_info
   integer(c_int32_t) :: valence
   integer(hxs_id_kind), allocatable :: comp(:), ijk(:, :), dims(:, :), corners(:, :), patches(:, :)
   integer(hxs_id_kind), allocatable :: edges(:, :), eoff(:), ever(:), nodes(:), sing(:, :), soff(:), sver(:)
+  integer(hxs_id_kind), allocatable :: edge_singular(:), patch_components(:, :), sing_nodes(:, :)
   integer(hxs_id_kind), allocatable :: snodes(:), edge_sheet(:), patch_chord(:), members(:), per_comp(:)
   character(len=4096) :: path, out
   character(len=:), allocatable :: problems
@@ -66,10 +67,10 @@ program structure_info
   options%progress = c_funloc(count_and_cancel)
   options%user_data = c_loc(progress)
   progress = progress_state(0, 1)
-  call hxs_structure_extract_with(mesh, options, s, stat)
+  call hxs_structure_extract(mesh, s, stat, options)
   if (stat /= HXS_ERROR_CANCELLED .or. c_associated(s%p)) call fail('cancelling progress', stat)
   progress = progress_state(0, 0)
-  call hxs_structure_extract_with(mesh, options, s, stat)
+  call hxs_structure_extract(mesh, s, stat, options)
   if (stat /= HXS_OK) call fail('extracting the structure of '//trim(path), stat)
   if (progress%calls < 1) call fail('no valid progress reported', stat)
 
@@ -128,13 +129,14 @@ program structure_info
   ! Base-complex nodes, edges and their vertex chains: a chain runs from its start node's
   ! vertex to its end node's vertex (1-based CSR offsets into 1-based vertex ids).
   call hxs_structure_copy_nodes(s, nodes, stat)
-  call hxs_structure_copy_edges(s, edges, stat)
+  call hxs_structure_copy_edge_nodes(s, edges, stat)
+  call hxs_structure_copy_edge_singular_edges(s, edge_singular, stat)
   call hxs_structure_copy_edge_offsets(s, eoff, stat)
   if (stat /= HXS_OK .or. size(eoff) /= ne + 1) call fail('edges', stat)
   call hxs_structure_copy_edge_vertices(s, ever, stat)
   if (stat /= HXS_OK .or. eoff(1) /= 1 .or. eoff(ne + 1) - 1 /= size(ever)) call fail('edge chains', stat)
   do e = 1, ne
-    if (any(edges(1:2, e) < 1) .or. any(edges(1:2, e) > nn) .or. edges(3, e) < 0 .or. edges(3, e) > nse) &
+    if (any(edges(1:2, e) < 1) .or. any(edges(1:2, e) > nn) .or. edge_singular(e) < 0 .or. edge_singular(e) > nse) &
       call fail('an edge id out of range', stat)
     if (ever(eoff(e)) /= nodes(edges(1, e)) .or. ever(eoff(e + 1) - 1) /= nodes(edges(2, e))) &
       call fail('an edge chain not between its nodes', stat)
@@ -145,22 +147,24 @@ program structure_info
   end do
 
   ! Patches: 4 nodes in 1..num_nodes (0 if degenerate), components in 1..nc (0 outside).
-  call hxs_structure_copy_patches(s, patches, stat)
+  call hxs_structure_copy_patch_nodes(s, patches, stat)
+  call hxs_structure_copy_patch_components(s, patch_components, stat)
   if (stat /= HXS_OK) call fail('patches', stat)
-  if (minval(patches(1:4, :)) < 0 .or. maxval(patches(1:4, :)) > nn .or. minval(patches(5, :)) < 1 .or. &
-      minval(patches(6, :)) < 0 .or. maxval(patches(5:6, :)) > nc) call fail('a patch id out of range', stat)
-  write (*, '(a,i0)') 'boundary_patches ', count(patches(6, :) == 0)
+  if (minval(patches) < 0 .or. maxval(patches) > nn .or. minval(patch_components(1, :)) < 1 .or. &
+      minval(patch_components(2, :)) < 0 .or. maxval(patch_components) > nc) call fail('a patch id out of range', stat)
+  write (*, '(a,i0)') 'boundary_patches ', count(patch_components(2, :) == 0)
 
   ! Singular edges: an open one starts at its start node's vertex.
-  call hxs_structure_copy_singular_edges(s, sing, stat)
+  call hxs_structure_copy_singular_edge_values(s, sing, stat)
+  call hxs_structure_copy_singular_edge_nodes(s, sing_nodes, stat)
   call hxs_structure_copy_singular_edge_offsets(s, soff, stat)
   call hxs_structure_copy_singular_nodes(s, snodes, stat)
   if (stat /= HXS_OK .or. size(sing, 2) /= nse .or. size(snodes) /= nsn) call fail('singular edges', stat)
   call hxs_structure_copy_singular_edge_vertices(s, sver, stat)
   if (stat /= HXS_OK .or. soff(1) /= 1) call fail('singular edge chains', stat)
   do e = 1, nse
-    if (sing(3, e) == 0 .and. (sver(soff(e)) /= snodes(sing(4, e)) .or. &
-                              sver(soff(e + 1) - 1) /= snodes(sing(5, e)))) &
+    if (sing(3, e) == 0 .and. (sver(soff(e)) /= snodes(sing_nodes(1, e)) .or. &
+                              sver(soff(e + 1) - 1) /= snodes(sing_nodes(2, e)))) &
       call fail('a singular edge chain not between its nodes', stat)
     if (e <= 3) write (*, '(a,i0,a,i0,a,i0,a)') 'singular edge ', e, ': valence ', sing(1, e), ', ', &
       soff(e + 1) - soff(e), ' vertices'
@@ -181,7 +185,7 @@ program structure_info
   if (stat /= HXS_ERROR_OUT_OF_RANGE) call fail('sheet 0 accepted', stat)
   if (len(hxs_last_error()) == 0) call fail('no message for sheet 0', stat)
 
-  call hxs_structure_get_problems(s, problems, stat)
+  call hxs_structure_copy_problems(s, problems, stat)
   if (stat /= HXS_OK .or. (ndeg == 0 .neqv. len(problems) == 0)) call fail('problems', stat)
   if (command_argument_count() == 2) then
     call get_command_argument(2, out)
@@ -193,7 +197,7 @@ program structure_info
   call hxs_mesh_destroy(mesh)
   ! Main-program allocatables live until exit; freeing them keeps valgrind's leak report clean.
   deallocate(comp, ijk, dims, corners, per_comp, nodes, edges, eoff, ever, patches, sing, soff, snodes, sver)
-  deallocate(edge_sheet, patch_chord, members, problems)
+  deallocate(edge_sheet, patch_chord, members, problems, edge_singular, patch_components, sing_nodes)
   write (*, '(a)') 'fortran structure round trip ok'
 
 contains

@@ -28,8 +28,8 @@ static struct {
 static int setup(void** state) {
   (void)state;
   memset(&fx, 0, sizeof fx);
-  if (hxs_mesh_read(HXS_TEST_DATA_DIR "/examples/grid_2x2x2.vtk", &fx.mesh) != HXS_OK) return -1;
-  if (hxs_structure_extract(fx.mesh, &fx.structure) != HXS_OK) return -1;
+  if (hxs_mesh_read(HXS_TEST_DATA_DIR "/examples/grid_2x2x2.vtk", NULL, &fx.mesh) != HXS_OK) return -1;
+  if (hxs_structure_extract(fx.mesh, NULL, &fx.structure) != HXS_OK) return -1;
 #if HXS_EXPECT_SURFACES
   if (hxs_surface_read(HXS_TEST_DATA_DIR "/cube.off", &fx.surface) != HXS_OK) return -1;
 #endif
@@ -56,40 +56,19 @@ static void hxs_mesh_create__null_out_mesh(void** state) {
 
 static void hxs_mesh_read__null_path(void** state) {
   hxs_status status;
-  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
-  (void)state;
-  (void)out_mesh;
-  status = hxs_mesh_read(NULL, &out_mesh);
-  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
-  assert_true(hxs_last_error()[0] != '\0');
-  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
-}
-
-static void hxs_mesh_read__null_out_mesh(void** state) {
-  hxs_status status;
-  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
-  (void)state;
-  (void)out_mesh;
-  status = hxs_mesh_read(HXS_TEST_DATA_DIR "/examples/grid_2x2x2.vtk", NULL);
-  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
-  assert_true(hxs_last_error()[0] != '\0');
-}
-
-static void hxs_mesh_read_with__null_path(void** state) {
-  hxs_status status;
   hxs_read_options options;
   hxs_read_options_init(&options);
   hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
   (void)state;
   (void)options;
   (void)out_mesh;
-  status = hxs_mesh_read_with(NULL, NULL, &out_mesh);
+  status = hxs_mesh_read(NULL, NULL, &out_mesh);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
   if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
 }
 
-static void hxs_mesh_read_with__size0_options(void** state) {
+static void hxs_mesh_read__size0_options(void** state) {
   hxs_status status;
   hxs_read_options options;
   hxs_read_options_init(&options);
@@ -99,13 +78,13 @@ static void hxs_mesh_read_with__size0_options(void** state) {
   (void)options;
   (void)options.struct_size;
   (void)out_mesh;
-  status = hxs_mesh_read_with(HXS_TEST_DATA_DIR "/examples/grid_2x2x2.vtk", &options, &out_mesh);
+  status = hxs_mesh_read(HXS_TEST_DATA_DIR "/examples/grid_2x2x2.vtk", &options, &out_mesh);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
   if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
 }
 
-static void hxs_mesh_read_with__sizebig_options(void** state) {
+static void hxs_mesh_read__sizebig_options(void** state) {
   hxs_status status;
   hxs_read_options options;
   hxs_read_options_init(&options);
@@ -115,13 +94,13 @@ static void hxs_mesh_read_with__sizebig_options(void** state) {
   (void)options;
   (void)options.struct_size;
   (void)out_mesh;
-  status = hxs_mesh_read_with(HXS_TEST_DATA_DIR "/examples/grid_2x2x2.vtk", &options, &out_mesh);
+  status = hxs_mesh_read(HXS_TEST_DATA_DIR "/examples/grid_2x2x2.vtk", &options, &out_mesh);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
   if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
 }
 
-static void hxs_mesh_read_with__null_out_mesh(void** state) {
+static void hxs_mesh_read__null_out_mesh(void** state) {
   hxs_status status;
   hxs_read_options options;
   hxs_read_options_init(&options);
@@ -129,7 +108,7 @@ static void hxs_mesh_read_with__null_out_mesh(void** state) {
   (void)state;
   (void)options;
   (void)out_mesh;
-  status = hxs_mesh_read_with(HXS_TEST_DATA_DIR "/examples/grid_2x2x2.vtk", NULL, NULL);
+  status = hxs_mesh_read(HXS_TEST_DATA_DIR "/examples/grid_2x2x2.vtk", NULL, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }
@@ -609,7 +588,7 @@ static void hxs_mesh_get_bounding_box__null_out_box(void** state) {
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_mesh_get_read_notes__null_mesh(void** state) {
+static void hxs_mesh_copy_read_notes__null_mesh(void** state) {
   hxs_status status;
   char* buffer = NULL;
   size_t required = 0;
@@ -617,12 +596,12 @@ static void hxs_mesh_get_read_notes__null_mesh(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.mesh) skip();
-  status = hxs_mesh_get_read_notes(NULL, NULL, 0, &required);
+  status = hxs_mesh_copy_read_notes(NULL, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_mesh_get_read_notes__stale_mesh(void** state) {
+static void hxs_mesh_copy_read_notes__stale_mesh(void** state) {
   hxs_status status;
   char* buffer = NULL;
   size_t required = 0;
@@ -630,12 +609,12 @@ static void hxs_mesh_get_read_notes__stale_mesh(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.mesh) skip();
-  status = hxs_mesh_get_read_notes((const hxs_mesh_t*)(void*)stale_bytes, NULL, 0, &required);
+  status = hxs_mesh_copy_read_notes((const hxs_mesh_t*)(void*)stale_bytes, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_mesh_get_read_notes__null_out_text(void** state) {
+static void hxs_mesh_copy_read_notes__null_out_text(void** state) {
   hxs_status status;
   char* buffer = NULL;
   size_t required = 0;
@@ -643,12 +622,12 @@ static void hxs_mesh_get_read_notes__null_out_text(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.mesh) skip();
-  status = hxs_mesh_get_read_notes(fx.mesh, NULL, 0, NULL);
+  status = hxs_mesh_copy_read_notes(fx.mesh, NULL, 0, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_mesh_get_read_notes__small_out_text(void** state) {
+static void hxs_mesh_copy_read_notes__small_out_text(void** state) {
   hxs_status status;
   char* buffer = NULL;
   size_t required = 0;
@@ -659,7 +638,7 @@ static void hxs_mesh_get_read_notes__small_out_text(void** state) {
   {
     hxs_id capacity;
     size_t k;
-    assert_int_equal(hxs_mesh_get_read_notes(fx.mesh, NULL, 0, &required), HXS_OK);
+    assert_int_equal(hxs_mesh_copy_read_notes(fx.mesh, NULL, 0, &required), HXS_OK);
     if (required == 0) skip();
     capacity = (hxs_id)required - 1;
     buffer = (char*)malloc(((size_t)required + 1) * sizeof(char));
@@ -667,7 +646,7 @@ static void hxs_mesh_get_read_notes__small_out_text(void** state) {
     memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(char));
     {
       const hxs_id before = (hxs_id)required;
-      status = hxs_mesh_get_read_notes(fx.mesh, buffer, (size_t)capacity, &required);
+      status = hxs_mesh_copy_read_notes(fx.mesh, buffer, (size_t)capacity, &required);
       assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
       assert_true((hxs_id)required == before);
     }
@@ -675,7 +654,7 @@ static void hxs_mesh_get_read_notes__small_out_text(void** state) {
       assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
     assert_true(hxs_last_error()[0] != '\0');
     capacity = (hxs_id)required;
-    assert_int_equal(hxs_mesh_get_read_notes(fx.mesh, buffer, (size_t)capacity, &required), HXS_OK);
+    assert_int_equal(hxs_mesh_copy_read_notes(fx.mesh, buffer, (size_t)capacity, &required), HXS_OK);
     free(buffer);
   }
 }
@@ -1144,7 +1123,7 @@ static void hxs_statistic_get_info__bad_statistic(void** state) {
   hxs_statistic_info_init(&out_info);
   (void)state;
   (void)out_info;
-  status = hxs_statistic_get_info((int32_t)999999, &out_info);
+  status = hxs_statistic_get_info((hxs_statistic)999999, &out_info);
   assert_int_equal(status, HXS_ERROR_OUT_OF_RANGE);
   assert_true(hxs_last_error()[0] != '\0');
 }
@@ -1188,166 +1167,102 @@ static void hxs_statistic_get_info__sizebig_out_info(void** state) {
 
 static void hxs_quality_evaluate__null_mesh(void** state) {
   hxs_status status;
+  hxs_quality_options options;
+  hxs_quality_options_init(&options);
   hxs_quality_report report;
   hxs_quality_report_init(&report);
   (void)state;
+  (void)options;
   (void)report;
   if (!fx.mesh) skip();
-  status = hxs_quality_evaluate(NULL, &report);
+  status = hxs_quality_evaluate(NULL, NULL, &report);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
 static void hxs_quality_evaluate__stale_mesh(void** state) {
   hxs_status status;
+  hxs_quality_options options;
+  hxs_quality_options_init(&options);
   hxs_quality_report report;
   hxs_quality_report_init(&report);
   (void)state;
+  (void)options;
   (void)report;
   if (!fx.mesh) skip();
-  status = hxs_quality_evaluate((const hxs_mesh_t*)(void*)stale_bytes, &report);
+  status = hxs_quality_evaluate((const hxs_mesh_t*)(void*)stale_bytes, NULL, &report);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_quality_evaluate__size0_options(void** state) {
+  hxs_status status;
+  hxs_quality_options options;
+  hxs_quality_options_init(&options);
+  options.struct_size = 0;
+  hxs_quality_report report;
+  hxs_quality_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_quality_evaluate(fx.mesh, &options, &report);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_quality_evaluate__sizebig_options(void** state) {
+  hxs_status status;
+  hxs_quality_options options;
+  hxs_quality_options_init(&options);
+  options.struct_size = sizeof(hxs_quality_options) + 64;
+  hxs_quality_report report;
+  hxs_quality_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_quality_evaluate(fx.mesh, &options, &report);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
 static void hxs_quality_evaluate__null_report(void** state) {
   hxs_status status;
+  hxs_quality_options options;
+  hxs_quality_options_init(&options);
   hxs_quality_report report;
   hxs_quality_report_init(&report);
   (void)state;
+  (void)options;
   (void)report;
   if (!fx.mesh) skip();
-  status = hxs_quality_evaluate(fx.mesh, NULL);
+  status = hxs_quality_evaluate(fx.mesh, NULL, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
 static void hxs_quality_evaluate__size0_report(void** state) {
   hxs_status status;
+  hxs_quality_options options;
+  hxs_quality_options_init(&options);
   hxs_quality_report report;
   hxs_quality_report_init(&report);
   report.struct_size = 0;
   (void)state;
+  (void)options;
   (void)report;
   (void)report.struct_size;
   if (!fx.mesh) skip();
-  status = hxs_quality_evaluate(fx.mesh, &report);
+  status = hxs_quality_evaluate(fx.mesh, NULL, &report);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
 static void hxs_quality_evaluate__sizebig_report(void** state) {
   hxs_status status;
-  hxs_quality_report report;
-  hxs_quality_report_init(&report);
-  report.struct_size = sizeof(hxs_quality_report) + 64;
-  (void)state;
-  (void)report;
-  (void)report.struct_size;
-  if (!fx.mesh) skip();
-  status = hxs_quality_evaluate(fx.mesh, &report);
-  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
-  assert_true(hxs_last_error()[0] != '\0');
-}
-
-static void hxs_quality_evaluate_with__null_mesh(void** state) {
-  hxs_status status;
-  hxs_quality_options options;
-  hxs_quality_options_init(&options);
-  hxs_quality_report report;
-  hxs_quality_report_init(&report);
-  (void)state;
-  (void)options;
-  (void)report;
-  if (!fx.mesh) skip();
-  status = hxs_quality_evaluate_with(NULL, NULL, &report);
-  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
-  assert_true(hxs_last_error()[0] != '\0');
-}
-
-static void hxs_quality_evaluate_with__stale_mesh(void** state) {
-  hxs_status status;
-  hxs_quality_options options;
-  hxs_quality_options_init(&options);
-  hxs_quality_report report;
-  hxs_quality_report_init(&report);
-  (void)state;
-  (void)options;
-  (void)report;
-  if (!fx.mesh) skip();
-  status = hxs_quality_evaluate_with((const hxs_mesh_t*)(void*)stale_bytes, NULL, &report);
-  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
-  assert_true(hxs_last_error()[0] != '\0');
-}
-
-static void hxs_quality_evaluate_with__size0_options(void** state) {
-  hxs_status status;
-  hxs_quality_options options;
-  hxs_quality_options_init(&options);
-  options.struct_size = 0;
-  hxs_quality_report report;
-  hxs_quality_report_init(&report);
-  (void)state;
-  (void)options;
-  (void)options.struct_size;
-  (void)report;
-  if (!fx.mesh) skip();
-  status = hxs_quality_evaluate_with(fx.mesh, &options, &report);
-  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
-  assert_true(hxs_last_error()[0] != '\0');
-}
-
-static void hxs_quality_evaluate_with__sizebig_options(void** state) {
-  hxs_status status;
-  hxs_quality_options options;
-  hxs_quality_options_init(&options);
-  options.struct_size = sizeof(hxs_quality_options) + 64;
-  hxs_quality_report report;
-  hxs_quality_report_init(&report);
-  (void)state;
-  (void)options;
-  (void)options.struct_size;
-  (void)report;
-  if (!fx.mesh) skip();
-  status = hxs_quality_evaluate_with(fx.mesh, &options, &report);
-  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
-  assert_true(hxs_last_error()[0] != '\0');
-}
-
-static void hxs_quality_evaluate_with__null_report(void** state) {
-  hxs_status status;
-  hxs_quality_options options;
-  hxs_quality_options_init(&options);
-  hxs_quality_report report;
-  hxs_quality_report_init(&report);
-  (void)state;
-  (void)options;
-  (void)report;
-  if (!fx.mesh) skip();
-  status = hxs_quality_evaluate_with(fx.mesh, NULL, NULL);
-  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
-  assert_true(hxs_last_error()[0] != '\0');
-}
-
-static void hxs_quality_evaluate_with__size0_report(void** state) {
-  hxs_status status;
-  hxs_quality_options options;
-  hxs_quality_options_init(&options);
-  hxs_quality_report report;
-  hxs_quality_report_init(&report);
-  report.struct_size = 0;
-  (void)state;
-  (void)options;
-  (void)report;
-  (void)report.struct_size;
-  if (!fx.mesh) skip();
-  status = hxs_quality_evaluate_with(fx.mesh, NULL, &report);
-  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
-  assert_true(hxs_last_error()[0] != '\0');
-}
-
-static void hxs_quality_evaluate_with__sizebig_report(void** state) {
-  hxs_status status;
   hxs_quality_options options;
   hxs_quality_options_init(&options);
   hxs_quality_report report;
@@ -1358,144 +1273,60 @@ static void hxs_quality_evaluate_with__sizebig_report(void** state) {
   (void)report;
   (void)report.struct_size;
   if (!fx.mesh) skip();
-  status = hxs_quality_evaluate_with(fx.mesh, NULL, &report);
+  status = hxs_quality_evaluate(fx.mesh, NULL, &report);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_quality_per_hex__null_mesh(void** state) {
+static void hxs_quality_copy_per_hex__null_mesh(void** state) {
   hxs_status status;
+  hxs_quality_options options;
+  hxs_quality_options_init(&options);
   double* buffer = NULL;
   hxs_id required = -7;
   (void)state;
+  (void)options;
   (void)buffer;
   (void)required;
   if (!fx.mesh) skip();
-  status = hxs_quality_per_hex(NULL, HXS_METRIC_DIAGONAL, NULL, 0, &required);
+  status = hxs_quality_copy_per_hex(NULL, HXS_METRIC_DIAGONAL, NULL, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_quality_per_hex__stale_mesh(void** state) {
+static void hxs_quality_copy_per_hex__stale_mesh(void** state) {
   hxs_status status;
+  hxs_quality_options options;
+  hxs_quality_options_init(&options);
   double* buffer = NULL;
   hxs_id required = -7;
   (void)state;
+  (void)options;
   (void)buffer;
   (void)required;
   if (!fx.mesh) skip();
-  status = hxs_quality_per_hex((const hxs_mesh_t*)(void*)stale_bytes, HXS_METRIC_DIAGONAL, NULL, 0, &required);
+  status = hxs_quality_copy_per_hex((const hxs_mesh_t*)(void*)stale_bytes, HXS_METRIC_DIAGONAL, NULL, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_quality_per_hex__bad_metric(void** state) {
+static void hxs_quality_copy_per_hex__bad_metric(void** state) {
   hxs_status status;
+  hxs_quality_options options;
+  hxs_quality_options_init(&options);
   double* buffer = NULL;
   hxs_id required = -7;
   (void)state;
+  (void)options;
   (void)buffer;
   (void)required;
   if (!fx.mesh) skip();
-  status = hxs_quality_per_hex(fx.mesh, (hxs_metric)9999, NULL, 0, &required);
+  status = hxs_quality_copy_per_hex(fx.mesh, (hxs_metric)9999, NULL, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_OUT_OF_RANGE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_quality_per_hex__null_out_values(void** state) {
-  hxs_status status;
-  double* buffer = NULL;
-  hxs_id required = -7;
-  (void)state;
-  (void)buffer;
-  (void)required;
-  if (!fx.mesh) skip();
-  status = hxs_quality_per_hex(fx.mesh, HXS_METRIC_DIAGONAL, NULL, 0, NULL);
-  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
-  assert_true(hxs_last_error()[0] != '\0');
-}
-
-static void hxs_quality_per_hex__small_out_values(void** state) {
-  hxs_status status;
-  double* buffer = NULL;
-  hxs_id required = -7;
-  (void)state;
-  (void)buffer;
-  (void)required;
-  if (!fx.mesh) skip();
-  {
-    hxs_id capacity;
-    size_t k;
-    assert_int_equal(hxs_quality_per_hex(fx.mesh, HXS_METRIC_DIAGONAL, NULL, 0, &required), HXS_OK);
-    if (required == 0) skip();
-    capacity = (hxs_id)required - 1;
-    buffer = (double*)malloc(((size_t)required + 1) * sizeof(double));
-    assert_non_null(buffer);
-    memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(double));
-    {
-      const hxs_id before = (hxs_id)required;
-      status = hxs_quality_per_hex(fx.mesh, HXS_METRIC_DIAGONAL, buffer, capacity, &required);
-      assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
-      assert_true((hxs_id)required == before);
-    }
-    for (k = 0; k < ((size_t)required + 1) * sizeof(double); ++k)
-      assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
-    assert_true(hxs_last_error()[0] != '\0');
-    capacity = (hxs_id)required;
-    assert_int_equal(hxs_quality_per_hex(fx.mesh, HXS_METRIC_DIAGONAL, buffer, capacity, &required), HXS_OK);
-    free(buffer);
-  }
-}
-
-static void hxs_quality_per_hex_with__null_mesh(void** state) {
-  hxs_status status;
-  hxs_quality_options options;
-  hxs_quality_options_init(&options);
-  double* buffer = NULL;
-  hxs_id required = -7;
-  (void)state;
-  (void)options;
-  (void)buffer;
-  (void)required;
-  if (!fx.mesh) skip();
-  status = hxs_quality_per_hex_with(NULL, HXS_METRIC_DIAGONAL, NULL, NULL, 0, &required);
-  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
-  assert_true(hxs_last_error()[0] != '\0');
-}
-
-static void hxs_quality_per_hex_with__stale_mesh(void** state) {
-  hxs_status status;
-  hxs_quality_options options;
-  hxs_quality_options_init(&options);
-  double* buffer = NULL;
-  hxs_id required = -7;
-  (void)state;
-  (void)options;
-  (void)buffer;
-  (void)required;
-  if (!fx.mesh) skip();
-  status = hxs_quality_per_hex_with((const hxs_mesh_t*)(void*)stale_bytes, HXS_METRIC_DIAGONAL, NULL, NULL, 0, &required);
-  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
-  assert_true(hxs_last_error()[0] != '\0');
-}
-
-static void hxs_quality_per_hex_with__bad_metric(void** state) {
-  hxs_status status;
-  hxs_quality_options options;
-  hxs_quality_options_init(&options);
-  double* buffer = NULL;
-  hxs_id required = -7;
-  (void)state;
-  (void)options;
-  (void)buffer;
-  (void)required;
-  if (!fx.mesh) skip();
-  status = hxs_quality_per_hex_with(fx.mesh, (hxs_metric)9999, NULL, NULL, 0, &required);
-  assert_int_equal(status, HXS_ERROR_OUT_OF_RANGE);
-  assert_true(hxs_last_error()[0] != '\0');
-}
-
-static void hxs_quality_per_hex_with__size0_options(void** state) {
+static void hxs_quality_copy_per_hex__size0_options(void** state) {
   hxs_status status;
   hxs_quality_options options;
   hxs_quality_options_init(&options);
@@ -1508,12 +1339,12 @@ static void hxs_quality_per_hex_with__size0_options(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.mesh) skip();
-  status = hxs_quality_per_hex_with(fx.mesh, HXS_METRIC_DIAGONAL, &options, NULL, 0, &required);
+  status = hxs_quality_copy_per_hex(fx.mesh, HXS_METRIC_DIAGONAL, &options, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_quality_per_hex_with__sizebig_options(void** state) {
+static void hxs_quality_copy_per_hex__sizebig_options(void** state) {
   hxs_status status;
   hxs_quality_options options;
   hxs_quality_options_init(&options);
@@ -1526,12 +1357,12 @@ static void hxs_quality_per_hex_with__sizebig_options(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.mesh) skip();
-  status = hxs_quality_per_hex_with(fx.mesh, HXS_METRIC_DIAGONAL, &options, NULL, 0, &required);
+  status = hxs_quality_copy_per_hex(fx.mesh, HXS_METRIC_DIAGONAL, &options, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_quality_per_hex_with__null_out_values(void** state) {
+static void hxs_quality_copy_per_hex__null_out_values(void** state) {
   hxs_status status;
   hxs_quality_options options;
   hxs_quality_options_init(&options);
@@ -1542,12 +1373,12 @@ static void hxs_quality_per_hex_with__null_out_values(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.mesh) skip();
-  status = hxs_quality_per_hex_with(fx.mesh, HXS_METRIC_DIAGONAL, NULL, NULL, 0, NULL);
+  status = hxs_quality_copy_per_hex(fx.mesh, HXS_METRIC_DIAGONAL, NULL, NULL, 0, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_quality_per_hex_with__small_out_values(void** state) {
+static void hxs_quality_copy_per_hex__small_out_values(void** state) {
   hxs_status status;
   hxs_quality_options options;
   hxs_quality_options_init(&options);
@@ -1561,7 +1392,7 @@ static void hxs_quality_per_hex_with__small_out_values(void** state) {
   {
     hxs_id capacity;
     size_t k;
-    assert_int_equal(hxs_quality_per_hex_with(fx.mesh, HXS_METRIC_DIAGONAL, NULL, NULL, 0, &required), HXS_OK);
+    assert_int_equal(hxs_quality_copy_per_hex(fx.mesh, HXS_METRIC_DIAGONAL, NULL, NULL, 0, &required), HXS_OK);
     if (required == 0) skip();
     capacity = (hxs_id)required - 1;
     buffer = (double*)malloc(((size_t)required + 1) * sizeof(double));
@@ -1569,7 +1400,7 @@ static void hxs_quality_per_hex_with__small_out_values(void** state) {
     memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(double));
     {
       const hxs_id before = (hxs_id)required;
-      status = hxs_quality_per_hex_with(fx.mesh, HXS_METRIC_DIAGONAL, NULL, buffer, capacity, &required);
+      status = hxs_quality_copy_per_hex(fx.mesh, HXS_METRIC_DIAGONAL, NULL, buffer, capacity, &required);
       assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
       assert_true((hxs_id)required == before);
     }
@@ -1577,12 +1408,12 @@ static void hxs_quality_per_hex_with__small_out_values(void** state) {
       assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
     assert_true(hxs_last_error()[0] != '\0');
     capacity = (hxs_id)required;
-    assert_int_equal(hxs_quality_per_hex_with(fx.mesh, HXS_METRIC_DIAGONAL, NULL, buffer, capacity, &required), HXS_OK);
+    assert_int_equal(hxs_quality_copy_per_hex(fx.mesh, HXS_METRIC_DIAGONAL, NULL, buffer, capacity, &required), HXS_OK);
     free(buffer);
   }
 }
 
-static void hxs_quality_per_hex_all__null_mesh(void** state) {
+static void hxs_quality_copy_per_hex_all__null_mesh(void** state) {
   hxs_status status;
   hxs_quality_options options;
   hxs_quality_options_init(&options);
@@ -1593,12 +1424,12 @@ static void hxs_quality_per_hex_all__null_mesh(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.mesh) skip();
-  status = hxs_quality_per_hex_all(NULL, NULL, NULL, 0, &required);
+  status = hxs_quality_copy_per_hex_all(NULL, NULL, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_quality_per_hex_all__stale_mesh(void** state) {
+static void hxs_quality_copy_per_hex_all__stale_mesh(void** state) {
   hxs_status status;
   hxs_quality_options options;
   hxs_quality_options_init(&options);
@@ -1609,12 +1440,12 @@ static void hxs_quality_per_hex_all__stale_mesh(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.mesh) skip();
-  status = hxs_quality_per_hex_all((const hxs_mesh_t*)(void*)stale_bytes, NULL, NULL, 0, &required);
+  status = hxs_quality_copy_per_hex_all((const hxs_mesh_t*)(void*)stale_bytes, NULL, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_quality_per_hex_all__size0_options(void** state) {
+static void hxs_quality_copy_per_hex_all__size0_options(void** state) {
   hxs_status status;
   hxs_quality_options options;
   hxs_quality_options_init(&options);
@@ -1627,12 +1458,12 @@ static void hxs_quality_per_hex_all__size0_options(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.mesh) skip();
-  status = hxs_quality_per_hex_all(fx.mesh, &options, NULL, 0, &required);
+  status = hxs_quality_copy_per_hex_all(fx.mesh, &options, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_quality_per_hex_all__sizebig_options(void** state) {
+static void hxs_quality_copy_per_hex_all__sizebig_options(void** state) {
   hxs_status status;
   hxs_quality_options options;
   hxs_quality_options_init(&options);
@@ -1645,12 +1476,12 @@ static void hxs_quality_per_hex_all__sizebig_options(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.mesh) skip();
-  status = hxs_quality_per_hex_all(fx.mesh, &options, NULL, 0, &required);
+  status = hxs_quality_copy_per_hex_all(fx.mesh, &options, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_quality_per_hex_all__null_out_values(void** state) {
+static void hxs_quality_copy_per_hex_all__null_out_values(void** state) {
   hxs_status status;
   hxs_quality_options options;
   hxs_quality_options_init(&options);
@@ -1661,12 +1492,12 @@ static void hxs_quality_per_hex_all__null_out_values(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.mesh) skip();
-  status = hxs_quality_per_hex_all(fx.mesh, NULL, NULL, 0, NULL);
+  status = hxs_quality_copy_per_hex_all(fx.mesh, NULL, NULL, 0, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_quality_per_hex_all__small_out_values(void** state) {
+static void hxs_quality_copy_per_hex_all__small_out_values(void** state) {
   hxs_status status;
   hxs_quality_options options;
   hxs_quality_options_init(&options);
@@ -1680,7 +1511,7 @@ static void hxs_quality_per_hex_all__small_out_values(void** state) {
   {
     hxs_id capacity;
     size_t k;
-    assert_int_equal(hxs_quality_per_hex_all(fx.mesh, NULL, NULL, 0, &required), HXS_OK);
+    assert_int_equal(hxs_quality_copy_per_hex_all(fx.mesh, NULL, NULL, 0, &required), HXS_OK);
     if (required == 0) skip();
     capacity = (hxs_id)required - 1;
     buffer = (double*)malloc(((size_t)required + 1) * sizeof(double));
@@ -1688,7 +1519,7 @@ static void hxs_quality_per_hex_all__small_out_values(void** state) {
     memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(double));
     {
       const hxs_id before = (hxs_id)required;
-      status = hxs_quality_per_hex_all(fx.mesh, NULL, buffer, capacity, &required);
+      status = hxs_quality_copy_per_hex_all(fx.mesh, NULL, buffer, capacity, &required);
       assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
       assert_true((hxs_id)required == before);
     }
@@ -1696,7 +1527,7 @@ static void hxs_quality_per_hex_all__small_out_values(void** state) {
       assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
     assert_true(hxs_last_error()[0] != '\0');
     capacity = (hxs_id)required;
-    assert_int_equal(hxs_quality_per_hex_all(fx.mesh, NULL, buffer, capacity, &required), HXS_OK);
+    assert_int_equal(hxs_quality_copy_per_hex_all(fx.mesh, NULL, buffer, capacity, &required), HXS_OK);
     free(buffer);
   }
 }
@@ -1723,11 +1554,14 @@ static void hxs_quality_hex_metrics__null_out_values(void** state) {
 
 static void hxs_structure_extract__null_mesh(void** state) {
   hxs_status status;
+  hxs_structure_options options;
+  hxs_structure_options_init(&options);
   hxs_structure_t* out_structure = (hxs_structure_t*)(void*)stale_bytes;
   (void)state;
+  (void)options;
   (void)out_structure;
   if (!fx.mesh) skip();
-  status = hxs_structure_extract(NULL, &out_structure);
+  status = hxs_structure_extract(NULL, NULL, &out_structure);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
   if (status == HXS_OK) hxs_structure_destroy(out_structure); else assert_null(out_structure);
@@ -1735,29 +1569,6 @@ static void hxs_structure_extract__null_mesh(void** state) {
 
 static void hxs_structure_extract__stale_mesh(void** state) {
   hxs_status status;
-  hxs_structure_t* out_structure = (hxs_structure_t*)(void*)stale_bytes;
-  (void)state;
-  (void)out_structure;
-  if (!fx.mesh) skip();
-  status = hxs_structure_extract((const hxs_mesh_t*)(void*)stale_bytes, &out_structure);
-  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
-  assert_true(hxs_last_error()[0] != '\0');
-  if (status == HXS_OK) hxs_structure_destroy(out_structure); else assert_null(out_structure);
-}
-
-static void hxs_structure_extract__null_out_structure(void** state) {
-  hxs_status status;
-  hxs_structure_t* out_structure = (hxs_structure_t*)(void*)stale_bytes;
-  (void)state;
-  (void)out_structure;
-  if (!fx.mesh) skip();
-  status = hxs_structure_extract(fx.mesh, NULL);
-  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
-  assert_true(hxs_last_error()[0] != '\0');
-}
-
-static void hxs_structure_extract_with__null_mesh(void** state) {
-  hxs_status status;
   hxs_structure_options options;
   hxs_structure_options_init(&options);
   hxs_structure_t* out_structure = (hxs_structure_t*)(void*)stale_bytes;
@@ -1765,28 +1576,13 @@ static void hxs_structure_extract_with__null_mesh(void** state) {
   (void)options;
   (void)out_structure;
   if (!fx.mesh) skip();
-  status = hxs_structure_extract_with(NULL, NULL, &out_structure);
+  status = hxs_structure_extract((const hxs_mesh_t*)(void*)stale_bytes, NULL, &out_structure);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
   if (status == HXS_OK) hxs_structure_destroy(out_structure); else assert_null(out_structure);
 }
 
-static void hxs_structure_extract_with__stale_mesh(void** state) {
-  hxs_status status;
-  hxs_structure_options options;
-  hxs_structure_options_init(&options);
-  hxs_structure_t* out_structure = (hxs_structure_t*)(void*)stale_bytes;
-  (void)state;
-  (void)options;
-  (void)out_structure;
-  if (!fx.mesh) skip();
-  status = hxs_structure_extract_with((const hxs_mesh_t*)(void*)stale_bytes, NULL, &out_structure);
-  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
-  assert_true(hxs_last_error()[0] != '\0');
-  if (status == HXS_OK) hxs_structure_destroy(out_structure); else assert_null(out_structure);
-}
-
-static void hxs_structure_extract_with__size0_options(void** state) {
+static void hxs_structure_extract__size0_options(void** state) {
   hxs_status status;
   hxs_structure_options options;
   hxs_structure_options_init(&options);
@@ -1797,13 +1593,13 @@ static void hxs_structure_extract_with__size0_options(void** state) {
   (void)options.struct_size;
   (void)out_structure;
   if (!fx.mesh) skip();
-  status = hxs_structure_extract_with(fx.mesh, &options, &out_structure);
+  status = hxs_structure_extract(fx.mesh, &options, &out_structure);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
   if (status == HXS_OK) hxs_structure_destroy(out_structure); else assert_null(out_structure);
 }
 
-static void hxs_structure_extract_with__sizebig_options(void** state) {
+static void hxs_structure_extract__sizebig_options(void** state) {
   hxs_status status;
   hxs_structure_options options;
   hxs_structure_options_init(&options);
@@ -1814,13 +1610,13 @@ static void hxs_structure_extract_with__sizebig_options(void** state) {
   (void)options.struct_size;
   (void)out_structure;
   if (!fx.mesh) skip();
-  status = hxs_structure_extract_with(fx.mesh, &options, &out_structure);
+  status = hxs_structure_extract(fx.mesh, &options, &out_structure);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
   if (status == HXS_OK) hxs_structure_destroy(out_structure); else assert_null(out_structure);
 }
 
-static void hxs_structure_extract_with__null_out_structure(void** state) {
+static void hxs_structure_extract__null_out_structure(void** state) {
   hxs_status status;
   hxs_structure_options options;
   hxs_structure_options_init(&options);
@@ -1829,7 +1625,7 @@ static void hxs_structure_extract_with__null_out_structure(void** state) {
   (void)options;
   (void)out_structure;
   if (!fx.mesh) skip();
-  status = hxs_structure_extract_with(fx.mesh, NULL, NULL);
+  status = hxs_structure_extract(fx.mesh, NULL, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }
@@ -2131,6 +1927,70 @@ static void hxs_structure_num_degenerate_components__null_out_count(void** state
   assert_true(hxs_last_error()[0] != '\0');
 }
 
+static void hxs_structure_get_summary__null_structure(void** state) {
+  hxs_status status;
+  hxs_structure_summary out_summary;
+  hxs_structure_summary_init(&out_summary);
+  (void)state;
+  (void)out_summary;
+  if (!fx.structure) skip();
+  status = hxs_structure_get_summary(NULL, &out_summary);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_get_summary__stale_structure(void** state) {
+  hxs_status status;
+  hxs_structure_summary out_summary;
+  hxs_structure_summary_init(&out_summary);
+  (void)state;
+  (void)out_summary;
+  if (!fx.structure) skip();
+  status = hxs_structure_get_summary((const hxs_structure_t*)(void*)stale_bytes, &out_summary);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_get_summary__null_out_summary(void** state) {
+  hxs_status status;
+  hxs_structure_summary out_summary;
+  hxs_structure_summary_init(&out_summary);
+  (void)state;
+  (void)out_summary;
+  if (!fx.structure) skip();
+  status = hxs_structure_get_summary(fx.structure, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_get_summary__size0_out_summary(void** state) {
+  hxs_status status;
+  hxs_structure_summary out_summary;
+  hxs_structure_summary_init(&out_summary);
+  out_summary.struct_size = 0;
+  (void)state;
+  (void)out_summary;
+  (void)out_summary.struct_size;
+  if (!fx.structure) skip();
+  status = hxs_structure_get_summary(fx.structure, &out_summary);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_get_summary__sizebig_out_summary(void** state) {
+  hxs_status status;
+  hxs_structure_summary out_summary;
+  hxs_structure_summary_init(&out_summary);
+  out_summary.struct_size = sizeof(hxs_structure_summary) + 64;
+  (void)state;
+  (void)out_summary;
+  (void)out_summary.struct_size;
+  if (!fx.structure) skip();
+  status = hxs_structure_get_summary(fx.structure, &out_summary);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
 static void hxs_structure_num_singular_edges_of_valence__null_structure(void** state) {
   hxs_status status;
   hxs_id out_count = 0;
@@ -2164,7 +2024,7 @@ static void hxs_structure_num_singular_edges_of_valence__null_out_count(void** s
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_structure_copy_singular_edges__null_structure(void** state) {
+static void hxs_structure_copy_singular_edge_values__null_structure(void** state) {
   hxs_status status;
   hxs_id* buffer = NULL;
   hxs_id required = -7;
@@ -2172,12 +2032,12 @@ static void hxs_structure_copy_singular_edges__null_structure(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.structure) skip();
-  status = hxs_structure_copy_singular_edges(NULL, NULL, 0, &required);
+  status = hxs_structure_copy_singular_edge_values(NULL, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_structure_copy_singular_edges__stale_structure(void** state) {
+static void hxs_structure_copy_singular_edge_values__stale_structure(void** state) {
   hxs_status status;
   hxs_id* buffer = NULL;
   hxs_id required = -7;
@@ -2185,12 +2045,12 @@ static void hxs_structure_copy_singular_edges__stale_structure(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.structure) skip();
-  status = hxs_structure_copy_singular_edges((const hxs_structure_t*)(void*)stale_bytes, NULL, 0, &required);
+  status = hxs_structure_copy_singular_edge_values((const hxs_structure_t*)(void*)stale_bytes, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_structure_copy_singular_edges__null_out_values(void** state) {
+static void hxs_structure_copy_singular_edge_values__null_out_values(void** state) {
   hxs_status status;
   hxs_id* buffer = NULL;
   hxs_id required = -7;
@@ -2198,12 +2058,12 @@ static void hxs_structure_copy_singular_edges__null_out_values(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.structure) skip();
-  status = hxs_structure_copy_singular_edges(fx.structure, NULL, 0, NULL);
+  status = hxs_structure_copy_singular_edge_values(fx.structure, NULL, 0, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_structure_copy_singular_edges__small_out_values(void** state) {
+static void hxs_structure_copy_singular_edge_values__small_out_values(void** state) {
   hxs_status status;
   hxs_id* buffer = NULL;
   hxs_id required = -7;
@@ -2214,7 +2074,7 @@ static void hxs_structure_copy_singular_edges__small_out_values(void** state) {
   {
     hxs_id capacity;
     size_t k;
-    assert_int_equal(hxs_structure_copy_singular_edges(fx.structure, NULL, 0, &required), HXS_OK);
+    assert_int_equal(hxs_structure_copy_singular_edge_values(fx.structure, NULL, 0, &required), HXS_OK);
     if (required == 0) skip();
     capacity = (hxs_id)required - 1;
     buffer = (hxs_id*)malloc(((size_t)required + 1) * sizeof(hxs_id));
@@ -2222,7 +2082,7 @@ static void hxs_structure_copy_singular_edges__small_out_values(void** state) {
     memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(hxs_id));
     {
       const hxs_id before = (hxs_id)required;
-      status = hxs_structure_copy_singular_edges(fx.structure, buffer, capacity, &required);
+      status = hxs_structure_copy_singular_edge_values(fx.structure, buffer, capacity, &required);
       assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
       assert_true((hxs_id)required == before);
     }
@@ -2230,7 +2090,78 @@ static void hxs_structure_copy_singular_edges__small_out_values(void** state) {
       assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
     assert_true(hxs_last_error()[0] != '\0');
     capacity = (hxs_id)required;
-    assert_int_equal(hxs_structure_copy_singular_edges(fx.structure, buffer, capacity, &required), HXS_OK);
+    assert_int_equal(hxs_structure_copy_singular_edge_values(fx.structure, buffer, capacity, &required), HXS_OK);
+    free(buffer);
+  }
+}
+
+static void hxs_structure_copy_singular_edge_nodes__null_structure(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  status = hxs_structure_copy_singular_edge_nodes(NULL, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_copy_singular_edge_nodes__stale_structure(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  status = hxs_structure_copy_singular_edge_nodes((const hxs_structure_t*)(void*)stale_bytes, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_copy_singular_edge_nodes__null_out_nodes(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  status = hxs_structure_copy_singular_edge_nodes(fx.structure, NULL, 0, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_copy_singular_edge_nodes__small_out_nodes(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  {
+    hxs_id capacity;
+    size_t k;
+    assert_int_equal(hxs_structure_copy_singular_edge_nodes(fx.structure, NULL, 0, &required), HXS_OK);
+    if (required == 0) skip();
+    capacity = (hxs_id)required - 1;
+    buffer = (hxs_id*)malloc(((size_t)required + 1) * sizeof(hxs_id));
+    assert_non_null(buffer);
+    memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(hxs_id));
+    {
+      const hxs_id before = (hxs_id)required;
+      status = hxs_structure_copy_singular_edge_nodes(fx.structure, buffer, capacity, &required);
+      assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
+      assert_true((hxs_id)required == before);
+    }
+    for (k = 0; k < ((size_t)required + 1) * sizeof(hxs_id); ++k)
+      assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
+    assert_true(hxs_last_error()[0] != '\0');
+    capacity = (hxs_id)required;
+    assert_int_equal(hxs_structure_copy_singular_edge_nodes(fx.structure, buffer, capacity, &required), HXS_OK);
     free(buffer);
   }
 }
@@ -2519,7 +2450,7 @@ static void hxs_structure_copy_nodes__small_out_vertices(void** state) {
   }
 }
 
-static void hxs_structure_copy_edges__null_structure(void** state) {
+static void hxs_structure_copy_edge_nodes__null_structure(void** state) {
   hxs_status status;
   hxs_id* buffer = NULL;
   hxs_id required = -7;
@@ -2527,12 +2458,12 @@ static void hxs_structure_copy_edges__null_structure(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.structure) skip();
-  status = hxs_structure_copy_edges(NULL, NULL, 0, &required);
+  status = hxs_structure_copy_edge_nodes(NULL, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_structure_copy_edges__stale_structure(void** state) {
+static void hxs_structure_copy_edge_nodes__stale_structure(void** state) {
   hxs_status status;
   hxs_id* buffer = NULL;
   hxs_id required = -7;
@@ -2540,12 +2471,12 @@ static void hxs_structure_copy_edges__stale_structure(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.structure) skip();
-  status = hxs_structure_copy_edges((const hxs_structure_t*)(void*)stale_bytes, NULL, 0, &required);
+  status = hxs_structure_copy_edge_nodes((const hxs_structure_t*)(void*)stale_bytes, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_structure_copy_edges__null_out_values(void** state) {
+static void hxs_structure_copy_edge_nodes__null_out_nodes(void** state) {
   hxs_status status;
   hxs_id* buffer = NULL;
   hxs_id required = -7;
@@ -2553,12 +2484,12 @@ static void hxs_structure_copy_edges__null_out_values(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.structure) skip();
-  status = hxs_structure_copy_edges(fx.structure, NULL, 0, NULL);
+  status = hxs_structure_copy_edge_nodes(fx.structure, NULL, 0, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_structure_copy_edges__small_out_values(void** state) {
+static void hxs_structure_copy_edge_nodes__small_out_nodes(void** state) {
   hxs_status status;
   hxs_id* buffer = NULL;
   hxs_id required = -7;
@@ -2569,7 +2500,7 @@ static void hxs_structure_copy_edges__small_out_values(void** state) {
   {
     hxs_id capacity;
     size_t k;
-    assert_int_equal(hxs_structure_copy_edges(fx.structure, NULL, 0, &required), HXS_OK);
+    assert_int_equal(hxs_structure_copy_edge_nodes(fx.structure, NULL, 0, &required), HXS_OK);
     if (required == 0) skip();
     capacity = (hxs_id)required - 1;
     buffer = (hxs_id*)malloc(((size_t)required + 1) * sizeof(hxs_id));
@@ -2577,7 +2508,7 @@ static void hxs_structure_copy_edges__small_out_values(void** state) {
     memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(hxs_id));
     {
       const hxs_id before = (hxs_id)required;
-      status = hxs_structure_copy_edges(fx.structure, buffer, capacity, &required);
+      status = hxs_structure_copy_edge_nodes(fx.structure, buffer, capacity, &required);
       assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
       assert_true((hxs_id)required == before);
     }
@@ -2585,7 +2516,149 @@ static void hxs_structure_copy_edges__small_out_values(void** state) {
       assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
     assert_true(hxs_last_error()[0] != '\0');
     capacity = (hxs_id)required;
-    assert_int_equal(hxs_structure_copy_edges(fx.structure, buffer, capacity, &required), HXS_OK);
+    assert_int_equal(hxs_structure_copy_edge_nodes(fx.structure, buffer, capacity, &required), HXS_OK);
+    free(buffer);
+  }
+}
+
+static void hxs_structure_copy_edge_singular_edges__null_structure(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  status = hxs_structure_copy_edge_singular_edges(NULL, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_copy_edge_singular_edges__stale_structure(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  status = hxs_structure_copy_edge_singular_edges((const hxs_structure_t*)(void*)stale_bytes, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_copy_edge_singular_edges__null_out_singular_edges(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  status = hxs_structure_copy_edge_singular_edges(fx.structure, NULL, 0, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_copy_edge_singular_edges__small_out_singular_edges(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  {
+    hxs_id capacity;
+    size_t k;
+    assert_int_equal(hxs_structure_copy_edge_singular_edges(fx.structure, NULL, 0, &required), HXS_OK);
+    if (required == 0) skip();
+    capacity = (hxs_id)required - 1;
+    buffer = (hxs_id*)malloc(((size_t)required + 1) * sizeof(hxs_id));
+    assert_non_null(buffer);
+    memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(hxs_id));
+    {
+      const hxs_id before = (hxs_id)required;
+      status = hxs_structure_copy_edge_singular_edges(fx.structure, buffer, capacity, &required);
+      assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
+      assert_true((hxs_id)required == before);
+    }
+    for (k = 0; k < ((size_t)required + 1) * sizeof(hxs_id); ++k)
+      assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
+    assert_true(hxs_last_error()[0] != '\0');
+    capacity = (hxs_id)required;
+    assert_int_equal(hxs_structure_copy_edge_singular_edges(fx.structure, buffer, capacity, &required), HXS_OK);
+    free(buffer);
+  }
+}
+
+static void hxs_structure_copy_edge_boundary__null_structure(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  status = hxs_structure_copy_edge_boundary(NULL, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_copy_edge_boundary__stale_structure(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  status = hxs_structure_copy_edge_boundary((const hxs_structure_t*)(void*)stale_bytes, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_copy_edge_boundary__null_out_flags(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  status = hxs_structure_copy_edge_boundary(fx.structure, NULL, 0, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_copy_edge_boundary__small_out_flags(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  {
+    hxs_id capacity;
+    size_t k;
+    assert_int_equal(hxs_structure_copy_edge_boundary(fx.structure, NULL, 0, &required), HXS_OK);
+    if (required == 0) skip();
+    capacity = (hxs_id)required - 1;
+    buffer = (hxs_id*)malloc(((size_t)required + 1) * sizeof(hxs_id));
+    assert_non_null(buffer);
+    memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(hxs_id));
+    {
+      const hxs_id before = (hxs_id)required;
+      status = hxs_structure_copy_edge_boundary(fx.structure, buffer, capacity, &required);
+      assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
+      assert_true((hxs_id)required == before);
+    }
+    for (k = 0; k < ((size_t)required + 1) * sizeof(hxs_id); ++k)
+      assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
+    assert_true(hxs_last_error()[0] != '\0');
+    capacity = (hxs_id)required;
+    assert_int_equal(hxs_structure_copy_edge_boundary(fx.structure, buffer, capacity, &required), HXS_OK);
     free(buffer);
   }
 }
@@ -2732,7 +2805,7 @@ static void hxs_structure_copy_edge_vertices__small_out_vertices(void** state) {
   }
 }
 
-static void hxs_structure_copy_patches__null_structure(void** state) {
+static void hxs_structure_copy_patch_nodes__null_structure(void** state) {
   hxs_status status;
   hxs_id* buffer = NULL;
   hxs_id required = -7;
@@ -2740,12 +2813,12 @@ static void hxs_structure_copy_patches__null_structure(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.structure) skip();
-  status = hxs_structure_copy_patches(NULL, NULL, 0, &required);
+  status = hxs_structure_copy_patch_nodes(NULL, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_structure_copy_patches__stale_structure(void** state) {
+static void hxs_structure_copy_patch_nodes__stale_structure(void** state) {
   hxs_status status;
   hxs_id* buffer = NULL;
   hxs_id required = -7;
@@ -2753,12 +2826,12 @@ static void hxs_structure_copy_patches__stale_structure(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.structure) skip();
-  status = hxs_structure_copy_patches((const hxs_structure_t*)(void*)stale_bytes, NULL, 0, &required);
+  status = hxs_structure_copy_patch_nodes((const hxs_structure_t*)(void*)stale_bytes, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_structure_copy_patches__null_out_values(void** state) {
+static void hxs_structure_copy_patch_nodes__null_out_nodes(void** state) {
   hxs_status status;
   hxs_id* buffer = NULL;
   hxs_id required = -7;
@@ -2766,12 +2839,12 @@ static void hxs_structure_copy_patches__null_out_values(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.structure) skip();
-  status = hxs_structure_copy_patches(fx.structure, NULL, 0, NULL);
+  status = hxs_structure_copy_patch_nodes(fx.structure, NULL, 0, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_structure_copy_patches__small_out_values(void** state) {
+static void hxs_structure_copy_patch_nodes__small_out_nodes(void** state) {
   hxs_status status;
   hxs_id* buffer = NULL;
   hxs_id required = -7;
@@ -2782,7 +2855,7 @@ static void hxs_structure_copy_patches__small_out_values(void** state) {
   {
     hxs_id capacity;
     size_t k;
-    assert_int_equal(hxs_structure_copy_patches(fx.structure, NULL, 0, &required), HXS_OK);
+    assert_int_equal(hxs_structure_copy_patch_nodes(fx.structure, NULL, 0, &required), HXS_OK);
     if (required == 0) skip();
     capacity = (hxs_id)required - 1;
     buffer = (hxs_id*)malloc(((size_t)required + 1) * sizeof(hxs_id));
@@ -2790,7 +2863,7 @@ static void hxs_structure_copy_patches__small_out_values(void** state) {
     memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(hxs_id));
     {
       const hxs_id before = (hxs_id)required;
-      status = hxs_structure_copy_patches(fx.structure, buffer, capacity, &required);
+      status = hxs_structure_copy_patch_nodes(fx.structure, buffer, capacity, &required);
       assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
       assert_true((hxs_id)required == before);
     }
@@ -2798,7 +2871,78 @@ static void hxs_structure_copy_patches__small_out_values(void** state) {
       assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
     assert_true(hxs_last_error()[0] != '\0');
     capacity = (hxs_id)required;
-    assert_int_equal(hxs_structure_copy_patches(fx.structure, buffer, capacity, &required), HXS_OK);
+    assert_int_equal(hxs_structure_copy_patch_nodes(fx.structure, buffer, capacity, &required), HXS_OK);
+    free(buffer);
+  }
+}
+
+static void hxs_structure_copy_patch_components__null_structure(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  status = hxs_structure_copy_patch_components(NULL, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_copy_patch_components__stale_structure(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  status = hxs_structure_copy_patch_components((const hxs_structure_t*)(void*)stale_bytes, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_copy_patch_components__null_out_components(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  status = hxs_structure_copy_patch_components(fx.structure, NULL, 0, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_structure_copy_patch_components__small_out_components(void** state) {
+  hxs_status status;
+  hxs_id* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.structure) skip();
+  {
+    hxs_id capacity;
+    size_t k;
+    assert_int_equal(hxs_structure_copy_patch_components(fx.structure, NULL, 0, &required), HXS_OK);
+    if (required == 0) skip();
+    capacity = (hxs_id)required - 1;
+    buffer = (hxs_id*)malloc(((size_t)required + 1) * sizeof(hxs_id));
+    assert_non_null(buffer);
+    memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(hxs_id));
+    {
+      const hxs_id before = (hxs_id)required;
+      status = hxs_structure_copy_patch_components(fx.structure, buffer, capacity, &required);
+      assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
+      assert_true((hxs_id)required == before);
+    }
+    for (k = 0; k < ((size_t)required + 1) * sizeof(hxs_id); ++k)
+      assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
+    assert_true(hxs_last_error()[0] != '\0');
+    capacity = (hxs_id)required;
+    assert_int_equal(hxs_structure_copy_patch_components(fx.structure, buffer, capacity, &required), HXS_OK);
     free(buffer);
   }
 }
@@ -3158,7 +3302,7 @@ static void hxs_structure_copy_degenerate_components__small_out_ids(void** state
   }
 }
 
-static void hxs_structure_get_problems__null_structure(void** state) {
+static void hxs_structure_copy_problems__null_structure(void** state) {
   hxs_status status;
   char* buffer = NULL;
   size_t required = 0;
@@ -3166,12 +3310,12 @@ static void hxs_structure_get_problems__null_structure(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.structure) skip();
-  status = hxs_structure_get_problems(NULL, NULL, 0, &required);
+  status = hxs_structure_copy_problems(NULL, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_structure_get_problems__stale_structure(void** state) {
+static void hxs_structure_copy_problems__stale_structure(void** state) {
   hxs_status status;
   char* buffer = NULL;
   size_t required = 0;
@@ -3179,12 +3323,12 @@ static void hxs_structure_get_problems__stale_structure(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.structure) skip();
-  status = hxs_structure_get_problems((const hxs_structure_t*)(void*)stale_bytes, NULL, 0, &required);
+  status = hxs_structure_copy_problems((const hxs_structure_t*)(void*)stale_bytes, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_structure_get_problems__null_out_text(void** state) {
+static void hxs_structure_copy_problems__null_out_text(void** state) {
   hxs_status status;
   char* buffer = NULL;
   size_t required = 0;
@@ -3192,12 +3336,12 @@ static void hxs_structure_get_problems__null_out_text(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.structure) skip();
-  status = hxs_structure_get_problems(fx.structure, NULL, 0, NULL);
+  status = hxs_structure_copy_problems(fx.structure, NULL, 0, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }
 
-static void hxs_structure_get_problems__small_out_text(void** state) {
+static void hxs_structure_copy_problems__small_out_text(void** state) {
   hxs_status status;
   char* buffer = NULL;
   size_t required = 0;
@@ -3208,7 +3352,7 @@ static void hxs_structure_get_problems__small_out_text(void** state) {
   {
     hxs_id capacity;
     size_t k;
-    assert_int_equal(hxs_structure_get_problems(fx.structure, NULL, 0, &required), HXS_OK);
+    assert_int_equal(hxs_structure_copy_problems(fx.structure, NULL, 0, &required), HXS_OK);
     if (required == 0) skip();
     capacity = (hxs_id)required - 1;
     buffer = (char*)malloc(((size_t)required + 1) * sizeof(char));
@@ -3216,7 +3360,7 @@ static void hxs_structure_get_problems__small_out_text(void** state) {
     memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(char));
     {
       const hxs_id before = (hxs_id)required;
-      status = hxs_structure_get_problems(fx.structure, buffer, (size_t)capacity, &required);
+      status = hxs_structure_copy_problems(fx.structure, buffer, (size_t)capacity, &required);
       assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
       assert_true((hxs_id)required == before);
     }
@@ -3224,7 +3368,7 @@ static void hxs_structure_get_problems__small_out_text(void** state) {
       assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
     assert_true(hxs_last_error()[0] != '\0');
     capacity = (hxs_id)required;
-    assert_int_equal(hxs_structure_get_problems(fx.structure, buffer, (size_t)capacity, &required), HXS_OK);
+    assert_int_equal(hxs_structure_copy_problems(fx.structure, buffer, (size_t)capacity, &required), HXS_OK);
     free(buffer);
   }
 }
@@ -3811,11 +3955,9 @@ int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(hxs_mesh_create__null_out_mesh),
     cmocka_unit_test(hxs_mesh_read__null_path),
+    cmocka_unit_test(hxs_mesh_read__size0_options),
+    cmocka_unit_test(hxs_mesh_read__sizebig_options),
     cmocka_unit_test(hxs_mesh_read__null_out_mesh),
-    cmocka_unit_test(hxs_mesh_read_with__null_path),
-    cmocka_unit_test(hxs_mesh_read_with__size0_options),
-    cmocka_unit_test(hxs_mesh_read_with__sizebig_options),
-    cmocka_unit_test(hxs_mesh_read_with__null_out_mesh),
     cmocka_unit_test(hxs_mesh_write__null_mesh),
     cmocka_unit_test(hxs_mesh_write__stale_mesh),
     cmocka_unit_test(hxs_mesh_write__null_path),
@@ -3851,10 +3993,10 @@ int main(void) {
     cmocka_unit_test(hxs_mesh_get_bounding_box__null_mesh),
     cmocka_unit_test(hxs_mesh_get_bounding_box__stale_mesh),
     cmocka_unit_test(hxs_mesh_get_bounding_box__null_out_box),
-    cmocka_unit_test(hxs_mesh_get_read_notes__null_mesh),
-    cmocka_unit_test(hxs_mesh_get_read_notes__stale_mesh),
-    cmocka_unit_test(hxs_mesh_get_read_notes__null_out_text),
-    cmocka_unit_test(hxs_mesh_get_read_notes__small_out_text),
+    cmocka_unit_test(hxs_mesh_copy_read_notes__null_mesh),
+    cmocka_unit_test(hxs_mesh_copy_read_notes__stale_mesh),
+    cmocka_unit_test(hxs_mesh_copy_read_notes__null_out_text),
+    cmocka_unit_test(hxs_mesh_copy_read_notes__small_out_text),
     cmocka_unit_test(hxs_mesh_num_arrays__null_mesh),
     cmocka_unit_test(hxs_mesh_num_arrays__stale_mesh),
     cmocka_unit_test(hxs_mesh_num_arrays__null_out_count),
@@ -3894,44 +4036,31 @@ int main(void) {
     cmocka_unit_test(hxs_statistic_get_info__sizebig_out_info),
     cmocka_unit_test(hxs_quality_evaluate__null_mesh),
     cmocka_unit_test(hxs_quality_evaluate__stale_mesh),
+    cmocka_unit_test(hxs_quality_evaluate__size0_options),
+    cmocka_unit_test(hxs_quality_evaluate__sizebig_options),
     cmocka_unit_test(hxs_quality_evaluate__null_report),
     cmocka_unit_test(hxs_quality_evaluate__size0_report),
     cmocka_unit_test(hxs_quality_evaluate__sizebig_report),
-    cmocka_unit_test(hxs_quality_evaluate_with__null_mesh),
-    cmocka_unit_test(hxs_quality_evaluate_with__stale_mesh),
-    cmocka_unit_test(hxs_quality_evaluate_with__size0_options),
-    cmocka_unit_test(hxs_quality_evaluate_with__sizebig_options),
-    cmocka_unit_test(hxs_quality_evaluate_with__null_report),
-    cmocka_unit_test(hxs_quality_evaluate_with__size0_report),
-    cmocka_unit_test(hxs_quality_evaluate_with__sizebig_report),
-    cmocka_unit_test(hxs_quality_per_hex__null_mesh),
-    cmocka_unit_test(hxs_quality_per_hex__stale_mesh),
-    cmocka_unit_test(hxs_quality_per_hex__bad_metric),
-    cmocka_unit_test(hxs_quality_per_hex__null_out_values),
-    cmocka_unit_test(hxs_quality_per_hex__small_out_values),
-    cmocka_unit_test(hxs_quality_per_hex_with__null_mesh),
-    cmocka_unit_test(hxs_quality_per_hex_with__stale_mesh),
-    cmocka_unit_test(hxs_quality_per_hex_with__bad_metric),
-    cmocka_unit_test(hxs_quality_per_hex_with__size0_options),
-    cmocka_unit_test(hxs_quality_per_hex_with__sizebig_options),
-    cmocka_unit_test(hxs_quality_per_hex_with__null_out_values),
-    cmocka_unit_test(hxs_quality_per_hex_with__small_out_values),
-    cmocka_unit_test(hxs_quality_per_hex_all__null_mesh),
-    cmocka_unit_test(hxs_quality_per_hex_all__stale_mesh),
-    cmocka_unit_test(hxs_quality_per_hex_all__size0_options),
-    cmocka_unit_test(hxs_quality_per_hex_all__sizebig_options),
-    cmocka_unit_test(hxs_quality_per_hex_all__null_out_values),
-    cmocka_unit_test(hxs_quality_per_hex_all__small_out_values),
+    cmocka_unit_test(hxs_quality_copy_per_hex__null_mesh),
+    cmocka_unit_test(hxs_quality_copy_per_hex__stale_mesh),
+    cmocka_unit_test(hxs_quality_copy_per_hex__bad_metric),
+    cmocka_unit_test(hxs_quality_copy_per_hex__size0_options),
+    cmocka_unit_test(hxs_quality_copy_per_hex__sizebig_options),
+    cmocka_unit_test(hxs_quality_copy_per_hex__null_out_values),
+    cmocka_unit_test(hxs_quality_copy_per_hex__small_out_values),
+    cmocka_unit_test(hxs_quality_copy_per_hex_all__null_mesh),
+    cmocka_unit_test(hxs_quality_copy_per_hex_all__stale_mesh),
+    cmocka_unit_test(hxs_quality_copy_per_hex_all__size0_options),
+    cmocka_unit_test(hxs_quality_copy_per_hex_all__sizebig_options),
+    cmocka_unit_test(hxs_quality_copy_per_hex_all__null_out_values),
+    cmocka_unit_test(hxs_quality_copy_per_hex_all__small_out_values),
     cmocka_unit_test(hxs_quality_hex_metrics__null_corners),
     cmocka_unit_test(hxs_quality_hex_metrics__null_out_values),
     cmocka_unit_test(hxs_structure_extract__null_mesh),
     cmocka_unit_test(hxs_structure_extract__stale_mesh),
+    cmocka_unit_test(hxs_structure_extract__size0_options),
+    cmocka_unit_test(hxs_structure_extract__sizebig_options),
     cmocka_unit_test(hxs_structure_extract__null_out_structure),
-    cmocka_unit_test(hxs_structure_extract_with__null_mesh),
-    cmocka_unit_test(hxs_structure_extract_with__stale_mesh),
-    cmocka_unit_test(hxs_structure_extract_with__size0_options),
-    cmocka_unit_test(hxs_structure_extract_with__sizebig_options),
-    cmocka_unit_test(hxs_structure_extract_with__null_out_structure),
     cmocka_unit_test(hxs_structure_num_singular_edges__null_structure),
     cmocka_unit_test(hxs_structure_num_singular_edges__stale_structure),
     cmocka_unit_test(hxs_structure_num_singular_edges__null_out_count),
@@ -3959,13 +4088,22 @@ int main(void) {
     cmocka_unit_test(hxs_structure_num_degenerate_components__null_structure),
     cmocka_unit_test(hxs_structure_num_degenerate_components__stale_structure),
     cmocka_unit_test(hxs_structure_num_degenerate_components__null_out_count),
+    cmocka_unit_test(hxs_structure_get_summary__null_structure),
+    cmocka_unit_test(hxs_structure_get_summary__stale_structure),
+    cmocka_unit_test(hxs_structure_get_summary__null_out_summary),
+    cmocka_unit_test(hxs_structure_get_summary__size0_out_summary),
+    cmocka_unit_test(hxs_structure_get_summary__sizebig_out_summary),
     cmocka_unit_test(hxs_structure_num_singular_edges_of_valence__null_structure),
     cmocka_unit_test(hxs_structure_num_singular_edges_of_valence__stale_structure),
     cmocka_unit_test(hxs_structure_num_singular_edges_of_valence__null_out_count),
-    cmocka_unit_test(hxs_structure_copy_singular_edges__null_structure),
-    cmocka_unit_test(hxs_structure_copy_singular_edges__stale_structure),
-    cmocka_unit_test(hxs_structure_copy_singular_edges__null_out_values),
-    cmocka_unit_test(hxs_structure_copy_singular_edges__small_out_values),
+    cmocka_unit_test(hxs_structure_copy_singular_edge_values__null_structure),
+    cmocka_unit_test(hxs_structure_copy_singular_edge_values__stale_structure),
+    cmocka_unit_test(hxs_structure_copy_singular_edge_values__null_out_values),
+    cmocka_unit_test(hxs_structure_copy_singular_edge_values__small_out_values),
+    cmocka_unit_test(hxs_structure_copy_singular_edge_nodes__null_structure),
+    cmocka_unit_test(hxs_structure_copy_singular_edge_nodes__stale_structure),
+    cmocka_unit_test(hxs_structure_copy_singular_edge_nodes__null_out_nodes),
+    cmocka_unit_test(hxs_structure_copy_singular_edge_nodes__small_out_nodes),
     cmocka_unit_test(hxs_structure_copy_singular_edge_offsets__null_structure),
     cmocka_unit_test(hxs_structure_copy_singular_edge_offsets__stale_structure),
     cmocka_unit_test(hxs_structure_copy_singular_edge_offsets__null_out_offsets),
@@ -3982,10 +4120,18 @@ int main(void) {
     cmocka_unit_test(hxs_structure_copy_nodes__stale_structure),
     cmocka_unit_test(hxs_structure_copy_nodes__null_out_vertices),
     cmocka_unit_test(hxs_structure_copy_nodes__small_out_vertices),
-    cmocka_unit_test(hxs_structure_copy_edges__null_structure),
-    cmocka_unit_test(hxs_structure_copy_edges__stale_structure),
-    cmocka_unit_test(hxs_structure_copy_edges__null_out_values),
-    cmocka_unit_test(hxs_structure_copy_edges__small_out_values),
+    cmocka_unit_test(hxs_structure_copy_edge_nodes__null_structure),
+    cmocka_unit_test(hxs_structure_copy_edge_nodes__stale_structure),
+    cmocka_unit_test(hxs_structure_copy_edge_nodes__null_out_nodes),
+    cmocka_unit_test(hxs_structure_copy_edge_nodes__small_out_nodes),
+    cmocka_unit_test(hxs_structure_copy_edge_singular_edges__null_structure),
+    cmocka_unit_test(hxs_structure_copy_edge_singular_edges__stale_structure),
+    cmocka_unit_test(hxs_structure_copy_edge_singular_edges__null_out_singular_edges),
+    cmocka_unit_test(hxs_structure_copy_edge_singular_edges__small_out_singular_edges),
+    cmocka_unit_test(hxs_structure_copy_edge_boundary__null_structure),
+    cmocka_unit_test(hxs_structure_copy_edge_boundary__stale_structure),
+    cmocka_unit_test(hxs_structure_copy_edge_boundary__null_out_flags),
+    cmocka_unit_test(hxs_structure_copy_edge_boundary__small_out_flags),
     cmocka_unit_test(hxs_structure_copy_edge_offsets__null_structure),
     cmocka_unit_test(hxs_structure_copy_edge_offsets__stale_structure),
     cmocka_unit_test(hxs_structure_copy_edge_offsets__null_out_offsets),
@@ -3994,10 +4140,14 @@ int main(void) {
     cmocka_unit_test(hxs_structure_copy_edge_vertices__stale_structure),
     cmocka_unit_test(hxs_structure_copy_edge_vertices__null_out_vertices),
     cmocka_unit_test(hxs_structure_copy_edge_vertices__small_out_vertices),
-    cmocka_unit_test(hxs_structure_copy_patches__null_structure),
-    cmocka_unit_test(hxs_structure_copy_patches__stale_structure),
-    cmocka_unit_test(hxs_structure_copy_patches__null_out_values),
-    cmocka_unit_test(hxs_structure_copy_patches__small_out_values),
+    cmocka_unit_test(hxs_structure_copy_patch_nodes__null_structure),
+    cmocka_unit_test(hxs_structure_copy_patch_nodes__stale_structure),
+    cmocka_unit_test(hxs_structure_copy_patch_nodes__null_out_nodes),
+    cmocka_unit_test(hxs_structure_copy_patch_nodes__small_out_nodes),
+    cmocka_unit_test(hxs_structure_copy_patch_components__null_structure),
+    cmocka_unit_test(hxs_structure_copy_patch_components__stale_structure),
+    cmocka_unit_test(hxs_structure_copy_patch_components__null_out_components),
+    cmocka_unit_test(hxs_structure_copy_patch_components__small_out_components),
     cmocka_unit_test(hxs_structure_copy_hex_components__null_structure),
     cmocka_unit_test(hxs_structure_copy_hex_components__stale_structure),
     cmocka_unit_test(hxs_structure_copy_hex_components__null_out_components),
@@ -4018,10 +4168,10 @@ int main(void) {
     cmocka_unit_test(hxs_structure_copy_degenerate_components__stale_structure),
     cmocka_unit_test(hxs_structure_copy_degenerate_components__null_out_ids),
     cmocka_unit_test(hxs_structure_copy_degenerate_components__small_out_ids),
-    cmocka_unit_test(hxs_structure_get_problems__null_structure),
-    cmocka_unit_test(hxs_structure_get_problems__stale_structure),
-    cmocka_unit_test(hxs_structure_get_problems__null_out_text),
-    cmocka_unit_test(hxs_structure_get_problems__small_out_text),
+    cmocka_unit_test(hxs_structure_copy_problems__null_structure),
+    cmocka_unit_test(hxs_structure_copy_problems__stale_structure),
+    cmocka_unit_test(hxs_structure_copy_problems__null_out_text),
+    cmocka_unit_test(hxs_structure_copy_problems__small_out_text),
     cmocka_unit_test(hxs_structure_copy_sheets__null_structure),
     cmocka_unit_test(hxs_structure_copy_sheets__stale_structure),
     cmocka_unit_test(hxs_structure_copy_sheets__null_out_values),

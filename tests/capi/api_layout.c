@@ -14,10 +14,12 @@ int main(void) {
   FIELD(hxs_read_options, struct_size);
   FIELD(hxs_read_options, format);
   FIELD(hxs_read_options, accept_hex_as_cell_type_10);
+  FIELD(hxs_read_options, keep_arrays);
   printf("%s - 0 %zu\n", "hxs_data_array", sizeof(hxs_data_array));
   FIELD(hxs_data_array, name);
   FIELD(hxs_data_array, on_cells);
   FIELD(hxs_data_array, components);
+  FIELD(hxs_data_array, num_entries);
   FIELD(hxs_data_array, values);
   printf("%s - 0 %zu\n", "hxs_write_options", sizeof(hxs_write_options));
   FIELD(hxs_write_options, struct_size);
@@ -59,6 +61,8 @@ int main(void) {
   FIELD(hxs_metric_info, full_min);
   FIELD(hxs_metric_info, full_max);
   FIELD(hxs_metric_info, unit_cube_value);
+  FIELD(hxs_metric_info, worst_statistic);
+  FIELD(hxs_metric_info, average_statistic);
   printf("%s - 0 %zu\n", "hxs_statistic_info", sizeof(hxs_statistic_info));
   FIELD(hxs_statistic_info, struct_size);
   FIELD(hxs_statistic_info, key);
@@ -89,5 +93,26 @@ int main(void) {
   FIELD(hxs_structure_options, struct_size);
   FIELD(hxs_structure_options, progress);
   FIELD(hxs_structure_options, user_data);
+  printf("%s - 0 %zu\n", "hxs_structure_summary", sizeof(hxs_structure_summary));
+  FIELD(hxs_structure_summary, struct_size);
+  FIELD(hxs_structure_summary, num_hexes);
+  FIELD(hxs_structure_summary, num_singular_edges);
+  FIELD(hxs_structure_summary, num_closed_singular_edges);
+  FIELD(hxs_structure_summary, num_singular_nodes);
+  FIELD(hxs_structure_summary, max_singular_valence);
+  FIELD(hxs_structure_summary, reserved);
+  FIELD(hxs_structure_summary, num_nodes);
+  FIELD(hxs_structure_summary, num_edges);
+  FIELD(hxs_structure_summary, num_patches);
+  FIELD(hxs_structure_summary, num_components);
+  FIELD(hxs_structure_summary, num_degenerate_components);
+  FIELD(hxs_structure_summary, num_sheets);
+  FIELD(hxs_structure_summary, num_closed_sheets);
+  FIELD(hxs_structure_summary, num_regular_sheets);
+  FIELD(hxs_structure_summary, num_tangled_sheets);
+  FIELD(hxs_structure_summary, num_chords);
+  FIELD(hxs_structure_summary, num_closed_chords);
+  FIELD(hxs_structure_summary, num_regular_chords);
+  FIELD(hxs_structure_summary, num_tangled_chords);
   return 0;
 }

@@ -14,6 +14,7 @@ program api_layout
   type(hxs_quality_options), target :: v_hxs_quality_options
   type(hxs_quality_report), target :: v_hxs_quality_report
   type(hxs_structure_options), target :: v_hxs_structure_options
+  type(hxs_structure_summary), target :: v_hxs_structure_summary
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_read_options", "-", 0, c_sizeof(v_hxs_read_options)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_read_options", "struct_size", &
     transfer(c_loc(v_hxs_read_options%struct_size), 0_c_intptr_t) - &
@@ -27,6 +28,10 @@ program api_layout
     transfer(c_loc(v_hxs_read_options%accept_hex_as_cell_type_10), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_read_options), 0_c_intptr_t), &
     c_sizeof(v_hxs_read_options%accept_hex_as_cell_type_10)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_read_options", "keep_arrays", &
+    transfer(c_loc(v_hxs_read_options%keep_arrays), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_read_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_read_options%keep_arrays)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_data_array", "-", 0, c_sizeof(v_hxs_data_array)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_data_array", "name", &
     transfer(c_loc(v_hxs_data_array%name), 0_c_intptr_t) - &
@@ -40,6 +45,10 @@ program api_layout
     transfer(c_loc(v_hxs_data_array%components), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_data_array), 0_c_intptr_t), &
     c_sizeof(v_hxs_data_array%components)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_data_array", "num_entries", &
+    transfer(c_loc(v_hxs_data_array%num_entries), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_data_array), 0_c_intptr_t), &
+    c_sizeof(v_hxs_data_array%num_entries)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_data_array", "values", &
     transfer(c_loc(v_hxs_data_array%values), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_data_array), 0_c_intptr_t), &
@@ -195,6 +204,14 @@ program api_layout
     transfer(c_loc(v_hxs_metric_info%unit_cube_value), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_metric_info), 0_c_intptr_t), &
     c_sizeof(v_hxs_metric_info%unit_cube_value)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_metric_info", "worst_statistic", &
+    transfer(c_loc(v_hxs_metric_info%worst_statistic), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_metric_info), 0_c_intptr_t), &
+    c_sizeof(v_hxs_metric_info%worst_statistic)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_metric_info", "average_statistic", &
+    transfer(c_loc(v_hxs_metric_info%average_statistic), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_metric_info), 0_c_intptr_t), &
+    c_sizeof(v_hxs_metric_info%average_statistic)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_statistic_info", "-", 0, c_sizeof(v_hxs_statistic_info)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_statistic_info", "struct_size", &
     transfer(c_loc(v_hxs_statistic_info%struct_size), 0_c_intptr_t) - &
@@ -303,4 +320,85 @@ program api_layout
     transfer(c_loc(v_hxs_structure_options%user_data), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_structure_options), 0_c_intptr_t), &
     c_sizeof(v_hxs_structure_options%user_data)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "-", 0, c_sizeof(v_hxs_structure_summary)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "struct_size", &
+    transfer(c_loc(v_hxs_structure_summary%struct_size), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%struct_size)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_hexes", &
+    transfer(c_loc(v_hxs_structure_summary%num_hexes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_hexes)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_singular_edges", &
+    transfer(c_loc(v_hxs_structure_summary%num_singular_edges), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_singular_edges)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_closed_singular_edges", &
+    transfer(c_loc(v_hxs_structure_summary%num_closed_singular_edges), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_closed_singular_edges)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_singular_nodes", &
+    transfer(c_loc(v_hxs_structure_summary%num_singular_nodes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_singular_nodes)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "max_singular_valence", &
+    transfer(c_loc(v_hxs_structure_summary%max_singular_valence), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%max_singular_valence)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "reserved", &
+    transfer(c_loc(v_hxs_structure_summary%reserved), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%reserved)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_nodes", &
+    transfer(c_loc(v_hxs_structure_summary%num_nodes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_nodes)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_edges", &
+    transfer(c_loc(v_hxs_structure_summary%num_edges), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_edges)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_patches", &
+    transfer(c_loc(v_hxs_structure_summary%num_patches), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_patches)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_components", &
+    transfer(c_loc(v_hxs_structure_summary%num_components), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_components)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_degenerate_components", &
+    transfer(c_loc(v_hxs_structure_summary%num_degenerate_components), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_degenerate_components)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_sheets", &
+    transfer(c_loc(v_hxs_structure_summary%num_sheets), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_sheets)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_closed_sheets", &
+    transfer(c_loc(v_hxs_structure_summary%num_closed_sheets), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_closed_sheets)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_regular_sheets", &
+    transfer(c_loc(v_hxs_structure_summary%num_regular_sheets), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_regular_sheets)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_tangled_sheets", &
+    transfer(c_loc(v_hxs_structure_summary%num_tangled_sheets), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_tangled_sheets)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_chords", &
+    transfer(c_loc(v_hxs_structure_summary%num_chords), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_chords)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_closed_chords", &
+    transfer(c_loc(v_hxs_structure_summary%num_closed_chords), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_closed_chords)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_regular_chords", &
+    transfer(c_loc(v_hxs_structure_summary%num_regular_chords), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_regular_chords)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "num_tangled_chords", &
+    transfer(c_loc(v_hxs_structure_summary%num_tangled_chords), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_summary%num_tangled_chords)
 end program api_layout

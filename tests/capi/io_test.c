@@ -15,13 +15,13 @@ static void test_read_example(void** state) {
   hxs_mesh_t* mesh = NULL;
   hxs_id n = 0;
   (void)state;
-  assert_status(hxs_mesh_read(EXAMPLE_GRID, &mesh), HXS_OK);
+  assert_status(hxs_mesh_read(EXAMPLE_GRID, NULL, &mesh), HXS_OK);
   assert_status(hxs_mesh_num_hexes(mesh, &n), HXS_OK);
   assert_int_equal(n, 8);
   assert_status(hxs_mesh_num_vertices(mesh, &n), HXS_OK);
   assert_int_equal(n, 27);
   hxs_mesh_destroy(mesh);
-  assert_status(hxs_mesh_read(EXAMPLE_ELLIPSOID, &mesh), HXS_OK);
+  assert_status(hxs_mesh_read(EXAMPLE_ELLIPSOID, NULL, &mesh), HXS_OK);
   assert_status(hxs_mesh_num_hexes(mesh, &n), HXS_OK);
   assert_int_equal(n, 6816);
   hxs_mesh_destroy(mesh);
@@ -31,30 +31,30 @@ static void test_read_bad_arguments_and_files(void** state) {
   hxs_mesh_t* mesh = (hxs_mesh_t*)&mesh;
   hxs_read_options options;
   (void)state;
-  assert_status(hxs_mesh_read(NULL, &mesh), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_mesh_read(NULL, NULL, &mesh), HXS_ERROR_INVALID_ARGUMENT);
   assert_null(mesh);
-  assert_status(hxs_mesh_read(EXAMPLE_GRID, NULL), HXS_ERROR_INVALID_ARGUMENT);
-  assert_status(hxs_mesh_read("/nonexistent/dir/mesh.vtk", &mesh), HXS_ERROR_IO);
+  assert_status(hxs_mesh_read(EXAMPLE_GRID, NULL, NULL), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_mesh_read("/nonexistent/dir/mesh.vtk", NULL, &mesh), HXS_ERROR_IO);
   assert_non_null(strstr(hxs_last_error(), "/nonexistent/dir/mesh.vtk"));
   assert_null(mesh);
   /* A text file that is no mesh. */
-  assert_status(hxs_mesh_read(HXS_TEST_DATA_DIR "/examples/README.md", &mesh), HXS_ERROR_FORMAT);
+  assert_status(hxs_mesh_read(HXS_TEST_DATA_DIR "/examples/README.md", NULL, &mesh), HXS_ERROR_FORMAT);
   assert_null(mesh);
   /* Options: struct_size 0 and too large, unknown format. */
   hxs_read_options_init(&options);
   options.struct_size = 0;
-  assert_status(hxs_mesh_read_with(EXAMPLE_GRID, &options, &mesh), HXS_ERROR_VERSION_MISMATCH);
+  assert_status(hxs_mesh_read(EXAMPLE_GRID, &options, &mesh), HXS_ERROR_VERSION_MISMATCH);
   options.struct_size = sizeof(options) + 16;
-  assert_status(hxs_mesh_read_with(EXAMPLE_GRID, &options, &mesh), HXS_ERROR_VERSION_MISMATCH);
+  assert_status(hxs_mesh_read(EXAMPLE_GRID, &options, &mesh), HXS_ERROR_VERSION_MISMATCH);
   hxs_read_options_init(&options);
   options.format = 77;
-  assert_status(hxs_mesh_read_with(EXAMPLE_GRID, &options, &mesh), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_mesh_read(EXAMPLE_GRID, &options, &mesh), HXS_ERROR_OUT_OF_RANGE);
   /* Forcing the wrong format is a format error. */
   hxs_read_options_init(&options);
   options.format = HXS_FORMAT_MEDIT;
-  assert_status(hxs_mesh_read_with(EXAMPLE_GRID, &options, &mesh), HXS_ERROR_FORMAT);
+  assert_status(hxs_mesh_read(EXAMPLE_GRID, &options, &mesh), HXS_ERROR_FORMAT);
   /* NULL options are the defaults. */
-  assert_status(hxs_mesh_read_with(EXAMPLE_GRID, NULL, &mesh), HXS_OK);
+  assert_status(hxs_mesh_read(EXAMPLE_GRID, NULL, &mesh), HXS_OK);
   hxs_mesh_destroy(mesh);
 }
 
@@ -76,16 +76,18 @@ static void test_write_and_read_back_with_arrays(void** state) {
   arrays[0].name = "component";
   arrays[0].on_cells = 1;
   arrays[0].components = 1;
+  arrays[0].num_entries = 2;
   arrays[0].values = cell_values;
   arrays[1].name = "displacement";
   arrays[1].on_cells = 0;
   arrays[1].components = 3;
+  arrays[1].num_entries = 12;
   arrays[1].values = point_values;
   hxs_write_options_init(&options);
   options.arrays = arrays;
   options.num_arrays = 2;
   assert_status(hxs_mesh_write(mesh, path, &options), HXS_OK);
-  assert_status(hxs_mesh_read(path, &back), HXS_OK);
+  assert_status(hxs_mesh_read(path, NULL, &back), HXS_OK);
   assert_status(hxs_mesh_num_arrays(back, &n), HXS_OK);
   assert_int_equal(n, 2);
   for (i = 0; i < n; ++i) {
@@ -113,6 +115,59 @@ static void test_write_and_read_back_with_arrays(void** state) {
   assert_status(hxs_mesh_get_array_info(back, -1, &name, &on_cells, &components), HXS_ERROR_OUT_OF_RANGE);
   assert_status(hxs_mesh_get_array_info(back, 0, NULL, &on_cells, &components), HXS_ERROR_INVALID_ARGUMENT);
   hxs_mesh_destroy(back);
+  {
+    /* keep_arrays 0 drops them after reading. */
+    hxs_read_options ro;
+    hxs_read_options_init(&ro);
+    assert_int_equal(ro.keep_arrays, 1);
+    ro.keep_arrays = 0;
+    assert_status(hxs_mesh_read(path, &ro, &back), HXS_OK);
+    assert_status(hxs_mesh_num_arrays(back, &n), HXS_OK);
+    assert_int_equal(n, 0);
+    hxs_mesh_destroy(back);
+  }
+  hxs_mesh_destroy(mesh);
+}
+
+/* Regression (issue 7, defect 2): an array whose length does not match the mesh is refused
+ * before anything is read from it. The short buffers are heap blocks of exactly their length,
+ * so reading past them would be an ASan error in the sanitizer build. */
+static void test_write_refuses_arrays_of_the_wrong_length(void** state) {
+  hxs_mesh_t* mesh = hxs_test_grid(2, 1, 1); /* 12 vertices, 2 hexes */
+  hxs_write_options options;
+  hxs_data_array array;
+  double* short_points = (double*)malloc(3 * sizeof(double));
+  double* short_cells = (double*)malloc(1 * sizeof(double));
+  const char* path = HXS_TEST_OUTPUT_DIR "/io_test_wrong_length.vtk";
+  (void)state;
+  assert_non_null(short_points);
+  assert_non_null(short_cells);
+  short_points[0] = short_points[1] = short_points[2] = 1.0;
+  short_cells[0] = 2.0;
+  remove(path);
+  hxs_write_options_init(&options);
+  options.arrays = &array;
+  options.num_arrays = 1;
+  /* A 3-value point array for 12 vertices: one entry of 3 components. */
+  array.name = "p";
+  array.on_cells = 0;
+  array.components = 3;
+  array.num_entries = 1;
+  array.values = short_points;
+  assert_status(hxs_mesh_write(mesh, path, &options), HXS_ERROR_INVALID_ARGUMENT);
+  assert_non_null(strstr(hxs_last_error(), "12 vertices"));
+  /* 1 cell entry for 2 hexes is refused too. */
+  array.name = "c";
+  array.on_cells = 1;
+  array.components = 1;
+  array.num_entries = 1;
+  array.values = short_cells;
+  assert_status(hxs_mesh_write(mesh, path, &options), HXS_ERROR_INVALID_ARGUMENT);
+  assert_non_null(strstr(hxs_last_error(), "2 hexes"));
+  /* Nothing was written. */
+  assert_null(fopen(path, "r"));
+  free(short_points);
+  free(short_cells);
   hxs_mesh_destroy(mesh);
 }
 
@@ -132,7 +187,7 @@ static void test_write_every_format(void** state) {
       continue;
     }
     assert_status(hxs_mesh_write(mesh, paths[k], NULL), HXS_OK);
-    assert_status(hxs_mesh_read(paths[k], &back), HXS_OK);
+    assert_status(hxs_mesh_read(paths[k], NULL, &back), HXS_OK);
     assert_status(hxs_mesh_copy_hexes(back, back_hexes, 48, &required), HXS_OK);
     assert_int_equal(required, 48);
     hxs_validation_report_init(&report);
@@ -175,10 +230,10 @@ static void test_read_notes_report_skipped_sections(void** state) {
   char text[4096];
   size_t required = 0;
   (void)state;
-  assert_status(hxs_mesh_read(HXS_SHARED_DATA_DIR "/hex/livesu2015_edgecone/block_in.mesh", &mesh), HXS_OK);
-  assert_status(hxs_mesh_get_read_notes(mesh, NULL, 0, &required), HXS_OK);
+  assert_status(hxs_mesh_read(HXS_SHARED_DATA_DIR "/hex/livesu2015_edgecone/block_in.mesh", NULL, &mesh), HXS_OK);
+  assert_status(hxs_mesh_copy_read_notes(mesh, NULL, 0, &required), HXS_OK);
   assert_true(required > 1);
-  assert_status(hxs_mesh_get_read_notes(mesh, text, sizeof text, &required), HXS_OK);
+  assert_status(hxs_mesh_copy_read_notes(mesh, text, sizeof text, &required), HXS_OK);
   assert_non_null(strstr(text, "1200"));
   hxs_mesh_destroy(mesh);
 }
@@ -231,6 +286,7 @@ int main(void) {
       cmocka_unit_test(test_read_example),
       cmocka_unit_test(test_read_bad_arguments_and_files),
       cmocka_unit_test(test_write_and_read_back_with_arrays),
+    cmocka_unit_test(test_write_refuses_arrays_of_the_wrong_length),
       cmocka_unit_test(test_write_every_format),
       cmocka_unit_test(test_write_bad_arguments),
       cmocka_unit_test(test_read_notes_report_skipped_sections),

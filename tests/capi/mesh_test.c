@@ -157,7 +157,7 @@ static void test_null_handles(void** state) {
   assert_status(hxs_mesh_copy_hexes(NULL, NULL, 0, &n), HXS_ERROR_INVALID_HANDLE);
   assert_status(hxs_mesh_copy_boundary_quads(NULL, NULL, 0, &n), HXS_ERROR_INVALID_HANDLE);
   assert_status(hxs_mesh_get_bounding_box(NULL, box), HXS_ERROR_INVALID_HANDLE);
-  assert_status(hxs_mesh_get_read_notes(NULL, NULL, 0, &size), HXS_ERROR_INVALID_HANDLE);
+  assert_status(hxs_mesh_copy_read_notes(NULL, NULL, 0, &size), HXS_ERROR_INVALID_HANDLE);
   assert_status(hxs_mesh_num_arrays(NULL, &n), HXS_ERROR_INVALID_HANDLE);
   hxs_validation_report_init(&report);
   assert_status(hxs_mesh_validate(NULL, &report), HXS_ERROR_INVALID_HANDLE);
@@ -274,11 +274,11 @@ static void test_read_notes_and_arrays_of_created_mesh(void** state) {
   const char* name = NULL;
   int32_t on_cells = 0, components = 0;
   (void)state;
-  assert_status(hxs_mesh_get_read_notes(mesh, NULL, 0, &required), HXS_OK);
+  assert_status(hxs_mesh_copy_read_notes(mesh, NULL, 0, &required), HXS_OK);
   assert_int_equal(required, 1);
-  assert_status(hxs_mesh_get_read_notes(mesh, text, sizeof text, &required), HXS_OK);
+  assert_status(hxs_mesh_copy_read_notes(mesh, text, sizeof text, &required), HXS_OK);
   assert_string_equal(text, "");
-  assert_status(hxs_mesh_get_read_notes(mesh, text, 0, &required), HXS_ERROR_BUFFER_TOO_SMALL);
+  assert_status(hxs_mesh_copy_read_notes(mesh, text, 0, &required), HXS_ERROR_BUFFER_TOO_SMALL);
   assert_status(hxs_mesh_num_arrays(mesh, &n), HXS_OK);
   assert_int_equal(n, 0);
   assert_status(hxs_mesh_get_array_info(mesh, 0, &name, &on_cells, &components), HXS_ERROR_OUT_OF_RANGE);

@@ -112,7 +112,7 @@ static void evaluate_unit_grid(void** state) {
   (void)state;
   assert_non_null(mesh);
   hxs_quality_report_init(&r);
-  assert_status(hxs_quality_evaluate(mesh, &r), HXS_OK);
+  assert_status(hxs_quality_evaluate(mesh, NULL, &r), HXS_OK);
   assert_int_equal(r.num_hexes, 12);
   assert_double_near(r.reference_volume, 1, 1e-15, 0);
   assert_double_near(r.min[HXS_METRIC_SCALED_JACOBIAN], 1, 1e-15, 0);
@@ -143,13 +143,13 @@ static void evaluate_bad_arguments(void** state) {
   hxs_quality_report r;
   (void)state;
   hxs_quality_report_init(&r);
-  assert_status(hxs_quality_evaluate(NULL, &r), HXS_ERROR_INVALID_HANDLE);
-  assert_status(hxs_quality_evaluate(mesh, NULL), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_quality_evaluate(NULL, NULL, &r), HXS_ERROR_INVALID_HANDLE);
+  assert_status(hxs_quality_evaluate(mesh, NULL, NULL), HXS_ERROR_INVALID_ARGUMENT);
   r.struct_size = 0;
   r.num_hexes = 77;
-  assert_status(hxs_quality_evaluate(mesh, &r), HXS_ERROR_VERSION_MISMATCH);
+  assert_status(hxs_quality_evaluate(mesh, NULL, &r), HXS_ERROR_VERSION_MISMATCH);
   r.struct_size = sizeof(r) + 16;
-  assert_status(hxs_quality_evaluate(mesh, &r), HXS_ERROR_VERSION_MISMATCH);
+  assert_status(hxs_quality_evaluate(mesh, NULL, &r), HXS_ERROR_VERSION_MISMATCH);
   assert_int_equal(r.num_hexes, 77); /* untouched */
   hxs_mesh_destroy(mesh);
 }
@@ -165,11 +165,11 @@ static void evaluate_with_options(void** state) {
   assert_null(o.progress);
   hxs_quality_report_init(&a);
   hxs_quality_report_init(&b);
-  assert_status(hxs_quality_evaluate_with(mesh, NULL, &a), HXS_OK);
+  assert_status(hxs_quality_evaluate(mesh, NULL, &a), HXS_OK);
   o.threads = 1;
   o.progress = track_progress;
   o.user_data = &p;
-  assert_status(hxs_quality_evaluate_with(mesh, &o, &b), HXS_OK);
+  assert_status(hxs_quality_evaluate(mesh, &o, &b), HXS_OK);
   assert_memory_equal(&a, &b, sizeof a); /* same bits for any thread count */
   assert_true(p.calls >= 2);
   assert_true(p.monotone);
@@ -178,7 +178,7 @@ static void evaluate_with_options(void** state) {
   o.use_reference_volume = 1;
   o.reference_volume = 2.0;
   o.progress = NULL;
-  assert_status(hxs_quality_evaluate_with(mesh, &o, &b), HXS_OK);
+  assert_status(hxs_quality_evaluate(mesh, &o, &b), HXS_OK);
   assert_double_near(b.reference_volume, 2.0, 0, 0);
   assert_true(b.max[HXS_METRIC_RELATIVE_SIZE_SQUARED] < 0.26); /* (1/2)^2 with Verdict's weight */
   assert_double_near(b.max[HXS_METRIC_RELATIVE_SIZE_SQUARED], 0.25, 1e-9, 0);
@@ -193,12 +193,12 @@ static void evaluate_with_bad_options(void** state) {
   hxs_quality_report_init(&r);
   hxs_quality_options_init(&o);
   o.threads = -1;
-  assert_status(hxs_quality_evaluate_with(mesh, &o, &r), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_quality_evaluate(mesh, &o, &r), HXS_ERROR_INVALID_ARGUMENT);
   hxs_quality_options_init(&o);
   o.struct_size = 0;
-  assert_status(hxs_quality_evaluate_with(mesh, &o, &r), HXS_ERROR_VERSION_MISMATCH);
+  assert_status(hxs_quality_evaluate(mesh, &o, &r), HXS_ERROR_VERSION_MISMATCH);
   o.struct_size = sizeof(o) + 8;
-  assert_status(hxs_quality_evaluate_with(mesh, &o, &r), HXS_ERROR_VERSION_MISMATCH);
+  assert_status(hxs_quality_evaluate(mesh, &o, &r), HXS_ERROR_VERSION_MISMATCH);
   assert_int_equal(r.num_hexes, 0);
   hxs_quality_options_init(NULL);
   hxs_quality_report_init(NULL);
@@ -215,7 +215,7 @@ static void evaluate_cancels(void** state) {
   o.progress = track_progress;
   o.user_data = &p;
   hxs_quality_report_init(&r);
-  assert_status(hxs_quality_evaluate_with(mesh, &o, &r), HXS_ERROR_CANCELLED);
+  assert_status(hxs_quality_evaluate(mesh, &o, &r), HXS_ERROR_CANCELLED);
   assert_int_equal(p.calls, 1);
   assert_int_equal(r.num_hexes, 0); /* no partial output */
   hxs_mesh_destroy(mesh);
@@ -229,11 +229,11 @@ static void per_hex_size_query_and_values(void** state) {
   double values[4];
   int i;
   (void)state;
-  assert_status(hxs_quality_per_hex(mesh, HXS_METRIC_VOLUME, NULL, 0, &required), HXS_OK);
+  assert_status(hxs_quality_copy_per_hex(mesh, HXS_METRIC_VOLUME, NULL, NULL, 0, &required), HXS_OK);
   assert_int_equal(required, 4);
-  assert_status(hxs_quality_per_hex(mesh, HXS_METRIC_VOLUME, values, 4, &required), HXS_OK);
+  assert_status(hxs_quality_copy_per_hex(mesh, HXS_METRIC_VOLUME, NULL, values, 4, &required), HXS_OK);
   for (i = 0; i < 4; ++i) assert_double_near(values[i], 1, 1e-15, 0);
-  assert_status(hxs_quality_per_hex(mesh, HXS_METRIC_SKEW, values, 4, NULL), HXS_OK);
+  assert_status(hxs_quality_copy_per_hex(mesh, HXS_METRIC_SKEW, NULL, values, 4, NULL), HXS_OK);
   for (i = 0; i < 4; ++i) assert_double_near(values[i], 0, 1e-15, 0);
   hxs_mesh_destroy(mesh);
 }
@@ -246,28 +246,28 @@ static void per_hex_bad_arguments(void** state) {
   progress_state p = {0, 1, 0.0, 1};
   int i;
   (void)state;
-  assert_status(hxs_quality_per_hex(mesh, HXS_METRIC_VOLUME, values, 3, &required), HXS_ERROR_BUFFER_TOO_SMALL);
+  assert_status(hxs_quality_copy_per_hex(mesh, HXS_METRIC_VOLUME, NULL, values, 3, &required), HXS_ERROR_BUFFER_TOO_SMALL);
   assert_int_equal(required, 4);
   for (i = 0; i < 4; ++i) assert_double_near(values[i], -7, 0, 0); /* untouched */
-  assert_status(hxs_quality_per_hex(NULL, HXS_METRIC_VOLUME, values, 4, &required), HXS_ERROR_INVALID_HANDLE);
-  assert_status(hxs_quality_per_hex(mesh, HXS_METRIC_VOLUME, NULL, 0, NULL), HXS_ERROR_INVALID_ARGUMENT);
-  assert_status(hxs_quality_per_hex(mesh, HXS_METRIC_COUNT, values, 4, &required), HXS_ERROR_OUT_OF_RANGE);
-  assert_status(hxs_quality_per_hex(mesh, -3, values, 4, &required), HXS_ERROR_OUT_OF_RANGE);
-  assert_status(hxs_quality_per_hex(mesh, HXS_METRIC_VOLUME, values, -1, &required), HXS_ERROR_BUFFER_TOO_SMALL);
+  assert_status(hxs_quality_copy_per_hex(NULL, HXS_METRIC_VOLUME, NULL, values, 4, &required), HXS_ERROR_INVALID_HANDLE);
+  assert_status(hxs_quality_copy_per_hex(mesh, HXS_METRIC_VOLUME, NULL, NULL, 0, NULL), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_quality_copy_per_hex(mesh, HXS_METRIC_COUNT, NULL, values, 4, &required), HXS_ERROR_OUT_OF_RANGE);
+  assert_status(hxs_quality_copy_per_hex(mesh, -3, NULL, values, 4, &required), HXS_ERROR_OUT_OF_RANGE);
+  assert_status(hxs_quality_copy_per_hex(mesh, HXS_METRIC_VOLUME, NULL, values, -1, &required), HXS_ERROR_BUFFER_TOO_SMALL);
 
   hxs_quality_options_init(&o);
   o.progress = track_progress;
   o.user_data = &p;
-  assert_status(hxs_quality_per_hex_with(mesh, HXS_METRIC_SHAPE, &o, values, 4, &required), HXS_ERROR_CANCELLED);
+  assert_status(hxs_quality_copy_per_hex(mesh, HXS_METRIC_SHAPE, &o, values, 4, &required), HXS_ERROR_CANCELLED);
   for (i = 0; i < 4; ++i) assert_double_near(values[i], -7, 0, 0);
   o.progress = NULL;
   o.struct_size = 0;
-  assert_status(hxs_quality_per_hex_with(mesh, HXS_METRIC_SHAPE, &o, values, 4, &required), HXS_ERROR_VERSION_MISMATCH);
+  assert_status(hxs_quality_copy_per_hex(mesh, HXS_METRIC_SHAPE, &o, values, 4, &required), HXS_ERROR_VERSION_MISMATCH);
   o.struct_size = sizeof(o) + 4;
-  assert_status(hxs_quality_per_hex_with(mesh, HXS_METRIC_SHAPE, &o, values, 4, &required), HXS_ERROR_VERSION_MISMATCH);
+  assert_status(hxs_quality_copy_per_hex(mesh, HXS_METRIC_SHAPE, &o, values, 4, &required), HXS_ERROR_VERSION_MISMATCH);
   hxs_quality_options_init(&o);
   o.threads = 2;
-  assert_status(hxs_quality_per_hex_with(mesh, HXS_METRIC_SHAPE, &o, values, 4, &required), HXS_OK);
+  assert_status(hxs_quality_copy_per_hex(mesh, HXS_METRIC_SHAPE, &o, values, 4, &required), HXS_OK);
   for (i = 0; i < 4; ++i) assert_double_near(values[i], 1, 1e-15, 0);
   hxs_mesh_destroy(mesh);
 }
@@ -285,18 +285,18 @@ static void per_hex_all_matches_single_metrics_and_the_pure_function(void** stat
   int k;
   (void)state;
   assert_status(hxs_mesh_create(xyz, 12, hexes, 2, &mesh), HXS_OK);
-  assert_status(hxs_quality_per_hex_all(mesh, NULL, NULL, 0, &required), HXS_OK);
+  assert_status(hxs_quality_copy_per_hex_all(mesh, NULL, NULL, 0, &required), HXS_OK);
   assert_int_equal(required, 2 * HXS_METRIC_COUNT);
-  assert_status(hxs_quality_per_hex_all(mesh, NULL, all, 2 * HXS_METRIC_COUNT - 1, &required),
+  assert_status(hxs_quality_copy_per_hex_all(mesh, NULL, all, 2 * HXS_METRIC_COUNT - 1, &required),
                 HXS_ERROR_BUFFER_TOO_SMALL);
-  assert_status(hxs_quality_per_hex_all(NULL, NULL, all, 2 * HXS_METRIC_COUNT, &required), HXS_ERROR_INVALID_HANDLE);
-  assert_status(hxs_quality_per_hex_all(mesh, NULL, all, 2 * HXS_METRIC_COUNT, &required), HXS_OK);
+  assert_status(hxs_quality_copy_per_hex_all(NULL, NULL, all, 2 * HXS_METRIC_COUNT, &required), HXS_ERROR_INVALID_HANDLE);
+  assert_status(hxs_quality_copy_per_hex_all(mesh, NULL, all, 2 * HXS_METRIC_COUNT, &required), HXS_OK);
   hxs_quality_report_init(&r);
-  assert_status(hxs_quality_evaluate(mesh, &r), HXS_OK);
+  assert_status(hxs_quality_evaluate(mesh, NULL, &r), HXS_OK);
   for (k = 0; k < 24; ++k) corners[k] = xyz[k];
   assert_status(hxs_quality_hex_metrics(corners, r.reference_volume, pure), HXS_OK);
   for (m = 0; m < HXS_METRIC_COUNT; ++m) {
-    assert_status(hxs_quality_per_hex(mesh, m, one, 2, &required), HXS_OK);
+    assert_status(hxs_quality_copy_per_hex(mesh, m, NULL, one, 2, &required), HXS_OK);
     assert_double_near(all[m * 2], one[0], 0, 0);
     assert_double_near(all[m * 2 + 1], one[1], 0, 0);
     assert_double_near(pure[m], one[0], 0, 0);
@@ -323,7 +323,7 @@ static void degenerate_hexes_are_counted(void** state) {
   (void)state;
   assert_status(hxs_mesh_create(xyz, 8, hexes, 2, &mesh), HXS_OK);
   hxs_quality_report_init(&r);
-  assert_status(hxs_quality_evaluate(mesh, &r), HXS_OK);
+  assert_status(hxs_quality_evaluate(mesh, NULL, &r), HXS_OK);
   assert_int_equal(r.num_degenerate[HXS_METRIC_SCALED_JACOBIAN], 1);
   assert_double_near(r.max[HXS_METRIC_SCALED_JACOBIAN], 1e30, 0, 0);
   assert_int_equal(r.max_hex[HXS_METRIC_SCALED_JACOBIAN], 1);

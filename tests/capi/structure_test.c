@@ -12,7 +12,7 @@
 
 static hxs_structure_t* extract_or_fail(const hxs_mesh_t* mesh) {
   hxs_structure_t* s = NULL;
-  assert_status(hxs_structure_extract(mesh, &s), HXS_OK);
+  assert_status(hxs_structure_extract(mesh, NULL, &s), HXS_OK);
   assert_non_null(s);
   return s;
 }
@@ -67,16 +67,40 @@ static void test_grid_is_one_cube(void** state) {
   assert_status(hxs_structure_num_degenerate_components(s, &n), HXS_OK);
   assert_int_equal(n, 0);
 
-  v = copy_all(hxs_structure_copy_singular_edges, s, &count);
-  assert_int_equal(count, 5 * 12);
+  v = copy_all(hxs_structure_copy_singular_edge_values, s, &count);
+  assert_int_equal(count, 3 * 12);
   for (i = 0; i < 12; ++i) {
-    assert_int_equal(v[5 * i], 1);     /* valence */
-    assert_int_equal(v[5 * i + 1], 1); /* boundary */
-    assert_int_equal(v[5 * i + 2], 0); /* open */
-    assert_true(v[5 * i + 3] >= 0 && v[5 * i + 3] < 8);
-    assert_true(v[5 * i + 4] >= 0 && v[5 * i + 4] < 8);
+    assert_int_equal(v[3 * i], 1);     /* valence */
+    assert_int_equal(v[3 * i + 1], 1); /* boundary */
+    assert_int_equal(v[3 * i + 2], 0); /* open */
   }
   free(v);
+  v = copy_all(hxs_structure_copy_singular_edge_nodes, s, &count);
+  assert_int_equal(count, 2 * 12);
+  for (i = 0; i < 24; ++i) assert_true(v[i] >= 0 && v[i] < 8);
+  free(v);
+  {
+    /* The summary has the same counts as the single queries. */
+    hxs_structure_summary sum;
+    hxs_structure_summary_init(&sum);
+    assert_status(hxs_structure_get_summary(s, &sum), HXS_OK);
+    assert_int_equal(sum.num_hexes, 24);
+    assert_int_equal(sum.num_singular_edges, 12);
+    assert_int_equal(sum.num_closed_singular_edges, 0);
+    assert_int_equal(sum.num_singular_nodes, 8);
+    assert_int_equal(sum.max_singular_valence, 1);
+    assert_int_equal(sum.num_nodes, 8);
+    assert_int_equal(sum.num_edges, 12);
+    assert_int_equal(sum.num_patches, 6);
+    assert_int_equal(sum.num_components, 1);
+    assert_int_equal(sum.num_degenerate_components, 0);
+    assert_int_equal(sum.num_sheets, 3);
+    assert_int_equal(sum.num_regular_sheets, 3);
+    assert_int_equal(sum.num_closed_sheets, 0);
+    assert_int_equal(sum.num_chords, 3);
+    assert_int_equal(sum.num_regular_chords, 3);
+    assert_int_equal(sum.num_tangled_chords, 0);
+  }
   v = copy_all(hxs_structure_copy_singular_edge_offsets, s, &count);
   assert_int_equal(count, 13);
   assert_int_equal(v[0], 0);
@@ -168,9 +192,9 @@ static void test_grid_is_one_cube(void** state) {
   {
     size_t size = 0;
     char text[4] = "xyz";
-    assert_status(hxs_structure_get_problems(s, NULL, 0, &size), HXS_OK);
+    assert_status(hxs_structure_copy_problems(s, NULL, 0, &size), HXS_OK);
     assert_int_equal(size, 1);
-    assert_status(hxs_structure_get_problems(s, text, sizeof text, &size), HXS_OK);
+    assert_status(hxs_structure_copy_problems(s, text, sizeof text, &size), HXS_OK);
     assert_string_equal(text, "");
   }
   hxs_structure_destroy(s);
@@ -183,7 +207,7 @@ static void test_published_counts_of_a_real_mesh(void** state) {
   hxs_id n = -1, count, i, offsets_count, total = 0;
   hxs_id *v, *offsets;
   (void)state;
-  assert_status(hxs_mesh_read(BIRD, &mesh), HXS_OK);
+  assert_status(hxs_mesh_read(BIRD, NULL, &mesh), HXS_OK);
   s = extract_or_fail(mesh);
   /* the reference implementation printed "B_V B_E B_F B_H C: 257 661 576 171 3680" */
   assert_status(hxs_structure_num_nodes(s, &n), HXS_OK);
@@ -195,15 +219,15 @@ static void test_published_counts_of_a_real_mesh(void** state) {
   assert_status(hxs_structure_num_components(s, &n), HXS_OK);
   assert_int_equal(n, 171);
   /* singular edges by valence add up; edges' chains agree with their offsets */
-  v = copy_all(hxs_structure_copy_singular_edges, s, &count);
+  v = copy_all(hxs_structure_copy_singular_edge_values, s, &count);
   for (i = 1; i <= 8; ++i) {
     hxs_id k = 0, j;
     assert_status(hxs_structure_num_singular_edges_of_valence(s, (int32_t)i, &n), HXS_OK);
-    for (j = 0; j < count; j += 5) k += v[j] == i;
+    for (j = 0; j < count; j += 3) k += v[j] == i;
     assert_int_equal(n, k);
     total += n;
   }
-  assert_int_equal(total, count / 5);
+  assert_int_equal(total, count / 3);
   free(v);
   offsets = copy_all(hxs_structure_copy_edge_offsets, s, &offsets_count);
   v = copy_all(hxs_structure_copy_edge_vertices, s, &count);
@@ -211,16 +235,26 @@ static void test_published_counts_of_a_real_mesh(void** state) {
   assert_int_equal(offsets[661], count);
   free(v);
   free(offsets);
-  v = copy_all(hxs_structure_copy_edges, s, &count);
-  assert_int_equal(count, 4 * 661);
-  for (i = 0; i < 661; ++i) {
-    assert_true(v[4 * i] >= 0 && v[4 * i] < 257);
-    assert_true(v[4 * i + 1] >= 0 && v[4 * i + 1] < 257);
-  }
+  v = copy_all(hxs_structure_copy_edge_nodes, s, &count);
+  assert_int_equal(count, 2 * 661);
+  for (i = 0; i < 2 * 661; ++i) assert_true(v[i] >= 0 && v[i] < 257);
   free(v);
-  v = copy_all(hxs_structure_copy_patches, s, &count);
-  assert_int_equal(count, 6 * 576);
-  for (i = 0; i < 576; ++i) assert_true(v[6 * i + 4] >= 0 && v[6 * i + 4] < 171);
+  v = copy_all(hxs_structure_copy_edge_singular_edges, s, &count);
+  assert_int_equal(count, 661);
+  assert_status(hxs_structure_num_singular_edges(s, &n), HXS_OK);
+  for (i = 0; i < 661; ++i) assert_true(v[i] >= -1 && v[i] < n);
+  free(v);
+  v = copy_all(hxs_structure_copy_edge_boundary, s, &count);
+  assert_int_equal(count, 661);
+  for (i = 0; i < 661; ++i) assert_true(v[i] == 0 || v[i] == 1);
+  free(v);
+  v = copy_all(hxs_structure_copy_patch_components, s, &count);
+  assert_int_equal(count, 2 * 576);
+  for (i = 0; i < 576; ++i) assert_true(v[2 * i] >= 0 && v[2 * i] < 171 && v[2 * i + 1] >= -1 && v[2 * i + 1] < 171);
+  free(v);
+  v = copy_all(hxs_structure_copy_patch_nodes, s, &count);
+  assert_int_equal(count, 4 * 576);
+  for (i = 0; i < 4 * 576; ++i) assert_true(v[i] >= -1 && v[i] < 257);
   free(v);
   v = copy_all(hxs_structure_copy_nodes, s, &count);
   assert_int_equal(count, 257);
@@ -241,9 +275,9 @@ static void test_bad_arguments(void** state) {
   hxs_structure_t* s = (hxs_structure_t*)&s; /* must be reset to NULL on failure */
   hxs_id n = 0, buffer[4] = {7, 7, 7, 7}, required = -1;
   (void)state;
-  assert_status(hxs_structure_extract(NULL, &s), HXS_ERROR_INVALID_HANDLE);
+  assert_status(hxs_structure_extract(NULL, NULL, &s), HXS_ERROR_INVALID_HANDLE);
   assert_null(s);
-  assert_status(hxs_structure_extract(mesh, NULL), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_structure_extract(mesh, NULL, NULL), HXS_ERROR_INVALID_ARGUMENT);
   s = extract_or_fail(mesh);
   assert_status(hxs_structure_num_components(NULL, &n), HXS_ERROR_INVALID_HANDLE);
   assert_status(hxs_structure_num_components(s, NULL), HXS_ERROR_INVALID_ARGUMENT);
@@ -266,8 +300,8 @@ static void test_bad_arguments(void** state) {
                 HXS_ERROR_OUT_OF_RANGE);
   assert_status(hxs_structure_copy_sheet_members(s, 0, 10, buffer, 4, &required), HXS_ERROR_OUT_OF_RANGE);
   assert_status(hxs_structure_copy_chord_members(s, 0, -1, buffer, 4, &required), HXS_ERROR_OUT_OF_RANGE);
-  assert_status(hxs_structure_get_problems(s, NULL, 0, NULL), HXS_ERROR_INVALID_ARGUMENT);
-  assert_status(hxs_structure_get_problems(NULL, NULL, 0, NULL), HXS_ERROR_INVALID_HANDLE);
+  assert_status(hxs_structure_copy_problems(s, NULL, 0, NULL), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_structure_copy_problems(NULL, NULL, 0, NULL), HXS_ERROR_INVALID_HANDLE);
   /* a mesh handle is not a structure handle */
   assert_status(hxs_structure_num_nodes((const hxs_structure_t*)(const void*)mesh, &n), HXS_ERROR_INVALID_HANDLE);
   hxs_structure_destroy(s);
@@ -296,26 +330,26 @@ static void test_options(void** state) {
   int calls = 0;
   hxs_id n = 0;
   (void)state;
-  assert_status(hxs_structure_extract_with(mesh, NULL, &s), HXS_OK);
+  assert_status(hxs_structure_extract(mesh, NULL, &s), HXS_OK);
   hxs_structure_destroy(s);
   hxs_structure_options_init(&options);
   assert_int_equal(options.struct_size, sizeof options);
   assert_null(options.progress);
   options.progress = count_calls;
   options.user_data = &calls;
-  assert_status(hxs_structure_extract_with(mesh, &options, &s), HXS_OK);
+  assert_status(hxs_structure_extract(mesh, &options, &s), HXS_OK);
   assert_true(calls > 3);
   assert_status(hxs_structure_num_components(s, &n), HXS_OK);
   assert_int_equal(n, 1);
   hxs_structure_destroy(s);
   options.progress = cancel_at_once;
   s = (hxs_structure_t*)&s;
-  assert_status(hxs_structure_extract_with(mesh, &options, &s), HXS_ERROR_CANCELLED);
+  assert_status(hxs_structure_extract(mesh, &options, &s), HXS_ERROR_CANCELLED);
   assert_null(s);
   options.struct_size = 0;
-  assert_status(hxs_structure_extract_with(mesh, &options, &s), HXS_ERROR_VERSION_MISMATCH);
+  assert_status(hxs_structure_extract(mesh, &options, &s), HXS_ERROR_VERSION_MISMATCH);
   options.struct_size = sizeof options + 8;
-  assert_status(hxs_structure_extract_with(mesh, &options, &s), HXS_ERROR_VERSION_MISMATCH);
+  assert_status(hxs_structure_extract(mesh, &options, &s), HXS_ERROR_VERSION_MISMATCH);
   assert_null(s);
   hxs_mesh_destroy(mesh);
 }
@@ -326,7 +360,7 @@ static void test_empty_mesh(void** state) {
   hxs_id n = -1, required = -1;
   (void)state;
   assert_status(hxs_mesh_create(NULL, 0, NULL, 0, &mesh), HXS_OK);
-  assert_status(hxs_structure_extract(mesh, &s), HXS_OK);
+  assert_status(hxs_structure_extract(mesh, NULL, &s), HXS_OK);
   assert_status(hxs_structure_num_components(s, &n), HXS_OK);
   assert_int_equal(n, 0);
   assert_status(hxs_structure_num_singular_edges(s, &n), HXS_OK);
@@ -348,7 +382,7 @@ static void test_non_manifold_mesh_is_refused(void** state) {
   hxs_structure_t* s = NULL;
   (void)state;
   assert_status(hxs_mesh_create(xyz, 14, hexes, 2, &mesh), HXS_OK);
-  assert_status(hxs_structure_extract(mesh, &s), HXS_ERROR_INVALID_MESH);
+  assert_status(hxs_structure_extract(mesh, NULL, &s), HXS_ERROR_INVALID_MESH);
   assert_null(s);
   assert_non_null(strstr(hxs_last_error(), "manifold"));
   hxs_mesh_destroy(mesh);
@@ -360,7 +394,7 @@ static void test_repeated_vertex_is_refused(void** state) {
   hxs_structure_t* s = NULL;
   (void)state;
   assert_status(hxs_mesh_create(hxs_test_cube_xyz, 8, hex, 1, &mesh), HXS_OK);
-  assert_status(hxs_structure_extract(mesh, &s), HXS_ERROR_INVALID_MESH);
+  assert_status(hxs_structure_extract(mesh, NULL, &s), HXS_ERROR_INVALID_MESH);
   assert_null(s);
   hxs_mesh_destroy(mesh);
 }

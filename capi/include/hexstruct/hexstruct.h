@@ -165,13 +165,16 @@ enum {
 HXS_API hxs_status hxs_mesh_create(const double* coordinates, hxs_id num_vertices, const hxs_id* hexes,
                                    hxs_id num_hexes, hxs_mesh_t** out_mesh);
 
-/** Options for hxs_mesh_read_with(). */
+/** Options for hxs_mesh_read(). */
 typedef struct hxs_read_options {
   size_t struct_size; /* set by hxs_read_options_init() */
   hxs_format format; /* HXS_FORMAT_AUTO (default) or a fixed format */
   /* Some published VTK files store 8-node hexes under cell type 10 (VTK_TETRA). 0 (default):
    * refuse them with HXS_ERROR_FORMAT saying so; 1: read them as hexes. */
   int32_t accept_hex_as_cell_type_10;
+  /* 1 (default): keep the point and cell data arrays read with the
+   * mesh (hxs_mesh_num_arrays); 0: drop them after reading, to save memory (since 0.2) */
+  int32_t keep_arrays;
 } hxs_read_options;
 
 /** Set struct_size and every default. NULL is a no-op.
@@ -180,36 +183,30 @@ typedef struct hxs_read_options {
  *  Ownership: nothing is retained. Thread safety: any. Since: 0.1 */
 HXS_API void hxs_read_options_init(hxs_read_options* options);
 
-/** Read a hex mesh; the format is detected from the content, then the extension.
- *  Cells other than hexes are skipped and reported in the read notes; the readers are strict
- *  and bounded (declared sizes are checked against the file size before allocating).
- *  @param[in] path  UTF-8 file name
- *  @param[out] out_mesh  the new mesh, NULL on failure
- *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL path; NULL out_mesh),
- *          HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_FORMAT (malformed, truncated, a hex using a
- *          missing vertex, a NaN/Inf coordinate, an unknown cell type, 8-node cells under VTK
- *          type 10 without the option: the message names file, line and problem), HXS_ERROR_IO
- *          (cannot open or read), HXS_ERROR_UNSUPPORTED (.vtu without the VTK part; MFEM and
- *          Gmsh files)
- *  Ownership: the caller destroys *out_mesh. Thread safety: any. Since: 0.1 */
-HXS_API hxs_status hxs_mesh_read(const char* path, hxs_mesh_t** out_mesh);
-
-/** hxs_mesh_read() with options.
+/** Read a hex mesh; the format is detected from the content, then the extension, unless the
+ *  options fix it. Cells other than hexes are skipped and reported in the read notes; the
+ *  readers are strict and bounded (declared sizes are checked against the file size before
+ *  allocating).
  *  @param[in] path  UTF-8 file name
  *  @param[in] options  NULL = defaults; else initialised by hxs_read_options_init()
  *  @param[out] out_mesh  the new mesh, NULL on failure
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL path; NULL out_mesh),
- *          HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_FORMAT, HXS_ERROR_IO, HXS_ERROR_UNSUPPORTED,
+ *          HXS_ERROR_OUT_OF_RANGE (unknown options->format), HXS_ERROR_OUT_OF_MEMORY,
+ *          HXS_ERROR_FORMAT (malformed, truncated, a hex using a missing vertex, a NaN/Inf
+ *          coordinate, an unknown cell type, 8-node cells under VTK type 10 without the option:
+ *          the message names file, line and problem), HXS_ERROR_IO (cannot open or read),
+ *          HXS_ERROR_UNSUPPORTED (.vtu without the VTK part; MFEM and Gmsh files),
  *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped)
- *  Ownership: the caller destroys *out_mesh. Thread safety: any. Since: 0.1 */
-HXS_API hxs_status hxs_mesh_read_with(const char* path, const hxs_read_options* options, hxs_mesh_t** out_mesh);
+ *  Ownership: the caller destroys *out_mesh. Thread safety: any. Since: 0.2 */
+HXS_API hxs_status hxs_mesh_read(const char* path, const hxs_read_options* options, hxs_mesh_t** out_mesh);
 
 /** A named data array to write beside a mesh. */
 typedef struct hxs_data_array {
   const char* name; /* UTF-8; legacy VTK escapes whitespace as %XX */
   int32_t on_cells; /* 1: one entry per hex; 0: one entry per vertex */
   int32_t components; /* values per entry, 1..9 */
-  const double* values; /* entries * components doubles */
+  hxs_id num_entries; /* entries: must be the mesh's hexes (on_cells 1) or vertices (0) */
+  const double* values; /* num_entries * components doubles */
 } hxs_data_array;
 
 /** Options for hxs_mesh_write(). */
@@ -233,10 +230,11 @@ HXS_API void hxs_write_options_init(hxs_write_options* options);
  *  @param[in] mesh  a mesh handle
  *  @param[in] path  UTF-8 file name; the extension picks the format with HXS_FORMAT_AUTO
  *  @param[in] options  NULL = defaults; else initialised by hxs_write_options_init()
- *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL path; NULL path, unknown extension, array
- *          of the wrong length), HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_IO,
- *          HXS_ERROR_UNSUPPORTED, HXS_ERROR_VERSION_MISMATCH (a struct_size no release has
- *          shipped)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL path; NULL path, unknown extension, an
+ *          array whose num_entries is not the mesh's number of hexes or vertices),
+ *          HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_OUT_OF_RANGE (unknown
+ *          options->format), HXS_ERROR_IO, HXS_ERROR_UNSUPPORTED, HXS_ERROR_VERSION_MISMATCH (a
+ *          struct_size no release has shipped)
  *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.1 */
 HXS_API hxs_status hxs_mesh_write(const hxs_mesh_t* mesh, const char* path, const hxs_write_options* options);
 
@@ -339,9 +337,9 @@ HXS_API hxs_status hxs_mesh_get_bounding_box(const hxs_mesh_t* mesh, double out_
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_text and out_required both NULL),
  *          HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_BUFFER_TOO_SMALL (capacity
  *          below *out_required; nothing written)
- *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.1 */
-HXS_API hxs_status hxs_mesh_get_read_notes(const hxs_mesh_t* mesh, char* out_text, size_t capacity,
-                                           size_t* out_required);
+ *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_mesh_copy_read_notes(const hxs_mesh_t* mesh, char* out_text, size_t capacity,
+                                            size_t* out_required);
 
 /** Number of data arrays read with the mesh (point and cell data of VTK files).
  *  @param[in] mesh  a mesh handle
@@ -398,15 +396,19 @@ enum {
   HXS_PROBLEM_NON_MANIFOLD_VERTEX = 7, /* vertex ids: hexes around it not one (half-)ball */
   HXS_PROBLEM_OPEN_BOUNDARY_EDGE = 8, /* edge ids: not in exactly 2 boundary quads */
   HXS_PROBLEM_INCONSISTENT_QUAD = 9, /* quad ids: same winding from both of its hexes */
-  HXS_PROBLEM_COUNT = 10 /* the number of kinds */
+  HXS_PROBLEM_COUNT = 10 /* the number of kinds today; new kinds are appended */
 };
+
+/** The capacity of hxs_validation_report.num_problems, fixed forever: kinds beyond it (none
+ *  yet) are counted only through hxs_mesh_copy_problems(); unused entries are 0. */
+enum { HXS_PROBLEM_CAPACITY = 16 };
 
 /** The validation report. Set struct_size (hxs_validation_report_init) before the call. */
 typedef struct hxs_validation_report {
   size_t struct_size; /* set by hxs_validation_report_init() */
   int32_t valid; /* 1: manifold, oriented, no inverted/degenerate/duplicate hex */
   int32_t topology_checked; /* 0 when a hex repeats a vertex: topological checks skipped */
-  hxs_id num_problems[HXS_PROBLEM_COUNT]; /* indexed by hxs_problem */
+  hxs_id num_problems[HXS_PROBLEM_CAPACITY]; /* indexed by hxs_problem */
   hxs_id num_vertices;
   hxs_id num_edges;
   hxs_id num_quads;
@@ -556,8 +558,12 @@ enum {
   HXS_METRIC_STRETCH = 16,
   HXS_METRIC_TAPER = 17,
   HXS_METRIC_VOLUME = 18,
-  HXS_METRIC_COUNT = 19 /* the metrics of 0.1; the report arrays keep this size forever */
+  HXS_METRIC_COUNT = 19 /* the number of metrics today; new ones are appended */
 };
+
+/** The capacity of the per-metric arrays of hxs_quality_report, fixed forever (metrics beyond it
+ *  would be reported only through hxs_quality_copy_per_hex()); entries past HXS_METRIC_COUNT are 0. */
+enum { HXS_METRIC_CAPACITY = 32 };
 
 /** Kinds of statistic. */
 typedef int32_t hxs_statistic_kind;
@@ -576,8 +582,15 @@ enum {
  *  min_relative_size_squared avg_relative_size_squared min_scaled_jacobian avg_scaled_jacobian
  *  min_shape avg_shape min_shape_and_size avg_shape_and_size min_shear avg_shear
  *  min_shear_and_size avg_shear_and_size max_skew avg_skew min_stretch avg_stretch max_taper
- *  avg_taper min_volume max_volume. */
-enum { HXS_STATISTIC_COUNT = 38 };
+ *  avg_taper min_volume max_volume. HXS_STATISTIC_CAPACITY is the capacity of the report's arrays,
+ *  fixed forever; entries past HXS_STATISTIC_COUNT are 0. */
+enum {
+  HXS_STATISTIC_COUNT = 38, /* the number of statistics today */
+  HXS_STATISTIC_CAPACITY = 64
+};
+
+/** A statistic of Table 3.1: 0 <= statistic < HXS_STATISTIC_COUNT. */
+typedef int32_t hxs_statistic;
 
 /** What is known about a metric. Strings are static. Unbounded range ends are +-INFINITY. */
 typedef struct hxs_metric_info {
@@ -598,6 +611,10 @@ typedef struct hxs_metric_info {
   double full_min; /* Verdict manual: all elements */
   double full_max;
   double unit_cube_value; /* the value on the unit cube (reference volume 1) */
+  hxs_statistic worst_statistic; /* the statistic of Table 3.1 holding its worst value (since 0.2) */
+  /* the statistic holding its average (for the volume: its
+   * maximum) (since 0.2) */
+  hxs_statistic average_statistic;
 } hxs_metric_info;
 
 /** Set struct_size; zero the rest. NULL is a no-op.
@@ -637,7 +654,7 @@ HXS_API void hxs_statistic_info_init(hxs_statistic_info* report);
  *          (statistic out of range), HXS_ERROR_VERSION_MISMATCH (a struct_size no release has
  *          shipped)
  *  Ownership: the strings are static. Thread safety: any. Since: 0.1 */
-HXS_API hxs_status hxs_statistic_get_info(int32_t statistic, hxs_statistic_info* out_info);
+HXS_API hxs_status hxs_statistic_get_info(hxs_statistic statistic, hxs_statistic_info* out_info);
 
 /** Options of the mesh evaluations. */
 typedef struct hxs_quality_options {
@@ -666,18 +683,18 @@ typedef struct hxs_quality_report {
   size_t struct_size; /* set by hxs_quality_report_init() */
   hxs_id num_hexes;
   double reference_volume; /* of the size metrics */
-  double min[HXS_METRIC_COUNT]; /* indexed by hxs_metric */
-  double max[HXS_METRIC_COUNT];
-  double mean[HXS_METRIC_COUNT];
-  hxs_id min_hex[HXS_METRIC_COUNT]; /* first hex with the minimum */
-  hxs_id max_hex[HXS_METRIC_COUNT]; /* first hex with the maximum */
+  double min[HXS_METRIC_CAPACITY]; /* indexed by hxs_metric */
+  double max[HXS_METRIC_CAPACITY];
+  double mean[HXS_METRIC_CAPACITY];
+  hxs_id min_hex[HXS_METRIC_CAPACITY]; /* first hex with the minimum */
+  hxs_id max_hex[HXS_METRIC_CAPACITY]; /* first hex with the maximum */
   /* Hexes whose value is a degenerate-element outcome: Verdict's +-1e30 sentinel or clamp, a
    * non-finite value, or for the two aspect Frobenius metrics a 1e30 corner hidden in the
    * maximum/mean (a corner Jacobian <= 1e-30). Shape and shear of such hexes are 0, which is
    * not counted. */
-  hxs_id num_degenerate[HXS_METRIC_COUNT];
-  double statistics[HXS_STATISTIC_COUNT]; /* Table 3.1, see HXS_STATISTIC_COUNT */
-  hxs_id statistic_hex[HXS_STATISTIC_COUNT]; /* the hex attaining it; HXS_ID_INVALID for averages */
+  hxs_id num_degenerate[HXS_METRIC_CAPACITY];
+  double statistics[HXS_STATISTIC_CAPACITY]; /* Table 3.1, see HXS_STATISTIC_COUNT */
+  hxs_id statistic_hex[HXS_STATISTIC_CAPACITY]; /* the hex attaining it; HXS_ID_INVALID for averages */
 } hxs_quality_report;
 
 /** Set struct_size; zero the rest. NULL is a no-op.
@@ -686,16 +703,7 @@ typedef struct hxs_quality_report {
  *  Ownership: nothing is retained. Thread safety: any. Since: 0.1 */
 HXS_API void hxs_quality_report_init(hxs_quality_report* report);
 
-/** Evaluate all metrics on every hex and summarise them, with default options.
- *  @param[in] mesh  a mesh handle
- *  @param[in,out] report  struct_size set by hxs_quality_report_init(); filled by the call
- *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL report), HXS_ERROR_INVALID_HANDLE (NULL or
- *          stale mesh), HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_VERSION_MISMATCH (a struct_size no
- *          release has shipped)
- *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.1 */
-HXS_API hxs_status hxs_quality_evaluate(const hxs_mesh_t* mesh, hxs_quality_report* report);
-
-/** hxs_quality_evaluate() with options.
+/** Evaluate all metrics on every hex and summarise them.
  *  @param[in] mesh  a mesh handle
  *  @param[in] options  NULL = defaults; else initialised by hxs_quality_options_init()
  *  @param[in,out] report  struct_size set by hxs_quality_report_init(); filled by the call
@@ -703,38 +711,24 @@ HXS_API hxs_status hxs_quality_evaluate(const hxs_mesh_t* mesh, hxs_quality_repo
  *          HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_OUT_OF_MEMORY,
  *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped),
  *          HXS_ERROR_CANCELLED (the progress callback returned non-zero; *report is untouched)
- *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.1 */
-HXS_API hxs_status hxs_quality_evaluate_with(const hxs_mesh_t* mesh, const hxs_quality_options* options,
-                                             hxs_quality_report* report);
+ *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_quality_evaluate(const hxs_mesh_t* mesh, const hxs_quality_options* options,
+                                        hxs_quality_report* report);
 
 /** Copy one metric of every hex: num_hexes doubles, in hex order.
- *  @param[in] mesh  a mesh handle
- *  @param[in] metric  an HXS_METRIC_* id
- *  @param[out] out_values  n values, or NULL to query *out_required only
- *  @param[in] capacity  values available in out_values
- *  @param[out] out_required  the number of values (may be NULL when out_values is not)
- *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_values and out_required both NULL),
- *          HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_OUT_OF_RANGE (unknown
- *          metric), HXS_ERROR_BUFFER_TOO_SMALL (capacity below *out_required; nothing written),
- *          HXS_ERROR_OUT_OF_MEMORY
- *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.1 */
-HXS_API hxs_status hxs_quality_per_hex(const hxs_mesh_t* mesh, hxs_metric metric, double* out_values, hxs_id capacity,
-                                       hxs_id* out_required);
-
-/** hxs_quality_per_hex() with options.
  *  @param[in] mesh  a mesh handle
  *  @param[in] metric  an HXS_METRIC_* id
  *  @param[in] options  NULL = defaults; else initialised by hxs_quality_options_init()
  *  @param[out] out_values  n values, or NULL to query *out_required only
  *  @param[in] capacity  values available in out_values
  *  @param[out] out_required  the number of values (may be NULL when out_values is not)
- *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_values and out_required both NULL),
- *          HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_OUT_OF_RANGE (unknown
- *          metric), HXS_ERROR_BUFFER_TOO_SMALL (capacity below *out_required; nothing written),
- *          HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_VERSION_MISMATCH (a struct_size no release has
- *          shipped), HXS_ERROR_CANCELLED (nothing written)
- *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.1 */
-HXS_API hxs_status hxs_quality_per_hex_with(const hxs_mesh_t* mesh, hxs_metric metric,
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_values and out_required both NULL; negative
+ *          threads), HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_OUT_OF_RANGE
+ *          (unknown metric), HXS_ERROR_BUFFER_TOO_SMALL (capacity below *out_required; nothing
+ *          written), HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_VERSION_MISMATCH (a struct_size no
+ *          release has shipped), HXS_ERROR_CANCELLED (nothing written)
+ *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_quality_copy_per_hex(const hxs_mesh_t* mesh, hxs_metric metric,
                                             const hxs_quality_options* options, double* out_values, hxs_id capacity,
                                             hxs_id* out_required);
 
@@ -745,14 +739,14 @@ HXS_API hxs_status hxs_quality_per_hex_with(const hxs_mesh_t* mesh, hxs_metric m
  *  @param[out] out_values  n values, or NULL to query *out_required only
  *  @param[in] capacity  values available in out_values
  *  @param[out] out_required  the number of values (may be NULL when out_values is not)
- *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_values and out_required both NULL),
- *          HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_BUFFER_TOO_SMALL (capacity
- *          below *out_required; nothing written), HXS_ERROR_OUT_OF_MEMORY,
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_values and out_required both NULL; negative
+ *          threads), HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_BUFFER_TOO_SMALL
+ *          (capacity below *out_required; nothing written), HXS_ERROR_OUT_OF_MEMORY,
  *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped),
  *          HXS_ERROR_CANCELLED (nothing written)
- *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.1 */
-HXS_API hxs_status hxs_quality_per_hex_all(const hxs_mesh_t* mesh, const hxs_quality_options* options,
-                                           double* out_values, hxs_id capacity, hxs_id* out_required);
+ *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_quality_copy_per_hex_all(const hxs_mesh_t* mesh, const hxs_quality_options* options,
+                                                double* out_values, hxs_id capacity, hxs_id* out_required);
 
 /** All metrics of one hexahedron given by its corners, no mesh needed.
  *  @param[in] corners  the 8 corners' xyz in VTK_HEXAHEDRON order
@@ -787,7 +781,7 @@ HXS_API hxs_status hxs_quality_hex_metrics(const double* corners, double referen
 /** A mesh's structure (hxs_structure_extract); destroy with hxs_structure_destroy. */
 typedef struct hxs_structure_s hxs_structure_t;
 
-/** Options for hxs_structure_extract_with(). */
+/** Options for hxs_structure_extract(). */
 typedef struct hxs_structure_options {
   size_t struct_size; /* set by hxs_structure_options_init() */
   hxs_progress_fn progress; /* called with fractions 0..1; non-zero return cancels; default NULL */
@@ -802,17 +796,6 @@ HXS_API void hxs_structure_options_init(hxs_structure_options* options);
 
 /** Extract the singularity graph, base-complex, sheets and chords of a mesh.
  *  @param[in] mesh  a manifold hex mesh (inverted or poor elements are fine)
- *  @param[out] out_structure  the new structure, NULL on failure
- *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_structure), HXS_ERROR_INVALID_HANDLE
- *          (NULL or stale mesh), HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (not manifold,
- *          or a hex repeats a vertex: the message names the first offending quad, edge, vertex
- *          or hex), HXS_ERROR_UNSUPPORTED (more than 2^31-1 elements)
- *  Ownership: the caller destroys *out_structure with hxs_structure_destroy. Thread safety: per
- *  handle (the mesh may be used concurrently by const calls). Since: 0.1 */
-HXS_API hxs_status hxs_structure_extract(const hxs_mesh_t* mesh, hxs_structure_t** out_structure);
-
-/** hxs_structure_extract() with options.
- *  @param[in] mesh  a manifold hex mesh
  *  @param[in] options  NULL = defaults; else initialised by hxs_structure_options_init()
  *  @param[out] out_structure  the new structure, NULL on failure
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_structure), HXS_ERROR_INVALID_HANDLE
@@ -822,9 +805,9 @@ HXS_API hxs_status hxs_structure_extract(const hxs_mesh_t* mesh, hxs_structure_t
  *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped),
  *          HXS_ERROR_CANCELLED (the progress callback returned non-zero; no structure)
  *  Ownership: the caller destroys *out_structure with hxs_structure_destroy. Thread safety: per
- *  handle. Since: 0.1 */
-HXS_API hxs_status hxs_structure_extract_with(const hxs_mesh_t* mesh, const hxs_structure_options* options,
-                                              hxs_structure_t** out_structure);
+ *  handle (the mesh may be used concurrently by const calls). Since: 0.2 */
+HXS_API hxs_status hxs_structure_extract(const hxs_mesh_t* mesh, const hxs_structure_options* options,
+                                         hxs_structure_t** out_structure);
 
 /** Destroy a structure. NULL is a no-op.
  *  @param[in] structure  a structure handle
@@ -904,6 +887,48 @@ HXS_API hxs_status hxs_structure_num_chords(const hxs_structure_t* structure, hx
  *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.1 */
 HXS_API hxs_status hxs_structure_num_degenerate_components(const hxs_structure_t* structure, hxs_id* out_count);
 
+/** The counts of a structure in one call (what `hexstruct structure --json` prints). Set
+ *  struct_size (hxs_structure_summary_init) before the call. */
+typedef struct hxs_structure_summary {
+  size_t struct_size; /* set by hxs_structure_summary_init() */
+  hxs_id num_hexes; /* hexes of the mesh it was extracted from */
+  hxs_id num_singular_edges;
+  hxs_id num_closed_singular_edges; /* singular edges that are loops */
+  hxs_id num_singular_nodes;
+  /* the largest valence of a singular edge, 0 if none
+   * (hxs_structure_num_singular_edges_of_valence() counts each) */
+  int32_t max_singular_valence;
+  int32_t reserved; /* 0 */
+  hxs_id num_nodes; /* base-complex nodes */
+  hxs_id num_edges; /* base-complex edges */
+  hxs_id num_patches;
+  hxs_id num_components; /* |BC| */
+  hxs_id num_degenerate_components; /* components that are not topological cubes */
+  hxs_id num_sheets;
+  hxs_id num_closed_sheets; /* sheets with no middle edge on the boundary */
+  hxs_id num_regular_sheets; /* configuration HXS_CONFIGURATION_REGULAR */
+  hxs_id num_tangled_sheets; /* configuration bit HXS_CONFIGURATION_TANGLED */
+  hxs_id num_chords;
+  hxs_id num_closed_chords; /* chords with no middle patch on the boundary */
+  hxs_id num_regular_chords;
+  hxs_id num_tangled_chords;
+} hxs_structure_summary;
+
+/** Set struct_size; zero the rest. NULL is a no-op.
+ *  @param[out] report  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.2 */
+HXS_API void hxs_structure_summary_init(hxs_structure_summary* report);
+
+/** All counts of a structure.
+ *  @param[in] structure  a structure handle
+ *  @param[in,out] out_summary  struct_size set by hxs_structure_summary_init(); filled by the call
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_summary), HXS_ERROR_INVALID_HANDLE
+ *          (NULL or stale structure), HXS_ERROR_VERSION_MISMATCH (a struct_size no release has
+ *          shipped)
+ *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_structure_get_summary(const hxs_structure_t* structure, hxs_structure_summary* out_summary);
+
 /** Number of singular edges of a valence (interior and boundary ones together).
  *  @param[in] structure  a structure handle
  *  @param[in] valence  hexes around each of the edge's mesh edges, >= 1
@@ -914,19 +939,30 @@ HXS_API hxs_status hxs_structure_num_degenerate_components(const hxs_structure_t
 HXS_API hxs_status hxs_structure_num_singular_edges_of_valence(const hxs_structure_t* structure, int32_t valence,
                                                                hxs_id* out_count);
 
-/** Copy the singular edges: 5 values each: valence, boundary (0/1), closed (0/1), start and
- *  end singular node (HXS_ID_INVALID for a loop without node; a loop through one node has it
- *  at both ends).
+/** Copy the singular edges' values: 3 each: valence, boundary (0/1), closed (0/1).
  *  @param[in] structure  a structure handle
- *  @param[out] out_values  5*n values, or NULL to query *out_required only
+ *  @param[out] out_values  3*n values, or NULL to query *out_required only
  *  @param[in] capacity  values available in out_values
  *  @param[out] out_required  the number of values (may be NULL when out_values is not)
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_values and out_required both NULL),
  *          HXS_ERROR_INVALID_HANDLE (NULL or stale structure), HXS_ERROR_BUFFER_TOO_SMALL
  *          (capacity below *out_required; nothing written)
- *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.1 */
-HXS_API hxs_status hxs_structure_copy_singular_edges(const hxs_structure_t* structure, hxs_id* out_values,
-                                                     hxs_id capacity, hxs_id* out_required);
+ *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_structure_copy_singular_edge_values(const hxs_structure_t* structure, hxs_id* out_values,
+                                                           hxs_id capacity, hxs_id* out_required);
+
+/** Copy the singular edges' end nodes: 2 singular node ids each, start and end (HXS_ID_INVALID
+ *  for a loop without node; a loop through one node has it at both ends).
+ *  @param[in] structure  a structure handle
+ *  @param[out] out_nodes  2*n values, or NULL to query *out_required only
+ *  @param[in] capacity  values available in out_nodes
+ *  @param[out] out_required  the number of values (may be NULL when out_nodes is not)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_nodes and out_required both NULL),
+ *          HXS_ERROR_INVALID_HANDLE (NULL or stale structure), HXS_ERROR_BUFFER_TOO_SMALL
+ *          (capacity below *out_required; nothing written)
+ *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_structure_copy_singular_edge_nodes(const hxs_structure_t* structure, hxs_id* out_nodes,
+                                                          hxs_id capacity, hxs_id* out_required);
 
 /** The singular edges as vertex chains (ragged): num_singular_edges+1 offsets; edge s has the
  *  mesh vertices offsets[s] .. offsets[s+1]-1 of hxs_structure_copy_singular_edge_vertices(),
@@ -978,18 +1014,42 @@ HXS_API hxs_status hxs_structure_copy_singular_nodes(const hxs_structure_t* stru
 HXS_API hxs_status hxs_structure_copy_nodes(const hxs_structure_t* structure, hxs_id* out_vertices, hxs_id capacity,
                                             hxs_id* out_required);
 
-/** Copy the base-complex edges: 4 values each: start node, end node, the singular edge it
- *  lies on (HXS_ID_INVALID if regular), boundary (0/1).
+/** Copy the base-complex edges' end nodes: 2 node ids each, start and end.
  *  @param[in] structure  a structure handle
- *  @param[out] out_values  4*n values, or NULL to query *out_required only
- *  @param[in] capacity  values available in out_values
- *  @param[out] out_required  the number of values (may be NULL when out_values is not)
- *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_values and out_required both NULL),
+ *  @param[out] out_nodes  2*n values, or NULL to query *out_required only
+ *  @param[in] capacity  values available in out_nodes
+ *  @param[out] out_required  the number of values (may be NULL when out_nodes is not)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_nodes and out_required both NULL),
  *          HXS_ERROR_INVALID_HANDLE (NULL or stale structure), HXS_ERROR_BUFFER_TOO_SMALL
  *          (capacity below *out_required; nothing written)
- *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.1 */
-HXS_API hxs_status hxs_structure_copy_edges(const hxs_structure_t* structure, hxs_id* out_values, hxs_id capacity,
-                                            hxs_id* out_required);
+ *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_structure_copy_edge_nodes(const hxs_structure_t* structure, hxs_id* out_nodes, hxs_id capacity,
+                                                 hxs_id* out_required);
+
+/** Copy the singular edge every base-complex edge lies on (num_edges ids; HXS_ID_INVALID if regular).
+ *  @param[in] structure  a structure handle
+ *  @param[out] out_singular_edges  n values, or NULL to query *out_required only
+ *  @param[in] capacity  values available in out_singular_edges
+ *  @param[out] out_required  the number of values (may be NULL when out_singular_edges is not)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_singular_edges and out_required both NULL),
+ *          HXS_ERROR_INVALID_HANDLE (NULL or stale structure), HXS_ERROR_BUFFER_TOO_SMALL
+ *          (capacity below *out_required; nothing written)
+ *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_structure_copy_edge_singular_edges(const hxs_structure_t* structure,
+                                                          hxs_id* out_singular_edges, hxs_id capacity,
+                                                          hxs_id* out_required);
+
+/** Copy whether each base-complex edge is on the boundary (num_edges 0/1 values).
+ *  @param[in] structure  a structure handle
+ *  @param[out] out_flags  n values, or NULL to query *out_required only
+ *  @param[in] capacity  values available in out_flags
+ *  @param[out] out_required  the number of values (may be NULL when out_flags is not)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_flags and out_required both NULL),
+ *          HXS_ERROR_INVALID_HANDLE (NULL or stale structure), HXS_ERROR_BUFFER_TOO_SMALL
+ *          (capacity below *out_required; nothing written)
+ *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_structure_copy_edge_boundary(const hxs_structure_t* structure, hxs_id* out_flags,
+                                                    hxs_id capacity, hxs_id* out_required);
 
 /** The base-complex edges as vertex chains (ragged), as the singular-edge pair: num_edges+1
  *  offsets into hxs_structure_copy_edge_vertices().
@@ -1016,18 +1076,29 @@ HXS_API hxs_status hxs_structure_copy_edge_offsets(const hxs_structure_t* struct
 HXS_API hxs_status hxs_structure_copy_edge_vertices(const hxs_structure_t* structure, hxs_id* out_vertices,
                                                     hxs_id capacity, hxs_id* out_required);
 
-/** Copy the patches: 6 values each: its 4 corner nodes in cyclic order (HXS_ID_INVALID for a
- *  degenerate patch), its 2 components (the second HXS_ID_INVALID on the boundary).
+/** Copy the patches' corners: 4 node ids each in cyclic order (HXS_ID_INVALID for a degenerate patch).
  *  @param[in] structure  a structure handle
- *  @param[out] out_values  6*n values, or NULL to query *out_required only
- *  @param[in] capacity  values available in out_values
- *  @param[out] out_required  the number of values (may be NULL when out_values is not)
- *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_values and out_required both NULL),
+ *  @param[out] out_nodes  4*n values, or NULL to query *out_required only
+ *  @param[in] capacity  values available in out_nodes
+ *  @param[out] out_required  the number of values (may be NULL when out_nodes is not)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_nodes and out_required both NULL),
  *          HXS_ERROR_INVALID_HANDLE (NULL or stale structure), HXS_ERROR_BUFFER_TOO_SMALL
  *          (capacity below *out_required; nothing written)
- *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.1 */
-HXS_API hxs_status hxs_structure_copy_patches(const hxs_structure_t* structure, hxs_id* out_values, hxs_id capacity,
-                                              hxs_id* out_required);
+ *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_structure_copy_patch_nodes(const hxs_structure_t* structure, hxs_id* out_nodes,
+                                                  hxs_id capacity, hxs_id* out_required);
+
+/** Copy the patches' components: 2 component ids each (the second HXS_ID_INVALID on the boundary).
+ *  @param[in] structure  a structure handle
+ *  @param[out] out_components  2*n values, or NULL to query *out_required only
+ *  @param[in] capacity  values available in out_components
+ *  @param[out] out_required  the number of values (may be NULL when out_components is not)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_components and out_required both NULL),
+ *          HXS_ERROR_INVALID_HANDLE (NULL or stale structure), HXS_ERROR_BUFFER_TOO_SMALL
+ *          (capacity below *out_required; nothing written)
+ *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_structure_copy_patch_components(const hxs_structure_t* structure, hxs_id* out_components,
+                                                       hxs_id capacity, hxs_id* out_required);
 
 /** Copy the component of every hex (num_hexes values).
  *  @param[in] structure  a structure handle
@@ -1102,9 +1173,9 @@ HXS_API hxs_status hxs_structure_copy_degenerate_components(const hxs_structure_
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_text and out_required both NULL),
  *          HXS_ERROR_INVALID_HANDLE (NULL or stale structure), HXS_ERROR_BUFFER_TOO_SMALL
  *          (capacity below *out_required; nothing written)
- *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.1 */
-HXS_API hxs_status hxs_structure_get_problems(const hxs_structure_t* structure, char* out_text, size_t capacity,
-                                              size_t* out_required);
+ *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_structure_copy_problems(const hxs_structure_t* structure, char* out_text, size_t capacity,
+                                               size_t* out_required);
 
 /** Sheet and chord configurations (§6.1.2.1), a bit set; 0 = regular. */
 typedef int32_t hxs_configuration;
