@@ -871,11 +871,11 @@ def _struct_arg(value, cls):
         return None
     if isinstance(value, dict):
         s = cls()
-        globals()[cls.__name__ + "_init"](s)
+        globals()[cls.__name__[4:] + "_init"](s)
         for k, v in value.items():
             setattr(s, k, v)
         value = s
-    return ctypes.cast(ctypes.byref(value), ctypes.c_void_p)
+    return ctypes.cast(ctypes.pointer(value), ctypes.c_void_p)
 '''
 
 
@@ -925,7 +925,7 @@ def py_function(api, fn, module):
             params.append("%s=None" % n); cargs.append("_struct_arg(%s, %s)" % (n, a.struct))
         elif k == "report":
             pre.append("%s = %s()" % (n, a.struct))
-            pre.append("%s_init(%s)" % (a.struct, n))
+            pre.append("%s_init(%s)" % (a.struct[4:], n))
             cargs.append("ctypes.byref(%s)" % n)
             results.append(n)
         elif k == "struct_out":

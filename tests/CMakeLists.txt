@@ -31,9 +31,23 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/capi/CMakeLists.txt)
   add_subdirectory(capi)
 endif()
+# The Python binding needs NumPy (Debian python3-numpy) and its tests pytest (python3-pytest):
+# when the first python3 found lacks them (a pyenv shim, say), the system interpreter they are
+# packaged for is used. HXS_PYTHON is empty when there is none.
+find_package(Python3 COMPONENTS Interpreter)
+set(HXS_PYTHON "")
+foreach(candidate ${Python3_EXECUTABLE} /usr/bin/python3)
+  if(candidate AND NOT HXS_PYTHON)
+    execute_process(COMMAND ${candidate} -c "import numpy, pytest" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(HXS_PYTHON ${candidate})
+    endif()
+  endif()
+endforeach()
 add_subdirectory(python)
 add_test(NAME install_find_package COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+  -DFORTRAN=${HXS_HAVE_FORTRAN} -DPYTHON=${HXS_PYTHON} -DMESH=${CMAKE_CURRENT_SOURCE_DIR}/data/examples/grid_2x2x2.vtk
   -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)

@@ -5,4 +5,8 @@ add_executable(hexstruct_cli ${HXS_CLI_SOURCES})
 set_target_properties(hexstruct_cli PROPERTIES OUTPUT_NAME hexstruct RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(hexstruct_cli PRIVATE hexstruct::hexstruct)
 target_compile_options(hexstruct_cli PRIVATE -Wall -Wextra)
+# Installed, it finds libhexstruct relative to itself ($ORIGIN/../lib), so an installed tree
+# runs from any prefix without LD_LIBRARY_PATH.
+file(RELATIVE_PATH HXS_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(hexstruct_cli PROPERTIES INSTALL_RPATH "$ORIGIN/${HXS_BIN_TO_LIB}")
 install(TARGETS hexstruct_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

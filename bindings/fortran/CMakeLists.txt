@@ -10,4 +10,8 @@ target_include_directories(hexstruct_fortran PUBLIC $<BUILD_INTERFACE:${HXS_FORT
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hexstruct/fortran>)
 target_link_libraries(hexstruct_fortran PUBLIC hexstruct)
 install(TARGETS hexstruct_fortran EXPORT hexstructTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(FILES ${HXS_FORTRAN_MODULE_DIR}/hexstruct.mod DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hexstruct/fortran)
+# The .mod is compiler-specific; the module source beside it lets another compiler rebuild it.
+install(FILES ${HXS_FORTRAN_MODULE_DIR}/hexstruct.mod hexstruct.f90 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hexstruct/fortran)
+file(RELATIVE_PATH HXS_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+configure_file(hexstruct-fortran.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hexstruct-fortran.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hexstruct-fortran.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,9 +1,12 @@
 # SPDX-License-Identifier: BSD-3-Clause
-"""Python binding of hexstruct over its C ABI (ctypes; no compilation needed).
+"""Python binding of hexstruct over its C ABI (ctypes and NumPy; no compilation needed).
 
-The shared library is found through $HEXSTRUCT_LIBRARY, else next to this file, else by
-the system loader ("libhexstruct.so.0"). Ids are 0-based as in C. Failures raise
-HexstructError carrying the status code and the library's message.
+The shared library is found through $HEXSTRUCT_LIBRARY, else next to this file (or in
+../../ from an installed site directory), else by the system loader ("libhexstruct.so.0").
+Ids are 0-based as in C; arrays go in and come out as NumPy arrays ((n, width) for rows of
+several values). Failures raise HexstructError carrying the status code and the library's
+message. Every C function is also available, one to one, in hexstruct_capi (generated from
+the API description); this module adds classes that own their handles.
 
     import hexstruct
     mesh = hexstruct.Mesh.read("part.vtk")
@@ -12,73 +15,96 @@ HexstructError carrying the status code and the library's message.
         print(s.num_components, s.singular_edges_by_valence())
 """
 import ctypes
-import os
+
+import numpy as np
 
 import hexstruct_capi as capi
 from hexstruct_capi import HexstructError  # noqa: F401  (part of this module's interface)
-
-_id = ctypes.c_int64
-_P = ctypes.c_void_p
-_lib = capi.library()
-_STATISTICS = capi.HXS_STATISTIC_COUNT
-_ValidationReport = capi.hxs_validation_report
-_StatisticInfo = capi.hxs_statistic_info
-_QualityReport = capi.hxs_quality_report
-_StructureOptions = capi.hxs_structure_options
-_ProgressFn = capi.hxs_progress_fn
 
 STATUS_NAMES = capi.STATUS_NAMES
 PROBLEMS = ["degenerate_hexes", "inverted_hexes", "duplicate_hexes", "duplicate_vertices",
             "unreferenced_vertices", "non_manifold_quads", "non_manifold_edges",
             "non_manifold_vertices", "open_boundary_edges", "inconsistent_quads"]
 
-# Parts of a sheet or chord (hxs_member) and configuration bits (hxs_configuration), by name
-# without the HXS_ prefix (MEMBER_COMPONENTS, CONFIGURATION_TANGLED, ...); likewise statuses,
-# metrics, formats, problems and features.
+# Every constant by name without the HXS_ prefix: OK, ERROR_FORMAT, METRIC_SCALED_JACOBIAN,
+# STATISTIC_COUNT, FORMAT_VTU, PROBLEM_INVERTED_HEX, MEMBER_COMPONENTS, CONFIGURATION_TANGLED...
 for _name in dir(capi):
     if _name.startswith("HXS_") and isinstance(getattr(capi, _name), int):
         globals()[_name[4:]] = getattr(capi, _name)
-
-
-def _check(status):
-    if status != 0:
-        raise HexstructError(status, _lib.hxs_last_error().decode("utf-8", "replace"))
+METRICS = {n[len("HXS_METRIC_"):].lower(): v for n, v in capi.ENUMS["hxs_metric"].items() if not n.endswith("_COUNT")}
 
 
 def version():
     """The library's version string."""
-    return _lib.hxs_version_string().decode()
+    return capi.version_string()
 
 
-def _copy(function, handle, ctype):
-    required = _id(0)
-    _check(function(handle, None, 0, ctypes.byref(required)))
-    buffer = (ctype * required.value)()
-    _check(function(handle, buffer, required.value, ctypes.byref(required)))
-    return list(buffer)
+def _progress_options(cls, progress, fields=None):
+    """An options struct with a progress(fraction, stage) -> bool (True cancels) callback; the
+    ctypes callback object is kept on the struct so it lives as long as the call."""
+    o = cls()
+    getattr(capi, cls.__name__[4:] + "_init")(o)
+    for k, v in (fields or {}).items():
+        setattr(o, k, v)
+    if progress is not None:
+        def call(fraction, stage, _user_data):
+            return 1 if progress(fraction, stage.decode() if stage else "") else 0
+        o._callback = capi.hxs_progress_fn(call)
+        o.progress = o._callback
+    return o
 
 
-def _statistic_keys():
-    keys = []
-    for k in range(_STATISTICS):
-        info = _StatisticInfo()
-        _lib.hxs_statistic_info_init(ctypes.byref(info))
-        _check(_lib.hxs_statistic_get_info(k, ctypes.byref(info)))
-        keys.append(info.key.decode())
-    return keys
+def _struct_dict(s, skip=("struct_size",)):
+    out = {}
+    for name, _ in s._fields_:
+        if name in skip:
+            continue
+        v = getattr(s, name)
+        if isinstance(v, bytes):
+            v = v.decode()
+        elif isinstance(v, ctypes.Array):
+            v = list(v)
+        out[name] = v
+    return out
+
+
+def metric_info(metric):
+    """What is known about a metric (METRIC_* id or name such as "scaled_jacobian") as a dict."""
+    metric = METRICS[metric] if isinstance(metric, str) else metric
+    return _struct_dict(capi.metric_get_info(metric))
+
+
+def statistic_info(statistic):
+    """What is known about statistic 0..STATISTIC_COUNT-1 as a dict (key, title, metric, ...)."""
+    return _struct_dict(capi.statistic_get_info(statistic))
+
+
+def statistic_keys():
+    """The 38 statistics' JSON keys, in order."""
+    return [statistic_info(k)["key"] for k in range(capi.HXS_STATISTIC_COUNT)]
+
+
+def hex_metrics(corners, reference_volume=1.0):
+    """All 19 metrics of one hex given by its 8 corners ((8, 3) or 24 values), indexed by METRIC_*."""
+    return capi.quality_hex_metrics(np.asarray(corners, dtype=np.float64).reshape(24), reference_volume)
+
+
+def has_feature(feature):
+    """Whether an optional part (FEATURE_VTU, FEATURE_SURFACES) is compiled in."""
+    return bool(capi.has_feature(feature))
 
 
 class _Handle:
     """Owns one library handle: closed explicitly, by `with`, or when collected."""
 
-    _subject = None  # "mesh" or "structure": names hxs_<subject>_destroy and _num_*
+    _subject = None  # "mesh", "structure", "surface": names hxs_<subject>_destroy and _num_*
 
     def __init__(self, handle):
         self._handle = handle
 
     def close(self):
         if self._handle:
-            getattr(_lib, "hxs_%s_destroy" % self._subject)(self._handle)
+            getattr(capi, "%s_destroy" % self._subject)(self._handle)
             self._handle = None
 
     def __del__(self):
@@ -91,9 +117,7 @@ class _Handle:
         self.close()
 
     def _count(self, name):
-        n = _id(0)
-        _check(getattr(_lib, "hxs_%s_num_%s" % (self._subject, name))(self._handle, ctypes.byref(n)))
-        return n.value
+        return getattr(capi, "%s_num_%s" % (self._subject, name))(self._handle)
 
 
 class Mesh(_Handle):
@@ -103,98 +127,137 @@ class Mesh(_Handle):
 
     @classmethod
     def create(cls, coordinates, hexes):
-        """coordinates: flat xyz list (3 per vertex); hexes: flat list (8 ids per hex, 0-based)."""
-        if len(coordinates) % 3 or len(hexes) % 8:
-            raise ValueError("coordinates must be 3 per vertex and hexes 8 per hex")
-        xyz = (ctypes.c_double * len(coordinates))(*coordinates)
-        ids = (_id * len(hexes))(*hexes)
-        handle = _P()
-        _check(_lib.hxs_mesh_create(xyz, len(coordinates) // 3, ids, len(hexes) // 8, ctypes.byref(handle)))
-        return cls(handle)
+        """coordinates: (n, 3) or flat xyz; hexes: (m, 8) or flat, 0-based vertex ids."""
+        return cls(capi.mesh_create(coordinates, hexes))
 
     @classmethod
-    def read(cls, path):
-        handle = _P()
-        _check(_lib.hxs_mesh_read(os.fsencode(path), ctypes.byref(handle)))
-        return cls(handle)
+    def read(cls, path, format=None, accept_hex_as_cell_type_10=False, keep_arrays=True):
+        """Read a mesh; format FORMAT_* (default: detected), see hxs_read_options."""
+        options = {"accept_hex_as_cell_type_10": int(accept_hex_as_cell_type_10), "keep_arrays": int(keep_arrays)}
+        if format is not None:
+            options["format"] = format
+        return cls(capi.mesh_read(path, options))
 
-    def write(self, path):
-        _check(_lib.hxs_mesh_write(self._handle, os.fsencode(path), None))
+    def write(self, path, format=None, binary=False, point_data=None, cell_data=None):
+        """Write the mesh; point_data/cell_data map names to arrays of one entry (row) per
+        vertex/hex (legacy .vtk and .vtu only)."""
+        arrays, keep = [], []
+        for on_cells, data in ((0, point_data or {}), (1, cell_data or {})):
+            for name, values in data.items():
+                a = np.ascontiguousarray(values, dtype=np.float64)
+                entries = a.shape[0] if a.ndim else 1
+                components = a.size // entries if entries else 1
+                keep.append((name.encode(), a))
+                arrays.append(capi.hxs_data_array(keep[-1][0], on_cells, components, entries,
+                                                  a.ctypes.data))
+        options = capi.hxs_write_options()
+        capi.write_options_init(options)
+        options.binary = int(binary)
+        if format is not None:
+            options.format = format
+        table = (capi.hxs_data_array * len(arrays))(*arrays)
+        if arrays:
+            options.arrays = ctypes.cast(table, ctypes.POINTER(capi.hxs_data_array))
+            options.num_arrays = len(arrays)
+        capi.mesh_write(self._handle, path, options)
 
-    @property
-    def num_vertices(self):
-        return self._count("vertices")
-
-    @property
-    def num_hexes(self):
-        return self._count("hexes")
-
-    @property
-    def num_edges(self):
-        return self._count("edges")
-
-    @property
-    def num_quads(self):
-        return self._count("quads")
-
-    @property
-    def num_boundary_quads(self):
-        return self._count("boundary_quads")
+    num_vertices = property(lambda self: self._count("vertices"))
+    num_hexes = property(lambda self: self._count("hexes"))
+    num_edges = property(lambda self: self._count("edges"))
+    num_quads = property(lambda self: self._count("quads"))
+    num_boundary_quads = property(lambda self: self._count("boundary_quads"))
 
     def vertices(self):
-        """Flat list of 3*num_vertices coordinates."""
-        return _copy(_lib.hxs_mesh_copy_vertices, self._handle, ctypes.c_double)
+        """(num_vertices, 3) coordinates."""
+        return capi.mesh_copy_vertices(self._handle)
 
     def hexes(self):
-        """Flat list of 8*num_hexes vertex ids."""
-        return _copy(_lib.hxs_mesh_copy_hexes, self._handle, _id)
+        """(num_hexes, 8) vertex ids, VTK_HEXAHEDRON order."""
+        return capi.mesh_copy_hexes(self._handle)
 
     def boundary_quads(self):
-        return _copy(_lib.hxs_mesh_copy_boundary_quads, self._handle, _id)
+        """(num_boundary_quads, 4) vertex ids, counter-clockwise seen from outside."""
+        return capi.mesh_copy_boundary_quads(self._handle)
 
     def bounding_box(self):
-        box = (ctypes.c_double * 6)()
-        _check(_lib.hxs_mesh_get_bounding_box(self._handle, box))
-        return list(box)
+        """[xmin, ymin, zmin, xmax, ymax, zmax]."""
+        return capi.mesh_get_bounding_box(self._handle)
 
-    def quality(self):
+    def read_notes(self):
+        """What the reader noted about the file, one note per line."""
+        return capi.mesh_copy_read_notes(self._handle)
+
+    def arrays(self):
+        """The data arrays read with the mesh: {name: (on_cells, (entries, components) array)}."""
+        out = {}
+        for k in range(capi.mesh_num_arrays(self._handle)):
+            name, on_cells, components = capi.mesh_get_array_info(self._handle, k)
+            out[name] = (bool(on_cells), capi.mesh_copy_array(self._handle, k).reshape(-1, components))
+        return out
+
+    def quality(self, threads=0, progress=None, reference_volume=None):
         """The 38 statistics of Table 3.1 by JSON key ("min_scaled_jacobian", ...), plus "hexes"."""
-        report = _QualityReport()
-        _lib.hxs_quality_report_init(ctypes.byref(report))
-        _check(_lib.hxs_quality_evaluate(self._handle, ctypes.byref(report)))
-        out = dict(zip(_statistic_keys(), report.statistics))
+        report = self.quality_report(threads, progress, reference_volume)
+        out = dict(zip(statistic_keys(), report.statistics[:capi.HXS_STATISTIC_COUNT]))
         out["hexes"] = report.num_hexes
         return out
 
-    def quality_per_hex(self, metric):
-        """One metric (0..18, as HXS_METRIC_*) for every hex."""
-        function = lambda h, b, c, r: _lib.hxs_quality_per_hex(h, metric, b, c, r)  # noqa: E731
-        return _copy(function, self._handle, ctypes.c_double)
+    def quality_report(self, threads=0, progress=None, reference_volume=None):
+        """The hxs_quality_report struct (min/max/mean/min_hex/... per METRIC_*, statistics)."""
+        return capi.quality_evaluate(self._handle, self._quality_options(threads, progress, reference_volume))
+
+    def quality_per_hex(self, metric, threads=0, progress=None, reference_volume=None):
+        """One metric (METRIC_* id or name) for every hex: a (num_hexes,) array."""
+        metric = METRICS[metric] if isinstance(metric, str) else metric
+        return capi.quality_copy_per_hex(self._handle, metric,
+                                         self._quality_options(threads, progress, reference_volume))
+
+    def quality_per_hex_all(self, threads=0, progress=None, reference_volume=None):
+        """All metrics of every hex: a (METRIC_COUNT, num_hexes) array indexed [metric, hex]."""
+        values = capi.quality_copy_per_hex_all(self._handle, self._quality_options(threads, progress, reference_volume))
+        return values.reshape(capi.HXS_METRIC_COUNT, -1)
+
+    @staticmethod
+    def _quality_options(threads, progress, reference_volume):
+        fields = {"threads": threads}
+        if reference_volume is not None:
+            fields.update(use_reference_volume=1, reference_volume=reference_volume)
+        return _progress_options(capi.hxs_quality_options, progress, fields)
 
     def structure(self, progress=None):
         """Extract the structure (Structure); progress(fraction, stage) returning True cancels."""
         return Structure.extract(self, progress)
 
     def validate(self):
-        """The validation report as a dict; problems maps each kind to its ids."""
-        report = _ValidationReport()
-        _lib.hxs_validation_report_init(ctypes.byref(report))
-        _check(_lib.hxs_mesh_validate(self._handle, ctypes.byref(report)))
-        out = {name: getattr(report, name) for name, _ in _ValidationReport._fields_
-               if name not in ("struct_size", "num_problems")}
+        """The validation report as a dict; problems maps each kind to its ids (arrays)."""
+        report = capi.mesh_validate(self._handle)
+        out = _struct_dict(report, skip=("struct_size", "num_problems"))
         out["valid"] = bool(report.valid)
         out["topology_checked"] = bool(report.topology_checked)
-        problems = {}
-        for kind, name in enumerate(PROBLEMS):
-            if report.num_problems[kind]:
-                problems[name] = _copy(lambda h, b, c, r, k=kind: _lib.hxs_mesh_copy_problems(h, k, b, c, r),
-                                       self._handle, _id)
-        out["problems"] = problems
+        out["problems"] = {name: capi.mesh_copy_problems(self._handle, kind)
+                           for kind, name in enumerate(PROBLEMS) if report.num_problems[kind]}
         return out
 
 
-def _grouped(flat, width):
-    return [tuple(flat[i:i + width]) for i in range(0, len(flat), width)]
+class Surface(_Handle):
+    """A triangle surface read from OFF, OBJ, STL or PLY (the input of generation)."""
+
+    _subject = "surface"
+
+    @classmethod
+    def read(cls, path):
+        return cls(capi.surface_read(path))
+
+    num_vertices = property(lambda self: self._count("vertices"))
+    num_triangles = property(lambda self: self._count("triangles"))
+
+    def vertices(self):
+        """(num_vertices, 3) coordinates."""
+        return capi.surface_copy_vertices(self._handle)
+
+    def triangles(self):
+        """(num_triangles, 3) vertex ids."""
+        return capi.surface_copy_triangles(self._handle)
 
 
 def _ragged(offsets, values):
@@ -213,18 +276,10 @@ class Structure(_Handle):
     @classmethod
     def extract(cls, mesh, progress=None):
         """progress(fraction, stage) may return True to cancel (HexstructError, status 12)."""
-        options = _StructureOptions()
-        _lib.hxs_structure_options_init(ctypes.byref(options))
-        if progress is not None:
-            def call(fraction, stage, _user_data):
-                return 1 if progress(fraction, stage.decode() if stage else "") else 0
-            options.progress = _ProgressFn(call)  # kept alive by `options` until the call returns
-        handle = _P()
-        _check(_lib.hxs_structure_extract_with(mesh._handle, ctypes.byref(options), ctypes.byref(handle)))
-        return cls(handle)
+        return cls(capi.structure_extract(mesh._handle, _progress_options(capi.hxs_structure_options, progress)))
 
-    def _copy(self, name):
-        return _copy(getattr(_lib, "hxs_structure_copy_" + name), self._handle, _id)
+    def _copy(self, name, *args):
+        return getattr(capi, "structure_copy_" + name)(self._handle, *args)
 
     num_singular_edges = property(lambda self: self._count("singular_edges"))
     num_singular_nodes = property(lambda self: self._count("singular_nodes"))
@@ -237,20 +292,21 @@ class Structure(_Handle):
     num_degenerate_components = property(lambda self: self._count("degenerate_components"))
 
     def num_singular_edges_of_valence(self, valence):
-        n = _id(0)
-        _check(_lib.hxs_structure_num_singular_edges_of_valence(self._handle, valence, ctypes.byref(n)))
-        return n.value
+        return capi.structure_num_singular_edges_of_valence(self._handle, valence)
 
-    def singular_edges(self):
-        """(valence, boundary, closed, start node, end node) per singular edge."""
-        return _grouped(self._copy("singular_edges"), 5)
+    def singular_edge_values(self):
+        """(num_singular_edges, 3): valence, boundary (0/1), closed (0/1)."""
+        return self._copy("singular_edge_values")
+
+    def singular_edge_nodes(self):
+        """(num_singular_edges, 2): start and end singular node (-1 for a loop without node)."""
+        return self._copy("singular_edge_nodes")
 
     def singular_edges_by_valence(self):
         """{valence: number of singular edges}, valences ascending."""
-        counts = {}
-        for edge in self.singular_edges():
-            counts[edge[0]] = counts.get(edge[0], 0) + 1
-        return dict(sorted(counts.items()))
+        s = capi.structure_get_summary(self._handle)
+        counts = {v: self.num_singular_edges_of_valence(v) for v in range(1, s.max_singular_valence + 1)}
+        return {v: n for v, n in counts.items() if n}
 
     def singular_edge_chains(self):
         """The mesh vertices of each singular edge (closed ones repeat their first vertex)."""
@@ -264,62 +320,68 @@ class Structure(_Handle):
         """The mesh vertex of each base-complex node."""
         return self._copy("nodes")
 
-    def edges(self):
-        """(start node, end node, singular edge or -1, boundary) per base-complex edge."""
-        return _grouped(self._copy("edges"), 4)
+    def edge_nodes(self):
+        """(num_edges, 2): start and end node of each base-complex edge."""
+        return self._copy("edge_nodes")
+
+    def edge_singular_edges(self):
+        """The singular edge each base-complex edge lies on, -1 if regular."""
+        return self._copy("edge_singular_edges")
+
+    def edge_boundary(self):
+        """1 for base-complex edges on the boundary, else 0."""
+        return self._copy("edge_boundary")
 
     def edge_chains(self):
         """The mesh vertices of each base-complex edge, from its start to its end node."""
         return _ragged(self._copy("edge_offsets"), self._copy("edge_vertices"))
 
-    def patches(self):
-        """(4 corner nodes in cyclic order or -1, 2 components, the second -1 on the boundary)."""
-        return [(p[:4], p[4:]) for p in _grouped(self._copy("patches"), 6)]
+    def patch_nodes(self):
+        """(num_patches, 4) corner nodes in cyclic order (-1 for a degenerate patch)."""
+        return self._copy("patch_nodes")
+
+    def patch_components(self):
+        """(num_patches, 2) components; the second is -1 on the boundary."""
+        return self._copy("patch_components")
 
     def hex_components(self):
         """The component of every hex."""
         return self._copy("hex_components")
 
     def hex_ijk(self):
-        """(i, j, k) of every hex inside its block; (-1, -1, -1) in degenerate components."""
-        return _grouped(self._copy("hex_ijk"), 3)
+        """(num_hexes, 3): (i, j, k) of every hex inside its block; -1 in degenerate components."""
+        return self._copy("hex_ijk")
 
     def component_dims(self):
-        """(ni, nj, nk) per component; (0, 0, 0) if degenerate."""
-        return _grouped(self._copy("component_dims"), 3)
+        """(num_components, 3): (ni, nj, nk); 0 for a degenerate component."""
+        return self._copy("component_dims")
 
     def component_corners(self):
-        """8 corner mesh vertices per component in VTK_HEXAHEDRON order (-1 if degenerate)."""
-        return _grouped(self._copy("component_corners"), 8)
+        """(num_components, 8) corner mesh vertices in VTK_HEXAHEDRON order (-1 if degenerate)."""
+        return self._copy("component_corners")
 
     def degenerate_components(self):
         return self._copy("degenerate_components")
 
     def problems(self):
         """Why components or patches are degenerate, one line each; "" if none."""
-        size = ctypes.c_size_t(0)
-        _check(_lib.hxs_structure_get_problems(self._handle, None, 0, ctypes.byref(size)))
-        buffer = ctypes.create_string_buffer(size.value)
-        _check(_lib.hxs_structure_get_problems(self._handle, buffer, size.value, ctypes.byref(size)))
-        return buffer.value.decode("utf-8", "replace")
+        return self._copy("problems")
 
     def sheets(self):
-        """(closed, configuration bits) per sheet."""
-        return _grouped(self._copy("sheets"), 2)
+        """(num_sheets, 2): closed, configuration bits."""
+        return self._copy("sheets")
 
     def chords(self):
-        """(closed, configuration bits) per chord."""
-        return _grouped(self._copy("chords"), 2)
+        """(num_chords, 2): closed, configuration bits."""
+        return self._copy("chords")
 
     def sheet_members(self, sheet, kind):
         """One part (MEMBER_*) of a sheet, ids ascending."""
-        return _copy(lambda h, b, c, r: _lib.hxs_structure_copy_sheet_members(h, sheet, kind, b, c, r),
-                     self._handle, _id)
+        return self._copy("sheet_members", sheet, kind)
 
     def chord_members(self, chord, kind):
         """One part (MEMBER_*) of a chord, ids ascending."""
-        return _copy(lambda h, b, c, r: _lib.hxs_structure_copy_chord_members(h, chord, kind, b, c, r),
-                     self._handle, _id)
+        return self._copy("chord_members", chord, kind)
 
     def edge_sheets(self):
         """The sheet of every base-complex edge."""
@@ -331,26 +393,24 @@ class Structure(_Handle):
 
     def write_singular_edges(self, mesh, path):
         """Legacy VTK polylines of the singular edges; mesh is the one extracted from."""
-        _check(_lib.hxs_structure_write_singular_edges(self._handle, mesh._handle, os.fsencode(path)))
+        capi.structure_write_singular_edges(self._handle, mesh._handle, path)
 
     def write_wireframe(self, mesh, path):
         """Legacy VTK polylines of the base-complex edges."""
-        _check(_lib.hxs_structure_write_wireframe(self._handle, mesh._handle, os.fsencode(path)))
+        capi.structure_write_wireframe(self._handle, mesh._handle, path)
 
     def summary(self):
-        """The counts under the keys of `hexstruct structure --json` (without file and hexes)."""
-        singular = self.singular_edges()
-        sheets, chords = self.sheets(), self.chords()
-        out = {"components": self.num_components, "patches": self.num_patches, "edges": self.num_edges,
-               "nodes": self.num_nodes, "singular_edges": self.num_singular_edges,
-               "singular_nodes": self.num_singular_nodes,
+        """The counts under the keys of `hexstruct structure --json` (without file and hexes),
+        from hxs_structure_get_summary."""
+        s = capi.structure_get_summary(self._handle)
+        out = {"components": s.num_components, "patches": s.num_patches, "edges": s.num_edges,
+               "nodes": s.num_nodes, "singular_edges": s.num_singular_edges,
+               "singular_nodes": s.num_singular_nodes,
                "singular_edges_by_valence": {str(v): n for v, n in self.singular_edges_by_valence().items()},
-               "closed_singular_edges": sum(e[2] for e in singular),
-               "sheets": len(sheets), "chords": len(chords)}
-        for name, parts in (("sheets", sheets), ("chords", chords)):
-            out["closed_" + name] = sum(closed for closed, _ in parts)
-            out["regular_" + name] = sum(bits == CONFIGURATION_REGULAR for _, bits in parts)
-            out["tangled_" + name] = sum(bool(bits & CONFIGURATION_TANGLED) for _, bits in parts)
-        out["degenerate_components"] = self.num_degenerate_components
+               "closed_singular_edges": s.num_closed_singular_edges, "sheets": s.num_sheets, "chords": s.num_chords}
+        for name in ("sheets", "chords"):
+            for kind in ("closed", "regular", "tangled"):
+                out["%s_%s" % (kind, name)] = getattr(s, "num_%s_%s" % (kind, name))
+        out["degenerate_components"] = s.num_degenerate_components
         out["problems"] = self.problems()
         return out

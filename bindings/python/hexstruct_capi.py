@@ -355,11 +355,11 @@ def _struct_arg(value, cls):
         return None
     if isinstance(value, dict):
         s = cls()
-        globals()[cls.__name__ + "_init"](s)
+        globals()[cls.__name__[4:] + "_init"](s)
         for k, v in value.items():
             setattr(s, k, v)
         value = s
-    return ctypes.cast(ctypes.byref(value), ctypes.c_void_p)
+    return ctypes.cast(ctypes.pointer(value), ctypes.c_void_p)
 
 
 def version():
@@ -538,7 +538,7 @@ def validation_report_init(report):
 def mesh_validate(mesh):
     """Validate the mesh (computed once per handle, then cached)."""
     report = hxs_validation_report()
-    hxs_validation_report_init(report)
+    validation_report_init(report)
     check(library('hexstruct').hxs_mesh_validate(mesh, ctypes.byref(report)))
     return report
 
@@ -604,7 +604,7 @@ def metric_info_init(report):
 def metric_get_info(metric):
     """Describe a metric."""
     out_info = hxs_metric_info()
-    hxs_metric_info_init(out_info)
+    metric_info_init(out_info)
     check(library('hexstruct').hxs_metric_get_info(metric, ctypes.byref(out_info)))
     return out_info
 
@@ -617,7 +617,7 @@ def statistic_info_init(report):
 def statistic_get_info(statistic):
     """Describe a statistic of Table 3.1."""
     out_info = hxs_statistic_info()
-    hxs_statistic_info_init(out_info)
+    statistic_info_init(out_info)
     check(library('hexstruct').hxs_statistic_get_info(statistic, ctypes.byref(out_info)))
     return out_info
 
@@ -635,7 +635,7 @@ def quality_report_init(report):
 def quality_evaluate(mesh, options=None):
     """Evaluate all metrics on every hex and summarise them."""
     report = hxs_quality_report()
-    hxs_quality_report_init(report)
+    quality_report_init(report)
     check(library('hexstruct').hxs_quality_evaluate(mesh, _struct_arg(options, hxs_quality_options), ctypes.byref(report)))
     return report
 
@@ -751,7 +751,7 @@ def structure_summary_init(report):
 def structure_get_summary(structure):
     """All counts of a structure."""
     out_summary = hxs_structure_summary()
-    hxs_structure_summary_init(out_summary)
+    structure_summary_init(out_summary)
     check(library('hexstruct').hxs_structure_get_summary(structure, ctypes.byref(out_summary)))
     return out_summary
 

@@ -1,13 +1,23 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# Installs the build into a scratch prefix, then builds and runs an outside project with
-# find_package(hexstruct), and compiles the same program with pkg-config's flags.
-# -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=...
+# Installs the build into a scratch prefix, then (with no LD_LIBRARY_PATH) runs the installed
+# CLI, builds and runs an outside project with find_package(hexstruct), compiles the same
+# program with pkg-config's flags, builds a Fortran consumer with find_package (hexstruct::fortran)
+# and with hexstruct-fortran.pc, and imports the installed Python binding with PYTHONPATH.
+# -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... [-DFORTRAN=ON] [-DPYTHON=/usr/bin/python3]
+# [-DMESH=file]
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} RESULT_VARIABLE rc OUTPUT_QUIET)
 if(rc)
   message(FATAL_ERROR "install failed: ${rc}")
 endif()
+unset(ENV{LD_LIBRARY_PATH})
+# The installed CLI starts (its RPATH is relative: $ORIGIN/../lib) and reads a mesh.
+execute_process(COMMAND ${prefix}/bin/hexstruct info ${MESH} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc OR NOT out MATCHES "hexes +8")
+  message(FATAL_ERROR "the installed hexstruct CLI failed (${rc}): ${out}${err}")
+endif()
+message(STATUS "installed CLI: ok")
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/consumer -B ${WORK_DIR}/consumer
   -DCMAKE_PREFIX_PATH=${prefix} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
 if(rc)
@@ -36,8 +46,59 @@ if(rc)
 endif()
 get_filename_component(libdir ${pc_dirs} DIRECTORY)
 set(ENV{LD_LIBRARY_PATH} ${libdir})
+set(ENV{PKG_CONFIG_PATH} "${pc_dirs}")
 execute_process(COMMAND ${WORK_DIR}/pc_consumer RESULT_VARIABLE rc OUTPUT_VARIABLE out)
 if(rc OR NOT out MATCHES "consumer ok")
   message(FATAL_ERROR "pkg-config consumer failed (${rc}): ${out}")
 endif()
 message(STATUS "pkg-config: ${out}")
+
+if(FORTRAN)
+  foreach(f hexstruct.mod hexstruct.f90)
+    file(GLOB found ${prefix}/include/hexstruct/fortran/${f})
+    if(NOT found)
+      message(FATAL_ERROR "${f} is not installed in include/hexstruct/fortran")
+    endif()
+  endforeach()
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/consumer_fortran -B ${WORK_DIR}/consumer_fortran
+    -DCMAKE_PREFIX_PATH=${prefix} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(NOT rc)
+    execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/consumer_fortran RESULT_VARIABLE rc OUTPUT_VARIABLE out
+      ERROR_VARIABLE out)
+  endif()
+  if(rc)
+    message(FATAL_ERROR "the Fortran find_package consumer failed to build:\n${out}")
+  endif()
+  execute_process(COMMAND ${WORK_DIR}/consumer_fortran/consumer_fortran RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+  if(rc OR NOT out MATCHES "fortran consumer ok")
+    message(FATAL_ERROR "Fortran find_package consumer failed (${rc}): ${out}")
+  endif()
+  execute_process(COMMAND pkg-config --cflags --libs hexstruct-fortran OUTPUT_VARIABLE flags RESULT_VARIABLE rc
+    OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(rc)
+    message(FATAL_ERROR "pkg-config does not know hexstruct-fortran")
+  endif()
+  separate_arguments(flags UNIX_COMMAND "${flags}")
+  execute_process(COMMAND gfortran ${SOURCE_DIR}/consumer_fortran/consumer.f90 ${flags} -o ${WORK_DIR}/pc_consumer_fortran
+    RESULT_VARIABLE rc ERROR_VARIABLE out)
+  if(NOT rc)
+    execute_process(COMMAND ${WORK_DIR}/pc_consumer_fortran RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+  endif()
+  if(rc OR NOT out MATCHES "fortran consumer ok")
+    message(FATAL_ERROR "the Fortran pkg-config consumer failed (${rc}): ${out}")
+  endif()
+  message(STATUS "Fortran: ${out}")
+endif()
+if(PYTHON)
+  unset(ENV{LD_LIBRARY_PATH})
+  unset(ENV{HEXSTRUCT_LIBRARY})
+  file(GLOB site ${prefix}/lib*/python3/site-packages ${prefix}/lib/*/python3/site-packages)
+  set(ENV{PYTHONPATH} "${site}")
+  execute_process(COMMAND ${PYTHON} -c
+    "import hexstruct; m = hexstruct.Mesh.read('${MESH}'); print('python ok', hexstruct.version(), m.num_hexes, m.hexes().shape)"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc OR NOT out MATCHES "python ok .* 8 \\(8, 8\\)")
+    message(FATAL_ERROR "the installed Python binding failed (${rc}, PYTHONPATH=${site}): ${out}${err}")
+  endif()
+  message(STATUS "Python: ${out}")
+endif()

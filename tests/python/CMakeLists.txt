@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: BSD-3-Clause
-find_package(Python3 COMPONENTS Interpreter)
-if(Python3_Interpreter_FOUND)
+# The Python binding's tests, run with pytest. The binding needs NumPy (Debian python3-numpy)
+# and the tests pytest (python3-pytest): when the first python3 found lacks them (a pyenv shim,
+# say), the system interpreter they are packaged for is used.
+# HXS_PYTHON: an interpreter with numpy and pytest, found in tests/CMakeLists.txt.
+if(HXS_PYTHON)
   set(HXS_PYTHON_ENV "HEXSTRUCT_LIBRARY=$<TARGET_FILE:hexstruct>;HEXSTRUCT_CLI=$<TARGET_FILE:hexstruct_cli>;PYTHONDONTWRITEBYTECODE=1")
   if(HXS_SANITIZE)
     # The interpreter is not instrumented: the ASan runtime must be loaded first, with
@@ -12,9 +15,9 @@ if(Python3_Interpreter_FOUND)
       OUTPUT_STRIP_TRAILING_WHITESPACE)
     list(APPEND HXS_PYTHON_ENV "LD_PRELOAD=${HXS_LIBASAN}:${HXS_LIBSTDCXX}" "ASAN_OPTIONS=detect_leaks=0")
   endif()
-  add_test(NAME python_binding COMMAND ${Python3_EXECUTABLE} -m unittest -v test_hexstruct
+  add_test(NAME python_binding COMMAND ${HXS_PYTHON} -m pytest -q -p no:cacheprovider test_hexstruct.py test_numpy_api.py
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python_binding PROPERTIES LABELS unit ENVIRONMENT "${HXS_PYTHON_ENV}")
 else()
-  message(STATUS "  Python binding test: skipped (no python3)")
+  message(STATUS "  Python binding test: skipped (no python3 with numpy and pytest)")
 endif()

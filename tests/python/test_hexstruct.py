@@ -36,18 +36,18 @@ class MeshTest(unittest.TestCase):
             self.assertEqual(mesh.num_hexes, 1)
             self.assertEqual(mesh.num_edges, 12)
             self.assertEqual(mesh.num_quads, 6)
-            self.assertEqual(mesh.hexes(), list(range(8)))
-            self.assertEqual(mesh.bounding_box(), [0, 0, 0, 1, 1, 1])
+            self.assertEqual(mesh.hexes().tolist(), [list(range(8))])
+            self.assertEqual(mesh.bounding_box().tolist(), [0, 0, 0, 1, 1, 1])
             report = mesh.validate()
             self.assertTrue(report["valid"])
             self.assertEqual(report["genus"], 0)
-            self.assertEqual(len(mesh.boundary_quads()), 24)
+            self.assertEqual(mesh.boundary_quads().shape, (6, 4))
 
     def test_inverted_cube_is_reported(self):
         with hexstruct.Mesh.create(CUBE, [4, 5, 6, 7, 0, 1, 2, 3]) as mesh:
             report = mesh.validate()
             self.assertFalse(report["valid"])
-            self.assertEqual(report["problems"]["inverted_hexes"], [0])
+            self.assertEqual(report["problems"]["inverted_hexes"].tolist(), [0])
 
     def test_errors_raise_with_status_and_message(self):
         with self.assertRaises(hexstruct.HexstructError) as ctx:
@@ -70,7 +70,8 @@ class MeshTest(unittest.TestCase):
             self.assertEqual(q["hexes"], 1)
             self.assertAlmostEqual(q["min_scaled_jacobian"], 1.0, places=15)
             self.assertAlmostEqual(q["max_volume"], 1.0, places=15)
-            self.assertEqual(mesh.quality_per_hex(10), [1.0])
+            self.assertEqual(mesh.quality_per_hex(10).tolist(), [1.0])
+            self.assertEqual(mesh.quality_per_hex("scaled_jacobian").tolist(), [1.0])
 
     def test_version(self):
         self.assertRegex(hexstruct.version(), r"^\d+\.\d+\.\d+$")
@@ -88,9 +89,9 @@ class StructureTest(unittest.TestCase):
             self.assertEqual(s.num_singular_edges_of_valence(1), 12)
             self.assertEqual(s.num_singular_edges_of_valence(3), 0)
             self.assertEqual((s.num_sheets, s.num_chords, s.num_degenerate_components), (3, 3, 0))
-            self.assertEqual(s.hex_components(), [0] * 24)
-            self.assertEqual(sorted(s.component_dims()[0]), [2, 3, 4])
-            ijk = s.hex_ijk()
+            self.assertEqual(s.hex_components().tolist(), [0] * 24)
+            self.assertEqual(sorted(s.component_dims()[0].tolist()), [2, 3, 4])
+            ijk = [tuple(p) for p in s.hex_ijk().tolist()]
             self.assertEqual(len(set(ijk)), 24)
             dims = s.component_dims()[0]
             self.assertTrue(all(0 <= p[a] < dims[a] for p in ijk for a in range(3)))
@@ -101,16 +102,17 @@ class StructureTest(unittest.TestCase):
             chains = s.singular_edge_chains()
             self.assertEqual(sorted(len(c) for c in chains), [3] * 4 + [4] * 4 + [5] * 4)
             nodes = s.singular_nodes()
-            for (valence, boundary, closed, start, end), chain in zip(s.singular_edges(), chains):
+            for (valence, boundary, closed), (start, end), chain in zip(s.singular_edge_values(),
+                                                                         s.singular_edge_nodes(), chains):
                 self.assertEqual((valence, boundary, closed), (1, 1, 0))
                 self.assertEqual((chain[0], chain[-1]), (nodes[start], nodes[end]))
-            self.assertTrue(all(second == -1 for _, (first, second) in s.patches()))
-            self.assertEqual(sorted(s.edge_sheets()), [0] * 4 + [1] * 4 + [2] * 4)
-            self.assertEqual(sorted(s.patch_chords()), [0, 0, 1, 1, 2, 2])
+            self.assertTrue(all(second == -1 for first, second in s.patch_components()))
+            self.assertEqual(sorted(s.edge_sheets().tolist()), [0] * 4 + [1] * 4 + [2] * 4)
+            self.assertEqual(sorted(s.patch_chords().tolist()), [0, 0, 1, 1, 2, 2])
             for sheet in range(3):
-                self.assertEqual(s.sheet_members(sheet, hexstruct.MEMBER_COMPONENTS), [0])
+                self.assertEqual(s.sheet_members(sheet, hexstruct.MEMBER_COMPONENTS).tolist(), [0])
                 self.assertEqual(len(s.sheet_members(sheet, hexstruct.MEMBER_MIDDLE_EDGES)), 4)
-            self.assertEqual(s.sheets(), [(0, hexstruct.CONFIGURATION_REGULAR)] * 3)
+            self.assertEqual(s.sheets().tolist(), [[0, hexstruct.CONFIGURATION_REGULAR]] * 3)
             self.assertEqual(s.problems(), "")
 
     def test_shipped_ellipsoid(self):
@@ -126,17 +128,17 @@ class StructureTest(unittest.TestCase):
                         "sheets": 4, "chords": 6, "closed_sheets": 1, "closed_chords": 3,
                         "degenerate_components": 0, "problems": ""}
             self.assertEqual({k: summary[k] for k in expected}, expected)
-            components = s.hex_components()
+            components = s.hex_components().tolist()
             self.assertEqual(len(components), mesh.num_hexes)
             self.assertEqual(set(components), set(range(7)))
             dims = s.component_dims()
             for c in range(7):
                 self.assertEqual(components.count(c), dims[c][0] * dims[c][1] * dims[c][2])
-            self.assertEqual(sum(1 for _, (first, second) in s.patches() if second == -1), 6)
+            self.assertEqual(int((s.patch_components()[:, 1] == -1).sum()), 6)
             nodes = s.nodes()
-            for (start, end, singular, boundary), chain in zip(s.edges(), s.edge_chains()):
+            for (start, end), chain in zip(s.edge_nodes(), s.edge_chains()):
                 self.assertEqual((chain[0], chain[-1]), (nodes[start], nodes[end]))
-            self.assertEqual(sum(1 for e in s.edges() if e[2] != -1), 20)
+            self.assertEqual(int((s.edge_singular_edges() != -1).sum()), 20)
             cli = os.environ.get("HEXSTRUCT_CLI")
             if cli:
                 out = subprocess.run([cli, "structure", "--json", path], check=True, capture_output=True, text=True)

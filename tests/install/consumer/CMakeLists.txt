@@ -2,6 +2,6 @@
 # An outside project using an installed hexstruct through find_package.
 cmake_minimum_required(VERSION 3.18)
 project(hexstruct_consumer LANGUAGES C)
-find_package(hexstruct 0.1 REQUIRED)
+find_package(hexstruct 0.2 REQUIRED)
 add_executable(consumer consumer.c)
 target_link_libraries(consumer PRIVATE hexstruct::hexstruct)
