@@ -26,14 +26,7 @@ Args parse_args(const Command& command, int argc, char** argv, int first) {
     else if (a == "--quiet" || a == "-q") args.quiet = true;
     else if (a == "--help" || a == "-h") args.help = true;
     else if (a == "--accept-cell-type-10") args.accept_cell_type_10 = true;
-    else if (a == "--threads") {
-      if (i + 1 >= argc) throw UsageError{"--threads needs a number"};
-      const std::string v = argv[++i];
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < 1 || n > 4096) throw UsageError{"--threads needs a number in 1..4096, got '" + v + "'"};
-      args.threads = static_cast<int32_t>(n);
-    } else if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
+    else if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
       const std::string name = a.substr(2);
       if (takes_value(name)) {
         if (i + 1 >= argc) throw UsageError{a + " needs a value"};
@@ -48,6 +41,16 @@ Args parse_args(const Command& command, int argc, char** argv, int first) {
     }
   }
   return args;
+}
+
+int32_t threads_option(const Args& args) {
+  if (!args.has("threads")) return 0;
+  const std::string v = args.get("threads");
+  char* end = nullptr;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || n < 0 || n > 4096)
+    throw UsageError{"--threads needs a number in 0..4096 (0 = all cores), got '" + v + "'"};
+  return static_cast<int32_t>(n);
 }
 
 int report_failure(hxs_status status, const std::string& context) {

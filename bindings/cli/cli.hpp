@@ -19,7 +19,6 @@ struct Args {
   bool quiet = false;
   bool help = false;
   bool accept_cell_type_10 = false;  // read 8-node cells stored under VTK type 10 as hexes
-  int32_t threads = 0;  // 0 = all cores
   std::vector<std::string> positional;
   std::map<std::string, std::string> options;  // --name value  or  --name (value "")
   bool has(const std::string& name) const { return options.count(name) != 0; }
@@ -29,7 +28,9 @@ struct Args {
   }
 };
 
-/// A command: its usage text, the options that take a value, the flags, and its body.
+/// A command: its usage text, its own option table (the options that take a value, the flags;
+/// --json, --quiet, --help and --accept-cell-type-10 are accepted by every command, since every
+/// command reads a mesh and prints), and its body.
 struct Command {
   const char* name;
   const char* summary;
@@ -45,6 +46,10 @@ struct UsageError {
 };
 
 Args parse_args(const Command& command, int argc, char** argv, int first);
+
+/// The value of --threads for commands whose table has it: 0..4096, 0 (also when absent) = all
+/// cores, as hxs_quality_options.threads. Throws UsageError otherwise.
+int32_t threads_option(const Args& args);
 
 /// Maps a failed status to an exit code (bad input → 3, else 1) and prints the message.
 int report_failure(hxs_status status, const std::string& context);

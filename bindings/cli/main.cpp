@@ -27,7 +27,7 @@ void print_overview(std::ostream& out) {
   out << "hexstruct " << hxs_version_string() << " - hexahedral meshes with simple global structure\n\n"
       << "usage: hexstruct COMMAND [options] FILE...\n\ncommands:\n";
   for (const cli::Command* c : kCommands) out << "  " << c->name << std::string(12 - std::strlen(c->name), ' ') << c->summary << "\n";
-  out << "\ncommon options: --json  --threads N  --quiet  --help  --accept-cell-type-10\n"
+  out << "\ncommon options: --json  --quiet  --help  --accept-cell-type-10 (each command's --help lists its own)\n"
       << "exit codes: 0 success, 1 failure, 2 bad usage, 3 bad input\n"
       << "'hexstruct COMMAND --help' describes one command.\n";
 }

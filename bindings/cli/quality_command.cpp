@@ -113,7 +113,7 @@ int run_quality(const Args& args) {
   bool quiet = args.quiet || args.json;
   hxs_quality_options options;
   hxs_quality_options_init(&options);
-  options.threads = args.threads;
+  options.threads = threads_option(args);
   options.progress = progress_line;
   options.user_data = &quiet;
   hxs_quality_report r;
@@ -225,9 +225,9 @@ extern const Command kQualityCommand = {
     "  --metric NAME restricts the table, histograms and --out to one metric (e.g.\n"
     "  scaled_jacobian or ScaledJacobian). --histogram adds a 10-bin histogram per metric.\n"
     "  --out FILE.vtk writes the mesh with the per-hex values as cell data, one array per\n"
-    "  metric named after it. --threads N uses N threads (default: all cores); the numbers\n"
-    "  do not depend on it.\n",
-    {"metric", "out"},
+    "  metric named after it. --threads N uses N threads (0, the default: all cores); the\n"
+    "  numbers do not depend on it.\n",
+    {"metric", "out", "threads"},
     {"histogram"},
     run_quality};
 

@@ -57,3 +57,9 @@ if(Python3_Interpreter_FOUND)
     ${PROJECT_SOURCE_DIR}/bindings/python ${HXS_LAYOUT_PROGRAMS})
   set_tests_properties(api_generated_files_current api_struct_layouts PROPERTIES LABELS unit)
 endif()
+
+# Regression (issue 7, defect 4): the public headers name sections by what they hold, never by
+# project tracking ("Quality (issue 3) — section begins").
+add_test(NAME abi_header_has_no_tracking_markers COMMAND sh -c
+  "! grep -nEi 'issue [0-9]|section (begins|ends)|TODO|FIXME' \"$0\"/*.h" ${PROJECT_SOURCE_DIR}/capi/include/hexstruct)
+set_tests_properties(abi_header_has_no_tracking_markers PROPERTIES LABELS unit)

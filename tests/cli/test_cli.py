@@ -106,6 +106,27 @@ class Usage(unittest.TestCase):
                 self.assertEqual(r.returncode, 2, r.stderr)
                 self.assertTrue(r.stderr)
 
+    def test_threads_only_where_used(self):
+        # Regression (issue 7, defect 5): each command has its own option table. --threads is
+        # quality's only; elsewhere it is an unknown option, not silently ignored.
+        grid = os.path.join(EXAMPLES, "grid_2x2x2.vtk")
+        for command in ("info", "structure"):
+            with self.subTest(command=command):
+                r = run(command, "--threads", "2", grid)
+                self.assertEqual(r.returncode, 2, r.stderr)
+                self.assertIn("unknown option --threads", r.stderr)
+        # --threads 0 means all cores, as in the C API; out-of-range counts are refused.
+        zero = run("quality", "--json", "--threads", "0", grid)
+        one = run("quality", "--json", "--threads", "1", grid)
+        self.assertEqual(zero.returncode, 0, zero.stderr)
+        self.assertEqual(zero.stdout, one.stdout)
+        for bad in ("-1", "4097", "two"):
+            r = run("quality", "--threads", bad, grid)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn("0..4096", r.stderr)
+        self.assertIn("--threads", run("quality", "--help").stdout)
+        self.assertNotIn("--threads", run("info", "--help").stdout)
+
     def test_help(self):
         r = run("--help")
         self.assertEqual(r.returncode, 0)
