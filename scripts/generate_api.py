@@ -541,13 +541,14 @@ def f_wrapper(api, fn):
             t = f_type(api, a.ctype)
             shape = "(:, :)" if a.width > 1 else "(:)"
             decls.append("%s, allocatable, target, intent(out) :: %s%s" % (t, n, shape))
-            locals_.append("integer(c_int64_t) :: required")
+            locals_ += ["integer(c_int64_t) :: required", "integer(c_int64_t) :: capacity"]
             return_copy = (a, n, shape)
             call += ["@COPY_%s" % n, "@CAP", "required"]
         elif k == "text_out":
             dummies.append(n); decls.append("character(len=:), allocatable, intent(out) :: %s" % n)
             call += ["@TEXT_%s" % n, "@CAP", "required"]
-            locals_ += ["integer(c_size_t) :: required", "character(kind=c_char), allocatable, target :: buffer(:)"]
+            locals_ += ["integer(c_size_t) :: required", "integer(c_size_t) :: capacity",
+                        "character(kind=c_char), allocatable, target :: buffer(:)"]
         elif k == "options":
             dummies.append(n)
             decls.append("type(%s), intent(in), optional, target :: %s" % (a.struct, n))
@@ -586,8 +587,9 @@ def f_wrapper(api, fn):
         alloc = "(%d, required / %d)" % (copy.width, copy.width) if copy.width > 1 else "(required)"
         body.append("    allocate(%s%s)" % (n, alloc))
         body.append("    if (required == 0) return")
+        body.append("    capacity = required")
         first = "%s(1, 1)" % n if copy.width > 1 else "%s(1)" % n
-        c = [x.replace("@COPY_" + n, "c_loc(%s)" % first).replace("@CAP", "required") for x in call]
+        c = [x.replace("@COPY_" + n, "c_loc(%s)" % first).replace("@CAP", "capacity") for x in call]
         body += f_continue("    stat = " + render(c))
         body.append("    if (stat /= HXS_OK) return")
         body += ["  " + l for l in f_shift_columns(n, copy.width, copy.ids)]
@@ -598,7 +600,8 @@ def f_wrapper(api, fn):
         body += f_continue("    stat = " + render(q))
         body.append("    if (stat /= HXS_OK) return")
         body.append("    allocate(buffer(required))")
-        c = [x.replace("@TEXT_" + n, "c_loc(buffer)").replace("@CAP", "required") for x in call]
+        body.append("    capacity = required")
+        c = [x.replace("@TEXT_" + n, "c_loc(buffer)").replace("@CAP", "capacity") for x in call]
         body += f_continue("    stat = " + render(c))
         body.append("    if (stat == HXS_OK) %s = from_c_chars(buffer)" % n)
     elif fn.returns == "status":
@@ -733,12 +736,16 @@ def gen_fortran(api, header, modules):
     out += ["", "  interface"]
     for f in fns:
         out += f_raw_interface(api, f)
-    if header == "hexstruct":
-        out += ["    function c_strlen(s) bind(C, name=\"strlen\") result(n)", "      import",
-                "      type(c_ptr), value :: s", "      integer(c_size_t) :: n", "    end function"]
+    out += ["    function c_strlen(s) bind(C, name=\"strlen\") result(n)", "      import",
+            "      type(c_ptr), value :: s", "      integer(c_size_t) :: n", "    end function"]
+    if header != "hexstruct":
+        # The core module's raw interfaces are private: this module declares what it calls.
+        out += f_raw_interface(api, next(f for f in api.functions if f.name == "hxs_set_error"))
     out += ["  end interface", "", "contains"]
-    if header == "hexstruct":
-        out.append(FORTRAN_HELPERS)
+    helpers = FORTRAN_HELPERS
+    if header != "hexstruct":
+        helpers = helpers[:helpers.index("  !> A static C string by pointer")]
+    out.append(helpers)
     for f in fns:
         if f.fortran:
             out += f_wrapper(api, f)
@@ -1011,16 +1018,19 @@ def gen_python(api):
 
 # ---- layout checks ---------------------------------------------------------------------------
 
-def gen_layout_c(api):
+def header_structs(api, mods):
+    return [i for m in mods for i in m.items if i.kind == "struct"]
+
+
+def gen_layout_c(api, header, mods):
     out = [generated_line("/* %s */", "layout"), "/* SPDX-License-Identifier: BSD-3-Clause */",
            "/* Prints every public struct's size and field offsets/sizes, one \"struct field offset size\"",
            " * line each, for tests/capi/check_layouts.py to compare with Fortran and ctypes. */",
            "#include <stddef.h>", "#include <stdio.h>", ""]
-    headers = sorted({m.header for m in api.modules})
-    out += ['#include "hexstruct/%s.h"' % h for h in headers]
+    out.append('#include "hexstruct/%s.h"' % header)
     out += ["", "#define FIELD(s, f) printf(\"%s %s %zu %zu\\n\", #s, #f, offsetof(s, f), sizeof(((s*)0)->f))",
             "", "int main(void) {"]
-    for s in api.structs.values():
+    for s in header_structs(api, mods):
         out.append('  printf("%%s - 0 %%zu\\n", "%s", sizeof(%s));' % (s.name, s.name))
         for f in s.fields:
             out.append("  FIELD(%s, %s);" % (s.name, f.name))
@@ -1028,16 +1038,15 @@ def gen_layout_c(api):
     return "\n".join(out) + "\n"
 
 
-def gen_layout_fortran(api):
+def gen_layout_fortran(api, header, mods):
     out = [generated_line("! %s", "layout"), "! SPDX-License-Identifier: BSD-3-Clause",
            "! Prints the Fortran mirrors' sizes and field offsets/sizes, as tests/capi/api_layout.c.",
            "program api_layout", "  use, intrinsic :: iso_c_binding"]
-    out += ["  use hexstruct" if m == "hexstruct" else "  use hexstruct_" + m
-            for m in sorted({m.header for m in api.modules})]
+    out.append("  use hexstruct" if header == "hexstruct" else "  use hexstruct_" + header)
     out += ["  implicit none"]
-    for s in api.structs.values():
+    for s in header_structs(api, mods):
         out.append("  type(%s), target :: v_%s" % (s.name, s.name))
-    for s in api.structs.values():
+    for s in header_structs(api, mods):
         out.append('  print "(a, 1x, a, 1x, i0, 1x, i0)", "%s", "-", 0, c_sizeof(v_%s)' % (s.name, s.name))
         for f in s.fields:
             first = "v_%s%%%s(1)" % (s.name, f.name) if f.count is not None else "v_%s%%%s" % (s.name, f.name)
@@ -1164,14 +1173,14 @@ def c_test_variants(api, fn):
     return out
 
 
-def gen_args_test(api):
+def gen_args_test(api, header, mods):
     out = [generated_line("/* %s */", "tests"), "/* SPDX-License-Identifier: BSD-3-Clause */",
            "/* Per-function argument tests from the API description: NULL and stale handles, NULL",
            " * outputs, unknown enum values and indices, struct_size 0 and too large, and the size",
            " * query / too-small buffer protocol (status, required size, buffer untouched). */",
            "#include <setjmp.h>", "#include <stdarg.h>", "#include <stddef.h>", "#include <stdint.h>",
            "#include <stdlib.h>", "#include <string.h>", "", "#include <cmocka.h>", ""]
-    out += ['#include "hexstruct/%s.h"' % h for h in sorted({m.header for m in api.modules})]
+    out += ['#include "hexstruct/%s.h"' % h for h in sorted({"hexstruct", header})]
     out += ["",
             "/* Bytes that look like a destroyed handle (its magic tag cleared). */",
             "static uint64_t stale_bytes[64];",
@@ -1197,6 +1206,8 @@ def gen_args_test(api):
     out += ["  return 0;", "}", ""]
     tests = []
     for fn in api.functions:
+        if api.module_of[id(fn)] not in mods:
+            continue
         if fn.returns != "status" or not fn.tests:
             continue
         handles = [a.handle for a in fn.args if a.kind == "handle"]
@@ -1260,20 +1271,24 @@ def ver(v):
     return tuple(map(int, v.split(".")))
 
 
-def gen_capi_structs(api):
+def gen_capi_structs(api, header, mods):
     """The _init functions (defaults from the description) and, per options/report struct, the
     sizes every release has shipped, so the library accepts older callers' structs."""
     out = [generated_line("// %s", "capi"), "// SPDX-License-Identifier: BSD-3-Clause",
            "// The options/report structs' _init functions (every default as described) and the",
            "// struct sizes each release shipped (hxs::capi::shipped_sizes), read by guard.hpp.",
            "#pragma once", "#include <cstddef>", "#include <cstring>", ""]
-    out += ['#include "hexstruct/%s.h"' % h for h in sorted({m.header for m in api.modules})]
-    out += ["", "// The size of struct T up to and including field F, padded as the compiler pads T.",
-            "#define HXS_SIZE_THROUGH(T, F) \\",
-            "  ((offsetof(T, F) + sizeof(((T*)0)->F) + alignof(T) - 1) / alignof(T) * alignof(T))", "",
-            "namespace hxs::capi {", "",
-            "struct ShippedSize {", "  const char* version;", "  size_t size;", "};", ""]
-    for st in api.structs.values():
+    out.append('#include "hexstruct/%s.h"' % header)
+    if header != "hexstruct":
+        out.append('#include "../api_structs.hpp"')
+    if header == "hexstruct":
+        out += ["", "// The size of struct T up to and including field F, padded as the compiler pads T.",
+                "#define HXS_SIZE_THROUGH(T, F) \\",
+                "  ((offsetof(T, F) + sizeof(((T*)0)->F) + alignof(T) - 1) / alignof(T) * alignof(T))"]
+    out += ["", "namespace hxs::capi {", ""]
+    if header == "hexstruct":
+        out += ["struct ShippedSize {", "  const char* version;", "  size_t size;", "};", ""]
+    for st in header_structs(api, mods):
         if st.role not in ("options", "report"):
             continue
         entries = []
@@ -1290,11 +1305,12 @@ def gen_capi_structs(api):
     return "\n".join(out) + "\n"
 
 
-def gen_capi_init(api):
+def gen_capi_init(api, header, mods):
     out = [generated_line("// %s", "capi"), "// SPDX-License-Identifier: BSD-3-Clause",
            "// The _init functions of the options and report structs: struct_size and every default.",
-           '#include "api_structs.hpp"', "", 'extern "C" {', ""]
-    for st in api.structs.values():
+           '#include "api_structs.hpp"' if header == "hexstruct" else '#include "../api_structs.hpp"',
+           "" if header == "hexstruct" else '#include "api_structs_%s.hpp"' % header, 'extern "C" {', ""]
+    for st in header_structs(api, mods):
         if st.role not in ("options", "report"):
             continue
         arg = "options" if st.role == "options" else "report"
@@ -1311,15 +1327,15 @@ def gen_capi_init(api):
     return "\n".join(out) + "\n"
 
 
-def gen_old_structs(api):
+def gen_old_structs(api, header, mods):
     """Each options/report struct as every earlier release shipped it (tests of old callers)."""
     out = [generated_line("/* %s */", "tests"), "/* SPDX-License-Identifier: BSD-3-Clause */",
            "/* The options and report structs as older releases shipped them, <name>_<major>_<minor>,",
            " * so tests can build callers against a shorter, older struct. */",
-           "#ifndef HEXSTRUCT_API_OLD_STRUCTS_H", "#define HEXSTRUCT_API_OLD_STRUCTS_H", ""]
-    out += ['#include "hexstruct/%s.h"' % h for h in sorted({m.header for m in api.modules})]
+           "#ifndef HEXSTRUCT_API_OLD_STRUCTS_%s_H" % header.upper(), "#define HEXSTRUCT_API_OLD_STRUCTS_%s_H" % header.upper(), ""]
+    out.append('#include "hexstruct/%s.h"' % header)
     out.append("")
-    for st in api.structs.values():
+    for st in header_structs(api, mods):
         if st.role not in ("options", "report"):
             continue
         for v in versions_of(st)[:-1]:
@@ -1343,13 +1359,17 @@ def outputs(api):
         files["capi/include/hexstruct/%s.h" % header] = gen_header(api, header, mods)
         fname = "hexstruct" if header == "hexstruct" else "hexstruct_" + header
         files["bindings/fortran/%s.f90" % fname] = gen_fortran(api, header, mods)
+        # Per header: the tests link that header's library; capi/src/<header>/ holds the other
+        # libraries' generated pieces (capi/src/*.cpp is libhexstruct alone).
+        sfx = "" if header == "hexstruct" else "_" + header
+        src = "capi/src/" if header == "hexstruct" else "capi/src/%s/" % header
+        files["tests/capi/api_layout%s.c" % sfx] = gen_layout_c(api, header, mods)
+        files["tests/capi/api_layout%s.f90" % sfx] = gen_layout_fortran(api, header, mods)
+        files["tests/capi/api_args%s_test.c" % sfx] = gen_args_test(api, header, mods)
+        files["tests/capi/api_old_structs%s.h" % sfx] = gen_old_structs(api, header, mods)
+        files[src + "api_structs%s.hpp" % sfx] = gen_capi_structs(api, header, mods)
+        files[src + "api_structs_init.cpp"] = gen_capi_init(api, header, mods)
     files["bindings/python/hexstruct_capi.py"] = gen_python(api)
-    files["tests/capi/api_layout.c"] = gen_layout_c(api)
-    files["tests/capi/api_layout.f90"] = gen_layout_fortran(api)
-    files["tests/capi/api_args_test.c"] = gen_args_test(api)
-    files["tests/capi/api_old_structs.h"] = gen_old_structs(api)
-    files["capi/src/api_structs.hpp"] = gen_capi_structs(api)
-    files["capi/src/api_structs_init.cpp"] = gen_capi_init(api)
     return files
 
 

@@ -1168,13 +1168,15 @@ contains
     real(c_double), allocatable, target, intent(out) :: out_coordinates(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_coordinates(3, 0))
     stat = c_hxs_mesh_copy_vertices(mesh%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_coordinates)
     allocate(out_coordinates(3, required / 3))
     if (required == 0) return
-    stat = c_hxs_mesh_copy_vertices(mesh%p, c_loc(out_coordinates(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_mesh_copy_vertices(mesh%p, c_loc(out_coordinates(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
   end subroutine hxs_mesh_copy_vertices
 
@@ -1184,13 +1186,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_ids(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_ids(8, 0))
     stat = c_hxs_mesh_copy_hexes(mesh%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_ids)
     allocate(out_ids(8, required / 8))
     if (required == 0) return
-    stat = c_hxs_mesh_copy_hexes(mesh%p, c_loc(out_ids(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_mesh_copy_hexes(mesh%p, c_loc(out_ids(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
         out_ids = out_ids + 1
   end subroutine hxs_mesh_copy_hexes
@@ -1201,13 +1205,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_ids(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_ids(4, 0))
     stat = c_hxs_mesh_copy_boundary_quads(mesh%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_ids)
     allocate(out_ids(4, required / 4))
     if (required == 0) return
-    stat = c_hxs_mesh_copy_boundary_quads(mesh%p, c_loc(out_ids(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_mesh_copy_boundary_quads(mesh%p, c_loc(out_ids(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
         out_ids = out_ids + 1
   end subroutine hxs_mesh_copy_boundary_quads
@@ -1227,12 +1233,14 @@ contains
     character(len=:), allocatable, intent(out) :: out_text
     integer(c_int32_t), intent(out) :: stat
     integer(c_size_t) :: required
+    integer(c_size_t) :: capacity
     character(kind=c_char), allocatable, target :: buffer(:)
     out_text = ""
     stat = c_hxs_mesh_copy_read_notes(mesh%p, c_null_ptr, 0_c_size_t, required)
     if (stat /= HXS_OK) return
     allocate(buffer(required))
-    stat = c_hxs_mesh_copy_read_notes(mesh%p, c_loc(buffer), required, required)
+    capacity = required
+    stat = c_hxs_mesh_copy_read_notes(mesh%p, c_loc(buffer), capacity, required)
     if (stat == HXS_OK) out_text = from_c_chars(buffer)
   end subroutine hxs_mesh_copy_read_notes
 
@@ -1268,13 +1276,15 @@ contains
     real(c_double), allocatable, target, intent(out) :: out_values(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_values(0))
     stat = c_hxs_mesh_copy_array(mesh%p, index - 1, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_values)
     allocate(out_values(required))
     if (required == 0) return
-    stat = c_hxs_mesh_copy_array(mesh%p, index - 1, c_loc(out_values(1)), required, required)
+    capacity = required
+    stat = c_hxs_mesh_copy_array(mesh%p, index - 1, c_loc(out_values(1)), capacity, required)
     if (stat /= HXS_OK) return
   end subroutine hxs_mesh_copy_array
 
@@ -1299,13 +1309,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_ids(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_ids(0))
     stat = c_hxs_mesh_copy_problems(mesh%p, kind - 1, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_ids)
     allocate(out_ids(required))
     if (required == 0) return
-    stat = c_hxs_mesh_copy_problems(mesh%p, kind - 1, c_loc(out_ids(1)), required, required)
+    capacity = required
+    stat = c_hxs_mesh_copy_problems(mesh%p, kind - 1, c_loc(out_ids(1)), capacity, required)
     if (stat /= HXS_OK) return
         out_ids = out_ids + 1
   end subroutine hxs_mesh_copy_problems
@@ -1349,13 +1361,15 @@ contains
     real(c_double), allocatable, target, intent(out) :: out_coordinates(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_coordinates(3, 0))
     stat = c_hxs_surface_copy_vertices(surface%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_coordinates)
     allocate(out_coordinates(3, required / 3))
     if (required == 0) return
-    stat = c_hxs_surface_copy_vertices(surface%p, c_loc(out_coordinates(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_surface_copy_vertices(surface%p, c_loc(out_coordinates(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
   end subroutine hxs_surface_copy_vertices
 
@@ -1365,13 +1379,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_ids(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_ids(3, 0))
     stat = c_hxs_surface_copy_triangles(surface%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_ids)
     allocate(out_ids(3, required / 3))
     if (required == 0) return
-    stat = c_hxs_surface_copy_triangles(surface%p, c_loc(out_ids(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_surface_copy_triangles(surface%p, c_loc(out_ids(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
         out_ids = out_ids + 1
   end subroutine hxs_surface_copy_triangles
@@ -1450,6 +1466,7 @@ contains
     integer(c_int32_t), intent(out) :: stat
     type(c_ptr) :: options_p
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     options_p = c_null_ptr
     if (present(options)) options_p = c_loc(options)
     allocate(out_values(0))
@@ -1458,7 +1475,8 @@ contains
     deallocate(out_values)
     allocate(out_values(required))
     if (required == 0) return
-    stat = c_hxs_quality_copy_per_hex(mesh%p, metric - 1, options_p, c_loc(out_values(1)), required, required)
+    capacity = required
+    stat = c_hxs_quality_copy_per_hex(mesh%p, metric - 1, options_p, c_loc(out_values(1)), capacity, required)
     if (stat /= HXS_OK) return
   end subroutine hxs_quality_copy_per_hex
 
@@ -1470,6 +1488,7 @@ contains
     integer(c_int32_t), intent(out) :: stat
     type(c_ptr) :: options_p
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     options_p = c_null_ptr
     if (present(options)) options_p = c_loc(options)
     allocate(out_values(0))
@@ -1478,7 +1497,8 @@ contains
     deallocate(out_values)
     allocate(out_values(required))
     if (required == 0) return
-    stat = c_hxs_quality_copy_per_hex_all(mesh%p, options_p, c_loc(out_values(1)), required, required)
+    capacity = required
+    stat = c_hxs_quality_copy_per_hex_all(mesh%p, options_p, c_loc(out_values(1)), capacity, required)
     if (stat /= HXS_OK) return
   end subroutine hxs_quality_copy_per_hex_all
 
@@ -1628,13 +1648,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_values(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_values(3, 0))
     stat = c_hxs_structure_copy_singular_edge_values(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_values)
     allocate(out_values(3, required / 3))
     if (required == 0) return
-    stat = c_hxs_structure_copy_singular_edge_values(structure%p, c_loc(out_values(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_singular_edge_values(structure%p, c_loc(out_values(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
   end subroutine hxs_structure_copy_singular_edge_values
 
@@ -1644,13 +1666,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_nodes(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_nodes(2, 0))
     stat = c_hxs_structure_copy_singular_edge_nodes(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_nodes)
     allocate(out_nodes(2, required / 2))
     if (required == 0) return
-    stat = c_hxs_structure_copy_singular_edge_nodes(structure%p, c_loc(out_nodes(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_singular_edge_nodes(structure%p, c_loc(out_nodes(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
         out_nodes = out_nodes + 1
   end subroutine hxs_structure_copy_singular_edge_nodes
@@ -1661,13 +1685,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_offsets(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_offsets(0))
     stat = c_hxs_structure_copy_singular_edge_offsets(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_offsets)
     allocate(out_offsets(required))
     if (required == 0) return
-    stat = c_hxs_structure_copy_singular_edge_offsets(structure%p, c_loc(out_offsets(1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_singular_edge_offsets(structure%p, c_loc(out_offsets(1)), capacity, required)
     if (stat /= HXS_OK) return
         out_offsets = out_offsets + 1
   end subroutine hxs_structure_copy_singular_edge_offsets
@@ -1678,13 +1704,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_vertices(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_vertices(0))
     stat = c_hxs_structure_copy_singular_edge_vertices(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_vertices)
     allocate(out_vertices(required))
     if (required == 0) return
-    stat = c_hxs_structure_copy_singular_edge_vertices(structure%p, c_loc(out_vertices(1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_singular_edge_vertices(structure%p, c_loc(out_vertices(1)), capacity, required)
     if (stat /= HXS_OK) return
         out_vertices = out_vertices + 1
   end subroutine hxs_structure_copy_singular_edge_vertices
@@ -1695,13 +1723,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_vertices(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_vertices(0))
     stat = c_hxs_structure_copy_singular_nodes(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_vertices)
     allocate(out_vertices(required))
     if (required == 0) return
-    stat = c_hxs_structure_copy_singular_nodes(structure%p, c_loc(out_vertices(1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_singular_nodes(structure%p, c_loc(out_vertices(1)), capacity, required)
     if (stat /= HXS_OK) return
         out_vertices = out_vertices + 1
   end subroutine hxs_structure_copy_singular_nodes
@@ -1712,13 +1742,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_vertices(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_vertices(0))
     stat = c_hxs_structure_copy_nodes(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_vertices)
     allocate(out_vertices(required))
     if (required == 0) return
-    stat = c_hxs_structure_copy_nodes(structure%p, c_loc(out_vertices(1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_nodes(structure%p, c_loc(out_vertices(1)), capacity, required)
     if (stat /= HXS_OK) return
         out_vertices = out_vertices + 1
   end subroutine hxs_structure_copy_nodes
@@ -1729,13 +1761,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_nodes(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_nodes(2, 0))
     stat = c_hxs_structure_copy_edge_nodes(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_nodes)
     allocate(out_nodes(2, required / 2))
     if (required == 0) return
-    stat = c_hxs_structure_copy_edge_nodes(structure%p, c_loc(out_nodes(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_edge_nodes(structure%p, c_loc(out_nodes(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
         out_nodes = out_nodes + 1
   end subroutine hxs_structure_copy_edge_nodes
@@ -1746,13 +1780,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_singular_edges(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_singular_edges(0))
     stat = c_hxs_structure_copy_edge_singular_edges(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_singular_edges)
     allocate(out_singular_edges(required))
     if (required == 0) return
-    stat = c_hxs_structure_copy_edge_singular_edges(structure%p, c_loc(out_singular_edges(1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_edge_singular_edges(structure%p, c_loc(out_singular_edges(1)), capacity, required)
     if (stat /= HXS_OK) return
         out_singular_edges = out_singular_edges + 1
   end subroutine hxs_structure_copy_edge_singular_edges
@@ -1763,13 +1799,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_flags(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_flags(0))
     stat = c_hxs_structure_copy_edge_boundary(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_flags)
     allocate(out_flags(required))
     if (required == 0) return
-    stat = c_hxs_structure_copy_edge_boundary(structure%p, c_loc(out_flags(1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_edge_boundary(structure%p, c_loc(out_flags(1)), capacity, required)
     if (stat /= HXS_OK) return
   end subroutine hxs_structure_copy_edge_boundary
 
@@ -1779,13 +1817,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_offsets(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_offsets(0))
     stat = c_hxs_structure_copy_edge_offsets(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_offsets)
     allocate(out_offsets(required))
     if (required == 0) return
-    stat = c_hxs_structure_copy_edge_offsets(structure%p, c_loc(out_offsets(1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_edge_offsets(structure%p, c_loc(out_offsets(1)), capacity, required)
     if (stat /= HXS_OK) return
         out_offsets = out_offsets + 1
   end subroutine hxs_structure_copy_edge_offsets
@@ -1796,13 +1836,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_vertices(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_vertices(0))
     stat = c_hxs_structure_copy_edge_vertices(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_vertices)
     allocate(out_vertices(required))
     if (required == 0) return
-    stat = c_hxs_structure_copy_edge_vertices(structure%p, c_loc(out_vertices(1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_edge_vertices(structure%p, c_loc(out_vertices(1)), capacity, required)
     if (stat /= HXS_OK) return
         out_vertices = out_vertices + 1
   end subroutine hxs_structure_copy_edge_vertices
@@ -1813,13 +1855,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_nodes(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_nodes(4, 0))
     stat = c_hxs_structure_copy_patch_nodes(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_nodes)
     allocate(out_nodes(4, required / 4))
     if (required == 0) return
-    stat = c_hxs_structure_copy_patch_nodes(structure%p, c_loc(out_nodes(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_patch_nodes(structure%p, c_loc(out_nodes(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
         out_nodes = out_nodes + 1
   end subroutine hxs_structure_copy_patch_nodes
@@ -1830,13 +1874,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_components(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_components(2, 0))
     stat = c_hxs_structure_copy_patch_components(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_components)
     allocate(out_components(2, required / 2))
     if (required == 0) return
-    stat = c_hxs_structure_copy_patch_components(structure%p, c_loc(out_components(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_patch_components(structure%p, c_loc(out_components(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
         out_components = out_components + 1
   end subroutine hxs_structure_copy_patch_components
@@ -1847,13 +1893,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_components(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_components(0))
     stat = c_hxs_structure_copy_hex_components(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_components)
     allocate(out_components(required))
     if (required == 0) return
-    stat = c_hxs_structure_copy_hex_components(structure%p, c_loc(out_components(1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_hex_components(structure%p, c_loc(out_components(1)), capacity, required)
     if (stat /= HXS_OK) return
         out_components = out_components + 1
   end subroutine hxs_structure_copy_hex_components
@@ -1864,13 +1912,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_ijk(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_ijk(3, 0))
     stat = c_hxs_structure_copy_hex_ijk(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_ijk)
     allocate(out_ijk(3, required / 3))
     if (required == 0) return
-    stat = c_hxs_structure_copy_hex_ijk(structure%p, c_loc(out_ijk(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_hex_ijk(structure%p, c_loc(out_ijk(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
         out_ijk = out_ijk + 1
   end subroutine hxs_structure_copy_hex_ijk
@@ -1881,13 +1931,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_dims(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_dims(3, 0))
     stat = c_hxs_structure_copy_component_dims(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_dims)
     allocate(out_dims(3, required / 3))
     if (required == 0) return
-    stat = c_hxs_structure_copy_component_dims(structure%p, c_loc(out_dims(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_component_dims(structure%p, c_loc(out_dims(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
   end subroutine hxs_structure_copy_component_dims
 
@@ -1897,13 +1949,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_vertices(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_vertices(8, 0))
     stat = c_hxs_structure_copy_component_corners(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_vertices)
     allocate(out_vertices(8, required / 8))
     if (required == 0) return
-    stat = c_hxs_structure_copy_component_corners(structure%p, c_loc(out_vertices(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_component_corners(structure%p, c_loc(out_vertices(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
         out_vertices = out_vertices + 1
   end subroutine hxs_structure_copy_component_corners
@@ -1914,13 +1968,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_ids(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_ids(0))
     stat = c_hxs_structure_copy_degenerate_components(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_ids)
     allocate(out_ids(required))
     if (required == 0) return
-    stat = c_hxs_structure_copy_degenerate_components(structure%p, c_loc(out_ids(1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_degenerate_components(structure%p, c_loc(out_ids(1)), capacity, required)
     if (stat /= HXS_OK) return
         out_ids = out_ids + 1
   end subroutine hxs_structure_copy_degenerate_components
@@ -1931,12 +1987,14 @@ contains
     character(len=:), allocatable, intent(out) :: out_text
     integer(c_int32_t), intent(out) :: stat
     integer(c_size_t) :: required
+    integer(c_size_t) :: capacity
     character(kind=c_char), allocatable, target :: buffer(:)
     out_text = ""
     stat = c_hxs_structure_copy_problems(structure%p, c_null_ptr, 0_c_size_t, required)
     if (stat /= HXS_OK) return
     allocate(buffer(required))
-    stat = c_hxs_structure_copy_problems(structure%p, c_loc(buffer), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_problems(structure%p, c_loc(buffer), capacity, required)
     if (stat == HXS_OK) out_text = from_c_chars(buffer)
   end subroutine hxs_structure_copy_problems
 
@@ -1946,13 +2004,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_values(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_values(2, 0))
     stat = c_hxs_structure_copy_sheets(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_values)
     allocate(out_values(2, required / 2))
     if (required == 0) return
-    stat = c_hxs_structure_copy_sheets(structure%p, c_loc(out_values(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_sheets(structure%p, c_loc(out_values(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
   end subroutine hxs_structure_copy_sheets
 
@@ -1962,13 +2022,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_values(:, :)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_values(2, 0))
     stat = c_hxs_structure_copy_chords(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_values)
     allocate(out_values(2, required / 2))
     if (required == 0) return
-    stat = c_hxs_structure_copy_chords(structure%p, c_loc(out_values(1, 1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_chords(structure%p, c_loc(out_values(1, 1)), capacity, required)
     if (stat /= HXS_OK) return
   end subroutine hxs_structure_copy_chords
 
@@ -1980,13 +2042,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_ids(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_ids(0))
     stat = c_hxs_structure_copy_sheet_members(structure%p, sheet - 1, kind, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_ids)
     allocate(out_ids(required))
     if (required == 0) return
-    stat = c_hxs_structure_copy_sheet_members(structure%p, sheet - 1, kind, c_loc(out_ids(1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_sheet_members(structure%p, sheet - 1, kind, c_loc(out_ids(1)), capacity, required)
     if (stat /= HXS_OK) return
         out_ids = out_ids + 1
   end subroutine hxs_structure_copy_sheet_members
@@ -1999,13 +2063,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_ids(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_ids(0))
     stat = c_hxs_structure_copy_chord_members(structure%p, chord - 1, kind, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_ids)
     allocate(out_ids(required))
     if (required == 0) return
-    stat = c_hxs_structure_copy_chord_members(structure%p, chord - 1, kind, c_loc(out_ids(1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_chord_members(structure%p, chord - 1, kind, c_loc(out_ids(1)), capacity, required)
     if (stat /= HXS_OK) return
         out_ids = out_ids + 1
   end subroutine hxs_structure_copy_chord_members
@@ -2016,13 +2082,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_sheets(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_sheets(0))
     stat = c_hxs_structure_copy_edge_sheets(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_sheets)
     allocate(out_sheets(required))
     if (required == 0) return
-    stat = c_hxs_structure_copy_edge_sheets(structure%p, c_loc(out_sheets(1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_edge_sheets(structure%p, c_loc(out_sheets(1)), capacity, required)
     if (stat /= HXS_OK) return
         out_sheets = out_sheets + 1
   end subroutine hxs_structure_copy_edge_sheets
@@ -2033,13 +2101,15 @@ contains
     integer(c_int64_t), allocatable, target, intent(out) :: out_chords(:)
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
     allocate(out_chords(0))
     stat = c_hxs_structure_copy_patch_chords(structure%p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_chords)
     allocate(out_chords(required))
     if (required == 0) return
-    stat = c_hxs_structure_copy_patch_chords(structure%p, c_loc(out_chords(1)), required, required)
+    capacity = required
+    stat = c_hxs_structure_copy_patch_chords(structure%p, c_loc(out_chords(1)), capacity, required)
     if (stat /= HXS_OK) return
         out_chords = out_chords + 1
   end subroutine hxs_structure_copy_patch_chords

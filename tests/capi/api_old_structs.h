@@ -2,8 +2,8 @@
 /* SPDX-License-Identifier: BSD-3-Clause */
 /* The options and report structs as older releases shipped them, <name>_<major>_<minor>,
  * so tests can build callers against a shorter, older struct. */
-#ifndef HEXSTRUCT_API_OLD_STRUCTS_H
-#define HEXSTRUCT_API_OLD_STRUCTS_H
+#ifndef HEXSTRUCT_API_OLD_STRUCTS_HEXSTRUCT_H
+#define HEXSTRUCT_API_OLD_STRUCTS_HEXSTRUCT_H
 
 #include "hexstruct/hexstruct.h"
 

@@ -27,8 +27,11 @@ def grid(nx, ny, nz):
 
 
 def test_every_header_function_has_a_python_function():
-    header = open(os.path.join(HERE, "..", "..", "capi", "include", "hexstruct", "hexstruct.h")).read()
-    declared = set(re.findall(r"HXS_API [^(]*?\b(hxs_\w+)\(", header))
+    include = os.path.join(HERE, "..", "..", "capi", "include", "hexstruct")
+    declared = set()
+    for name in os.listdir(include):
+        if name.endswith(".h"):
+            declared |= set(re.findall(r"HXS_\w*API [^(]*?\b(hxs_\w+)\(", open(os.path.join(include, name)).read()))
     assert len(declared) > 80
     assert declared == set(capi.PROTOTYPES)
     missing = [f for f in declared if not callable(getattr(capi, f[4:], None))]
