@@ -39,5 +39,11 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hexstruct-config.cmake ${CMAKE_CURRENT
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hexstruct)
 # Relocatable: the prefix is found relative to the .pc file, so `cmake --install --prefix` works.
 file(RELATIVE_PATH HXS_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+# With the Fortran module built, hexstruct.pc names it too (pkg-config --variable=fortran_libs
+# hexstruct); hexstruct-fortran.pc gives the same as --cflags/--libs.
+set(HXS_PC_FORTRAN_VARIABLES "")
+if(HXS_HAVE_FORTRAN)
+  set(HXS_PC_FORTRAN_VARIABLES "fortran_moduledir=\${includedir}/hexstruct/fortran\nfortran_libs=-L\${libdir} -lhexstruct_fortran -lhexstruct\n\n")
+endif()
 configure_file(cmake/hexstruct.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hexstruct.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hexstruct.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

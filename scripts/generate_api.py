@@ -236,7 +236,9 @@ def function_doc(api, fn):
         tail.append("Ownership: %s." % fn.ownership)
     elif any(a.kind in ("copy", "text_out", "fixed_out") for a in fn.args):
         tail.append("Ownership: the caller owns the buffers.")
-    elif fn.returns == "status" or any(a.kind == "struct_out" for a in fn.args):
+    elif any(a.kind == "handle" and a.mutable for a in fn.args):
+        tail.append("Ownership: releases the handle and everything it owns.")
+    else:
         tail.append("Ownership: nothing is retained.")
     tail.append("Thread safety: %s." % fn.threads)
     tail.append("Since: %s" % fn.since)

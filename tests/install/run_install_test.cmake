@@ -73,6 +73,11 @@ if(FORTRAN)
   if(rc OR NOT out MATCHES "fortran consumer ok")
     message(FATAL_ERROR "Fortran find_package consumer failed (${rc}): ${out}")
   endif()
+  execute_process(COMMAND pkg-config --variable=fortran_libs hexstruct OUTPUT_VARIABLE fortran_libs
+    OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT fortran_libs MATCHES "-lhexstruct_fortran")
+    message(FATAL_ERROR "hexstruct.pc does not name the Fortran library: '${fortran_libs}'")
+  endif()
   execute_process(COMMAND pkg-config --cflags --libs hexstruct-fortran OUTPUT_VARIABLE flags RESULT_VARIABLE rc
     OUTPUT_STRIP_TRAILING_WHITESPACE)
   if(rc)

@@ -78,7 +78,7 @@ typedef int32_t (*hxs_progress_fn)(double fraction, const char* stage, void* use
 
 /** The library's version as major*10000 + minor*100 + patch; compare with HXS_VERSION.
  *  Cannot fail.
- *  Thread safety: any. Since: 0.1 */
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.1 */
 HXS_API int32_t hxs_version(void);
 
 /** The library's version as "major.minor.patch".
@@ -103,7 +103,7 @@ HXS_API const char* hxs_last_error(void);
  *  DLL's heap is never freed with the caller's free()). NULL is a no-op.
  *  @param[in] pointer  what the library allocated, or NULL
  *  Cannot fail.
- *  Thread safety: any. Since: 0.1 */
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.1 */
 HXS_API void hxs_free(void* pointer);
 
 /** Optional parts of the library, compiled in or out at build time. */
@@ -117,7 +117,7 @@ enum {
  *  part returns HXS_ERROR_UNSUPPORTED.
  *  @param[in] feature  an HXS_FEATURE_* value; unknown values give 0
  *  Cannot fail.
- *  Thread safety: any. Since: 0.1 */
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.1 */
 HXS_API int32_t hxs_has_feature(hxs_feature feature);
 
 /** Record `message` as the calling thread's last error and return `status`: for bindings
@@ -241,7 +241,8 @@ HXS_API hxs_status hxs_mesh_write(const hxs_mesh_t* mesh, const char* path, cons
 /** Destroy a mesh. NULL is a no-op.
  *  @param[in] mesh  a mesh handle
  *  Cannot fail.
- *  Thread safety: per handle (never while the mesh is in use). Since: 0.1 */
+ *  Ownership: releases the handle and everything it owns. Thread safety: per handle (never
+ *  while the mesh is in use). Since: 0.1 */
 HXS_API void hxs_mesh_destroy(hxs_mesh_t* mesh);
 
 /** Number of vertices.
@@ -517,7 +518,8 @@ HXS_API hxs_status hxs_surface_copy_triangles(const hxs_surface_t* surface, hxs_
 /** Destroy a surface. NULL is a no-op.
  *  @param[in] surface  a surface handle
  *  Cannot fail.
- *  Thread safety: per handle (never while the surface is in use). Since: 0.1 */
+ *  Ownership: releases the handle and everything it owns. Thread safety: per handle (never
+ *  while the surface is in use). Since: 0.1 */
 HXS_API void hxs_surface_destroy(hxs_surface_t* surface);
 
 /* ======================================================================================
@@ -812,7 +814,8 @@ HXS_API hxs_status hxs_structure_extract(const hxs_mesh_t* mesh, const hxs_struc
 /** Destroy a structure. NULL is a no-op.
  *  @param[in] structure  a structure handle
  *  Cannot fail.
- *  Thread safety: per handle (never while the structure is in use). Since: 0.1 */
+ *  Ownership: releases the handle and everything it owns. Thread safety: per handle (never
+ *  while the structure is in use). Since: 0.1 */
 HXS_API void hxs_structure_destroy(hxs_structure_t* structure);
 
 /** Number of singular edges of the singularity graph.
