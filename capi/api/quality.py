@@ -41,7 +41,8 @@ enum("hxs_metric", "Metric ids, in the order of Table 3.1; values pinned.", [
     ("HXS_METRIC_COUNT", 19, "the number of metrics today; new ones are appended"),
 ], index=True)
 enum(None, "The capacity of the per-metric arrays of hxs_quality_report, fixed forever (metrics beyond it\n"
-     "would be reported only through hxs_quality_copy_per_hex()); entries past HXS_METRIC_COUNT are 0.",
+     "would be reported only through hxs_quality_copy_per_hex()); entries past HXS_METRIC_COUNT are 0\n"
+     "(the hex ids HXS_ID_INVALID).",
      [("HXS_METRIC_CAPACITY", 32, "")])
 
 enum("hxs_statistic_kind", "Kinds of statistic.", [
@@ -59,7 +60,7 @@ enum(None,
      "min_shape avg_shape min_shape_and_size avg_shape_and_size min_shear avg_shear\n"
      "min_shear_and_size avg_shear_and_size max_skew avg_skew min_stretch avg_stretch max_taper\n"
      "avg_taper min_volume max_volume. HXS_STATISTIC_CAPACITY is the capacity of the report's arrays,\n"
-     "fixed forever; entries past HXS_STATISTIC_COUNT are 0.",
+     "fixed forever; entries past HXS_STATISTIC_COUNT are 0 (the hex ids HXS_ID_INVALID).",
      [("HXS_STATISTIC_COUNT", 38, "the number of statistics today"), ("HXS_STATISTIC_CAPACITY", 64, "")])
 typedef("hxs_statistic", "int32_t", "A statistic of Table 3.1: 0 <= statistic < HXS_STATISTIC_COUNT.")
 

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // hxs_quality_*, hxs_metric_*, hxs_statistic_*: the Verdict metrics and Table 3.1 statistics.
+#include <algorithm>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -102,6 +104,10 @@ hxs_status hxs_quality_evaluate(const hxs_mesh_t* mesh, const hxs_quality_option
     const hxs::QualityReport r = hxs::evaluate_mesh_quality(m, to_impl(options));
     hxs_quality_report out{};
     out.struct_size = sizeof(out);
+    // Entries past the counts hold no hex (0 values, HXS_ID_INVALID ids).
+    std::fill(std::begin(out.min_hex), std::end(out.min_hex), HXS_ID_INVALID);
+    std::fill(std::begin(out.max_hex), std::end(out.max_hex), HXS_ID_INVALID);
+    std::fill(std::begin(out.statistic_hex), std::end(out.statistic_hex), HXS_ID_INVALID);
     out.num_hexes = r.num_hexes;
     out.reference_volume = r.reference_volume;
     for (int k = 0; k < HXS_METRIC_COUNT; ++k) {

@@ -8,6 +8,8 @@ program mesh_info
   type(hxs_mesh) :: mesh, cube
   type(hxs_validation_report) :: report
   type(hxs_quality_report) :: quality
+  type(hxs_metric_info) :: minfo
+  type(hxs_statistic_info) :: sinfo
   integer(c_int32_t) :: stat
   integer(hxs_id_kind) :: nv, nh, nb
   character(len=4096) :: path
@@ -46,6 +48,16 @@ program mesh_info
   if (stat /= HXS_OK) stop 8
   write (*, '(a,f6.4,a,i0)') 'min_scaled_jacobian ', quality%min(HXS_METRIC_SCALED_JACOBIAN), &
     ' at hex ', quality%min_hex(HXS_METRIC_SCALED_JACOBIAN)
+  ! Metric and statistic indices are 1-based too: the metric's worst statistic indexes the
+  ! report's statistics and describes the same metric.
+  call hxs_metric_info_init(minfo)
+  call hxs_metric_get_info(HXS_METRIC_SCALED_JACOBIAN, minfo, stat)
+  if (stat /= HXS_OK) stop 10
+  call hxs_statistic_info_init(sinfo)
+  call hxs_statistic_get_info(minfo%worst_statistic, sinfo, stat)
+  if (stat /= HXS_OK .or. sinfo%metric /= HXS_METRIC_SCALED_JACOBIAN) stop 11
+  if (hxs_c_string(sinfo%key) /= 'min_scaled_jacobian') stop 12
+  if (quality%statistics(minfo%worst_statistic) /= quality%min(HXS_METRIC_SCALED_JACOBIAN)) stop 13
   call hxs_mesh_destroy(mesh)
 
   ! 1-based round trip: the unit cube with ids 1..8.

@@ -135,6 +135,18 @@ static void evaluate_unit_grid(void** state) {
       assert_int_equal(r.statistic_hex[s], r.max_hex[info.metric]);
     }
   }
+  /* The fixed capacities past the counts hold nothing: 0 values, no hex. */
+  assert_true((int)HXS_METRIC_CAPACITY >= (int)HXS_METRIC_COUNT && (int)HXS_STATISTIC_CAPACITY >= (int)HXS_STATISTIC_COUNT);
+  for (s = HXS_METRIC_COUNT; s < HXS_METRIC_CAPACITY; ++s) {
+    assert_double_near(r.min[s], 0, 0, 0);
+    assert_int_equal(r.min_hex[s], HXS_ID_INVALID);
+    assert_int_equal(r.max_hex[s], HXS_ID_INVALID);
+    assert_int_equal(r.num_degenerate[s], 0);
+  }
+  for (s = HXS_STATISTIC_COUNT; s < HXS_STATISTIC_CAPACITY; ++s) {
+    assert_double_near(r.statistics[s], 0, 0, 0);
+    assert_int_equal(r.statistic_hex[s], HXS_ID_INVALID);
+  }
   hxs_mesh_destroy(mesh);
 }
 

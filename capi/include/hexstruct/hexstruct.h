@@ -564,7 +564,8 @@ enum {
 };
 
 /** The capacity of the per-metric arrays of hxs_quality_report, fixed forever (metrics beyond it
- *  would be reported only through hxs_quality_copy_per_hex()); entries past HXS_METRIC_COUNT are 0. */
+ *  would be reported only through hxs_quality_copy_per_hex()); entries past HXS_METRIC_COUNT are 0
+ *  (the hex ids HXS_ID_INVALID). */
 enum { HXS_METRIC_CAPACITY = 32 };
 
 /** Kinds of statistic. */
@@ -585,7 +586,7 @@ enum {
  *  min_shape avg_shape min_shape_and_size avg_shape_and_size min_shear avg_shear
  *  min_shear_and_size avg_shear_and_size max_skew avg_skew min_stretch avg_stretch max_taper
  *  avg_taper min_volume max_volume. HXS_STATISTIC_CAPACITY is the capacity of the report's arrays,
- *  fixed forever; entries past HXS_STATISTIC_COUNT are 0. */
+ *  fixed forever; entries past HXS_STATISTIC_COUNT are 0 (the hex ids HXS_ID_INVALID). */
 enum {
   HXS_STATISTIC_COUNT = 38, /* the number of statistics today */
   HXS_STATISTIC_CAPACITY = 64
