@@ -179,7 +179,9 @@ def statuses(api, fn):
         k = a.kind
         if k == "handle":
             add("INVALID_HANDLE", "NULL or stale " + a.name)
-        elif k in ("handle_out", "count", "scalar_out", "static_text_out", "fixed_out", "text", "array_in",
+        elif k == "array_in":
+            add("INVALID_ARGUMENT", "NULL %s with a non-zero %s" % (a.name, a.count))
+        elif k in ("handle_out", "count", "scalar_out", "static_text_out", "fixed_out", "text",
                    "fixed_in", "report"):
             add("INVALID_ARGUMENT", "NULL " + a.name)
         elif k in ("copy", "text_out"):
@@ -241,8 +243,9 @@ def function_doc(api, fn):
     else:
         tail.append("Ownership: nothing is retained.")
     tail.append("Thread safety: %s." % fn.threads)
-    tail.append("Since: %s" % fn.since)
-    lines += textwrap.wrap(" ".join(tail), 92, break_long_words=False, break_on_hyphens=False)
+    tail.append("Since:\u00a0%s" % fn.since)  # kept on one line
+    lines += [l.replace("\u00a0", " ") for l in
+              textwrap.wrap(" ".join(tail), 92, break_long_words=False, break_on_hyphens=False)]
     return lines
 
 

@@ -26,7 +26,7 @@ function("hxs_mesh_create", "Create a mesh from caller arrays, which are copied.
     ArrayIn("hxs_id", "hexes", 8, "num_hexes", "8*num_hexes vertex ids, VTK_HEXAHEDRON order", ids=True),
     Value("hxs_id", "num_hexes", ">= 0", test="1"),
     HandleOut("mesh"),
-], statuses=[("INVALID_ARGUMENT", "NULL pointer with a non-zero count, negative count"),
+], statuses=[("INVALID_ARGUMENT", "negative count"),
              ("OUT_OF_RANGE", "a vertex id outside [0, num_vertices)"),
              ("INVALID_MESH", "NaN or infinite coordinate"), ("OUT_OF_MEMORY", "")],
    ownership="the caller destroys *out_mesh with hxs_mesh_destroy", threads="any")

@@ -156,12 +156,12 @@ enum {
  *  @param[in] hexes  8*num_hexes vertex ids, VTK_HEXAHEDRON order
  *  @param[in] num_hexes  >= 0
  *  @param[out] out_mesh  the new mesh, NULL on failure
- *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL coordinates; NULL hexes; NULL out_mesh;
- *          NULL pointer with a non-zero count, negative count), HXS_ERROR_OUT_OF_RANGE (a
- *          vertex id outside [0, num_vertices)), HXS_ERROR_OUT_OF_MEMORY,
- *          HXS_ERROR_INVALID_MESH (NaN or infinite coordinate)
- *  Ownership: the caller destroys *out_mesh with hxs_mesh_destroy. Thread safety: any. Since:
- *  0.1 */
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL coordinates with a non-zero num_vertices;
+ *          NULL hexes with a non-zero num_hexes; NULL out_mesh; negative count),
+ *          HXS_ERROR_OUT_OF_RANGE (a vertex id outside [0, num_vertices)),
+ *          HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (NaN or infinite coordinate)
+ *  Ownership: the caller destroys *out_mesh with hxs_mesh_destroy. Thread safety: any.
+ *  Since: 0.1 */
 HXS_API hxs_status hxs_mesh_create(const double* coordinates, hxs_id num_vertices, const hxs_id* hexes,
                                    hxs_id num_hexes, hxs_mesh_t** out_mesh);
 
