@@ -67,6 +67,6 @@ function("hxs_set_error",
          "(Fortran, Python) that refuse an argument themselves, so that hxs_last_error() explains\n"
          "every failed call the same way.", [
              Value("hxs_status", "status", "the status to return"),
-             Text("message", "UTF-8 text; NULL records \"\""),
+             Text("message", "UTF-8 text; NULL or \"\" records \"unknown error\""),
          ], returns="status", threads="any (the message is thread-local)", tests=False,
          return_doc="status, unchanged (the call itself cannot fail)")

@@ -8,6 +8,17 @@
 
 #include "test_support.h"
 
+/* hxs_set_error: the bindings' way to report their own argument errors through
+ * hxs_last_error(); it returns the status it is given. */
+static void test_set_error_records_the_message(void** state) {
+  (void)state;
+  assert_int_equal(hxs_set_error(HXS_ERROR_INVALID_ARGUMENT, "hexes has shape (7, 2), expected (8, n)"),
+                   HXS_ERROR_INVALID_ARGUMENT);
+  assert_string_equal(hxs_last_error(), "hexes has shape (7, 2), expected (8, n)");
+  assert_int_equal(hxs_set_error(HXS_OK, NULL), HXS_OK);
+  assert_string_equal(hxs_last_error(), "unknown error");
+}
+
 static void test_version_matches_header(void** state) {
   (void)state;
   assert_int_equal(hxs_version(), HXS_VERSION);
@@ -289,6 +300,7 @@ static void test_read_notes_and_arrays_of_created_mesh(void** state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_version_matches_header),
+      cmocka_unit_test(test_set_error_records_the_message),
       cmocka_unit_test(test_every_status_has_a_string),
       cmocka_unit_test(test_features),
       cmocka_unit_test(test_destroy_null_is_harmless),

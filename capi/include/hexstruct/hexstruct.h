@@ -124,7 +124,7 @@ HXS_API int32_t hxs_has_feature(hxs_feature feature);
  *  (Fortran, Python) that refuse an argument themselves, so that hxs_last_error() explains
  *  every failed call the same way.
  *  @param[in] status  the status to return
- *  @param[in] message  UTF-8 text; NULL records ""
+ *  @param[in] message  UTF-8 text; NULL or "" records "unknown error"
  *  @return status, unchanged (the call itself cannot fail)
  *  Ownership: nothing is retained. Thread safety: any (the message is thread-local). Since: 0.1 */
 HXS_API hxs_status hxs_set_error(hxs_status status, const char* message);
