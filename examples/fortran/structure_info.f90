@@ -4,7 +4,7 @@
 ! 1-based; then check a round trip on a one-hex mesh built in Fortran.
 ! Usage: structure_info FILE [SINGULAR.vtk]   (the optional file gets the singular edges)
 
-!> A progress callback for hxs_structure_extract_with (bind(C), so it lives in a module).
+!> A progress callback for hxs_structure_extract (bind(C), so it lives in a module).
 module structure_info_progress
   use, intrinsic :: iso_c_binding
   implicit none
@@ -44,8 +44,8 @@ program structure_info
   integer(c_int32_t) :: valence
   integer(hxs_id_kind), allocatable :: comp(:), ijk(:, :), dims(:, :), corners(:, :), patches(:, :)
   integer(hxs_id_kind), allocatable :: edges(:, :), eoff(:), ever(:), nodes(:), sing(:, :), soff(:), sver(:)
+  integer(hxs_id_kind), allocatable :: edge_singular(:), patch_components(:, :), sing_nodes(:, :)
   integer(hxs_id_kind), allocatable :: snodes(:), edge_sheet(:), patch_chord(:), members(:), per_comp(:)
-  integer(hxs_id_kind) :: empty(0)
   character(len=4096) :: path, out
   character(len=:), allocatable :: problems
 
@@ -67,10 +67,10 @@ program structure_info
   options%progress = c_funloc(count_and_cancel)
   options%user_data = c_loc(progress)
   progress = progress_state(0, 1)
-  call hxs_structure_extract_with(mesh, options, s, stat)
+  call hxs_structure_extract(mesh, s, stat, options)
   if (stat /= HXS_ERROR_CANCELLED .or. c_associated(s%p)) call fail('cancelling progress', stat)
   progress = progress_state(0, 0)
-  call hxs_structure_extract_with(mesh, options, s, stat)
+  call hxs_structure_extract(mesh, s, stat, options)
   if (stat /= HXS_OK) call fail('extracting the structure of '//trim(path), stat)
   if (progress%calls < 1) call fail('no valid progress reported', stat)
 
@@ -104,22 +104,21 @@ program structure_info
   write (*, '(a,i0)') 'degenerate_components ', ndeg
 
   ! Per-hex component ids: 1-based, every component used, as many hexes as its block holds.
-  ! The size query (an empty array) reports the length without writing.
-  call hxs_structure_copy_hex_components(s, empty, required, stat)
-  if (stat /= HXS_OK .or. required /= nh) call fail('size query of the hex components', stat)
-  allocate(comp(nh), ijk(3, nh), dims(3, nc), corners(8, nc), per_comp(nc))
-  call hxs_structure_copy_hex_components(s, comp, required, stat)
-  if (stat /= HXS_OK) call fail('hex components', stat)
+  ! The wrappers allocate their results: (width, n), as in C.
+  call hxs_structure_copy_hex_components(s, comp, stat)
+  if (stat /= HXS_OK .or. size(comp) /= nh) call fail('hex components', stat)
+  allocate(per_comp(nc))
   if (minval(comp) < 1 .or. maxval(comp) > nc) call fail('a hex component id outside 1..num_components', stat)
-  call hxs_structure_copy_hex_ijk(s, ijk, required, stat)
-  call hxs_structure_copy_component_dims(s, dims, required, stat)
-  call hxs_structure_copy_component_corners(s, corners, required, stat)
-  if (stat /= HXS_OK) call fail('blocks', stat)
+  call hxs_structure_copy_hex_ijk(s, ijk, stat)
+  call hxs_structure_copy_component_dims(s, dims, stat)
+  call hxs_structure_copy_component_corners(s, corners, stat)
+  if (stat /= HXS_OK .or. size(ijk, 2) /= nh .or. size(dims, 2) /= nc) call fail('blocks', stat)
   per_comp = 0
   do v = 1, nh
     c = comp(v)
     per_comp(c) = per_comp(c) + 1
-    if (dims(1, c) > 0 .and. (any(ijk(:, v) < 0) .or. any(ijk(:, v) >= dims(:, c)))) &
+    ! Block positions are 1-based too: 1 <= i <= ni.
+    if (dims(1, c) > 0 .and. (any(ijk(:, v) < 1) .or. any(ijk(:, v) > dims(:, c)))) &
       call fail('a hex (i,j,k) outside its block', stat)
   end do
   do c = 1, nc
@@ -129,16 +128,15 @@ program structure_info
 
   ! Base-complex nodes, edges and their vertex chains: a chain runs from its start node's
   ! vertex to its end node's vertex (1-based CSR offsets into 1-based vertex ids).
-  allocate(nodes(nn), edges(4, ne), eoff(ne + 1))
-  call hxs_structure_copy_nodes(s, nodes, required, stat)
-  call hxs_structure_copy_edges(s, edges, required, stat)
-  call hxs_structure_copy_edge_offsets(s, eoff, required, stat)
-  if (stat /= HXS_OK) call fail('edges', stat)
-  allocate(ever(eoff(ne + 1) - 1))
-  call hxs_structure_copy_edge_vertices(s, ever, required, stat)
-  if (stat /= HXS_OK .or. eoff(1) /= 1 .or. required /= size(ever)) call fail('edge chains', stat)
+  call hxs_structure_copy_nodes(s, nodes, stat)
+  call hxs_structure_copy_edge_nodes(s, edges, stat)
+  call hxs_structure_copy_edge_singular_edges(s, edge_singular, stat)
+  call hxs_structure_copy_edge_offsets(s, eoff, stat)
+  if (stat /= HXS_OK .or. size(eoff) /= ne + 1) call fail('edges', stat)
+  call hxs_structure_copy_edge_vertices(s, ever, stat)
+  if (stat /= HXS_OK .or. eoff(1) /= 1 .or. eoff(ne + 1) - 1 /= size(ever)) call fail('edge chains', stat)
   do e = 1, ne
-    if (any(edges(1:2, e) < 1) .or. any(edges(1:2, e) > nn) .or. edges(3, e) < 0 .or. edges(3, e) > nse) &
+    if (any(edges(1:2, e) < 1) .or. any(edges(1:2, e) > nn) .or. edge_singular(e) < 0 .or. edge_singular(e) > nse) &
       call fail('an edge id out of range', stat)
     if (ever(eoff(e)) /= nodes(edges(1, e)) .or. ever(eoff(e + 1) - 1) /= nodes(edges(2, e))) &
       call fail('an edge chain not between its nodes', stat)
@@ -149,53 +147,45 @@ program structure_info
   end do
 
   ! Patches: 4 nodes in 1..num_nodes (0 if degenerate), components in 1..nc (0 outside).
-  allocate(patches(6, np))
-  call hxs_structure_copy_patches(s, patches, required, stat)
+  call hxs_structure_copy_patch_nodes(s, patches, stat)
+  call hxs_structure_copy_patch_components(s, patch_components, stat)
   if (stat /= HXS_OK) call fail('patches', stat)
-  if (minval(patches(1:4, :)) < 0 .or. maxval(patches(1:4, :)) > nn .or. minval(patches(5, :)) < 1 .or. &
-      minval(patches(6, :)) < 0 .or. maxval(patches(5:6, :)) > nc) call fail('a patch id out of range', stat)
-  write (*, '(a,i0)') 'boundary_patches ', count(patches(6, :) == 0)
+  if (minval(patches) < 0 .or. maxval(patches) > nn .or. minval(patch_components(1, :)) < 1 .or. &
+      minval(patch_components(2, :)) < 0 .or. maxval(patch_components) > nc) call fail('a patch id out of range', stat)
+  write (*, '(a,i0)') 'boundary_patches ', count(patch_components(2, :) == 0)
 
   ! Singular edges: an open one starts at its start node's vertex.
-  allocate(sing(5, nse), soff(nse + 1), snodes(nsn))
-  call hxs_structure_copy_singular_edges(s, sing, required, stat)
-  call hxs_structure_copy_singular_edge_offsets(s, soff, required, stat)
-  call hxs_structure_copy_singular_nodes(s, snodes, required, stat)
-  if (stat /= HXS_OK) call fail('singular edges', stat)
-  allocate(sver(soff(nse + 1) - 1))
-  call hxs_structure_copy_singular_edge_vertices(s, sver, required, stat)
+  call hxs_structure_copy_singular_edge_values(s, sing, stat)
+  call hxs_structure_copy_singular_edge_nodes(s, sing_nodes, stat)
+  call hxs_structure_copy_singular_edge_offsets(s, soff, stat)
+  call hxs_structure_copy_singular_nodes(s, snodes, stat)
+  if (stat /= HXS_OK .or. size(sing, 2) /= nse .or. size(snodes) /= nsn) call fail('singular edges', stat)
+  call hxs_structure_copy_singular_edge_vertices(s, sver, stat)
   if (stat /= HXS_OK .or. soff(1) /= 1) call fail('singular edge chains', stat)
   do e = 1, nse
-    if (sing(3, e) == 0 .and. (sver(soff(e)) /= snodes(sing(4, e)) .or. &
-                              sver(soff(e + 1) - 1) /= snodes(sing(5, e)))) &
+    if (sing(3, e) == 0 .and. (sver(soff(e)) /= snodes(sing_nodes(1, e)) .or. &
+                              sver(soff(e + 1) - 1) /= snodes(sing_nodes(2, e)))) &
       call fail('a singular edge chain not between its nodes', stat)
     if (e <= 3) write (*, '(a,i0,a,i0,a,i0,a)') 'singular edge ', e, ': valence ', sing(1, e), ', ', &
       soff(e + 1) - soff(e), ' vertices'
   end do
 
   ! Sheets: the 1-based sheet of edge 1 lists edge 1 among its middle edges; chords likewise.
-  allocate(edge_sheet(ne), patch_chord(np))
-  call hxs_structure_copy_edge_sheets(s, edge_sheet, required, stat)
-  call hxs_structure_copy_patch_chords(s, patch_chord, required, stat)
+  call hxs_structure_copy_edge_sheets(s, edge_sheet, stat)
+  call hxs_structure_copy_patch_chords(s, patch_chord, stat)
   if (stat /= HXS_OK) call fail('edge sheets', stat)
   if (minval(edge_sheet) < 1 .or. maxval(edge_sheet) > nsheets .or. minval(patch_chord) < 1 .or. &
       maxval(patch_chord) > nchords) call fail('a sheet or chord id out of range', stat)
-  call hxs_structure_copy_sheet_members(s, edge_sheet(1), HXS_MEMBER_MIDDLE_EDGES, empty, required, stat)
-  if (stat /= HXS_OK) call fail('sheet members size query', stat)
-  allocate(members(required))
-  call hxs_structure_copy_sheet_members(s, edge_sheet(1), HXS_MEMBER_MIDDLE_EDGES, members, required, stat)
+  call hxs_structure_copy_sheet_members(s, edge_sheet(1), HXS_MEMBER_MIDDLE_EDGES, members, stat)
   if (stat /= HXS_OK .or. .not. any(members == 1)) call fail('edge 1 is not in its sheet', stat)
-  deallocate(members)
-  call hxs_structure_copy_chord_members(s, patch_chord(np), HXS_MEMBER_MIDDLE_PATCHES, empty, required, stat)
-  allocate(members(required))
-  call hxs_structure_copy_chord_members(s, patch_chord(np), HXS_MEMBER_MIDDLE_PATCHES, members, required, stat)
+  call hxs_structure_copy_chord_members(s, patch_chord(np), HXS_MEMBER_MIDDLE_PATCHES, members, stat)
   if (stat /= HXS_OK .or. .not. any(members == np)) call fail('the last patch is not in its chord', stat)
   ! Sheet 0 does not exist on the 1-based side.
-  call hxs_structure_copy_sheet_members(s, 0_hxs_id_kind, HXS_MEMBER_COMPONENTS, empty, required, stat)
+  call hxs_structure_copy_sheet_members(s, 0_hxs_id_kind, HXS_MEMBER_COMPONENTS, members, stat)
   if (stat /= HXS_ERROR_OUT_OF_RANGE) call fail('sheet 0 accepted', stat)
   if (len(hxs_last_error()) == 0) call fail('no message for sheet 0', stat)
 
-  call hxs_structure_get_problems(s, problems, stat)
+  call hxs_structure_copy_problems(s, problems, stat)
   if (stat /= HXS_OK .or. (ndeg == 0 .neqv. len(problems) == 0)) call fail('problems', stat)
   if (command_argument_count() == 2) then
     call get_command_argument(2, out)
@@ -207,7 +197,7 @@ program structure_info
   call hxs_mesh_destroy(mesh)
   ! Main-program allocatables live until exit; freeing them keeps valgrind's leak report clean.
   deallocate(comp, ijk, dims, corners, per_comp, nodes, edges, eoff, ever, patches, sing, soff, snodes, sver)
-  deallocate(edge_sheet, patch_chord, members, problems)
+  deallocate(edge_sheet, patch_chord, members, problems, edge_singular, patch_components, sing_nodes)
   write (*, '(a)') 'fortran structure round trip ok'
 
 contains
@@ -224,13 +214,14 @@ contains
   end subroutine fail
 
   !> One hex with 1-based vertex ids: one component whose corners are vertices 1..8, at
-  !> block position (0,0,0) of a 1x1x1 block; 12 singular edges of 2 vertices each.
+  !> block position (1,1,1) of a 1x1x1 block; 12 singular edges of 2 vertices each.
   subroutine one_hex_round_trip()
     type(hxs_mesh) :: cube
     type(hxs_structure) :: t
     real(c_double) :: xyz(3, 8)
-    integer(hxs_id_kind) :: hexes(8, 1), one(1), pos(3, 1), block(3, 1), corner(8, 1), offs(13), chain(24)
-    integer(hxs_id_kind) :: k, m
+    integer(hxs_id_kind) :: hexes(8, 1)
+    integer(hxs_id_kind), allocatable :: one(:), pos(:, :), block(:, :), corner(:, :), offs(:), chain(:)
+    integer(hxs_id_kind) :: k
     xyz = reshape([0d0, 0d0, 0d0, 1d0, 0d0, 0d0, 1d0, 1d0, 0d0, 0d0, 1d0, 0d0, &
                    0d0, 0d0, 1d0, 1d0, 0d0, 1d0, 1d0, 1d0, 1d0, 0d0, 1d0, 1d0], [3, 8])
     hexes(:, 1) = [1, 2, 3, 4, 5, 6, 7, 8]
@@ -238,24 +229,21 @@ contains
     if (stat /= HXS_OK) call fail('creating the cube', stat)
     call hxs_structure_extract(cube, t, stat)
     if (stat /= HXS_OK) call fail('cube structure', stat)
-    call hxs_structure_copy_hex_components(t, one, m, stat)
-    if (stat /= HXS_OK .or. m /= 1 .or. one(1) /= 1) call fail('cube component id', stat)
-    call hxs_structure_copy_hex_ijk(t, pos, m, stat)
-    call hxs_structure_copy_component_dims(t, block, m, stat)
-    if (stat /= HXS_OK .or. any(pos /= 0) .or. any(block /= 1)) call fail('cube block', stat)
-    call hxs_structure_copy_component_corners(t, corner, m, stat)
+    call hxs_structure_copy_hex_components(t, one, stat)
+    if (stat /= HXS_OK .or. size(one) /= 1 .or. one(1) /= 1) call fail('cube component id', stat)
+    call hxs_structure_copy_hex_ijk(t, pos, stat)
+    call hxs_structure_copy_component_dims(t, block, stat)
+    if (stat /= HXS_OK .or. any(pos /= 1) .or. any(block /= 1)) call fail('cube block', stat)
+    call hxs_structure_copy_component_corners(t, corner, stat)
     if (stat /= HXS_OK) call fail('cube corners', stat)
     do k = 1, 8
       if (count(corner(:, 1) == k) /= 1) call fail('cube corners are not vertices 1..8', stat)
     end do
-    call hxs_structure_copy_singular_edge_offsets(t, offs, m, stat)
-    call hxs_structure_copy_singular_edge_vertices(t, chain, m, stat)
-    if (stat /= HXS_OK .or. any(offs /= [(2 * k + 1, k = 0, 12)]) .or. minval(chain) /= 1 .or. maxval(chain) /= 8) &
+    call hxs_structure_copy_singular_edge_offsets(t, offs, stat)
+    call hxs_structure_copy_singular_edge_vertices(t, chain, stat)
+    if (stat /= HXS_OK .or. size(offs) /= 13 .or. size(chain) /= 24) call fail('cube singular edge chain sizes', stat)
+    if (any(offs /= [(2 * k + 1, k = 0, 12)]) .or. minval(chain) /= 1 .or. maxval(chain) /= 8) &
       call fail('cube singular edge chains', stat)
-    ! A too-small buffer fails, tells the size and is left untouched.
-    chain(1:23) = -7
-    call hxs_structure_copy_singular_edge_vertices(t, chain(1:23), m, stat)
-    if (stat /= HXS_ERROR_BUFFER_TOO_SMALL .or. m /= 24 .or. any(chain(1:23) /= -7)) call fail('small buffer', stat)
     ! Writing with another mesh than the structure's (the file's) fails with a message.
     if (nh > 1) then
       call hxs_structure_write_wireframe(t, mesh, 'never_written.vtk', stat)

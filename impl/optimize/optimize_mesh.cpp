@@ -16,7 +16,7 @@
 #include "optimize/hex_foldover_free_energy.hpp"
 #include "optimize/lbfgs.hpp"
 #include "optimize/raise_min_scaled_jacobian.hpp"
-#include "quality/parallel_chunks.hpp"
+#include "core/parallel_chunks.hpp"
 #include "quality/evaluate_per_hex_metrics.hpp"
 #include "quality/hex_metric.hpp"
 

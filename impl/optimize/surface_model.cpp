@@ -8,7 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/hex_topology.hpp"
-#include "quality/parallel_chunks.hpp"
+#include "core/parallel_chunks.hpp"
 
 namespace hxs {
 namespace {
