@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Solver integration: boundary faces, node/side sets and element blocks, meshes from solver
 // arrays.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -17,7 +18,7 @@ namespace {
 
 void check_kind(hxs_set_kind kind) {
   if (kind != HXS_SET_NODE && kind != HXS_SET_SIDE && kind != HXS_SET_ELEMENT_BLOCK)
-    fail(ErrorCode::InvalidArgument, "unknown set kind " + std::to_string(kind));
+    fail(ErrorCode::OutOfRange, "unknown set kind " + std::to_string(kind));
 }
 
 size_t num_sets(const hxs::MeshSets& s, hxs_set_kind kind) {
@@ -82,72 +83,107 @@ hxs_status hxs_mesh_get_set_info(const hxs_mesh_t* mesh, hxs_set_kind kind, hxs_
                                  const char** out_name, hxs_id* out_size) {
   return hxs::capi::guarded([&] {
     const auto& m = hxs::capi::deref(mesh);
+    require(out_id, "out_id");
+    require(out_name, "out_name");
+    require(out_size, "out_size");
     const size_t i = checked_index(m.sets, kind, index);
-    int64_t id = 0;
-    const std::string* name = nullptr;
-    size_t size = 0;
     if (kind == HXS_SET_NODE) {
-      id = m.sets.node_sets[i].id, name = &m.sets.node_sets[i].name, size = m.sets.node_sets[i].vertices.size();
+      *out_id = m.sets.node_sets[i].id, *out_name = m.sets.node_sets[i].name.c_str();
+      *out_size = static_cast<hxs_id>(m.sets.node_sets[i].vertices.size());
     } else if (kind == HXS_SET_SIDE) {
-      id = m.sets.side_sets[i].id, name = &m.sets.side_sets[i].name, size = m.sets.side_sets[i].sides.size();
+      *out_id = m.sets.side_sets[i].id, *out_name = m.sets.side_sets[i].name.c_str();
+      *out_size = static_cast<hxs_id>(m.sets.side_sets[i].sides.size());
     } else {
-      id = m.sets.element_blocks[i].id, name = &m.sets.element_blocks[i].name, size = m.sets.element_blocks[i].hexes.size();
+      *out_id = m.sets.element_blocks[i].id, *out_name = m.sets.element_blocks[i].name.c_str();
+      *out_size = static_cast<hxs_id>(m.sets.element_blocks[i].hexes.size());
     }
-    if (out_id) *out_id = id;
-    if (out_name) *out_name = name->c_str();
-    if (out_size) *out_size = static_cast<hxs_id>(size);
   });
 }
 
-hxs_status hxs_mesh_copy_set(const hxs_mesh_t* mesh, hxs_set_kind kind, hxs_id index, hxs_id* out_values,
-                             hxs_id capacity, hxs_id* out_required) {
+hxs_status hxs_mesh_copy_node_set(const hxs_mesh_t* mesh, hxs_id index, hxs_id* out_vertices, hxs_id capacity,
+                                  hxs_id* out_required) {
   return hxs::capi::guarded([&] {
     const auto& m = hxs::capi::deref(mesh);
-    if (!out_values) require(out_required, "out_required");
-    const size_t i = checked_index(m.sets, kind, index);
-    if (kind == HXS_SET_NODE) {
-      const auto& v = m.sets.node_sets[i].vertices;
-      hxs::capi::copy_out(v.data(), v.size(), out_values, capacity, out_required);
-    } else if (kind == HXS_SET_ELEMENT_BLOCK) {
-      const auto& v = m.sets.element_blocks[i].hexes;
-      hxs::capi::copy_out(v.data(), v.size(), out_values, capacity, out_required);
-    } else {
-      std::vector<hxs_id> flat;
-      for (const hxs::HexFace& f : m.sets.side_sets[i].sides) {
-        flat.push_back(f.hex);
-        flat.push_back(f.face);
-      }
-      hxs::capi::copy_out(flat.data(), flat.size(), out_values, capacity, out_required);
-    }
+    if (!out_vertices) require(out_required, "out_required");
+    const auto& v = m.sets.node_sets[checked_index(m.sets, HXS_SET_NODE, index)].vertices;
+    hxs::capi::copy_out(v.data(), v.size(), out_vertices, capacity, out_required);
   });
 }
 
-hxs_status hxs_mesh_with_set(const hxs_mesh_t* mesh, hxs_set_kind kind, hxs_id id, const char* name,
-                             const hxs_id* values, hxs_id count, hxs_mesh_t** out_mesh) {
+hxs_status hxs_mesh_copy_side_set(const hxs_mesh_t* mesh, hxs_id index, hxs_id* out_sides, hxs_id capacity,
+                                  hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    if (!out_sides) require(out_required, "out_required");
+    std::vector<hxs_id> flat;
+    for (const hxs::HexFace& f : m.sets.side_sets[checked_index(m.sets, HXS_SET_SIDE, index)].sides) {
+      flat.push_back(f.hex);
+      flat.push_back(f.face);
+    }
+    hxs::capi::copy_out(flat.data(), flat.size(), out_sides, capacity, out_required);
+  });
+}
+
+hxs_status hxs_mesh_copy_element_block(const hxs_mesh_t* mesh, hxs_id index, hxs_id* out_hexes, hxs_id capacity,
+                                       hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    if (!out_hexes) require(out_required, "out_required");
+    const auto& v = m.sets.element_blocks[checked_index(m.sets, HXS_SET_ELEMENT_BLOCK, index)].hexes;
+    hxs::capi::copy_out(v.data(), v.size(), out_hexes, capacity, out_required);
+  });
+}
+
+hxs_status hxs_mesh_with_node_set(const hxs_mesh_t* mesh, hxs_id id, const char* name, const hxs_id* vertices,
+                                  hxs_id count, hxs_mesh_t** out_mesh) {
   if (out_mesh) *out_mesh = nullptr;
   return hxs::capi::guarded([&] {
     const auto& m = hxs::capi::deref(mesh);
     require(out_mesh, "out_mesh");
-    check_kind(kind);
+    require(name, "name");
     const size_t n = hxs::capi::checked_count(count, "count");
-    if (n > 0) require(values, "values");
+    if (n > 0) require(vertices, "vertices");
     auto out = copy_of(m);
-    const std::string label = name ? name : "";
-    if (kind == HXS_SET_NODE) {
-      put(out->sets.node_sets, hxs::NodeSet{id, label, std::vector<int64_t>(values, values + n)});
-    } else if (kind == HXS_SET_ELEMENT_BLOCK) {
-      std::vector<int64_t> hexes(values, values + n);
-      std::sort(hexes.begin(), hexes.end());
-      put(out->sets.element_blocks, hxs::ElementBlock{id, label, std::move(hexes)});
-    } else {
-      hxs::SideSet s{id, label, {}};
-      for (size_t k = 0; k < n; ++k) {
-        const hxs_id face = values[2 * k + 1];
-        if (face < 0 || face > 5) fail(ErrorCode::InvalidArgument, "side " + std::to_string(k) + " has face " + std::to_string(face));
-        s.sides.push_back({values[2 * k], static_cast<int>(face)});
-      }
-      put(out->sets.side_sets, std::move(s));
+    put(out->sets.node_sets, hxs::NodeSet{id, name, std::vector<int64_t>(vertices, vertices + n)});
+    hxs::validate_mesh_sets(out->mesh, out->sets);
+    *out_mesh = out.release();
+  });
+}
+
+hxs_status hxs_mesh_with_side_set(const hxs_mesh_t* mesh, hxs_id id, const char* name, const hxs_id* hexes,
+                                  const int32_t* faces, hxs_id count, hxs_mesh_t** out_mesh) {
+  if (out_mesh) *out_mesh = nullptr;
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    require(out_mesh, "out_mesh");
+    require(name, "name");
+    const size_t n = hxs::capi::checked_count(count, "count");
+    if (n > 0) {
+      require(hexes, "hexes");
+      require(faces, "faces");
     }
+    auto out = copy_of(m);
+    hxs::SideSet s{id, name, {}};
+    for (size_t k = 0; k < n; ++k) s.sides.push_back({hexes[k], faces[k]});
+    put(out->sets.side_sets, std::move(s));
+    hxs::validate_mesh_sets(out->mesh, out->sets);
+    *out_mesh = out.release();
+  });
+}
+
+hxs_status hxs_mesh_with_element_block(const hxs_mesh_t* mesh, hxs_id id, const char* name, const hxs_id* hexes,
+                                       hxs_id count, hxs_mesh_t** out_mesh) {
+  if (out_mesh) *out_mesh = nullptr;
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    require(out_mesh, "out_mesh");
+    require(name, "name");
+    const size_t n = hxs::capi::checked_count(count, "count");
+    if (n > 0) require(hexes, "hexes");
+    auto out = copy_of(m);
+    std::vector<int64_t> sorted(hexes, hexes + n);
+    std::sort(sorted.begin(), sorted.end());
+    put(out->sets.element_blocks, hxs::ElementBlock{id, name, std::move(sorted)});
     hxs::validate_mesh_sets(out->mesh, out->sets);
     *out_mesh = out.release();
   });
@@ -159,29 +195,21 @@ hxs_status hxs_mesh_with_blocks_from_labels(const hxs_mesh_t* mesh, const hxs_id
   return hxs::capi::guarded([&] {
     const auto& m = hxs::capi::deref(mesh);
     require(out_mesh, "out_mesh");
+    require(name_prefix, "name_prefix");
     const size_t n = hxs::capi::checked_count(count, "count");
     if (n > 0) require(labels, "labels");
     auto out = copy_of(m);
     out->sets.element_blocks =
-        hxs::blocks_from_labels(m.mesh, std::vector<int64_t>(labels, labels + n), id_offset, name_prefix ? name_prefix : "");
+        hxs::blocks_from_labels(m.mesh, std::vector<int64_t>(labels, labels + n), id_offset, name_prefix);
     *out_mesh = out.release();
   });
-}
-
-void hxs_mesh_arrays_init(hxs_mesh_arrays* arrays) {
-  if (!arrays) return;
-  *arrays = hxs_mesh_arrays{};
-  arrays->struct_size = sizeof(hxs_mesh_arrays);
 }
 
 hxs_status hxs_mesh_create_from(const hxs_mesh_arrays* arrays, hxs_mesh_t** out_mesh) {
   if (out_mesh) *out_mesh = nullptr;
   return hxs::capi::guarded([&] {
     require(out_mesh, "out_mesh");
-    require(arrays, "arrays");
-    hxs_mesh_arrays defaults;
-    hxs_mesh_arrays_init(&defaults);
-    const hxs_mesh_arrays a = hxs::capi::read_options(arrays, defaults, "arrays");
+    const hxs_mesh_arrays a = hxs::capi::read_options(arrays, hxs_mesh_arrays_init, "arrays");
     const size_t nv = hxs::capi::checked_count(a.num_vertices, "num_vertices");
     const size_t nh = hxs::capi::checked_count(a.num_hexes, "num_hexes");
     if (nv > std::numeric_limits<size_t>::max() / 24 || nh > std::numeric_limits<size_t>::max() / 64)
@@ -189,8 +217,7 @@ hxs_status hxs_mesh_create_from(const hxs_mesh_arrays* arrays, hxs_mesh_t** out_
     if (a.id_base != 0 && a.id_base != 1) fail(ErrorCode::InvalidArgument, "id_base must be 0 or 1");
     const bool interleaved = a.xyz != nullptr;
     const bool separate = a.x || a.y || a.z;
-    if (interleaved == separate && nv > 0)
-      fail(ErrorCode::InvalidArgument, "give either xyz or all of x, y, z");
+    if (interleaved == separate && nv > 0) fail(ErrorCode::InvalidArgument, "give either xyz or all of x, y, z");
     if (separate && (!a.x || !a.y || !a.z)) fail(ErrorCode::InvalidArgument, "x, y and z must all be given");
     if ((a.hexes32 != nullptr) == (a.hexes64 != nullptr) && nh > 0)
       fail(ErrorCode::InvalidArgument, "give exactly one of hexes32 and hexes64");
