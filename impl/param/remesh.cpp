@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "param/resample_base_complex.hpp"
 #include "param/sheet_layer_counts.hpp"
-#include "quality/parallel_chunks.hpp"
+#include "core/parallel_chunks.hpp"
 #include "structure/extract_structure.hpp"
 
 namespace hxs {
@@ -52,7 +52,7 @@ RemeshResult remesh(const HexMesh& mesh, const RemeshOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (options.target_hexes < 0) throw Error(ErrorCode::InvalidArgument, "the target element count must not be negative");
   if (mesh.num_hexes() == 0) throw Error(ErrorCode::InvalidMesh, "the mesh has no hexes");
-  const Structure structure = extract_structure(mesh, progress_range(options.progress, 0.0, 0.1));
+  const Structure structure = extract_structure(mesh, options.progress.slice(0.0, 0.1));
   const int64_t target = options.target_hexes > 0 ? options.target_hexes : mesh.num_hexes();
   const std::vector<int64_t> layers = sheet_layer_counts(mesh, structure, target);
   options.progress.report(0.12, "re-sampling components");
@@ -70,7 +70,7 @@ RemeshResult remesh(const HexMesh& mesh, const RemeshOptions& options) {
     oo.max_iterations = options.max_iterations;
     oo.time_limit_seconds = options.time_limit_seconds;
     oo.threads = options.threads;
-    oo.progress = progress_range(options.progress, 0.15, 0.9);
+    oo.progress = options.progress.slice(0.15, 0.9);
     OptimizeResult optimised = optimize_mesh(resampled.mesh, model, constraints_for(resampled, structure, model), oo);
     result.mesh = std::move(optimised.mesh);
     result.report.quality = optimised.report;
