@@ -45,15 +45,17 @@ TEST(ParallelChunks, CancellingStopsEarlyAndThrowsCancelled) {
   for (int threads : {1, 2}) {
     std::atomic<int> ran{0};
     int calls = 0;
-    Progress progress([&](double, const char*) { return ++calls >= 3; });
+    // With helpers the chunks may all be done before the calling thread reports a second
+    // time (on a loaded machine), so there the very first report cancels.
+    const int cancel_at = threads == 1 ? 3 : 1;
+    Progress progress([&](double, const char*) { return ++calls >= cancel_at; });
     try {
       parallel_chunks(100000, threads, progress, "test", [&](int64_t) { ran++; });
       FAIL() << "not cancelled";
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), ErrorCode::Cancelled);
     }
-    // On one thread the third report (at 2%) stops the run; with helpers the chunks may all be
-    // done before the calling thread reports, and the final report still cancels.
+    // On one thread the third report (at 2%) stops the run.
     if (threads == 1) EXPECT_EQ(ran.load(), 2000);
   }
 }
