@@ -14,7 +14,7 @@ int run_blocks(const Args& args) {
   const std::string& out = args.positional[1];
   MeshHandle mesh(read_mesh_or_throw(in, args));
   hxs_structure_t* raw = nullptr;
-  check(hxs_structure_extract(mesh.get(), &raw), "extracting the structure of " + in);
+  check(hxs_structure_extract(mesh.get(), nullptr, &raw), "extracting the structure of " + in);
   hxs_id components = 0, degenerate = 0, interfaces = 0;
   hxs_status s = hxs_structure_num_components(raw, &components);
   if (s == HXS_OK) s = hxs_structure_num_degenerate_components(raw, &degenerate);

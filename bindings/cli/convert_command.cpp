@@ -17,7 +17,7 @@ int run_convert(const Args& args) {
   if (args.has("component-blocks")) {
     // One element block per base-complex component (block id = component id + 1).
     hxs_structure_t* structure = nullptr;
-    check(hxs_structure_extract(mesh.get(), &structure), "extracting the structure of " + in);
+    check(hxs_structure_extract(mesh.get(), nullptr, &structure), "extracting the structure of " + in);
     hxs_id nh = 0, n = 0;
     hxs_status s = hxs_mesh_num_hexes(mesh.get(), &nh);
     std::vector<hxs_id> components(static_cast<size_t>(nh));

@@ -1057,7 +1057,7 @@ module hexstruct
       integer(c_int64_t), value :: id
       character(kind=c_char), intent(in) :: name(*)
       integer(c_int64_t), intent(in) :: hexes(*)
-      integer(c_int32_t), intent(in) :: faces(*)
+      integer(c_int64_t), intent(in) :: faces(*)
       integer(c_int64_t), value :: count
       type(c_ptr), intent(out) :: out_mesh
       integer(c_int32_t) :: r
@@ -2451,7 +2451,7 @@ contains
     integer(c_int64_t), intent(in) :: id
     character(len=*), intent(in) :: name
     integer(c_int64_t), intent(in), contiguous :: hexes(:)
-    integer(c_int32_t), intent(in), contiguous :: faces(:)
+    integer(c_int64_t), intent(in), contiguous :: faces(:)
     type(hxs_mesh), intent(out) :: out_mesh
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t), allocatable :: hexes_c(:)

@@ -300,7 +300,7 @@ PROTOTYPES = {
     'hxs_mesh_copy_side_set': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_mesh_copy_element_block': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_mesh_with_node_set': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.c_char_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_void_p)]),
-    'hxs_mesh_with_side_set': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.c_char_p, ctypes.POINTER(ctypes.c_int64), ctypes.POINTER(ctypes.c_int32), ctypes.c_int64, ctypes.POINTER(ctypes.c_void_p)]),
+    'hxs_mesh_with_side_set': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.c_char_p, ctypes.POINTER(ctypes.c_int64), ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_void_p)]),
     'hxs_mesh_with_element_block': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.c_char_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_void_p)]),
     'hxs_mesh_with_blocks_from_labels': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.c_int64, ctypes.c_char_p, ctypes.POINTER(ctypes.c_void_p)]),
     'hxs_mesh_arrays_init': ('hexstruct', None, [ctypes.POINTER(hxs_mesh_arrays)]),
@@ -1040,9 +1040,9 @@ def mesh_with_side_set(mesh, id, name, hexes, faces):
     """A new mesh: `mesh` plus a side set (replacing one with the same id)."""
     import numpy as np
     hexes_a, hexes_n = _array_in(hexes, ctypes.c_int64, 1, np)
-    faces_a, faces_n = _array_in(faces, ctypes.c_int32, 1, np)
+    faces_a, faces_n = _array_in(faces, ctypes.c_int64, 1, np)
     out_mesh = ctypes.c_void_p()
-    check(library('hexstruct').hxs_mesh_with_side_set(mesh, id, os.fsencode(name), hexes_a.ctypes.data_as(ctypes.POINTER(ctypes.c_int64)), faces_a.ctypes.data_as(ctypes.POINTER(ctypes.c_int32)), hexes_n, ctypes.byref(out_mesh)))
+    check(library('hexstruct').hxs_mesh_with_side_set(mesh, id, os.fsencode(name), hexes_a.ctypes.data_as(ctypes.POINTER(ctypes.c_int64)), faces_a.ctypes.data_as(ctypes.POINTER(ctypes.c_int64)), hexes_n, ctypes.byref(out_mesh)))
     return out_mesh.value
 
 

@@ -80,7 +80,7 @@ function("hxs_mesh_with_side_set", "A new mesh: `mesh` plus a side set (replacin
     Value("hxs_id", "id", ">= 1", test="1"),
     Text("name", "UTF-8, may be \"\"", test="\"s\""),
     ArrayIn("hxs_id", "hexes", 1, "count", "count hex ids", ids=True),
-    ArrayIn("int32_t", "faces", 1, "count", "count local faces 0..5, face k of hexes[k]"),
+    ArrayIn("hxs_id", "faces", 1, "count", "count local faces 0..5, face k of hexes[k] (not ids: not shifted)"),
     Value("hxs_id", "count", ">= 0"),
     HandleOut("mesh"),
 ], statuses=[("INVALID_ARGUMENT", "id < 1, a hex out of range, a face outside 0..5, a repeated side"),

@@ -151,7 +151,7 @@ hxs_status hxs_mesh_with_node_set(const hxs_mesh_t* mesh, hxs_id id, const char*
 }
 
 hxs_status hxs_mesh_with_side_set(const hxs_mesh_t* mesh, hxs_id id, const char* name, const hxs_id* hexes,
-                                  const int32_t* faces, hxs_id count, hxs_mesh_t** out_mesh) {
+                                  const hxs_id* faces, hxs_id count, hxs_mesh_t** out_mesh) {
   if (out_mesh) *out_mesh = nullptr;
   return hxs::capi::guarded([&] {
     const auto& m = hxs::capi::deref(mesh);
@@ -164,7 +164,10 @@ hxs_status hxs_mesh_with_side_set(const hxs_mesh_t* mesh, hxs_id id, const char*
     }
     auto out = copy_of(m);
     hxs::SideSet s{id, name, {}};
-    for (size_t k = 0; k < n; ++k) s.sides.push_back({hexes[k], faces[k]});
+    for (size_t k = 0; k < n; ++k) {
+      if (faces[k] < 0 || faces[k] > 5) fail(ErrorCode::InvalidArgument, "side " + std::to_string(k) + " has face " + std::to_string(faces[k]));
+      s.sides.push_back({hexes[k], static_cast<int>(faces[k])});
+    }
     put(out->sets.side_sets, std::move(s));
     hxs::validate_mesh_sets(out->mesh, out->sets);
     *out_mesh = out.release();

@@ -191,7 +191,7 @@ int main(int argc, char** argv) {
   double *xyz, box[6], diag, worst = 0;
   const char* out_dir = argc > 2 ? argv[2] : ".";
   int patches = 0;
-  if (argc > 1) CHECK(hxs_mesh_read(argv[1], &mesh));
+  if (argc > 1) CHECK(hxs_mesh_read(argv[1], NULL, &mesh));
   else mesh = polynomial_grid();
   CHECK(hxs_mesh_num_hexes(mesh, &nh));
   CHECK(hxs_mesh_num_vertices(mesh, &nv));
@@ -199,7 +199,7 @@ int main(int argc, char** argv) {
   diag = sqrt((box[3] - box[0]) * (box[3] - box[0]) + (box[4] - box[1]) * (box[4] - box[1]) + (box[5] - box[2]) * (box[5] - box[2]));
   xyz = malloc(sizeof(double) * 3 * (size_t)nv);
   CHECK(hxs_mesh_copy_vertices(mesh, xyz, 3 * nv, &n));
-  CHECK(hxs_structure_extract(mesh, &structure));
+  CHECK(hxs_structure_extract(mesh, NULL, &structure));
   CHECK(hxs_structure_num_components(structure, &nc));
   dims = malloc(sizeof(hxs_id) * 3 * (size_t)nc);
   CHECK(hxs_structure_copy_component_dims(structure, dims, 3 * nc, &n));

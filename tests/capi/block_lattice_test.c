@@ -30,8 +30,8 @@ static void check_mesh(const char* path) {
   hxs_structure_t* s = NULL;
   hxs_id nh = 0, nc = 0, n = 0, c, i, j, k, nf = 0, f;
   hxs_id *hexes, *dims, *seen, *comp, **verts, *faces;
-  assert_status(hxs_mesh_read(path, &mesh), HXS_OK);
-  assert_status(hxs_structure_extract(mesh, &s), HXS_OK);
+  assert_status(hxs_mesh_read(path, NULL, &mesh), HXS_OK);
+  assert_status(hxs_structure_extract(mesh, NULL, &s), HXS_OK);
   assert_status(hxs_mesh_num_hexes(mesh, &nh), HXS_OK);
   assert_status(hxs_structure_num_components(s, &nc), HXS_OK);
   hexes = malloc(sizeof(hxs_id) * 8 * (size_t)nh);
@@ -100,7 +100,7 @@ static void check_mesh(const char* path) {
   /* A structure with another mesh is refused. */
   {
     hxs_mesh_t* other = NULL;
-    assert_status(hxs_mesh_read(HXS_TEST_DATA_DIR "/examples/grid_2x2x2.vtk", &other), HXS_OK);
+    assert_status(hxs_mesh_read(HXS_TEST_DATA_DIR "/examples/grid_2x2x2.vtk", NULL, &other), HXS_OK);
     assert_status(hxs_structure_num_block_interfaces(s, other, &nf), HXS_ERROR_INVALID_ARGUMENT);
     assert_status(hxs_structure_copy_lattice_hexes(s, nc, NULL, 0, &n), HXS_ERROR_OUT_OF_RANGE);
     hxs_mesh_destroy(other);

@@ -230,7 +230,8 @@ static void test_read_notes_report_skipped_sections(void** state) {
   char text[4096];
   size_t required = 0;
   (void)state;
-  hxs_id sides = 0;
+  hxs_id sides = 0, set_id = 0;
+  const char* set_name = NULL;
   /* knob.mesh's 708 boundary quads have reference 0: skipped and noted. */
   assert_status(hxs_mesh_read(HXS_SHARED_DATA_DIR "/hex/pz_hexalab_copies/knob.mesh", NULL, &mesh), HXS_OK);
   assert_status(hxs_mesh_copy_read_notes(mesh, NULL, 0, &required), HXS_OK);
@@ -240,8 +241,9 @@ static void test_read_notes_report_skipped_sections(void** state) {
   hxs_mesh_destroy(mesh);
   /* block_in.mesh's 1200 quads have reference 1: they become side set 1. */
   assert_status(hxs_mesh_read(HXS_SHARED_DATA_DIR "/hex/livesu2015_edgecone/block_in.mesh", NULL, &mesh), HXS_OK);
-  assert_status(hxs_mesh_get_set_info(mesh, HXS_SET_SIDE, 0, NULL, NULL, &sides), HXS_OK);
+  assert_status(hxs_mesh_get_set_info(mesh, HXS_SET_SIDE, 0, &set_id, &set_name, &sides), HXS_OK);
   assert_int_equal(sides, 1200);
+  assert_int_equal(set_id, 1);
   hxs_mesh_destroy(mesh);
 }
 

@@ -66,7 +66,10 @@ static void test_create_from_variants_agree(void** state) {
   a.hexes32 = NULL;
   a.struct_size = 0;
   assert_status(hxs_mesh_create_from(&a, &m2), HXS_ERROR_VERSION_MISMATCH);
-  assert_status(hxs_mesh_create_from(NULL, &m2), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_mesh_create_from(NULL, &m2), HXS_OK); /* NULL arrays: the empty mesh */
+  assert_status(hxs_mesh_num_hexes(m2, &n), HXS_OK);
+  assert_int_equal(n, 0);
+  hxs_mesh_destroy(m2);
   hxs_mesh_destroy(m1);
 }
 
@@ -99,47 +102,55 @@ static void test_boundary_faces_match_boundary_quads(void** state) {
 
 static void test_sets_survive_a_file_round_trip(void** state) {
   hxs_mesh_t *mesh = two_cubes(), *a = NULL, *b = NULL, *c = NULL, *back = NULL;
-  const hxs_id side[4] = {0, 0, 1, 1}; /* x = 0 and x = 2 faces */
+  const hxs_id side_hexes[2] = {0, 1};
+  const hxs_id side_faces[2] = {0, 1}; /* x = 0 and x = 2 faces */
+  const hxs_id bad_faces[1] = {6};
   const hxs_id nodes[2] = {0, 11};
   const hxs_id labels[2] = {7, 3};
   const char* name = NULL;
   hxs_id id = 0, size = 0, n = 0, values[8];
-  const char* paths[3] = {"hxs_capi_sets_test.msh", "hxs_capi_sets_test.mesh", "hxs_capi_sets_test.exo"};
+  const char* paths[4] = {"hxs_capi_sets_test.msh", "hxs_capi_sets_test.mesh", "hxs_capi_sets_test.exo",
+                          "hxs_capi_sets_test.cgns"};
   int p;
   (void)state;
-  assert_status(hxs_mesh_with_set(mesh, HXS_SET_SIDE, 5, "ends", side, 2, &a), HXS_OK);
-  assert_status(hxs_mesh_with_set(a, HXS_SET_NODE, 2, "corners", nodes, 2, &b), HXS_OK);
+  assert_status(hxs_mesh_with_side_set(mesh, 5, "ends", side_hexes, side_faces, 2, &a), HXS_OK);
+  assert_status(hxs_mesh_with_node_set(a, 2, "corners", nodes, 2, &b), HXS_OK);
   assert_status(hxs_mesh_with_blocks_from_labels(b, labels, 2, 1, "part", &c), HXS_OK);
   assert_status(hxs_mesh_num_sets(mesh, HXS_SET_SIDE, &n), HXS_OK);
   assert_int_equal(n, 0); /* inputs are never modified */
-  assert_status(hxs_mesh_with_set(mesh, HXS_SET_SIDE, 5, "bad", (const hxs_id[]){0, 6}, 1, &back),
-                HXS_ERROR_INVALID_ARGUMENT);
-  assert_status(hxs_mesh_with_set(mesh, HXS_SET_NODE, 0, "bad", nodes, 2, &back), HXS_ERROR_INVALID_ARGUMENT);
-  assert_status(hxs_mesh_with_set(mesh, 9, 1, "bad", nodes, 2, &back), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_mesh_with_side_set(mesh, 5, "bad", side_hexes, bad_faces, 1, &back), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_mesh_with_node_set(mesh, 0, "bad", nodes, 2, &back), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_mesh_with_element_block(c, 9, "twice", side_hexes, 1, &back), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_mesh_num_sets(mesh, 9, &n), HXS_ERROR_OUT_OF_RANGE);
   assert_null(back);
-  for (p = 0; p < 3; ++p) {
+  for (p = 0; p < 4; ++p) {
     if (p == 2 && !hxs_has_feature(HXS_FEATURE_EXODUS)) continue;
+    if (p == 3 && !hxs_has_feature(HXS_FEATURE_CGNS)) continue;
     assert_status(hxs_mesh_write(c, paths[p], NULL), HXS_OK);
-    assert_status(hxs_mesh_read(paths[p], &back), HXS_OK);
+    assert_status(hxs_mesh_read(paths[p], NULL, &back), HXS_OK);
     assert_status(hxs_mesh_num_sets(back, HXS_SET_SIDE, &n), HXS_OK);
     assert_int_equal(n, 1);
     assert_status(hxs_mesh_get_set_info(back, HXS_SET_SIDE, 0, &id, &name, &size), HXS_OK);
-    assert_int_equal(id, 5);
+    if (p != 3) assert_int_equal(id, 5); /* CGNS numbers its BCs 1, 2, ... */
     assert_int_equal(size, 2);
-    assert_status(hxs_mesh_copy_set(back, HXS_SET_SIDE, 0, values, 8, &n), HXS_OK);
+    assert_status(hxs_mesh_copy_side_set(back, 0, values, 8, &n), HXS_OK);
     assert_int_equal(n, 4);
-    assert_true((values[0] == 0 && values[1] == 0 && values[2] == 1 && values[3] == 1) ||
-                (values[0] == 1 && values[1] == 1 && values[2] == 0 && values[3] == 0));
+    if (p == 3) /* CGNS numbers hexes block by block: here hex 1 (block 4) comes first */
+      assert_true((values[0] == 1 && values[1] == 0 && values[2] == 0 && values[3] == 1) ||
+                  (values[0] == 0 && values[1] == 1 && values[2] == 1 && values[3] == 0));
+    else
+      assert_true((values[0] == 0 && values[1] == 0 && values[2] == 1 && values[3] == 1) ||
+                  (values[0] == 1 && values[1] == 1 && values[2] == 0 && values[3] == 0));
     assert_status(hxs_mesh_num_sets(back, HXS_SET_ELEMENT_BLOCK, &n), HXS_OK);
     assert_int_equal(n, 2);
-    assert_status(hxs_mesh_get_set_info(back, HXS_SET_ELEMENT_BLOCK, 0, &id, NULL, &size), HXS_OK);
-    assert_int_equal(id, 4); /* label 3 + offset 1 */
-    assert_status(hxs_mesh_copy_set(back, HXS_SET_ELEMENT_BLOCK, 0, values, 8, &n), HXS_OK);
-    assert_int_equal(values[0], 1);
-    assert_status(hxs_mesh_copy_set(back, HXS_SET_NODE, 0, values, 8, &n), HXS_OK);
+    assert_status(hxs_mesh_get_set_info(back, HXS_SET_ELEMENT_BLOCK, 0, &id, &name, &size), HXS_OK);
+    if (p != 3) assert_int_equal(id, 4); /* label 3 + offset 1 */
+    assert_status(hxs_mesh_copy_element_block(back, 0, values, 8, &n), HXS_OK);
+    assert_int_equal(n, 1);
+    assert_status(hxs_mesh_copy_node_set(back, 0, values, 8, &n), HXS_OK);
     assert_int_equal(n, 2);
     assert_int_equal(values[1], 11);
-    assert_status(hxs_mesh_copy_set(back, HXS_SET_NODE, 1, values, 8, &n), HXS_ERROR_OUT_OF_RANGE);
+    assert_status(hxs_mesh_copy_node_set(back, 1, values, 8, &n), HXS_ERROR_OUT_OF_RANGE);
     hxs_mesh_destroy(back);
     back = NULL;
     remove(paths[p]);

@@ -1451,7 +1451,7 @@ HXS_API hxs_status hxs_mesh_with_node_set(const hxs_mesh_t* mesh, hxs_id id, con
  *  @param[in] id  >= 1
  *  @param[in] name  UTF-8, may be ""
  *  @param[in] hexes  count hex ids
- *  @param[in] faces  count local faces 0..5, face k of hexes[k]
+ *  @param[in] faces  count local faces 0..5, face k of hexes[k] (not ids: not shifted)
  *  @param[in] count  >= 0
  *  @param[out] out_mesh  the new mesh, NULL on failure
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL name; NULL hexes with a non-zero count;
@@ -1460,7 +1460,7 @@ HXS_API hxs_status hxs_mesh_with_node_set(const hxs_mesh_t* mesh, hxs_id id, con
  *          HXS_ERROR_OUT_OF_MEMORY
  *  Ownership: the caller destroys *out_mesh. Thread safety: per handle. Since: 0.2 */
 HXS_API hxs_status hxs_mesh_with_side_set(const hxs_mesh_t* mesh, hxs_id id, const char* name, const hxs_id* hexes,
-                                          const int32_t* faces, hxs_id count, hxs_mesh_t** out_mesh);
+                                          const hxs_id* faces, hxs_id count, hxs_mesh_t** out_mesh);
 
 /** A new mesh: `mesh` plus an element block (replacing one with the same id).
  *  @param[in] mesh  a mesh handle

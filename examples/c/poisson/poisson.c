@@ -183,7 +183,7 @@ static double solve(hxs_mesh_t* mesh, int verbose) {
   sj = malloc((size_t)nh * sizeof(double));
   CHECK(hxs_mesh_copy_vertices(mesh, xyz, 3 * nv, &n));
   CHECK(hxs_mesh_copy_hexes(mesh, hexes, 8 * nh, &n));
-  CHECK(hxs_quality_per_hex(mesh, HXS_METRIC_SCALED_JACOBIAN, sj, nh, &n));
+  CHECK(hxs_quality_copy_per_hex(mesh, HXS_METRIC_SCALED_JACOBIAN, NULL, sj, nh, &n));
   for (h = 0; h < nh; ++h) min_sj = sj[h] < min_sj ? sj[h] : min_sj;
   free(sj);
   if (nh == 0 || min_sj <= 0) {
@@ -195,9 +195,17 @@ static double solve(hxs_mesh_t* mesh, int verbose) {
   CHECK(hxs_mesh_copy_boundary_faces(mesh, NULL, 0, &nfaces));
   sides = malloc((size_t)nfaces * sizeof(hxs_id) + 1);
   CHECK(hxs_mesh_copy_boundary_faces(mesh, sides, nfaces, &nfaces));
-  CHECK(hxs_mesh_with_set(mesh, HXS_SET_SIDE, 1, "dirichlet", sides, nfaces / 2, &labelled));
-  CHECK(hxs_mesh_get_set_info(labelled, HXS_SET_SIDE, 0, NULL, NULL, &nsides));
-  CHECK(hxs_mesh_copy_set(labelled, HXS_SET_SIDE, 0, sides, 2 * nsides, &n));
+  {
+    hxs_id* side_hexes = malloc(sizeof(hxs_id) * (size_t)(nfaces / 2 + 1));
+    hxs_id* side_faces = malloc(sizeof(hxs_id) * (size_t)(nfaces / 2 + 1));
+    hxs_id set_id = 0;
+    const char* set_name = NULL;
+    for (k = 0; k < nfaces / 2; ++k) side_hexes[k] = sides[2 * k], side_faces[k] = sides[2 * k + 1];
+    CHECK(hxs_mesh_with_side_set(mesh, 1, "dirichlet", side_hexes, side_faces, nfaces / 2, &labelled));
+    CHECK(hxs_mesh_get_set_info(labelled, HXS_SET_SIDE, 0, &set_id, &set_name, &nsides));
+    CHECK(hxs_mesh_copy_side_set(labelled, 0, sides, 2 * nsides, &n));
+    free(side_hexes), free(side_faces);
+  }
   on_boundary = calloc((size_t)nv, 1);
   for (k = 0; k < nsides; ++k)
     for (i = 0; i < 4; ++i) on_boundary[hexes[8 * sides[2 * k] + kFaceCorners[sides[2 * k + 1]][i]]] = 1;
@@ -326,7 +334,7 @@ int main(int argc, char** argv) {
     hxs_mesh_t* mesh = NULL;
     double e;
     g_smooth = 0;
-    CHECK(hxs_mesh_read(argv[1], &mesh));
+    CHECK(hxs_mesh_read(argv[1], NULL, &mesh));
     e = solve(mesh, 1);
     hxs_mesh_destroy(mesh);
     if (e < 0) return 2;

@@ -15,7 +15,7 @@ program elasticity
   type(hxs_structure) :: structure
   type(hxs_quality_report) :: quality
   integer(c_int32_t) :: stat
-  integer(hxs_id_kind) :: nh, nc, required
+  integer(hxs_id_kind) :: nh, nc
   integer(hxs_id_kind), allocatable :: component(:)
   character(len=4096) :: path
 
@@ -26,14 +26,13 @@ program elasticity
     call hxs_quality_report_init(quality)
     call hxs_quality_evaluate(mesh, quality, stat)
     call check(stat, 'quality')
-    write (*, '(a,f7.4,a,f7.4)') 'min_scaled_jacobian ', quality%min(HXS_METRIC_SCALED_JACOBIAN + 1), &
-        ' mean ', quality%mean(HXS_METRIC_SCALED_JACOBIAN + 1)
+    write (*, '(a,f7.4,a,f7.4)') 'min_scaled_jacobian ', quality%min(HXS_METRIC_SCALED_JACOBIAN), &
+        ' mean ', quality%mean(HXS_METRIC_SCALED_JACOBIAN)
     call hxs_structure_extract(mesh, structure, stat)
     call check(stat, 'structure')
     call hxs_structure_num_components(structure, nc, stat)
     call hxs_mesh_num_hexes(mesh, nh, stat)
-    allocate (component(nh))
-    call hxs_structure_copy_hex_components(structure, component, required, stat)
+    call hxs_structure_copy_hex_components(structure, component, stat)
     call check(stat, 'components')
     ! Component ids are 1-based here: material ids 1..nc, one per block.
     write (*, '(a,i0,a,i0,a,i0,a,i0)') 'materials ', nc, ' hexes ', nh, ' first_material ', minval(component), &
@@ -57,15 +56,18 @@ contains
   subroutine cantilever()
     integer, parameter :: nx = 40, ny = 4, nz = 4
     real(dp), parameter :: length = 10, height = 1, width = 1, young = 1000, force = 1
-    real(dp), allocatable :: xyz(:, :), u(:), b(:), val(:), diag(:)
-    integer, allocatable :: hexes(:, :), start(:), col(:), mark(:)
+    real(dp), allocatable, target :: xyz(:, :)
+    real(dp), allocatable :: u(:), b(:), val(:), diag(:)
+    integer, allocatable, target :: hexes(:, :)
+    integer, allocatable :: start(:), col(:), mark(:)
+    type(hxs_mesh_arrays) :: arrays
     integer(hxs_id_kind), allocatable :: faces(:, :), comp(:)
     integer(c_int64_t), allocatable :: hex64(:, :)
     logical, allocatable :: fixed(:)
     integer :: i, j, k, h, nv, nhex, a, c, d, e, q, f, node, ndof, nnz, it, nfaces
     integer :: corner(3, 8)
     real(dp) :: ke(24, 24), tip, theory, area, inertia, shear
-    integer(hxs_id_kind) :: required, ncomp
+    integer(hxs_id_kind) :: ncomp
     type(hxs_mesh) :: beam
     type(hxs_structure) :: st
     type(hxs_quality_report) :: rep
@@ -92,28 +94,35 @@ contains
         end do
       end do
     end do
-    ! The solver's own default-integer, 1-based connectivity goes straight in.
-    call hxs_mesh_create_from_default(xyz, hexes, beam, stat)
+    ! The solver's own default-integer, 1-based connectivity goes straight in (one copy, in C).
+    call hxs_mesh_arrays_init(arrays)
+    arrays%num_vertices = nv
+    arrays%num_hexes = nhex
+    arrays%xyz = c_loc(xyz)
+    if (storage_size(hexes(1, 1)) == 64) then
+      arrays%hexes64 = c_loc(hexes)
+    else
+      arrays%hexes32 = c_loc(hexes)
+    end if
+    arrays%id_base = 1
+    call hxs_mesh_create_from(beam, stat, arrays)
     call check(stat, 'creating the beam')
     call hxs_quality_report_init(rep)
     call hxs_quality_evaluate(beam, rep, stat)
     call check(stat, 'beam quality')
-    if (rep%min(HXS_METRIC_SCALED_JACOBIAN + 1) <= 0) stop 'inverted beam'
+    if (rep%min(HXS_METRIC_SCALED_JACOBIAN) <= 0) stop 'inverted beam'
     call hxs_structure_extract(beam, st, stat)
     call check(stat, 'beam structure')
     call hxs_structure_num_components(st, ncomp, stat)
-    allocate (comp(nhex))
-    call hxs_structure_copy_hex_components(st, comp, required, stat)
+    call hxs_structure_copy_hex_components(st, comp, stat)
     call hxs_structure_destroy(st)
     write (*, '(a,i0,a,i0,a,i0)') 'beam hexes ', nhex, ' vertices ', nv, ' materials ', ncomp
 
     ! Clamp every vertex of the boundary faces lying on x = 0.
-    allocate (faces(2, 2 * (nx * ny + ny * nz + nx * nz)))
-    call hxs_mesh_copy_boundary_faces(beam, faces, required, stat)
+    call hxs_mesh_copy_boundary_faces(beam, faces, stat)  ! (2, n): hex 1-based, face 0..5
     call check(stat, 'boundary faces')
-    nfaces = int(required / 2)
-    allocate (hex64(8, nhex))
-    call hxs_mesh_copy_hexes(beam, hex64, required, stat)
+    nfaces = size(faces, 2)
+    call hxs_mesh_copy_hexes(beam, hex64, stat)
     allocate (fixed(3 * nv))
     fixed = .false.
     do f = 1, nfaces
