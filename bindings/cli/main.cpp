@@ -12,6 +12,8 @@ extern const Command kInfoCommand;
 extern const Command kConvertCommand;
 extern const Command kStructureCommand;
 extern const Command kQualityCommand;
+extern const Command kOptimizeCommand;
+extern const Command kRemeshCommand;
 }  // namespace cli
 
 namespace {
@@ -21,6 +23,8 @@ const cli::Command* const kCommands[] = {
     &cli::kConvertCommand,
     &cli::kStructureCommand,
     &cli::kQualityCommand,
+    &cli::kOptimizeCommand,
+    &cli::kRemeshCommand,
 };
 
 void print_overview(std::ostream& out) {

@@ -271,6 +271,72 @@ module hexstruct
   integer(c_int32_t), parameter, public :: HXS_MEMBER_TANGENT_EDGES = 8
   integer(c_int32_t), parameter, public :: HXS_MEMBER_TANGENT_PATCHES = 9
 
+  ! What may happen to boundary vertices.
+  integer(c_int32_t), parameter, public :: HXS_BOUNDARY_FIXED = 0
+  integer(c_int32_t), parameter, public :: HXS_BOUNDARY_SURFACE = 1
+  integer(c_int32_t), parameter, public :: HXS_BOUNDARY_SURFACE_FEATURES = 2
+
+  !> Mirrors hxs_optimize_options.
+  type, public, bind(C) :: hxs_optimize_options
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int32_t) :: boundary = 0
+    real(c_double) :: feature_angle_degrees = 0
+    integer(c_int32_t) :: max_iterations = 0
+    real(c_double) :: time_limit_seconds = 0
+    integer(c_int32_t) :: threads = 0
+    integer(c_int32_t) :: accept_inverted = 0
+    type(c_funptr) :: progress = c_null_funptr
+    type(c_ptr) :: user_data = c_null_ptr
+  end type hxs_optimize_options
+
+  !> Mirrors hxs_optimize_report.
+  type, public, bind(C) :: hxs_optimize_report
+    integer(c_size_t) :: struct_size = 0
+    real(c_double) :: min_scaled_jacobian_before = 0
+    real(c_double) :: avg_scaled_jacobian_before = 0
+    integer(c_int64_t) :: inverted_before = 0
+    real(c_double) :: min_scaled_jacobian = 0
+    real(c_double) :: avg_scaled_jacobian = 0
+    integer(c_int64_t) :: inverted = 0
+    real(c_double) :: hausdorff_relative = 0
+    integer(c_int64_t) :: iterations = 0
+    real(c_double) :: seconds = 0
+    integer(c_int32_t) :: stopped_by_limit = 0
+  end type hxs_optimize_report
+
+  !> Mirrors hxs_remesh_options.
+  type, public, bind(C) :: hxs_remesh_options
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int64_t) :: target_hexes = 0
+    integer(c_int32_t) :: optimize = 0
+    integer(c_int32_t) :: boundary = 0
+    real(c_double) :: feature_angle_degrees = 0
+    integer(c_int32_t) :: max_iterations = 0
+    real(c_double) :: time_limit_seconds = 0
+    integer(c_int32_t) :: threads = 0
+    integer(c_int32_t) :: accept_inverted = 0
+    type(c_funptr) :: progress = c_null_funptr
+    type(c_ptr) :: user_data = c_null_ptr
+  end type hxs_remesh_options
+
+  !> Mirrors hxs_remesh_report.
+  type, public, bind(C) :: hxs_remesh_report
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int64_t) :: hexes = 0
+    integer(c_int64_t) :: components_before = 0
+    integer(c_int64_t) :: components_after = 0
+    real(c_double) :: min_scaled_jacobian_before = 0
+    real(c_double) :: avg_scaled_jacobian_before = 0
+    integer(c_int64_t) :: inverted_before = 0
+    real(c_double) :: min_scaled_jacobian = 0
+    real(c_double) :: avg_scaled_jacobian = 0
+    integer(c_int64_t) :: inverted = 0
+    real(c_double) :: hausdorff_relative = 0
+    integer(c_int64_t) :: iterations = 0
+    real(c_double) :: seconds = 0
+    integer(c_int32_t) :: stopped_by_limit = 0
+  end type hxs_remesh_report
+
   public :: hxs_version, hxs_version_string
   public :: hxs_status_string, hxs_last_error
   public :: hxs_free, hxs_has_feature
@@ -315,6 +381,9 @@ module hexstruct
   public :: hxs_structure_copy_sheet_members, hxs_structure_copy_chord_members
   public :: hxs_structure_copy_edge_sheets, hxs_structure_copy_patch_chords
   public :: hxs_structure_write_singular_edges, hxs_structure_write_wireframe
+  public :: hxs_optimize_options_init, hxs_optimize_report_init
+  public :: hxs_optimize, hxs_remesh_options_init
+  public :: hxs_remesh_report_init, hxs_remesh
   public :: hxs_c_string
 
   interface
@@ -945,6 +1014,38 @@ module hexstruct
       type(c_ptr), value :: structure
       type(c_ptr), value :: mesh
       character(kind=c_char), intent(in) :: path(*)
+      integer(c_int32_t) :: r
+    end function
+    subroutine c_hxs_optimize_options_init(options) bind(C, name="hxs_optimize_options_init")
+      import
+      type(hxs_optimize_options), intent(inout) :: options
+    end subroutine
+    subroutine c_hxs_optimize_report_init(report) bind(C, name="hxs_optimize_report_init")
+      import
+      type(hxs_optimize_report), intent(inout) :: report
+    end subroutine
+    function c_hxs_optimize(mesh, options, out_mesh, report) bind(C, name="hxs_optimize") result(r)
+      import
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: options
+      type(c_ptr), intent(out) :: out_mesh
+      type(hxs_optimize_report), intent(inout) :: report
+      integer(c_int32_t) :: r
+    end function
+    subroutine c_hxs_remesh_options_init(options) bind(C, name="hxs_remesh_options_init")
+      import
+      type(hxs_remesh_options), intent(inout) :: options
+    end subroutine
+    subroutine c_hxs_remesh_report_init(report) bind(C, name="hxs_remesh_report_init")
+      import
+      type(hxs_remesh_report), intent(inout) :: report
+    end subroutine
+    function c_hxs_remesh(mesh, options, out_mesh, report) bind(C, name="hxs_remesh") result(r)
+      import
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: options
+      type(c_ptr), intent(out) :: out_mesh
+      type(hxs_remesh_report), intent(inout) :: report
       integer(c_int32_t) :: r
     end function
     function c_strlen(s) bind(C, name="strlen") result(n)
@@ -2131,5 +2232,55 @@ contains
     integer(c_int32_t), intent(out) :: stat
     stat = c_hxs_structure_write_wireframe(structure%p, mesh%p, trim(path) // c_null_char)
   end subroutine hxs_structure_write_wireframe
+
+  !> Set struct_size and every default. NULL is a no-op.
+  subroutine hxs_optimize_options_init(options)
+    type(hxs_optimize_options), intent(out) :: options
+    call c_hxs_optimize_options_init(options)
+  end subroutine hxs_optimize_options_init
+
+  !> Set struct_size; zero the rest. NULL is a no-op.
+  subroutine hxs_optimize_report_init(report)
+    type(hxs_optimize_report), intent(out) :: report
+    call c_hxs_optimize_report_init(report)
+  end subroutine hxs_optimize_report_init
+
+  !> Untangle and improve a hex mesh, its boundary kept on its own surface.
+  subroutine hxs_optimize(mesh, out_mesh, report, stat, options)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_optimize_options), intent(in), optional, target :: options
+    type(hxs_mesh), intent(out) :: out_mesh
+    type(hxs_optimize_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: options_p
+    options_p = c_null_ptr
+    if (present(options)) options_p = c_loc(options)
+    stat = c_hxs_optimize(mesh%p, options_p, out_mesh%p, report)
+  end subroutine hxs_optimize
+
+  !> Set struct_size and every default. NULL is a no-op.
+  subroutine hxs_remesh_options_init(options)
+    type(hxs_remesh_options), intent(out) :: options
+    call c_hxs_remesh_options_init(options)
+  end subroutine hxs_remesh_options_init
+
+  !> Set struct_size; zero the rest. NULL is a no-op.
+  subroutine hxs_remesh_report_init(report)
+    type(hxs_remesh_report), intent(out) :: report
+    call c_hxs_remesh_report_init(report)
+  end subroutine hxs_remesh_report_init
+
+  !> Change a structured mesh's resolution, keeping its base-complex (dissertation 5.3).
+  subroutine hxs_remesh(mesh, out_mesh, report, stat, options)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_remesh_options), intent(in), optional, target :: options
+    type(hxs_mesh), intent(out) :: out_mesh
+    type(hxs_remesh_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: options_p
+    options_p = c_null_ptr
+    if (present(options)) options_p = c_loc(options)
+    stat = c_hxs_remesh(mesh%p, options_p, out_mesh%p, report)
+  end subroutine hxs_remesh
 
 end module hexstruct

@@ -94,6 +94,10 @@ HXS_MEMBER_TANGENT_NODES = 7
 HXS_MEMBER_TANGENT_EDGES = 8
 HXS_MEMBER_TANGENT_PATCHES = 9
 ENUMS['hxs_member'] = {'HXS_MEMBER_COMPONENTS': 0, 'HXS_MEMBER_MIDDLE_EDGES': 1, 'HXS_MEMBER_SIDE_EDGES': 2, 'HXS_MEMBER_MIDDLE_PATCHES': 3, 'HXS_MEMBER_SIDE_PATCHES': 4, 'HXS_MEMBER_NODES': 5, 'HXS_MEMBER_TANGLED_COMPONENTS': 6, 'HXS_MEMBER_TANGENT_NODES': 7, 'HXS_MEMBER_TANGENT_EDGES': 8, 'HXS_MEMBER_TANGENT_PATCHES': 9}
+HXS_BOUNDARY_FIXED = 0
+HXS_BOUNDARY_SURFACE = 1
+HXS_BOUNDARY_SURFACE_FEATURES = 2
+ENUMS['hxs_boundary_mode'] = {'HXS_BOUNDARY_FIXED': 0, 'HXS_BOUNDARY_SURFACE': 1, 'HXS_BOUNDARY_SURFACE_FEATURES': 2}
 STATUS_NAMES = {v: k for k, v in ENUMS['hxs_status'].items()}
 
 hxs_progress_fn = ctypes.CFUNCTYPE(ctypes.c_int32, ctypes.c_double, ctypes.c_char_p, ctypes.c_void_p)
@@ -185,6 +189,47 @@ class hxs_structure_summary(ctypes.Structure):
                 ('num_tangled_chords', ctypes.c_int64)]
 
 
+class hxs_optimize_options(ctypes.Structure):
+    """Mirrors the C struct hxs_optimize_options."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('boundary', ctypes.c_int32),
+                ('feature_angle_degrees', ctypes.c_double), ('max_iterations', ctypes.c_int32),
+                ('time_limit_seconds', ctypes.c_double), ('threads', ctypes.c_int32),
+                ('accept_inverted', ctypes.c_int32), ('progress', hxs_progress_fn),
+                ('user_data', ctypes.c_void_p)]
+
+
+class hxs_optimize_report(ctypes.Structure):
+    """Mirrors the C struct hxs_optimize_report."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('min_scaled_jacobian_before', ctypes.c_double),
+                ('avg_scaled_jacobian_before', ctypes.c_double), ('inverted_before', ctypes.c_int64),
+                ('min_scaled_jacobian', ctypes.c_double), ('avg_scaled_jacobian', ctypes.c_double),
+                ('inverted', ctypes.c_int64), ('hausdorff_relative', ctypes.c_double),
+                ('iterations', ctypes.c_int64), ('seconds', ctypes.c_double),
+                ('stopped_by_limit', ctypes.c_int32)]
+
+
+class hxs_remesh_options(ctypes.Structure):
+    """Mirrors the C struct hxs_remesh_options."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('target_hexes', ctypes.c_int64),
+                ('optimize', ctypes.c_int32), ('boundary', ctypes.c_int32),
+                ('feature_angle_degrees', ctypes.c_double), ('max_iterations', ctypes.c_int32),
+                ('time_limit_seconds', ctypes.c_double), ('threads', ctypes.c_int32),
+                ('accept_inverted', ctypes.c_int32), ('progress', hxs_progress_fn),
+                ('user_data', ctypes.c_void_p)]
+
+
+class hxs_remesh_report(ctypes.Structure):
+    """Mirrors the C struct hxs_remesh_report."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('hexes', ctypes.c_int64),
+                ('components_before', ctypes.c_int64), ('components_after', ctypes.c_int64),
+                ('min_scaled_jacobian_before', ctypes.c_double),
+                ('avg_scaled_jacobian_before', ctypes.c_double), ('inverted_before', ctypes.c_int64),
+                ('min_scaled_jacobian', ctypes.c_double), ('avg_scaled_jacobian', ctypes.c_double),
+                ('inverted', ctypes.c_int64), ('hausdorff_relative', ctypes.c_double),
+                ('iterations', ctypes.c_int64), ('seconds', ctypes.c_double),
+                ('stopped_by_limit', ctypes.c_int32)]
+
+
 PROTOTYPES = {
     'hxs_version': ('hexstruct', ctypes.c_int32, []),
     'hxs_version_string': ('hexstruct', ctypes.c_char_p, []),
@@ -274,6 +319,12 @@ PROTOTYPES = {
     'hxs_structure_copy_patch_chords': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_write_singular_edges': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_char_p]),
     'hxs_structure_write_wireframe': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_char_p]),
+    'hxs_optimize_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_optimize_options)]),
+    'hxs_optimize_report_init': ('hexstruct', None, [ctypes.POINTER(hxs_optimize_report)]),
+    'hxs_optimize': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(hxs_optimize_report)]),
+    'hxs_remesh_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_remesh_options)]),
+    'hxs_remesh_report_init': ('hexstruct', None, [ctypes.POINTER(hxs_remesh_report)]),
+    'hxs_remesh': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(hxs_remesh_report)]),
 }
 
 class HexstructError(RuntimeError):
@@ -945,3 +996,41 @@ def structure_write_singular_edges(structure, mesh, path):
 def structure_write_wireframe(structure, mesh, path):
     """Write the base-complex wireframe (one polyline per base-complex edge) as legacy"""
     check(library('hexstruct').hxs_structure_write_wireframe(structure, mesh, os.fsencode(path)))
+
+
+def optimize_options_init(options):
+    """Set struct_size and every default. NULL is a no-op."""
+    library('hexstruct').hxs_optimize_options_init(ctypes.byref(options))
+
+
+def optimize_report_init(report):
+    """Set struct_size; zero the rest. NULL is a no-op."""
+    library('hexstruct').hxs_optimize_report_init(ctypes.byref(report))
+
+
+def optimize(mesh, options=None):
+    """Untangle and improve a hex mesh, its boundary kept on its own surface."""
+    out_mesh = ctypes.c_void_p()
+    report = hxs_optimize_report()
+    optimize_report_init(report)
+    check(library('hexstruct').hxs_optimize(mesh, _struct_arg(options, hxs_optimize_options), ctypes.byref(out_mesh), ctypes.byref(report)))
+    return (out_mesh.value, report)
+
+
+def remesh_options_init(options):
+    """Set struct_size and every default. NULL is a no-op."""
+    library('hexstruct').hxs_remesh_options_init(ctypes.byref(options))
+
+
+def remesh_report_init(report):
+    """Set struct_size; zero the rest. NULL is a no-op."""
+    library('hexstruct').hxs_remesh_report_init(ctypes.byref(report))
+
+
+def remesh(mesh, options=None):
+    """Change a structured mesh's resolution, keeping its base-complex (dissertation 5.3)."""
+    out_mesh = ctypes.c_void_p()
+    report = hxs_remesh_report()
+    remesh_report_init(report)
+    check(library('hexstruct').hxs_remesh(mesh, _struct_arg(options, hxs_remesh_options), ctypes.byref(out_mesh), ctypes.byref(report)))
+    return (out_mesh.value, report)

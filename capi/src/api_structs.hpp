@@ -73,5 +73,29 @@ inline const ShippedSize* shipped_sizes(const hxs_structure_summary*, size_t* co
   return sizes;
 }
 
+inline const ShippedSize* shipped_sizes(const hxs_optimize_options*, size_t* count) {
+  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_optimize_options, user_data)}};
+  *count = sizeof sizes / sizeof sizes[0];
+  return sizes;
+}
+
+inline const ShippedSize* shipped_sizes(const hxs_optimize_report*, size_t* count) {
+  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_optimize_report, stopped_by_limit)}};
+  *count = sizeof sizes / sizeof sizes[0];
+  return sizes;
+}
+
+inline const ShippedSize* shipped_sizes(const hxs_remesh_options*, size_t* count) {
+  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_remesh_options, user_data)}};
+  *count = sizeof sizes / sizeof sizes[0];
+  return sizes;
+}
+
+inline const ShippedSize* shipped_sizes(const hxs_remesh_report*, size_t* count) {
+  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_remesh_report, stopped_by_limit)}};
+  *count = sizeof sizes / sizeof sizes[0];
+  return sizes;
+}
+
 }  // namespace hxs::capi
 

@@ -62,4 +62,35 @@ void hxs_structure_summary_init(hxs_structure_summary* report) {
   report->struct_size = sizeof(*report);
 }
 
+void hxs_optimize_options_init(hxs_optimize_options* options) {
+  if (!options) return;
+  std::memset(options, 0, sizeof(*options));
+  options->struct_size = sizeof(*options);
+  options->boundary = HXS_BOUNDARY_SURFACE_FEATURES;
+  options->feature_angle_degrees = 35.0;
+  options->max_iterations = 4000;
+}
+
+void hxs_optimize_report_init(hxs_optimize_report* report) {
+  if (!report) return;
+  std::memset(report, 0, sizeof(*report));
+  report->struct_size = sizeof(*report);
+}
+
+void hxs_remesh_options_init(hxs_remesh_options* options) {
+  if (!options) return;
+  std::memset(options, 0, sizeof(*options));
+  options->struct_size = sizeof(*options);
+  options->optimize = 1;
+  options->boundary = HXS_BOUNDARY_SURFACE_FEATURES;
+  options->feature_angle_degrees = 35.0;
+  options->max_iterations = 4000;
+}
+
+void hxs_remesh_report_init(hxs_remesh_report* report) {
+  if (!report) return;
+  std::memset(report, 0, sizeof(*report));
+  report->struct_size = sizeof(*report);
+}
+
 }  // extern "C"

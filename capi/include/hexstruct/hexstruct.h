@@ -1315,6 +1315,155 @@ HXS_API hxs_status hxs_structure_write_singular_edges(const hxs_structure_t* str
 HXS_API hxs_status hxs_structure_write_wireframe(const hxs_structure_t* structure, const hxs_mesh_t* mesh,
                                                  const char* path);
 
+/* ======================================================================================
+ * Remesh and optimise
+ *
+ * Both return a new mesh and leave the input untouched. The input's boundary is the surface:
+ * boundary vertices slide on it (HXS_BOUNDARY_SURFACE), and with features (the default) sharp
+ * edges, found by the dihedral angle between boundary faces, are chained into curves whose
+ * vertices slide along them, while corners where curves meet stay fixed. Optimisation
+ * minimises the foldover-free energy of Garanzha et al. 2021 on the hexes' corners with
+ * L-BFGS (first with the boundary fixed, then sliding), then raises the minimum scaled
+ * Jacobian locally. Every result is measured: scaled Jacobian before and after, inverted
+ * hexes, and the symmetric boundary distance relative to the input's bounding-box diagonal.
+ * A mesh that keeps inverted hexes is not returned unless accept_inverted is set.
+ * Results are the same for any thread count.
+ * ====================================================================================== */
+
+/** What may happen to boundary vertices. */
+typedef int32_t hxs_boundary_mode;
+enum {
+  HXS_BOUNDARY_FIXED = 0, /* they do not move */
+  HXS_BOUNDARY_SURFACE = 1, /* they slide on the input surface */
+  HXS_BOUNDARY_SURFACE_FEATURES = 2 /* on the surface; feature-curve vertices on their curve; corners fixed */
+};
+
+/** Options for hxs_optimize(). */
+typedef struct hxs_optimize_options {
+  size_t struct_size; /* set by hxs_optimize_options_init() */
+  int32_t boundary; /* an hxs_boundary_mode; default HXS_BOUNDARY_SURFACE_FEATURES */
+  double feature_angle_degrees; /* sharp when boundary face normals differ by more, in (0, 180); default 35 */
+  int32_t max_iterations; /* L-BFGS iterations in all, >= 1; default 4000 */
+  double time_limit_seconds; /* >= 0; 0 (default) = none; else the best mesh reached is kept */
+  int32_t threads; /* worker threads, >= 0; 0 (default) = all hardware threads */
+  int32_t accept_inverted; /* 1: return the mesh even with inverted hexes left; default 0 */
+  hxs_progress_fn progress; /* called on the calling thread; non-zero cancels; default NULL */
+  void* user_data; /* passed to progress; default NULL */
+} hxs_optimize_options;
+
+/** Set struct_size and every default. NULL is a no-op.
+ *  @param[out] options  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.2 */
+HXS_API void hxs_optimize_options_init(hxs_optimize_options* options);
+
+/** What hxs_optimize() did. Set struct_size (hxs_optimize_report_init) before the call; it is
+ *  filled also when the call returns HXS_ERROR_NOT_CONVERGED. */
+typedef struct hxs_optimize_report {
+  size_t struct_size; /* set by hxs_optimize_report_init() */
+  double min_scaled_jacobian_before;
+  double avg_scaled_jacobian_before;
+  hxs_id inverted_before; /* hexes with scaled Jacobian <= 0 */
+  double min_scaled_jacobian; /* of the result */
+  double avg_scaled_jacobian;
+  hxs_id inverted;
+  double hausdorff_relative; /* symmetric boundary distance / input bounding-box diagonal */
+  hxs_id iterations; /* L-BFGS iterations done */
+  double seconds; /* wall-clock time of the call */
+  int32_t stopped_by_limit; /* 1 when the iteration or time limit ended the optimisation */
+} hxs_optimize_report;
+
+/** Set struct_size; zero the rest. NULL is a no-op.
+ *  @param[out] report  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.2 */
+HXS_API void hxs_optimize_report_init(hxs_optimize_report* report);
+
+/** Untangle and improve a hex mesh, its boundary kept on its own surface.
+ *  @param[in] mesh  the mesh to improve (inverted hexes are fine)
+ *  @param[in] options  NULL = defaults; else initialised by hxs_optimize_options_init()
+ *  @param[out] out_mesh  the new mesh, NULL on failure
+ *  @param[in,out] report  struct_size set by hxs_optimize_report_init(); filled by the call
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_mesh; NULL report; an option out of its
+ *          range), HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_OUT_OF_MEMORY,
+ *          HXS_ERROR_INVALID_MESH (empty, not manifold, not consistently oriented, duplicate
+ *          hexes, or a hex repeats a vertex: the message names the first problem),
+ *          HXS_ERROR_NOT_CONVERGED (inverted hexes remain (report->inverted) and
+ *          accept_inverted is 0: no mesh), HXS_ERROR_VERSION_MISMATCH (a struct_size no release
+ *          has shipped), HXS_ERROR_CANCELLED (the progress callback returned non-zero: no mesh)
+ *  The result has the input's connectivity, vertex and hex numbering, and data arrays.
+ *  Ownership: the caller destroys *out_mesh with hxs_mesh_destroy; the input is not modified.
+ *  Thread safety: per handle (the input may be used concurrently by const calls). Since: 0.2 */
+HXS_API hxs_status hxs_optimize(const hxs_mesh_t* mesh, const hxs_optimize_options* options, hxs_mesh_t** out_mesh,
+                                hxs_optimize_report* report);
+
+/** Options for hxs_remesh(). */
+typedef struct hxs_remesh_options {
+  size_t struct_size; /* set by hxs_remesh_options_init() */
+  hxs_id target_hexes; /* N_H, the element count to aim at, >= 0; 0 (default) = the input's */
+  int32_t optimize; /* 1 (default): optimise the re-sampled mesh; 0: return it as laid */
+  int32_t boundary; /* an hxs_boundary_mode; default HXS_BOUNDARY_SURFACE_FEATURES */
+  double feature_angle_degrees; /* sharp when boundary face normals differ by more, in (0, 180); default 35 */
+  int32_t max_iterations; /* L-BFGS iterations in all, >= 1; default 4000 */
+  double time_limit_seconds; /* >= 0; 0 (default) = none; else the best mesh reached is kept */
+  int32_t threads; /* worker threads, >= 0; 0 (default) = all hardware threads */
+  int32_t accept_inverted; /* 1: return the mesh even with inverted hexes left; default 0 */
+  hxs_progress_fn progress; /* called on the calling thread; non-zero cancels; default NULL */
+  void* user_data; /* passed to progress; default NULL */
+} hxs_remesh_options;
+
+/** Set struct_size and every default. NULL is a no-op.
+ *  @param[out] options  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.2 */
+HXS_API void hxs_remesh_options_init(hxs_remesh_options* options);
+
+/** What hxs_remesh() did. Set struct_size (hxs_remesh_report_init) before the call. "before"
+ *  is the re-sampled mesh, before optimisation. */
+typedef struct hxs_remesh_report {
+  size_t struct_size; /* set by hxs_remesh_report_init() */
+  hxs_id hexes; /* of the result */
+  hxs_id components_before; /* base-complex components of the input */
+  hxs_id components_after; /* of the result, extracted anew */
+  double min_scaled_jacobian_before;
+  double avg_scaled_jacobian_before;
+  hxs_id inverted_before; /* hexes with scaled Jacobian <= 0 */
+  double min_scaled_jacobian; /* of the result */
+  double avg_scaled_jacobian;
+  hxs_id inverted;
+  double hausdorff_relative; /* symmetric boundary distance / input bounding-box diagonal */
+  hxs_id iterations; /* L-BFGS iterations done */
+  double seconds; /* wall-clock time of the call */
+  int32_t stopped_by_limit; /* 1 when the iteration or time limit ended the optimisation */
+} hxs_remesh_report;
+
+/** Set struct_size; zero the rest. NULL is a no-op.
+ *  @param[out] report  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.2 */
+HXS_API void hxs_remesh_report_init(hxs_remesh_report* report);
+
+/** Change a structured mesh's resolution, keeping its base-complex (dissertation 5.3).
+ *  One layer count per base-complex sheet is chosen for about target_hexes hexes (Eq. 5.3-5.4),
+ *  every component is re-sampled conformingly through its block parameterisation, and the
+ *  result is optimised with its boundary on the input surface.
+ *  @param[in] mesh  a manifold mesh whose base-complex components are all topological cubes
+ *  @param[in] options  NULL = defaults; else initialised by hxs_remesh_options_init()
+ *  @param[out] out_mesh  the new mesh, NULL on failure
+ *  @param[in,out] report  struct_size set by hxs_remesh_report_init(); filled by the call
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_mesh; NULL report; an option out of its
+ *          range), HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_OUT_OF_MEMORY,
+ *          HXS_ERROR_INVALID_MESH (empty, not manifold, not consistently oriented, duplicate
+ *          hexes, or a hex repeats a vertex: the message names the first problem; a
+ *          base-complex component is not a topological cube), HXS_ERROR_NOT_CONVERGED (inverted
+ *          hexes remain (report->inverted) and accept_inverted is 0: no mesh),
+ *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped),
+ *          HXS_ERROR_CANCELLED (the progress callback returned non-zero: no mesh)
+ *  Ownership: the caller destroys *out_mesh with hxs_mesh_destroy; the input is not modified.
+ *  Thread safety: per handle (the input may be used concurrently by const calls). Since: 0.2 */
+HXS_API hxs_status hxs_remesh(const hxs_mesh_t* mesh, const hxs_remesh_options* options, hxs_mesh_t** out_mesh,
+                              hxs_remesh_report* report);
+
 #ifdef __cplusplus
 }
 #endif
