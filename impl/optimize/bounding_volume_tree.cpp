@@ -80,10 +80,15 @@ int64_t BoundingVolumeTree::build(const std::vector<double>& boxes, std::vector<
   return id;
 }
 
-BoundingVolumeTree::Hit BoundingVolumeTree::closest(const Point3& query, const ClosestPointFn& closest_point) const {
+BoundingVolumeTree::Hit BoundingVolumeTree::closest(const Point3& query, const ClosestPointFn& closest_point,
+                                                    int64_t hint) const {
   Hit best;
   best.squared_distance = std::numeric_limits<double>::infinity();
   if (nodes_.empty()) return best;
+  if (hint >= 0 && hint < static_cast<int64_t>(order_.size())) {
+    best.squared_distance = closest_point(hint, query, best.point);
+    best.primitive = hint;
+  }
   // Depth-first, nearer child first; the stack is bounded by the tree depth (O(log n)).
   std::vector<int64_t> stack;
   stack.reserve(64);

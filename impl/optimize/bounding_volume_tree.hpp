@@ -28,7 +28,10 @@ class BoundingVolumeTree {
     double squared_distance = 0;
   };
   /// The closest primitive to `query` (ties: the one met first, deterministically).
-  Hit closest(const Point3& query, const ClosestPointFn& closest_point) const;
+  /// `hint`, when ≥ 0, is a primitive likely to be (near) the answer — the last answer for a
+  /// point that moved a little: its distance bounds the search from the start, which prunes
+  /// most of the tree. The answer does not depend on the hint except among exact ties.
+  Hit closest(const Point3& query, const ClosestPointFn& closest_point, int64_t hint = -1) const;
 
   bool empty() const { return nodes_.empty(); }
 

@@ -35,7 +35,7 @@ HexFoldoverFreeEnergy::HexFoldoverFreeEnergy(const std::vector<int64_t>& hexes, 
 }
 
 HexFoldoverFreeEnergy::Value HexFoldoverFreeEnergy::evaluate(const std::vector<double>& x, double eps,
-                                                             std::vector<double>* gradient, double power) const {
+                                                             std::vector<double>* gradient) const {
   const int64_t nh = num_hexes();
   const int64_t chunks = (nh + kHexChunk - 1) / kHexChunk;
   struct ChunkValue {
@@ -79,13 +79,10 @@ HexFoldoverFreeEnergy::Value HexFoldoverFreeEnergy::evaluate(const std::vector<d
         const double c3 = 0.5 + det / (2.0 * std::sqrt(eps * eps + det * det));  // χ'(D)
         const double shape = frob / c2;
         const double volume = (1.0 + det * det) / c1;
-        const double f = (1.0 - theta) * shape + theta * volume;
-        // f^p / p, whose derivative is f^(p-1) · f'.
-        const double fp1 = power == 1.0 ? 1.0 : std::pow(f, power - 1.0);
-        cv.energy += (power == 1.0 ? f : fp1 * f / power) * 0.125;
+        cv.energy += ((1.0 - theta) * shape + theta * volume) * 0.125;
         if (!gradient) continue;
-        const double ks = (1.0 - theta) * 0.125 * fp1;
-        const double kv = theta * 0.125 * fp1;
+        const double ks = (1.0 - theta) * 0.125;
+        const double kv = theta * 0.125;
         const double cof_coeff = -ks * (2.0 * shape * c3) / (3.0 * c1) + kv * (2.0 * det - volume * c3) / c1;
         for (int i = 0; i < 3; ++i)
           for (int d = 0; d < 3; ++d) {

@@ -29,9 +29,7 @@ class HexFoldoverFreeEnergy {
   };
   /// Energy at x (3 per vertex) for regularisation eps; with `gradient`, also ∂E/∂x (3 per
   /// vertex). Not safe to call concurrently on one object (it reuses a scratch buffer).
-  /// With power p > 1 each corner contributes f^p / p instead of f, which weighs the worst
-  /// corners more (raising the minimum quality once the mesh is untangled).
-  Value evaluate(const std::vector<double>& x, double eps, std::vector<double>* gradient, double power = 1.0) const;
+  Value evaluate(const std::vector<double>& x, double eps, std::vector<double>* gradient) const;
 
   int64_t num_hexes() const { return static_cast<int64_t>(size_.size()); }
 

@@ -6,8 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <string>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/error.hpp"
 #include "core/hex_reference.hpp"
@@ -30,8 +28,8 @@ using Clock = std::chrono::steady_clock;
 // exact snap moves vertices by a small fraction of their size, small enough to keep L-BFGS
 // well conditioned.
 constexpr double kBoundaryWeight = 100.0;
-const double kProximalWeight = std::getenv("HXS_PROX") ? std::atof(std::getenv("HXS_PROX")) : 4.0;
-const double kTheta = std::getenv("HXS_THETA") ? std::atof(std::getenv("HXS_THETA")) : 0.5;  // shape vs volume, as Garanzha et al.
+constexpr double kProximalWeight = 4.0;
+constexpr double kTheta = 0.5;  // shape vs volume, as Garanzha et al.
 constexpr int kInnerIterations = 100;
 constexpr int kMaxRounds = 200;
 constexpr double kMinSigma = 0.3;
@@ -193,10 +191,8 @@ class ConstrainedOptimiser {
       restart_rounds();
       if (!untangled) eps_ = 1.0;
       untangle(true, 0.4, 0.75);
-      if (std::getenv("HXS_DEBUG")) debug_distance("after B");
       tighten_boundary(0.75, 0.8);
       snap_boundary();
-      if (std::getenv("HXS_DEBUG")) debug_distance("after snap");
       // C. Polish with the boundary where the snap put it (it moved each vertex a little).
       fix_boundary();
       restart_rounds();
@@ -208,7 +204,7 @@ class ConstrainedOptimiser {
 
     std::vector<double> out(x_.size());
     for (size_t i = 0; i < x_.size(); ++i) out[i] = centre_[i % 3] + unit_ * x_[i];
-    if (!std::getenv("HXS_NORAISE") && (options_.time_limit_seconds <= 0 || seconds() < options_.time_limit_seconds)) {
+    if (options_.time_limit_seconds <= 0 || seconds() < options_.time_limit_seconds) {
       RaiseMinOptions ro;
       ro.progress = options_.progress;
       raise_min_scaled_jacobian(out, mesh_.hexes(), roles_, curves_, surface_, ro);
@@ -239,12 +235,6 @@ class ConstrainedOptimiser {
     return {centre_[0] + unit_ * x_[3 * v], centre_[1] + unit_ * x_[3 * v + 1], centre_[2] + unit_ * x_[3 * v + 2]};
   }
 
-  void debug_distance(const char* what) {
-    double mx = 0;
-    int64_t worst = -1;
-    for (int64_t v : held_) { double d = surface_.distance(original(v)); if (d > mx) mx = d, worst = v; }
-    std::fprintf(stderr, "%s: max held distance %.3e (rel) vertex %lld role %d curve %d size %.3f\n", what, mx / surface_.diagonal(), (long long)worst, worst >= 0 ? (int)roles_[worst] : -1, worst >= 0 ? curves_[worst] : -1, worst >= 0 ? vertex_size_[worst] : 0.0);
-  }
   // Whether some inverted corner has all four of its vertices fixed (untangling with the
   // boundary fixed cannot help it; the boundary must slide).
   bool pinned_inversion() const {
@@ -340,6 +330,7 @@ class ConstrainedOptimiser {
   // Projections run in parallel per vertex; sums are ordered, so thread-count independent.
   double penalty(const std::vector<double>& x, std::vector<double>& g) const {
     const int64_t n = static_cast<int64_t>(held_.size());
+    if (hints_.size() != held_.size()) hints_.assign(held_.size(), -1);  // the held set changed
     constexpr int64_t kChunk = 256;
     const int64_t chunks = (n + kChunk - 1) / kChunk;
     std::vector<double> partial(static_cast<size_t>(chunks), 0.0);
@@ -348,7 +339,8 @@ class ConstrainedOptimiser {
       for (int64_t k = c * kChunk; k < std::min(n, (c + 1) * kChunk); ++k) {
         const int64_t v = held_[static_cast<size_t>(k)];
         const Point3 p = {centre_[0] + unit_ * x[3 * v], centre_[1] + unit_ * x[3 * v + 1], centre_[2] + unit_ * x[3 * v + 2]};
-        const Point3 q = roles_[v] == SurfaceRole::Curve ? surface_.project_to_curve(curves_[v], p) : surface_.project_to_surface(p);
+        const Point3 q = roles_[v] == SurfaceRole::Curve ? surface_.project_to_curve(curves_[v], p)
+                                                         : surface_.project_to_surface(p, &hints_[static_cast<size_t>(k)]);
         const double w = boundary_weight_ / (vertex_size_[v] * vertex_size_[v]);
         const double wp = kProximalWeight / (vertex_size_[v] * vertex_size_[v]);
         for (int a = 0; a < 3; ++a) {
@@ -375,7 +367,7 @@ class ConstrainedOptimiser {
   RoundOutcome untangle_round(bool hold_boundary, double progress_at) {
     double& eps = eps_;
     auto evaluate = [&](const std::vector<double>& x, std::vector<double>& g) {
-      const auto value = energy_->evaluate(x, eps, &g, eps < 1e-9 ? quality_power_ : 1.0);
+      const auto value = energy_->evaluate(x, eps, &g);
       const double e = value.energy + (hold_boundary ? penalty(x, g) : 0.0);
       for (size_t v = 0; v < roles_.size(); ++v)
         if (roles_[v] == SurfaceRole::Corner) g[3 * v] = g[3 * v + 1] = g[3 * v + 2] = 0;
@@ -387,7 +379,7 @@ class ConstrainedOptimiser {
     LbfgsOptions lb;
     lb.max_iterations = std::min(kInnerIterations, std::max(1, options_.max_iterations - static_cast<int>(iterations_)));
     lb.gradient_tolerance = 1e-3;
-    lb.relative_decrease = 1e-12;
+    lb.relative_decrease = eps < 1e-9 ? 1e-9 : 1e-12;  // untangling rounds run to their bound
     lb.after_iteration = [&](int it, double) {
       ++iterations_;
       if (it % 16 == 0) options_.progress.report(progress_at, "optimising");
@@ -414,9 +406,8 @@ class ConstrainedOptimiser {
       options_.progress.report(at, "optimising");
       if (hold_boundary) update_targets();
       const RoundOutcome r = untangle_round(hold_boundary, at);
-      if (std::getenv("HXS_DEBUG")) std::fprintf(stderr, "round %d hold %d E %g -> %g mindet %g eps %g it %lld t %.2f\n", round, hold_boundary, r.e_prev, r.e, r.min_det, eps_, (long long)iterations_, seconds());
       if (!r.barrier || r.min_det <= 0) continue;
-      if (!hold_boundary && std::abs(r.e_prev - r.e) / r.e < 1e-5) break;
+      if (!hold_boundary && std::abs(r.e_prev - r.e) / r.e < 1e-4) break;
       if (hold_boundary && last_round_energy_ > 0 && (last_round_energy_ - r.e) / r.e < 1e-3) break;
       last_round_energy_ = r.e;
     }
@@ -432,13 +423,13 @@ class ConstrainedOptimiser {
   double unit_ = 1;
   std::vector<double> x_, vertex_size_, targets_, directions_, anchors_;
   std::vector<int64_t> held_;
+  mutable std::vector<int64_t> hints_;  // per held vertex: its last closest triangle (search hint)
   std::unique_ptr<HexFoldoverFreeEnergy> energy_;
   int64_t iterations_ = 0;
   bool stopped_ = false;
   double eps_ = 1.0;
   double boundary_weight_ = kBoundaryWeight;
   double last_round_energy_ = 0;
-  double quality_power_ = std::getenv("HXS_P") ? std::atof(std::getenv("HXS_P")) : 1.0;
   int64_t evaluations_ = 0;  // regularisation, carried from untangling into the polish
 };
 

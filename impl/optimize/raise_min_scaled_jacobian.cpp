@@ -87,6 +87,8 @@ void raise_min_scaled_jacobian(std::vector<double>& x, const std::vector<int64_t
   std::vector<double> sj(static_cast<size_t>(nh));
   std::vector<int64_t> order(static_cast<size_t>(nh));
   std::vector<uint8_t> mark(static_cast<size_t>(nv), 0);
+  double previous_min = -std::numeric_limits<double>::infinity();
+  int flat_sweeps = 0;
   for (int sweep = 0; sweep < options.max_sweeps; ++sweep) {
     options.progress.report(static_cast<double>(sweep) / options.max_sweeps, "raising the minimum scaled Jacobian");
     for (int64_t h = 0; h < nh; ++h) sj[h] = hex_sj(h);
@@ -98,6 +100,13 @@ void raise_min_scaled_jacobian(std::vector<double>& x, const std::vector<int64_t
     // among the worst 1%): the very worst may be pinned by its constraints while others
     // around it can still improve.
     const double current = sj[order[0]];
+    // Stop when two sweeps in a row lift the minimum by less than 1e-4.
+    if (sweep > 0 && current < previous_min + 1e-4) {
+      if (++flat_sweeps >= 2) break;
+    } else {
+      flat_sweeps = 0;
+    }
+    previous_min = std::max(previous_min, current);
     const double cutoff = std::max(current + options.band, sj[order[std::max<int64_t>(0, take / 50 - 1)]]);
     std::vector<int64_t> active;
     for (int64_t k = 0; k < take && sj[order[k]] <= cutoff; ++k)
@@ -138,7 +147,8 @@ void raise_min_scaled_jacobian(std::vector<double>& x, const std::vector<int64_t
       const Point3 start = point(v);
       Point3 at = start;
       double step = 0.2 * local_size(v);
-      for (int tries = 0; tries < 24 && step > 1e-4 * local_size(v); ++tries) {
+      const double min_step = 1e-3 * local_size(v);
+      for (int tries = 0; tries < 16 && step > min_step; ++tries) {
         bool moved = false;
         for (int d = 0; d < ndirs && !moved; ++d)
           for (double sense : {1.0, -1.0}) {
@@ -146,7 +156,7 @@ void raise_min_scaled_jacobian(std::vector<double>& x, const std::vector<int64_t
                                           at[2] + sense * step * dirs[d][2]});
             for (int a = 0; a < 3; ++a) x[3 * v + a] = cand[a];
             const double m = local_min(v);
-            if (m > best + 1e-9) {
+            if (m > best + 1e-5) {  // a real gain, not round-off
               best = m;
               at = cand;
               moved = true;

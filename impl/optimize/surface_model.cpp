@@ -245,12 +245,16 @@ int32_t SurfaceModel::curve_of_edge(int64_t a, int64_t b) const {
 
 int64_t SurfaceModel::num_corners() const { return std::count(roles_.begin(), roles_.end(), SurfaceRole::Corner); }
 
-Point3 SurfaceModel::project_to_surface(const Point3& p) const {
-  const auto hit = tree_.closest(p, [this](int64_t t, const Point3& q, Point3& c) {
-    const int64_t* v = &triangles_[static_cast<size_t>(3 * t)];
-    c = closest_point_on_triangle(q, at(coordinates_, v[0]), at(coordinates_, v[1]), at(coordinates_, v[2]));
-    return squared(c, q);
-  });
+Point3 SurfaceModel::project_to_surface(const Point3& p, int64_t* hint) const {
+  const auto hit = tree_.closest(
+      p,
+      [this](int64_t t, const Point3& q, Point3& c) {
+        const int64_t* v = &triangles_[static_cast<size_t>(3 * t)];
+        c = closest_point_on_triangle(q, at(coordinates_, v[0]), at(coordinates_, v[1]), at(coordinates_, v[2]));
+        return squared(c, q);
+      },
+      hint ? *hint : -1);
+  if (hint) *hint = hit.primitive;
   return hit.primitive >= 0 ? hit.point : p;
 }
 

@@ -55,8 +55,9 @@ class SurfaceModel {
   int64_t num_corners() const;
   int64_t num_triangles() const { return static_cast<int64_t>(triangles_.size() / 3); }
 
-  /// Closest point of the surface to p.
-  Point3 project_to_surface(const Point3& p) const;
+  /// Closest point of the surface to p. With `hint` (in/out): the triangle found last time for
+  /// this point, which speeds up the search; updated to this answer's triangle.
+  Point3 project_to_surface(const Point3& p, int64_t* hint = nullptr) const;
   /// Closest point of feature curve `curve` to p.
   Point3 project_to_curve(int32_t curve, const Point3& p) const;
   /// The closest point with the unit normal of the triangle it lies on (surface) or the unit
