@@ -13,6 +13,8 @@ extern const Command kConvertCommand;
 extern const Command kStructureCommand;
 extern const Command kQualityCommand;
 extern const Command kBlocksCommand;
+extern const Command kOptimizeCommand;
+extern const Command kRemeshCommand;
 }  // namespace cli
 
 namespace {
@@ -23,6 +25,8 @@ const cli::Command* const kCommands[] = {
     &cli::kStructureCommand,
     &cli::kQualityCommand,
     &cli::kBlocksCommand,
+    &cli::kOptimizeCommand,
+    &cli::kRemeshCommand,
 };
 
 void print_overview(std::ostream& out) {

@@ -104,6 +104,10 @@ HXS_SET_NODE = 0
 HXS_SET_SIDE = 1
 HXS_SET_ELEMENT_BLOCK = 2
 ENUMS['hxs_set_kind'] = {'HXS_SET_NODE': 0, 'HXS_SET_SIDE': 1, 'HXS_SET_ELEMENT_BLOCK': 2}
+HXS_BOUNDARY_FIXED = 0
+HXS_BOUNDARY_SURFACE = 1
+HXS_BOUNDARY_SURFACE_FEATURES = 2
+ENUMS['hxs_boundary_mode'] = {'HXS_BOUNDARY_FIXED': 0, 'HXS_BOUNDARY_SURFACE': 1, 'HXS_BOUNDARY_SURFACE_FEATURES': 2}
 STATUS_NAMES = {v: k for k, v in ENUMS['hxs_status'].items()}
 
 hxs_progress_fn = ctypes.CFUNCTYPE(ctypes.c_int32, ctypes.c_double, ctypes.c_char_p, ctypes.c_void_p)
@@ -202,6 +206,47 @@ class hxs_mesh_arrays(ctypes.Structure):
                 ('num_hexes', ctypes.c_int64), ('xyz', ctypes.c_void_p), ('x', ctypes.c_void_p),
                 ('y', ctypes.c_void_p), ('z', ctypes.c_void_p), ('hexes32', ctypes.c_void_p),
                 ('hexes64', ctypes.c_void_p), ('id_base', ctypes.c_int32)]
+
+
+class hxs_optimize_options(ctypes.Structure):
+    """Mirrors the C struct hxs_optimize_options."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('boundary', ctypes.c_int32),
+                ('feature_angle_degrees', ctypes.c_double), ('max_iterations', ctypes.c_int32),
+                ('time_limit_seconds', ctypes.c_double), ('threads', ctypes.c_int32),
+                ('accept_inverted', ctypes.c_int32), ('progress', hxs_progress_fn),
+                ('user_data', ctypes.c_void_p)]
+
+
+class hxs_optimize_report(ctypes.Structure):
+    """Mirrors the C struct hxs_optimize_report."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('min_scaled_jacobian_before', ctypes.c_double),
+                ('avg_scaled_jacobian_before', ctypes.c_double), ('inverted_before', ctypes.c_int64),
+                ('min_scaled_jacobian', ctypes.c_double), ('avg_scaled_jacobian', ctypes.c_double),
+                ('inverted', ctypes.c_int64), ('hausdorff_relative', ctypes.c_double),
+                ('iterations', ctypes.c_int64), ('seconds', ctypes.c_double),
+                ('stopped_by_limit', ctypes.c_int32)]
+
+
+class hxs_remesh_options(ctypes.Structure):
+    """Mirrors the C struct hxs_remesh_options."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('target_hexes', ctypes.c_int64),
+                ('optimize', ctypes.c_int32), ('boundary', ctypes.c_int32),
+                ('feature_angle_degrees', ctypes.c_double), ('max_iterations', ctypes.c_int32),
+                ('time_limit_seconds', ctypes.c_double), ('threads', ctypes.c_int32),
+                ('accept_inverted', ctypes.c_int32), ('progress', hxs_progress_fn),
+                ('user_data', ctypes.c_void_p)]
+
+
+class hxs_remesh_report(ctypes.Structure):
+    """Mirrors the C struct hxs_remesh_report."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('hexes', ctypes.c_int64),
+                ('components_before', ctypes.c_int64), ('components_after', ctypes.c_int64),
+                ('min_scaled_jacobian_before', ctypes.c_double),
+                ('avg_scaled_jacobian_before', ctypes.c_double), ('inverted_before', ctypes.c_int64),
+                ('min_scaled_jacobian', ctypes.c_double), ('avg_scaled_jacobian', ctypes.c_double),
+                ('inverted', ctypes.c_int64), ('hausdorff_relative', ctypes.c_double),
+                ('iterations', ctypes.c_int64), ('seconds', ctypes.c_double),
+                ('stopped_by_limit', ctypes.c_int32)]
 
 
 PROTOTYPES = {
@@ -310,6 +355,12 @@ PROTOTYPES = {
     'hxs_structure_num_block_interfaces': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_block_interfaces': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_write_blocks': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_char_p]),
+    'hxs_optimize_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_optimize_options)]),
+    'hxs_optimize_report_init': ('hexstruct', None, [ctypes.POINTER(hxs_optimize_report)]),
+    'hxs_optimize': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(hxs_optimize_report)]),
+    'hxs_remesh_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_remesh_options)]),
+    'hxs_remesh_report_init': ('hexstruct', None, [ctypes.POINTER(hxs_remesh_report)]),
+    'hxs_remesh': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(hxs_remesh_report)]),
 }
 
 class HexstructError(RuntimeError):
@@ -1107,3 +1158,41 @@ def structure_copy_block_interfaces(structure, mesh):
 def structure_write_blocks(structure, mesh, path):
     """Write the block lattices: .vtm (VTK multiblock of structured grids, one .vts per block in"""
     check(library('hexstruct').hxs_structure_write_blocks(structure, mesh, os.fsencode(path)))
+
+
+def optimize_options_init(options):
+    """Set struct_size and every default. NULL is a no-op."""
+    library('hexstruct').hxs_optimize_options_init(ctypes.byref(options))
+
+
+def optimize_report_init(report):
+    """Set struct_size; zero the rest. NULL is a no-op."""
+    library('hexstruct').hxs_optimize_report_init(ctypes.byref(report))
+
+
+def optimize(mesh, options=None):
+    """Untangle and improve a hex mesh, its boundary kept on its own surface."""
+    out_mesh = ctypes.c_void_p()
+    report = hxs_optimize_report()
+    optimize_report_init(report)
+    check(library('hexstruct').hxs_optimize(mesh, _struct_arg(options, hxs_optimize_options), ctypes.byref(out_mesh), ctypes.byref(report)))
+    return (out_mesh.value, report)
+
+
+def remesh_options_init(options):
+    """Set struct_size and every default. NULL is a no-op."""
+    library('hexstruct').hxs_remesh_options_init(ctypes.byref(options))
+
+
+def remesh_report_init(report):
+    """Set struct_size; zero the rest. NULL is a no-op."""
+    library('hexstruct').hxs_remesh_report_init(ctypes.byref(report))
+
+
+def remesh(mesh, options=None):
+    """Change a structured mesh's resolution, keeping its base-complex (dissertation 5.3)."""
+    out_mesh = ctypes.c_void_p()
+    report = hxs_remesh_report()
+    remesh_report_init(report)
+    check(library('hexstruct').hxs_remesh(mesh, _struct_arg(options, hxs_remesh_options), ctypes.byref(out_mesh), ctypes.byref(report)))
+    return (out_mesh.value, report)
