@@ -12,7 +12,9 @@
 # hxs_add_concept(NAME FOLDER [DEPENDS targets...]): the folder's *.cpp as target NAME.
 function(hxs_add_concept name folder)
   cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  # The folder is relative to impl/ even when called from a folder's own CMakeLists.txt.
+  set(impl_dir ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
+  file(GLOB sources CONFIGURE_DEPENDS ${impl_dir}/${folder}/*.cpp)
   if(NOT HXS_HAVE_VTK)
     list(FILTER sources EXCLUDE REGEX "/vtk_[^/]*\\.cpp$")
   endif()
@@ -20,7 +22,7 @@ function(hxs_add_concept name folder)
     list(FILTER sources EXCLUDE REGEX "/openmesh_[^/]*\\.cpp$")
   endif()
   add_library(${name} STATIC ${sources})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PUBLIC ${impl_dir})
   target_link_libraries(${name} PUBLIC Eigen3::Eigen Threads::Threads ${ARG_DEPENDS})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
@@ -53,6 +55,12 @@ endforeach()
 
 add_library(hxs_impl INTERFACE)
 target_link_libraries(hxs_impl INTERFACE ${HXS_CONCEPT_TARGETS})
+
+# generate (TetGen AGPL-3, CGAL GPL-3) is deliberately not part of hxs_impl: it links only
+# into libhexstruct_generate (capi/src/generate), so libhexstruct stays permissive.
+if(HXS_HAVE_GENERATE)
+  add_subdirectory(generate)
+endif()
 
 get_property(HXS_LAYERING GLOBAL PROPERTY HXS_LAYERING)
 string(REPLACE ";" "|" HXS_LAYERING_ARG "${HXS_LAYERING}")

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "generate/select_extrema.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace hxs {
+namespace {
+
+Eigen::Vector3d vertex(const TriangleSurface& s, int64_t i) {
+  return Eigen::Vector3d(s.coordinates[3 * i], s.coordinates[3 * i + 1], s.coordinates[3 * i + 2]);
+}
+
+std::vector<int64_t> select_user(const TriangleSurface& s, const SweepExtremum& e, const char* which) {
+  const int64_t nv = s.num_vertices();
+  std::vector<uint8_t> chosen(static_cast<size_t>(nv), 0);
+  for (int64_t id : e.vertex_ids) {
+    if (id < 0 || id >= nv)
+      throw Error(ErrorCode::OutOfRange, std::string(which) + " vertex id " + std::to_string(id) + " is not in [0, " +
+                                             std::to_string(nv) + ")");
+    chosen[id] = 1;
+  }
+  for (const auto& p : e.points) {
+    const Eigen::Vector3d c(p[0], p[1], p[2]);
+    if (!c.allFinite()) throw Error(ErrorCode::InvalidArgument, std::string(which) + " point is not finite");
+    int64_t nearest = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for (int64_t i = 0; i < nv; ++i) {
+      const double d = (vertex(s, i) - c).norm();
+      if (d < best) best = d, nearest = i;
+      if (e.radius > 0 && d <= e.radius) chosen[i] = 1;
+    }
+    if (nearest >= 0) chosen[nearest] = 1;
+  }
+  if (e.use_plane) {
+    const Eigen::Vector3d o(e.plane_point[0], e.plane_point[1], e.plane_point[2]);
+    const Eigen::Vector3d n(e.plane_normal[0], e.plane_normal[1], e.plane_normal[2]);
+    if (!o.allFinite() || !n.allFinite() || n.norm() == 0)
+      throw Error(ErrorCode::InvalidArgument, std::string(which) + " plane needs a finite point and a non-zero normal");
+    for (int64_t i = 0; i < nv; ++i)
+      if ((vertex(s, i) - o).dot(n) >= 0) chosen[i] = 1;
+  }
+  std::vector<int64_t> ids;
+  for (int64_t i = 0; i < nv; ++i)
+    if (chosen[i]) ids.push_back(i);
+  if (ids.empty()) throw Error(ErrorCode::InvalidArgument, std::string(which) + " set selects no surface vertex");
+  return ids;
+}
+
+}  // namespace
+
+ExtremaSets select_extrema(const TriangleSurface& s, const SweepOptions& options) {
+  ExtremaSets sets;
+  const int64_t nv = s.num_vertices();
+  if (options.minimum.empty() != options.maximum.empty())
+    throw Error(ErrorCode::InvalidArgument, "give both the minimum and the maximum set, or neither");
+  if (!options.minimum.empty()) {
+    sets.minimum = select_user(s, options.minimum, "minimum");
+    sets.maximum = select_user(s, options.maximum, "maximum");
+  } else {
+    if (!(options.default_end_band > 0 && options.default_end_band < 0.5))
+      throw Error(ErrorCode::InvalidArgument, "default_end_band must be in (0, 0.5)");
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int64_t i = 0; i < nv; ++i) mean += vertex(s, i);
+    mean /= static_cast<double>(nv);
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (int64_t i = 0; i < nv; ++i) {
+      const Eigen::Vector3d d = vertex(s, i) - mean;
+      cov += d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    Eigen::Vector3d axis = eig.eigenvectors().col(2);
+    // Deterministic sign: the largest component positive.
+    int k = 0;
+    axis.cwiseAbs().maxCoeff(&k);
+    if (axis[k] < 0) axis = -axis;
+    std::vector<double> t(static_cast<size_t>(nv));
+    for (int64_t i = 0; i < nv; ++i) t[i] = (vertex(s, i) - mean).dot(axis);
+    const double lo = *std::min_element(t.begin(), t.end()), hi = *std::max_element(t.begin(), t.end());
+    const double band = options.default_end_band * (hi - lo);
+    for (int64_t i = 0; i < nv; ++i) {
+      if (t[i] <= lo + band) sets.minimum.push_back(i);
+      else if (t[i] >= hi - band) sets.maximum.push_back(i);
+    }
+  }
+  std::vector<int64_t> both;
+  std::set_intersection(sets.minimum.begin(), sets.minimum.end(), sets.maximum.begin(), sets.maximum.end(),
+                        std::back_inserter(both));
+  if (!both.empty())
+    throw Error(ErrorCode::InvalidArgument, "vertex " + std::to_string(both.front()) +
+                                                " is in both the minimum and the maximum set; choose disjoint sets");
+  return sets;
+}
+
+}  // namespace hxs

@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The volume inside a closed triangle surface as tetrahedra, by TetGen 1.5 (Si 2015; AGPL-3,
+// which is why this lives in libhexstruct_generate). Dissertation §4.1: target edge about
+// 0.5 % of the bounding-box diagonal.
+#pragma once
+#include "core/triangle_surface.hpp"
+#include "generate/tet_mesh.hpp"
+
+namespace hxs {
+
+/// Quality tetrahedralisation (radius-edge ≤ 1.5, volume ≤ that of a regular tet with edge
+/// `target_edge`) keeping the boundary triangles as given (no Steiner points on it), so the
+/// first surface.num_vertices() vertices are the surface's and the boundary faces are its
+/// triangles. The surface must pass check_closed_surface() and use all its vertices.
+/// Throws Error(InvalidMesh) for a self-intersecting surface (TetGen's detection, with the
+/// message saying so), Error(NotConverged) for other TetGen failures.
+TetMesh tetgen_tetrahedralize(const TriangleSurface& surface, double target_edge);
+
+}  // namespace hxs

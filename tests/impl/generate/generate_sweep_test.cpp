@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "generate/generate_sweep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/validate_mesh.hpp"
+#include "fixtures/surface_fixtures.hpp"
+
+namespace hxs {
+namespace {
+
+SweepExtremum cap_at(double x, double y, double z, double radius) {
+  SweepExtremum e;
+  e.points.push_back({{x, y, z}});
+  e.radius = radius;
+  return e;
+}
+
+void expect_good_sweep(const SweepResult& r, const char* name) {
+  const SweepReport& rep = r.report;
+  std::printf("%s: hexes %lld components %lld SJ min %.3f avg %.3f hausdorff %.4f  tet %.2fs harmonic %.2fs "
+              "slicing %.2fs corners %.2fs param %.2fs smooth %.2fs checks %.2fs total %.2fs\n",
+              name, (long long)rep.hexes, (long long)rep.components, rep.min_scaled_jacobian, rep.avg_scaled_jacobian,
+              rep.hausdorff_relative, rep.seconds_tetrahedralize, rep.seconds_harmonic, rep.seconds_slicing,
+              rep.seconds_corners, rep.seconds_parameterize, rep.seconds_smoothing, rep.seconds_checks,
+              rep.seconds_total);
+  const ValidationReport v = validate_mesh(r.mesh);
+  EXPECT_TRUE(v.valid());
+  EXPECT_EQ(v.boundary_components, 1);
+  EXPECT_EQ(v.genus, 0);
+  EXPECT_EQ(rep.components, 5);
+  EXPECT_GT(rep.min_scaled_jacobian, 0.2);
+  EXPECT_GT(rep.avg_scaled_jacobian, 0.85);
+  EXPECT_LT(rep.hausdorff_relative, 0.01);
+  EXPECT_EQ(rep.hexes, r.mesh.num_hexes());
+}
+
+TEST(GenerateSweep, CylinderDefaultExtremaGivesFiveComponents) {
+  SweepOptions o;
+  o.edge_fraction = 0.02;
+  const SweepResult r = generate_sweep(fixtures::cylinder(6.0), o);
+  expect_good_sweep(r, "cylinder");
+}
+
+TEST(GenerateSweep, UTubeWithUserExtremaGivesFiveComponents) {
+  SweepOptions o;
+  o.edge_fraction = 0.015;
+  o.minimum = cap_at(-1.5, 0, 2.0, 0.55);
+  o.maximum = cap_at(1.5, 0, 2.0, 0.55);
+  const SweepResult r = generate_sweep(fixtures::u_tube(), o);
+  expect_good_sweep(r, "u_tube");
+}
+
+TEST(GenerateSweep, OpenTorusGivesFiveComponents) {
+  SweepOptions o;
+  o.edge_fraction = 0.015;
+  const double end = 300.0 * M_PI / 180.0;
+  o.minimum = cap_at(2.0, 0, 0, 0.65);
+  o.maximum = cap_at(2.0 * std::cos(end), 2.0 * std::sin(end), 0, 0.65);
+  const SweepResult r = generate_sweep(fixtures::open_torus(), o);
+  expect_good_sweep(r, "open_torus");
+}
+
+TEST(GenerateSweep, ResolutionIsHonoured) {
+  SweepOptions o;
+  o.edge_fraction = 0.03;
+  o.resolution = {{4, 6, 10}};
+  const SweepResult r = generate_sweep(fixtures::cylinder(4.0), o);
+  // nR = round((4 + 6) / 8) = 1: per layer 4·6 + 2·1·(4 + 6) quads.
+  EXPECT_EQ(r.report.hexes, 10 * (4 * 6 + 2 * (4 + 6)));
+  EXPECT_EQ(r.report.components, 5);
+  EXPECT_GT(r.report.min_scaled_jacobian, 0.2);
+}
+
+TEST(GenerateSweep, RefusesOpenSurface) {
+  TriangleSurface s = fixtures::cylinder(3.0, 16, 10);
+  s.triangles.resize(s.triangles.size() - 3);
+  try {
+    generate_sweep(s, SweepOptions{});
+    FAIL() << "an open surface was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidMesh);
+    EXPECT_NE(std::string(e.what()).find("open surface"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GenerateSweep, RefusesNonManifoldSurface) {
+  TriangleSurface s = fixtures::cylinder(3.0, 16, 10);
+  const int64_t n = s.num_vertices();
+  // A fin: one extra triangle on an existing edge makes that edge belong to three triangles.
+  for (int d = 0; d < 3; ++d) s.coordinates.push_back(5.0);
+  s.triangles.insert(s.triangles.end(), {s.triangles[0], s.triangles[1], n});
+  try {
+    generate_sweep(s, SweepOptions{});
+    FAIL() << "a non-manifold surface was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidMesh);
+    EXPECT_NE(std::string(e.what()).find("non-manifold"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GenerateSweep, RefusesSelfIntersectingSurface) {
+  // Two overlapping closed cylinders in one surface: closed and manifold, but intersecting.
+  TriangleSurface a = fixtures::cylinder(3.0, 16, 10), b = fixtures::cylinder(3.0, 16, 10);
+  const int64_t n = a.num_vertices();
+  for (size_t i = 0; i < b.coordinates.size(); i += 3) a.coordinates.insert(a.coordinates.end(), {b.coordinates[i] + 0.5, b.coordinates[i + 1], b.coordinates[i + 2] + 0.3});
+  for (int64_t id : b.triangles) a.triangles.push_back(id + n);
+  SweepOptions o;
+  o.edge_fraction = 0.05;
+  try {
+    generate_sweep(a, o);
+    FAIL() << "a self-intersecting surface was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidMesh);
+    EXPECT_NE(std::string(e.what()).find("self-intersecting"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GenerateSweep, RefusesNonDiskSlicesWithAMessage) {
+  // A torus lying flat, swept bottom to top: the bottom region is an annulus, not a disk.
+  SweepOptions o;
+  o.edge_fraction = 0.03;
+  o.minimum.use_plane = true;
+  o.minimum.plane_point = {{0, 0, -0.55}};
+  o.minimum.plane_normal = {{0, 0, -1}};
+  o.maximum.use_plane = true;
+  o.maximum.plane_point = {{0, 0, 0.55}};
+  o.maximum.plane_normal = {{0, 0, 1}};
+  try {
+    generate_sweep(fixtures::open_torus(2.0, 0.6, 360.0 - 1e-9), o);
+    FAIL() << "non-disk slices were accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidArgument) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not a disk"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("other extrema"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GenerateSweep, RejectsBadOptions) {
+  SweepOptions o;
+  o.slices = 2;
+  EXPECT_THROW(generate_sweep(fixtures::cylinder(3.0, 16, 10), o), Error);
+  o = SweepOptions{};
+  o.resolution = {{3, 0, 2}};
+  EXPECT_THROW(generate_sweep(fixtures::cylinder(3.0, 16, 10), o), Error);
+  o = SweepOptions{};
+  o.minimum.vertex_ids = {0};
+  EXPECT_THROW(generate_sweep(fixtures::cylinder(3.0, 16, 10), o), Error);  // maximum missing
+  o.maximum.vertex_ids = {1000000};
+  EXPECT_THROW(generate_sweep(fixtures::cylinder(3.0, 16, 10), o), Error);  // out of range
+}
+
+}  // namespace
+}  // namespace hxs
