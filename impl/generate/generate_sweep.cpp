@@ -15,6 +15,7 @@
 #include "core/validate_mesh.hpp"
 #include "generate/cgal_lscm.hpp"
 #include "generate/check_closed_surface.hpp"
+#include "generate/check_self_intersections.hpp"
 #include "generate/corner_chains.hpp"
 #include "generate/extract_level_set.hpp"
 #include "generate/find_saddles.hpp"
@@ -140,6 +141,7 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
 
   // 1. Surface checks; unreferenced vertices dropped (TetGen would treat them as interior points).
   check_closed_surface(input);
+  check_self_intersections(input);
   const ExtremaSets extrema_input = select_extrema(input, options);
   std::vector<int64_t> compact(static_cast<size_t>(input.num_vertices()), -1);
   TriangleSurface surface;

@@ -50,8 +50,8 @@ TEST(GenerateSweep, CylinderDefaultExtremaGivesFiveComponents) {
 TEST(GenerateSweep, UTubeWithUserExtremaGivesFiveComponents) {
   SweepOptions o;
   o.edge_fraction = 0.015;
-  o.minimum = cap_at(-1.5, 0, 2.0, 0.55);
-  o.maximum = cap_at(1.5, 0, 2.0, 0.55);
+  o.minimum = cap_at(-1.5, 0, 2.0, 0.505);
+  o.maximum = cap_at(1.5, 0, 2.0, 0.505);
   const SweepResult r = generate_sweep(fixtures::u_tube(), o);
   expect_good_sweep(r, "u_tube");
 }
@@ -60,8 +60,8 @@ TEST(GenerateSweep, OpenTorusGivesFiveComponents) {
   SweepOptions o;
   o.edge_fraction = 0.015;
   const double end = 300.0 * M_PI / 180.0;
-  o.minimum = cap_at(2.0, 0, 0, 0.65);
-  o.maximum = cap_at(2.0 * std::cos(end), 2.0 * std::sin(end), 0, 0.65);
+  o.minimum = cap_at(2.0, 0, 0, 0.605);
+  o.maximum = cap_at(2.0 * std::cos(end), 2.0 * std::sin(end), 0, 0.605);
   const SweepResult r = generate_sweep(fixtures::open_torus(), o);
   expect_good_sweep(r, "open_torus");
 }
@@ -132,7 +132,7 @@ TEST(GenerateSweep, RefusesNonDiskSlicesWithAMessage) {
   o.maximum.plane_point = {{0, 0, 0.55}};
   o.maximum.plane_normal = {{0, 0, 1}};
   try {
-    generate_sweep(fixtures::open_torus(2.0, 0.6, 360.0 - 1e-9), o);
+    generate_sweep(fixtures::torus(), o);
     FAIL() << "non-disk slices were accepted";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::InvalidArgument) << e.what();
