@@ -41,3 +41,30 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hexstruct-config.cmake ${CMAKE_CURRENT
 file(RELATIVE_PATH HXS_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 configure_file(cmake/hexstruct.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hexstruct.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hexstruct.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# libhexstruct_generate: the sweep hex-mesher with its own header (hexstruct/generate.h). It
+# links TetGen (AGPL-3) and CGAL (GPL-3) through hxs_generate, privately, and talks to
+# libhexstruct only through hexstruct.h.
+if(HXS_HAVE_GENERATE)
+  add_library(hexstruct_generate SHARED src/generate/generate_sweep.cpp)
+  add_library(hexstruct::generate ALIAS hexstruct_generate)
+  generate_export_header(hexstruct_generate BASE_NAME hexstruct_generate EXPORT_MACRO_NAME HXS_GENERATE_API
+    EXPORT_FILE_NAME ${HXS_GENERATED_INCLUDE}/hexstruct/hexstruct_generate_export.h)
+  target_include_directories(hexstruct_generate PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${HXS_GENERATED_INCLUDE}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(hexstruct_generate PUBLIC hexstruct PRIVATE hxs_generate)
+  target_compile_options(hexstruct_generate PRIVATE -Wall -Wextra)
+  set_target_properties(hexstruct_generate PROPERTIES
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+    C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/hexstruct_generate.map)
+  target_link_options(hexstruct_generate PRIVATE
+    "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/hexstruct_generate.map" "-Wl,--no-undefined")
+  install(TARGETS hexstruct_generate
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES ${HXS_GENERATED_INCLUDE}/hexstruct/hexstruct_generate_export.h
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hexstruct)
+endif()

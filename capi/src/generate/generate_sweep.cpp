@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The C boundary of libhexstruct_generate: options and reports converted, the input read and
+// the output built through hexstruct.h only (no libhexstruct internals cross), errors kept
+// in this library's own thread-local message.
+#include <cstring>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "generate/generate_sweep.hpp"
+#include "hexstruct/generate.h"
+#include "hexstruct/hexstruct.h"
+
+namespace {
+
+thread_local std::string last_error;
+
+[[noreturn]] void fail(hxs::ErrorCode code, const std::string& message) { throw hxs::Error(code, message); }
+
+// A libhexstruct call that failed: its status and message become ours.
+void check(hxs_status status, const char* what) {
+  if (status != HXS_OK) fail(static_cast<hxs::ErrorCode>(status), std::string(what) + ": " + hxs_last_error());
+}
+
+template <class F>
+hxs_status guarded(F&& f) noexcept {
+  try {
+    f();
+    return HXS_OK;
+  } catch (const hxs::Error& e) {
+    last_error = e.what();
+    return static_cast<hxs_status>(e.code());
+  } catch (const std::bad_alloc&) {
+    last_error = "out of memory";
+    return HXS_ERROR_OUT_OF_MEMORY;
+  } catch (const std::exception& e) {
+    last_error = std::string("internal error: ") + e.what();
+    return HXS_ERROR_INTERNAL;
+  } catch (...) {
+    last_error = "internal error: unknown exception";
+    return HXS_ERROR_INTERNAL;
+  }
+}
+
+// Reads the caller's options: only the bytes inside struct_size, the rest defaults.
+hxs_generate_options read_options(const hxs_generate_options* in) {
+  hxs_generate_options o;
+  hxs_generate_options_init(&o);
+  if (!in) return o;
+  if (in->struct_size < sizeof(size_t) || in->struct_size > sizeof(hxs_generate_options))
+    fail(hxs::ErrorCode::VersionMismatch, "hxs_generate_options.struct_size " + std::to_string(in->struct_size) +
+                                              " is not a known size (call hxs_generate_options_init)");
+  std::memcpy(static_cast<void*>(&o), in, in->struct_size);
+  o.struct_size = sizeof o;
+  return o;
+}
+
+hxs::SweepExtremum extremum(const double* points, hxs_id num_points, double radius, const hxs_id* ids, hxs_id num_ids,
+                            int32_t use_plane, const double* plane_point, const double* plane_normal, const char* which) {
+  if (num_points < 0 || num_ids < 0 || (num_points > 0 && !points) || (num_ids > 0 && !ids))
+    fail(hxs::ErrorCode::InvalidArgument, std::string(which) + " points/ids: NULL array or negative count");
+  hxs::SweepExtremum e;
+  for (hxs_id i = 0; i < num_points; ++i) e.points.push_back({{points[3 * i], points[3 * i + 1], points[3 * i + 2]}});
+  e.radius = radius;
+  e.vertex_ids.assign(ids, ids + num_ids);
+  e.use_plane = use_plane != 0;
+  for (int d = 0; d < 3; ++d) e.plane_point[d] = plane_point[d], e.plane_normal[d] = plane_normal[d];
+  return e;
+}
+
+void sweep(const double* coordinates, hxs_id num_vertices, const hxs_id* triangles, hxs_id num_triangles,
+           const hxs_generate_options* options, hxs_mesh_t** out_mesh, hxs_generate_report* report) {
+  if (!out_mesh) fail(hxs::ErrorCode::InvalidArgument, "out_mesh is NULL");
+  *out_mesh = nullptr;
+  if (report && (report->struct_size < sizeof(size_t) || report->struct_size > sizeof(hxs_generate_report)))
+    fail(hxs::ErrorCode::VersionMismatch, "hxs_generate_report.struct_size " + std::to_string(report->struct_size) +
+                                              " is not a known size (call hxs_generate_report_init)");
+  if (num_vertices < 0 || num_triangles < 0 || (num_vertices > 0 && !coordinates) || (num_triangles > 0 && !triangles))
+    fail(hxs::ErrorCode::InvalidArgument, "surface arrays: NULL pointer with a non-zero count, or a negative count");
+  const hxs_generate_options o = read_options(options);
+  hxs::TriangleSurface surface;
+  surface.coordinates.assign(coordinates, coordinates + 3 * num_vertices);
+  surface.triangles.assign(triangles, triangles + 3 * num_triangles);
+  hxs::SweepOptions so;
+  so.minimum = extremum(o.min_points, o.num_min_points, o.min_radius, o.min_vertex_ids, o.num_min_vertex_ids,
+                        o.min_use_plane, o.min_plane_point, o.min_plane_normal, "minimum");
+  so.maximum = extremum(o.max_points, o.num_max_points, o.max_radius, o.max_vertex_ids, o.num_max_vertex_ids,
+                        o.max_use_plane, o.max_plane_point, o.max_plane_normal, "maximum");
+  so.edge_fraction = o.edge_fraction;
+  so.slices = o.slices;
+  for (int d = 0; d < 3; ++d) so.resolution[d] = o.resolution[d];
+  so.target_hexes = o.target_hexes;
+  so.corner_ratio_epsilon = o.corner_ratio_epsilon;
+  so.svdsa_iterations = o.svdsa_iterations;
+  so.smoothing_iterations = o.smoothing_iterations;
+  if (o.threads < 0) fail(hxs::ErrorCode::InvalidArgument, "threads must be >= 0");
+  so.threads = o.threads;
+  hxs::Progress progress;
+  if (o.progress)
+    progress = hxs::Progress([fn = o.progress, data = o.user_data](double f, const char* stage) { return fn(f, stage, data) != 0; });
+  const hxs::SweepResult result = hxs::generate_sweep(surface, so, progress);
+  const auto& r = result.report;
+  hxs_mesh_t* mesh = nullptr;
+  check(hxs_mesh_create(result.mesh.coordinates().data(), result.mesh.num_vertices(), result.mesh.hexes().data(),
+                        result.mesh.num_hexes(), &mesh),
+        "building the output mesh");
+  *out_mesh = mesh;
+  if (report) {
+    hxs_generate_report full;
+    hxs_generate_report_init(&full);
+    full.hexes = r.hexes, full.components = r.components;
+    full.min_scaled_jacobian = r.min_scaled_jacobian, full.avg_scaled_jacobian = r.avg_scaled_jacobian;
+    full.hausdorff_relative = r.hausdorff_relative, full.seconds = r.seconds_total;
+    full.seconds_tetrahedralize = r.seconds_tetrahedralize, full.seconds_harmonic = r.seconds_harmonic;
+    full.seconds_slicing = r.seconds_slicing, full.seconds_corners = r.seconds_corners;
+    full.seconds_parameterize = r.seconds_parameterize, full.seconds_smoothing = r.seconds_smoothing;
+    full.seconds_checks = r.seconds_checks;
+    full.num_tets = r.num_tets, full.num_slices = r.num_slices;
+    full.num_saddles = static_cast<hxs_id>(r.saddles.size()), full.max_slice_components = r.max_slice_components;
+    for (int d = 0; d < 3; ++d) full.resolution[d] = r.resolution[d];
+    const size_t size = report->struct_size;
+    std::memcpy(static_cast<void*>(report), &full, size);
+    report->struct_size = size;
+  }
+}
+
+}  // namespace
+
+extern "C" {
+
+void hxs_generate_options_init(hxs_generate_options* o) {
+  if (!o) return;
+  std::memset(static_cast<void*>(o), 0, sizeof *o);
+  o->struct_size = sizeof *o;
+  o->min_plane_normal[2] = 1;
+  o->max_plane_normal[2] = 1;
+  const hxs::SweepOptions d;
+  o->edge_fraction = d.edge_fraction;
+  o->slices = d.slices;
+  o->target_hexes = d.target_hexes;
+  o->corner_ratio_epsilon = d.corner_ratio_epsilon;
+  o->svdsa_iterations = d.svdsa_iterations;
+  o->smoothing_iterations = d.smoothing_iterations;
+}
+
+void hxs_generate_report_init(hxs_generate_report* report) {
+  if (!report) return;
+  std::memset(static_cast<void*>(report), 0, sizeof *report);
+  report->struct_size = sizeof *report;
+}
+
+hxs_status hxs_generate_sweep(const hxs_surface_t* surface, const hxs_generate_options* options, hxs_mesh_t** out_mesh,
+                              hxs_generate_report* report) {
+  return guarded([&] {
+    if (out_mesh) *out_mesh = nullptr;
+    if (!surface) fail(hxs::ErrorCode::InvalidHandle, "surface handle is NULL");
+    hxs_id nv = 0, nt = 0;
+    check(hxs_surface_num_vertices(surface, &nv), "reading the surface");
+    check(hxs_surface_num_triangles(surface, &nt), "reading the surface");
+    std::vector<double> coordinates(static_cast<size_t>(3 * nv));
+    std::vector<hxs_id> triangles(static_cast<size_t>(3 * nt));
+    hxs_id required = 0;
+    if (nv > 0) check(hxs_surface_copy_vertices(surface, coordinates.data(), 3 * nv, &required), "reading the surface");
+    if (nt > 0) check(hxs_surface_copy_triangles(surface, triangles.data(), 3 * nt, &required), "reading the surface");
+    sweep(coordinates.data(), nv, triangles.data(), nt, options, out_mesh, report);
+  });
+}
+
+hxs_status hxs_generate_sweep_arrays(const double* coordinates, hxs_id num_vertices, const hxs_id* triangles,
+                                     hxs_id num_triangles, const hxs_generate_options* options, hxs_mesh_t** out_mesh,
+                                     hxs_generate_report* report) {
+  return guarded([&] {
+    if (out_mesh) *out_mesh = nullptr;
+    sweep(coordinates, num_vertices, triangles, num_triangles, options, out_mesh, report);
+  });
+}
+
+const char* hxs_generate_last_error(void) { return last_error.c_str(); }
+
+}  // extern "C"
