@@ -17,12 +17,15 @@ double orient(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::V
   return (b - a).dot((c - a).cross(d - a));
 }
 
+// Sign with a tolerance: volumes below `tol` (round-off of nearly coplanar points) are 0.
+int sign(double x, double tol) { return x > tol ? 1 : x < -tol ? -1 : 0; }
+
 bool segment_crosses(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                     const Eigen::Vector3d& c) {
-  const double dp = orient(a, b, c, p), dq = orient(a, b, c, q);
-  if ((dp > 0 && dq > 0) || (dp < 0 && dq < 0) || (dp == 0 && dq == 0)) return false;
-  const double s1 = orient(p, q, a, b), s2 = orient(p, q, b, c), s3 = orient(p, q, c, a);
-  return (s1 > 0 && s2 > 0 && s3 > 0) || (s1 < 0 && s2 < 0 && s3 < 0);
+                     const Eigen::Vector3d& c, double tol) {
+  const int dp = sign(orient(a, b, c, p), tol), dq = sign(orient(a, b, c, q), tol);
+  if (dp * dq > 0 || (dp == 0 && dq == 0)) return false;
+  const int s1 = sign(orient(p, q, a, b), tol), s2 = sign(orient(p, q, b, c), tol), s3 = sign(orient(p, q, c, a), tol);
+  return s1 != 0 && s1 == s2 && s2 == s3;
 }
 
 }  // namespace
@@ -37,7 +40,9 @@ void check_self_intersections(const TriangleSurface& s) {
       edge += (P(t, k) - P(t, (k + 1) % 3)).norm();
       lo = lo.cwiseMin(P(t, k)), hi = hi.cwiseMax(P(t, k));
     }
-  const double cell = std::max(2.0 * edge / (3.0 * nt), 1e-12 * (hi - lo).norm());
+  const double mean_edge = edge / (3.0 * nt);
+  const double cell = std::max(2.0 * mean_edge, 1e-12 * (hi - lo).norm());
+  const double tol = 1e-10 * mean_edge * mean_edge * mean_edge;
   std::unordered_map<uint64_t, std::vector<int64_t>> grid;
   auto key = [](int64_t x, int64_t y, int64_t z) {
     return (static_cast<uint64_t>(x) * 73856093u) ^ (static_cast<uint64_t>(y) * 19349663u) ^ (static_cast<uint64_t>(z) * 83492791u);
@@ -75,8 +80,8 @@ void check_self_intersections(const TriangleSurface& s) {
       if (shared) continue;
       bool hit = false;
       for (int k = 0; k < 3 && !hit; ++k)
-        hit = segment_crosses(P(t, k), P(t, (k + 1) % 3), P(o, 0), P(o, 1), P(o, 2)) ||
-              segment_crosses(P(o, k), P(o, (k + 1) % 3), P(t, 0), P(t, 1), P(t, 2));
+        hit = segment_crosses(P(t, k), P(t, (k + 1) % 3), P(o, 0), P(o, 1), P(o, 2), tol) ||
+              segment_crosses(P(o, k), P(o, (k + 1) % 3), P(t, 0), P(t, 1), P(t, 2), tol);
       if (hit)
         throw Error(ErrorCode::InvalidMesh, "self-intersecting surface: triangles " + std::to_string(t) + " and " +
                                                 std::to_string(o) + " intersect");

@@ -118,6 +118,34 @@ std::vector<Slice> sweep_slices(const TetMesh& tets, const TriangleSurface& surf
   return slices;
 }
 
+// True when the rim of an end region (its boundary edges on the surface) is a sharp feature:
+// the median dihedral angle across the rim edges exceeds 30 degrees (a cylinder's flat cap),
+// as opposed to a smooth dome (a sphere's pole), whose rim vertices may slide on the surface.
+bool rim_is_sharp(const TriangleSurface& surface, const std::vector<uint8_t>& in_set) {
+  std::map<std::pair<int64_t, int64_t>, std::vector<int64_t>> edge_triangles;
+  for (int64_t t = 0; t < surface.num_triangles(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int64_t a = surface.triangles[3 * t + k], b = surface.triangles[3 * t + (k + 1) % 3];
+      edge_triangles[{std::min(a, b), std::max(a, b)}].push_back(t);
+    }
+  auto inside = [&](int64_t t) {
+    return in_set[surface.triangles[3 * t]] && in_set[surface.triangles[3 * t + 1]] && in_set[surface.triangles[3 * t + 2]];
+  };
+  auto normal = [&](int64_t t) {
+    const Eigen::Vector3d p0 = Eigen::Map<const Eigen::Vector3d>(&surface.coordinates[3 * surface.triangles[3 * t]]);
+    const Eigen::Vector3d p1 = Eigen::Map<const Eigen::Vector3d>(&surface.coordinates[3 * surface.triangles[3 * t + 1]]);
+    const Eigen::Vector3d p2 = Eigen::Map<const Eigen::Vector3d>(&surface.coordinates[3 * surface.triangles[3 * t + 2]]);
+    return Eigen::Vector3d((p1 - p0).cross(p2 - p0).normalized());
+  };
+  std::vector<double> angles;
+  for (const auto& [edge, tris] : edge_triangles)
+    if (tris.size() == 2 && inside(tris[0]) != inside(tris[1]))
+      angles.push_back(std::acos(std::clamp(normal(tris[0]).dot(normal(tris[1])), -1.0, 1.0)));
+  if (angles.empty()) return true;
+  std::nth_element(angles.begin(), angles.begin() + angles.size() / 2, angles.end());
+  return angles[angles.size() / 2] > M_PI / 6;
+}
+
 }  // namespace
 
 SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& options, const Progress& progress) {
@@ -181,6 +209,7 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
     throw Error(ErrorCode::InvalidArgument, "an extremum set has only vertices that no triangle uses");
   const std::vector<double> u = harmonic_field(tets, zero_set, one_set);
   report.saddles = find_saddles(tets, surface, u, fixed);
+
   report.seconds_harmonic = seconds_since(t0);
 
   // 4. Slices, flattening and corners; sliced again (once) when the layers need more.
@@ -265,15 +294,16 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
       for (int c = 0; c < 4; ++c) std::swap(hexes[8 * h + c], hexes[8 * h + 4 + c]);
   report.seconds_parameterize = seconds_since(t0);
 
-  // 6. Smoothing: cap rims fixed, boundary on the surface, interior free.
+  // 6. Smoothing: sharp cap rims fixed, boundary on the surface, interior free.
   progress.report(0.7, "smoothing");
   t0 = Clock::now();
   const SurfaceTree tree(surface.coordinates, surface.triangles);
   std::vector<SmoothKind> kinds(static_cast<size_t>(m * (nw + 1)), SmoothKind::Interior);
+  const bool sharp_rim[2] = {rim_is_sharp(surface, in_min), rim_is_sharp(surface, in_max)};
   for (int64_t k = 0; k <= nw; ++k)
     for (int64_t p = 0; p < m; ++p) {
       const bool cap = k == 0 || k == nw;
-      if (grid.on_boundary[p] && cap) kinds[k * m + p] = SmoothKind::Fixed;
+      if (grid.on_boundary[p] && cap && sharp_rim[k == 0 ? 0 : 1]) kinds[k * m + p] = SmoothKind::Fixed;
       else if (grid.on_boundary[p] || cap) kinds[k * m + p] = SmoothKind::Surface;
     }
   smooth_swept_mesh(coordinates, hexes, kinds, tree, options.smoothing_iterations);

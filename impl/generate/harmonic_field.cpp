@@ -3,10 +3,10 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 #include <string>
 
 #include "core/error.hpp"
+#include "generate/cholmod_solve_spd.hpp"
 
 namespace hxs {
 namespace {
@@ -70,12 +70,8 @@ std::vector<double> harmonic_field(const TetMesh& mesh, const std::vector<int64_
   }
   Eigen::SparseMatrix<double> K(nf, nf);
   K.setFromTriplets(triplets.begin(), triplets.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K);
-  if (solver.info() != Eigen::Success)
-    throw Error(ErrorCode::NotConverged, "harmonic field: the Laplacian factorisation failed");
-  const Eigen::VectorXd x = solver.solve(rhs);
-  if (solver.info() != Eigen::Success || !x.allFinite())
-    throw Error(ErrorCode::NotConverged, "harmonic field: the solve failed");
+  if (nf == 0) return u;
+  const Eigen::VectorXd x = cholmod_solve_spd(K, rhs);
   for (int64_t v = 0; v < n; ++v)
     if (!fixed[v]) u[v] = x[free_index[v]];
   return u;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The sweep function u of §4.1.1: ∇²u = 0 on the tet mesh by the Galerkin (P1) Laplacian,
-// u = 0 on one vertex set and u = 1 on another, solved by a sparse Cholesky factorisation.
+// u = 0 on one vertex set and u = 1 on another, solved by a sparse (supernodal) Cholesky factorisation.
 #pragma once
 #include <cstdint>
 #include <vector>
