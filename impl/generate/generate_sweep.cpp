@@ -163,6 +163,7 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
     throw Error(ErrorCode::InvalidArgument, "target_hexes must be in [10, 1e8]");
   if (!(options.edge_fraction >= 1e-4 && options.edge_fraction <= 0.2))
     throw Error(ErrorCode::InvalidArgument, "edge_fraction must be in [1e-4, 0.2]");
+  if (!(options.max_hausdorff_relative >= 0)) throw Error(ErrorCode::InvalidArgument, "max_hausdorff_relative must be >= 0");
   if (!(options.corner_ratio_epsilon >= 1) || options.svdsa_iterations < 0 || options.svdsa_iterations > 10000 ||
       options.smoothing_iterations < 0 || options.smoothing_iterations > 10000)
     throw Error(ErrorCode::InvalidArgument, "corner_ratio_epsilon must be >= 1 and iteration counts in [0, 10000]");
@@ -355,6 +356,12 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
   for (int64_t v = 0; v < surface.num_vertices(); ++v)
     hausdorff = std::max(hausdorff, hex_boundary.distance(Eigen::Map<const Eigen::Vector3d>(&surface.coordinates[3 * v])));
   report.hausdorff_relative = hausdorff / diagonal;
+  if (options.max_hausdorff_relative > 0 && report.hausdorff_relative > options.max_hausdorff_relative)
+    throw Error(ErrorCode::NotConverged,
+                "the swept mesh's boundary is " + std::to_string(100 * report.hausdorff_relative) +
+                    " % of the diagonal away from the surface (limit " + std::to_string(100 * options.max_hausdorff_relative) +
+                    " %): the sweep misses parts of the shape (branches need the bifurcation stage); try other "
+                    "extrema or a finer resolution");
   report.seconds_checks = seconds_since(t0);
   report.seconds_total = seconds_since(start);
   progress.report(1.0, "done");

@@ -22,7 +22,8 @@ struct SweepResult {
 /// Throws Error: InvalidMesh (open, non-manifold, self-intersecting surface, naming which),
 /// InvalidArgument (bad options, extrema whose slices are not disks — the message suggests
 /// other extrema), Unsupported (a level set that branches: bifurcations are stage 2),
-/// NotConverged (the result would be invalid or inverted; never returned as success),
+/// NotConverged (the result would be invalid or inverted, or its boundary farther from the
+/// surface than options.max_hausdorff_relative; never returned as success),
 /// Cancelled (progress).
 SweepResult generate_sweep(const TriangleSurface& surface, const SweepOptions& options, const Progress& progress = {});
 

@@ -35,6 +35,9 @@ struct SweepOptions {
   int64_t svdsa_iterations = 30;    ///< Algorithm 3 iterations
   int64_t smoothing_iterations = 30;
   int32_t threads = 0;              ///< quality evaluation threads; 0 = all
+  /// A result whose two-sided boundary distance exceeds this fraction of the diagonal is
+  /// refused (NotConverged): the sweep missed part of the shape. 0 = no limit.
+  double max_hausdorff_relative = 0.05;
 };
 
 struct SweepSaddle {

@@ -68,6 +68,8 @@ typedef struct hxs_generate_options {
   int32_t threads;               /* for the quality checks, >= 0; 0 (default) = all */
   hxs_progress_fn progress;      /* may be NULL (default); non-zero return cancels */
   void* user_data;               /* passed to progress; default NULL */
+  double max_hausdorff_relative; /* refuse (NOT_CONVERGED) a result whose boundary distance /
+                                    diagonal exceeds this; 0 = no limit; default 0.05 */
 } hxs_generate_options;
 
 /** Set struct_size and every default. NULL is a no-op. Cannot fail. Thread safety: any.
@@ -108,7 +110,8 @@ HXS_GENERATE_API void hxs_generate_report_init(hxs_generate_report* report);
  *          other extrema), HXS_ERROR_OUT_OF_RANGE (a vertex id), HXS_ERROR_INVALID_MESH
  *          (open, non-manifold or self-intersecting surface; the message says which),
  *          HXS_ERROR_UNSUPPORTED (the sweep branches: bifurcations are not implemented yet),
- *          HXS_ERROR_NOT_CONVERGED (the result would be invalid or inverted),
+ *          HXS_ERROR_NOT_CONVERGED (the result would be invalid or inverted, or farther
+ *          from the surface than max_hausdorff_relative),
  *          HXS_ERROR_VERSION_MISMATCH (struct_size), HXS_ERROR_CANCELLED,
  *          HXS_ERROR_OUT_OF_MEMORY
  *  Ownership: the caller destroys *out_mesh with hxs_mesh_destroy. Thread safety: per

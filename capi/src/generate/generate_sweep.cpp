@@ -96,6 +96,7 @@ void sweep(const double* coordinates, hxs_id num_vertices, const hxs_id* triangl
   so.smoothing_iterations = o.smoothing_iterations;
   if (o.threads < 0) fail(hxs::ErrorCode::InvalidArgument, "threads must be >= 0");
   so.threads = o.threads;
+  so.max_hausdorff_relative = o.max_hausdorff_relative;
   hxs::Progress progress;
   if (o.progress)
     progress = hxs::Progress([fn = o.progress, data = o.user_data](double f, const char* stage) { return fn(f, stage, data) != 0; });
@@ -142,6 +143,7 @@ void hxs_generate_options_init(hxs_generate_options* o) {
   o->corner_ratio_epsilon = d.corner_ratio_epsilon;
   o->svdsa_iterations = d.svdsa_iterations;
   o->smoothing_iterations = d.smoothing_iterations;
+  o->max_hausdorff_relative = d.max_hausdorff_relative;
 }
 
 void hxs_generate_report_init(hxs_generate_report* report) {

@@ -77,6 +77,20 @@ TEST(GenerateSweep, ResolutionIsHonoured) {
   EXPECT_GT(r.report.min_scaled_jacobian, 0.2);
 }
 
+TEST(GenerateSweep, RefusesAResultFartherThanTheDistanceLimit) {
+  SweepOptions o;
+  o.edge_fraction = 0.03;
+  o.resolution = {{4, 4, 6}};
+  o.max_hausdorff_relative = 1e-9;  // no faceted mesh is this close to a cylinder
+  try {
+    generate_sweep(fixtures::cylinder(4.0), o);
+    FAIL() << "the distance limit was not applied";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::NotConverged);
+    EXPECT_NE(std::string(e.what()).find("of the diagonal away"), std::string::npos) << e.what();
+  }
+}
+
 TEST(GenerateSweep, RefusesOpenSurface) {
   TriangleSurface s = fixtures::cylinder(3.0, 16, 10);
   s.triangles.resize(s.triangles.size() - 3);
