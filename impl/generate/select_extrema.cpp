@@ -82,10 +82,21 @@ ExtremaSets select_extrema(const TriangleSurface& s, const SweepOptions& options
     std::vector<double> t(static_cast<size_t>(nv));
     for (int64_t i = 0; i < nv; ++i) t[i] = (vertex(s, i) - mean).dot(axis);
     const double lo = *std::min_element(t.begin(), t.end()), hi = *std::max_element(t.begin(), t.end());
-    const double band = options.default_end_band * (hi - lo);
-    for (int64_t i = 0; i < nv; ++i) {
-      if (t[i] <= lo + band) sets.minimum.push_back(i);
-      else if (t[i] >= hi - band) sets.maximum.push_back(i);
+    // Each end's band doubles (at most 64×) until it holds at least 4 whole triangles: a
+    // pointed end may have a single vertex within the first band.
+    for (int end = 0; end < 2; ++end) {
+      double band = options.default_end_band * (hi - lo);
+      auto in = [&](int64_t i) { return end == 0 ? t[i] <= lo + band : t[i] >= hi - band; };
+      auto whole_triangles = [&] {
+        int64_t n = 0;
+        for (int64_t f = 0; f < s.num_triangles(); ++f)
+          n += in(s.triangles[3 * f]) && in(s.triangles[3 * f + 1]) && in(s.triangles[3 * f + 2]);
+        return n;
+      };
+      for (int k = 0; k < 6 && whole_triangles() < 4; ++k) band *= 2;
+      auto& set = end == 0 ? sets.minimum : sets.maximum;
+      for (int64_t i = 0; i < nv; ++i)
+        if (in(i)) set.push_back(i);
     }
   }
   std::vector<int64_t> both;

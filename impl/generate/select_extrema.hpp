@@ -17,7 +17,8 @@ struct ExtremaSets {
 
 /// Throws Error(InvalidArgument) for an out-of-range id, an empty set, or overlapping sets.
 /// Default ends: the surface vertices whose coordinate along the principal axis (PCA of the
-/// vertices) lies within `default_end_band` of the extent from the smallest / largest value.
+/// vertices) lies within `default_end_band` of the extent from the smallest / largest value,
+/// the band doubled (at most 64×) until it holds at least 4 whole triangles.
 ExtremaSets select_extrema(const TriangleSurface& surface, const SweepOptions& options);
 
 }  // namespace hxs
