@@ -27,6 +27,8 @@
 #include "generate/square_map.hpp"
 #include "generate/surface_tree.hpp"
 #include "generate/tetgen_tetrahedralize.hpp"
+#include "optimize/optimize_mesh.hpp"
+#include "optimize/surface_model.hpp"
 #include "quality/evaluate_mesh_quality.hpp"
 #include "structure/extract_structure.hpp"
 
@@ -163,6 +165,8 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
     throw Error(ErrorCode::InvalidArgument, "target_hexes must be in [10, 1e8]");
   if (!(options.edge_fraction >= 1e-4 && options.edge_fraction <= 0.2))
     throw Error(ErrorCode::InvalidArgument, "edge_fraction must be in [1e-4, 0.2]");
+  if (!(options.optimize_seconds >= 0 && options.optimize_seconds <= 1e6))
+    throw Error(ErrorCode::InvalidArgument, "optimize_seconds must be in [0, 1e6]");
   if (!(options.max_hausdorff_relative >= 0)) throw Error(ErrorCode::InvalidArgument, "max_hausdorff_relative must be >= 0");
   if (!(options.corner_ratio_epsilon >= 1) || options.svdsa_iterations < 0 || options.svdsa_iterations > 10000 ||
       options.smoothing_iterations < 0 || options.smoothing_iterations > 10000)
@@ -308,6 +312,41 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
       else if (grid.on_boundary[p] || cap) kinds[k * m + p] = SmoothKind::Surface;
     }
   smooth_swept_mesh(coordinates, hexes, kinds, tree, options.smoothing_iterations);
+  // Then, where the mesh needs it (a corner scaled Jacobian below 0.5), the project's
+  // optimiser (foldover-free energy, boundary on the input surface, sharp rims on their
+  // feature curves); its result is kept only if it is at least as good.
+  double laplacian_min = 1.0;
+  for (size_t h = 0; h < hexes.size() / 8; ++h)
+    laplacian_min = std::min(laplacian_min, min_corner_scaled_jacobian(coordinates, &hexes[8 * h]));
+  if (options.optimize_seconds > 0 && laplacian_min < 0.5) {
+    const SurfaceModel model = SurfaceModel::from_triangles(surface);
+    BoundaryConstraints constraints;
+    constraints.roles.assign(kinds.size(), SurfaceRole::Interior);
+    constraints.curves.assign(kinds.size(), -1);
+    for (size_t v = 0; v < kinds.size(); ++v) {
+      if (kinds[v] == SmoothKind::Interior) continue;
+      constraints.roles[v] = SurfaceRole::Surface;
+      if (kinds[v] != SmoothKind::Fixed || model.num_curves() == 0) continue;
+      const Point3 p{{coordinates[3 * v], coordinates[3 * v + 1], coordinates[3 * v + 2]}};
+      double best = 1e-6 * diagonal;
+      for (int32_t c = 0; c < static_cast<int32_t>(model.num_curves()); ++c) {
+        const Point3 q = model.project_to_curve(c, p);
+        const double d = std::sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]));
+        if (d <= best) best = d, constraints.roles[v] = SurfaceRole::Curve, constraints.curves[v] = c;
+      }
+    }
+    OptimizeOptions oo;
+    oo.boundary = BoundaryMode::SurfaceFeatures;
+    oo.max_iterations = 2000;
+    oo.time_limit_seconds = options.optimize_seconds;
+    oo.threads = options.threads;
+    const HexMesh before(coordinates, hexes);
+    const OptimizeResult optimized = optimize_mesh(before, model, constraints, oo);
+    const OptimizeReport& o = optimized.report;
+    if (o.inverted == 0 && o.min_scaled_jacobian >= o.min_scaled_jacobian_before &&
+        o.avg_scaled_jacobian >= o.avg_scaled_jacobian_before - 0.01)
+      coordinates = optimized.mesh.coordinates();
+  }
   report.seconds_smoothing = seconds_since(t0);
 
   // 7. Checks: valid manifold mesh, quality, structure, boundary distance.

@@ -4,7 +4,8 @@
 // by marching tetrahedra (the end caps are the Dirichlet regions themselves) → LSCM flattening
 // and four PCA-box corners per slice → corner chains matched and SVDSA-smoothed → per-slice
 // mean-value map to the unit square carrying the five-patch skeletal structure → quads stacked
-// into hexes between layers chosen at uniform arc length → constrained smoothing → checks.
+// into hexes between layers chosen at uniform arc length → constrained Laplacian smoothing and,
+// where a corner is poor, the project optimiser (impl/optimize) → checks.
 // Result: five base-complex components for a sweep without branching.
 #pragma once
 #include "core/hex_mesh.hpp"

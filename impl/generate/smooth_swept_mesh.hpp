@@ -4,8 +4,8 @@
 // neighbours, surface vertices to the mean of their surface neighbours projected back onto the
 // input surface, fixed vertices (feature curves) stay. A move is kept only if the smallest
 // corner scaled Jacobian of the vertex's hexes stays at least min(its old value, 0.5), so the
-// mesh's minimum never drops below min(initial minimum, 0.5). This is a stand-in until the
-// project's optimiser (impl/optimize) is available; it is not an optimiser.
+// mesh's minimum never drops below min(initial minimum, 0.5). It is the cheap first pass;
+// generate_sweep() follows it with the project optimiser (optimize_mesh) where needed.
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -34,6 +34,8 @@ struct SweepOptions {
   double corner_ratio_epsilon = 1.5;  ///< ε of Algorithm 2
   int64_t svdsa_iterations = 30;    ///< Algorithm 3 iterations
   int64_t smoothing_iterations = 30;
+  double optimize_seconds = 10;     ///< time limit of the final optimize_mesh pass (run when a
+                                    ///< corner scaled Jacobian is below 0.5); 0 = skip it
   int32_t threads = 0;              ///< quality evaluation threads; 0 = all
   /// A result whose two-sided boundary distance exceeds this fraction of the diagonal is
   /// refused (NotConverged): the sweep missed part of the shape. 0 = no limit.

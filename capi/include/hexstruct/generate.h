@@ -70,6 +70,8 @@ typedef struct hxs_generate_options {
   void* user_data;               /* passed to progress; default NULL */
   double max_hausdorff_relative; /* refuse (NOT_CONVERGED) a result whose boundary distance /
                                     diagonal exceeds this; 0 = no limit; default 0.05 */
+  double optimize_seconds;       /* time limit of the final optimiser pass (run when a corner
+                                    scaled Jacobian is below 0.5), >= 0; 0 = skip; default 10 */
 } hxs_generate_options;
 
 /** Set struct_size and every default. NULL is a no-op. Cannot fail. Thread safety: any.

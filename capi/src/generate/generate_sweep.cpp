@@ -97,6 +97,7 @@ void sweep(const double* coordinates, hxs_id num_vertices, const hxs_id* triangl
   if (o.threads < 0) fail(hxs::ErrorCode::InvalidArgument, "threads must be >= 0");
   so.threads = o.threads;
   so.max_hausdorff_relative = o.max_hausdorff_relative;
+  so.optimize_seconds = o.optimize_seconds;
   hxs::Progress progress;
   if (o.progress)
     progress = hxs::Progress([fn = o.progress, data = o.user_data](double f, const char* stage) { return fn(f, stage, data) != 0; });
@@ -144,6 +145,7 @@ void hxs_generate_options_init(hxs_generate_options* o) {
   o->svdsa_iterations = d.svdsa_iterations;
   o->smoothing_iterations = d.smoothing_iterations;
   o->max_hausdorff_relative = d.max_hausdorff_relative;
+  o->optimize_seconds = d.optimize_seconds;
 }
 
 void hxs_generate_report_init(hxs_generate_report* report) {
