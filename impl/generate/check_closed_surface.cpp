@@ -92,6 +92,23 @@ void check_closed_surface(const TriangleSurface& s) {
     if (fans[v] > 1)
       refuse("non-manifold surface: the triangles at vertex " + std::to_string(v) + " form " +
              std::to_string(fans[v]) + " separate fans");
+  // One connected surface: a sweep fills one volume.
+  std::vector<int64_t> part(static_cast<size_t>(nv));
+  std::iota(part.begin(), part.end(), 0);
+  auto root = [&](int64_t x) {
+    while (part[x] != x) x = part[x] = part[part[x]];
+    return x;
+  };
+  for (int64_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 2; ++k) {
+      const int64_t a = root(s.triangles[3 * t + k]), b = root(s.triangles[3 * t + k + 1]);
+      if (a != b) part[a] = b;
+    }
+  int64_t parts = 0;
+  for (int64_t v = 0; v < nv; ++v)
+    if (count[v] > 0 && root(v) == v) ++parts;
+  if (parts > 1)
+    refuse("surface has " + std::to_string(parts) + " separate parts; the sweep meshes one connected volume");
 }
 
 }  // namespace hxs

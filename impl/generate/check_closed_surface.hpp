@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Refuses surfaces the sweep cannot mesh: bad ids, non-finite coordinates, degenerate or
 // repeated triangles, open (an edge in one triangle), non-manifold (an edge in more than two
-// triangles, or a vertex whose triangles form more than one fan) or inconsistently oriented.
+// triangles, or a vertex whose triangles form more than one fan), inconsistently oriented, or
+// in more than one connected part.
 // Self-intersections are detected later by TetGen (tetgen_tetrahedralize.hpp).
 #pragma once
 #include "core/triangle_surface.hpp"

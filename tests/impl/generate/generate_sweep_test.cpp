@@ -118,12 +118,26 @@ TEST(GenerateSweep, RefusesNonManifoldSurface) {
   }
 }
 
-TEST(GenerateSweep, RefusesSelfIntersectingSurface) {
-  // Two overlapping closed cylinders in one surface: closed and manifold, but intersecting.
+TEST(GenerateSweep, RefusesASurfaceInTwoParts) {
   TriangleSurface a = fixtures::cylinder(3.0, 16, 10), b = fixtures::cylinder(3.0, 16, 10);
   const int64_t n = a.num_vertices();
-  for (size_t i = 0; i < b.coordinates.size(); i += 3) a.coordinates.insert(a.coordinates.end(), {b.coordinates[i] + 0.5, b.coordinates[i + 1], b.coordinates[i + 2] + 0.3});
+  for (size_t i = 0; i < b.coordinates.size(); i += 3)
+    a.coordinates.insert(a.coordinates.end(), {b.coordinates[i] + 5.0, b.coordinates[i + 1], b.coordinates[i + 2]});
   for (int64_t id : b.triangles) a.triangles.push_back(id + n);
+  try {
+    generate_sweep(a, SweepOptions{});
+    FAIL() << "a surface in two parts was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidMesh);
+    EXPECT_NE(std::string(e.what()).find("2 separate parts"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GenerateSweep, RefusesSelfIntersectingSurface) {
+  // One closed, manifold surface whose side vertex (ring 5, angle 0) is pushed through the
+  // opposite wall: its triangles pierce the surface.
+  TriangleSurface a = fixtures::cylinder(3.0, 16, 10);
+  a.coordinates[3 * (5 * 16)] = -1.5;
   SweepOptions o;
   o.edge_fraction = 0.05;
   try {
