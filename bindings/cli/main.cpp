@@ -48,7 +48,11 @@ int main(int argc, char** argv) {
   }
   if (name == "--version") {
     std::cout << "hexstruct " << hxs_version_string() << "\nfeatures:" << (hxs_has_feature(HXS_FEATURE_VTU) ? " vtu" : "")
-              << (hxs_has_feature(HXS_FEATURE_SURFACES) ? " surfaces" : "") << "\n";
+              << (hxs_has_feature(HXS_FEATURE_SURFACES) ? " surfaces" : "")
+#ifdef HXS_CLI_HAVE_GENERATE
+              << " generate"  // linked with libhexstruct_generate (AGPL-3/GPL-3)
+#endif
+              << "\n";
     return cli::kOk;
   }
   const cli::Command* command = nullptr;
