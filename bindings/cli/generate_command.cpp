@@ -174,7 +174,8 @@ extern const Command kGenerateCommand = {
     "                        (default: the two ends of the principal axis)\n"
     "  --slices N            level sets, ends included (default 120)\n"
     "  --resolution U,V,W    cells across (U, V) and along (W); or --elements N (default 8000)\n"
-    "  --edge FRACTION       TetGen edge as a fraction of the bounding-box diagonal (default 0.005)\n"
+    "  --edge FRACTION       TetGen edge as a fraction of the bounding-box diagonal (default\n"
+    "                        0.02; the dissertation's 0.005 takes minutes)\n"
     "  --json                hexes, components, min/avg scaled Jacobian, hausdorff_relative, seconds\n"
     "Needs libhexstruct_generate (TetGen AGPL-3, CGAL GPL-3); otherwise reports unsupported.\n",
     {"min", "max", "min-ids", "max-ids", "slices", "resolution", "elements", "edge"},

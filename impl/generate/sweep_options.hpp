@@ -25,7 +25,9 @@ struct SweepExtremum {
 struct SweepOptions {
   SweepExtremum minimum;            ///< u = 0
   SweepExtremum maximum;            ///< u = 1
-  double edge_fraction = 0.005;     ///< TetGen target edge / bounding-box diagonal (§4.1: 0.5 %)
+  /// TetGen target edge / bounding-box diagonal. §4.1 uses 0.5 %; that gives millions of tets
+  /// for a sphere (3.4 GB, more than 10 minutes here), so the default is 2 %.
+  double edge_fraction = 0.02;
   double default_end_band = 0.01;   ///< default extrema: vertices within this fraction of the
                                     ///< principal-axis extent from either end
   int64_t slices = 120;             ///< level sets (>= 3), ends included

@@ -58,7 +58,8 @@ typedef struct hxs_generate_options {
   int32_t max_use_plane;
   double max_plane_point[3];
   double max_plane_normal[3];
-  double edge_fraction;          /* TetGen target edge / bbox diagonal, [1e-4, 0.2]; default 0.005 */
+  double edge_fraction;          /* TetGen target edge / bbox diagonal, [1e-4, 0.2]; default 0.02
+                                    (the dissertation's 0.005 costs minutes) */
   hxs_id slices;                 /* level sets incl. the two ends, [3, 100000]; default 120 */
   hxs_id resolution[3];          /* (nU, nV, nW) >= 1 each, or all 0 (default): from target_hexes */
   hxs_id target_hexes;           /* approximate hex count when resolution is 0; [10, 1e8]; default 8000 */
