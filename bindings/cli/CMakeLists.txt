@@ -9,4 +9,8 @@ if(TARGET hexstruct_generate)
   target_compile_definitions(hexstruct_cli PRIVATE HXS_CLI_HAVE_GENERATE=1)
 endif()
 target_compile_options(hexstruct_cli PRIVATE -Wall -Wextra)
+# Installed, it finds libhexstruct relative to itself ($ORIGIN/../lib), so an installed tree
+# runs from any prefix without LD_LIBRARY_PATH.
+file(RELATIVE_PATH HXS_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_target_properties(hexstruct_cli PROPERTIES INSTALL_RPATH "$ORIGIN/${HXS_BIN_TO_LIB}")
 install(TARGETS hexstruct_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -8,6 +8,17 @@
 
 #include "test_support.h"
 
+/* hxs_set_error: the bindings' way to report their own argument errors through
+ * hxs_last_error(); it returns the status it is given. */
+static void test_set_error_records_the_message(void** state) {
+  (void)state;
+  assert_int_equal(hxs_set_error(HXS_ERROR_INVALID_ARGUMENT, "hexes has shape (7, 2), expected (8, n)"),
+                   HXS_ERROR_INVALID_ARGUMENT);
+  assert_string_equal(hxs_last_error(), "hexes has shape (7, 2), expected (8, n)");
+  assert_int_equal(hxs_set_error(HXS_OK, NULL), HXS_OK);
+  assert_string_equal(hxs_last_error(), "unknown error");
+}
+
 static void test_version_matches_header(void** state) {
   (void)state;
   assert_int_equal(hxs_version(), HXS_VERSION);
@@ -157,7 +168,7 @@ static void test_null_handles(void** state) {
   assert_status(hxs_mesh_copy_hexes(NULL, NULL, 0, &n), HXS_ERROR_INVALID_HANDLE);
   assert_status(hxs_mesh_copy_boundary_quads(NULL, NULL, 0, &n), HXS_ERROR_INVALID_HANDLE);
   assert_status(hxs_mesh_get_bounding_box(NULL, box), HXS_ERROR_INVALID_HANDLE);
-  assert_status(hxs_mesh_get_read_notes(NULL, NULL, 0, &size), HXS_ERROR_INVALID_HANDLE);
+  assert_status(hxs_mesh_copy_read_notes(NULL, NULL, 0, &size), HXS_ERROR_INVALID_HANDLE);
   assert_status(hxs_mesh_num_arrays(NULL, &n), HXS_ERROR_INVALID_HANDLE);
   hxs_validation_report_init(&report);
   assert_status(hxs_mesh_validate(NULL, &report), HXS_ERROR_INVALID_HANDLE);
@@ -274,11 +285,11 @@ static void test_read_notes_and_arrays_of_created_mesh(void** state) {
   const char* name = NULL;
   int32_t on_cells = 0, components = 0;
   (void)state;
-  assert_status(hxs_mesh_get_read_notes(mesh, NULL, 0, &required), HXS_OK);
+  assert_status(hxs_mesh_copy_read_notes(mesh, NULL, 0, &required), HXS_OK);
   assert_int_equal(required, 1);
-  assert_status(hxs_mesh_get_read_notes(mesh, text, sizeof text, &required), HXS_OK);
+  assert_status(hxs_mesh_copy_read_notes(mesh, text, sizeof text, &required), HXS_OK);
   assert_string_equal(text, "");
-  assert_status(hxs_mesh_get_read_notes(mesh, text, 0, &required), HXS_ERROR_BUFFER_TOO_SMALL);
+  assert_status(hxs_mesh_copy_read_notes(mesh, text, 0, &required), HXS_ERROR_BUFFER_TOO_SMALL);
   assert_status(hxs_mesh_num_arrays(mesh, &n), HXS_OK);
   assert_int_equal(n, 0);
   assert_status(hxs_mesh_get_array_info(mesh, 0, &name, &on_cells, &components), HXS_ERROR_OUT_OF_RANGE);
@@ -289,6 +300,7 @@ static void test_read_notes_and_arrays_of_created_mesh(void** state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_version_matches_header),
+      cmocka_unit_test(test_set_error_records_the_message),
       cmocka_unit_test(test_every_status_has_a_string),
       cmocka_unit_test(test_features),
       cmocka_unit_test(test_destroy_null_is_harmless),
