@@ -52,7 +52,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hexstruct.pc DESTINATION ${CMAKE_INSTA
 # links TetGen (AGPL-3) and CGAL (GPL-3) through hxs_generate, privately, and talks to
 # libhexstruct only through hexstruct.h.
 if(HXS_HAVE_GENERATE)
-  add_library(hexstruct_generate SHARED src/generate/generate_sweep.cpp)
+  file(GLOB HXS_CAPI_GENERATE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/generate/*.cpp)
+  add_library(hexstruct_generate SHARED ${HXS_CAPI_GENERATE_SOURCES})
   add_library(hexstruct::generate ALIAS hexstruct_generate)
   generate_export_header(hexstruct_generate BASE_NAME hexstruct_generate EXPORT_MACRO_NAME HXS_GENERATE_API
     EXPORT_FILE_NAME ${HXS_GENERATED_INCLUDE}/hexstruct/hexstruct_generate_export.h)
@@ -68,7 +69,7 @@ if(HXS_HAVE_GENERATE)
     LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/hexstruct_generate.map)
   target_link_options(hexstruct_generate PRIVATE
     "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/hexstruct_generate.map" "-Wl,--no-undefined")
-  install(TARGETS hexstruct_generate
+  install(TARGETS hexstruct_generate EXPORT hexstructTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES ${HXS_GENERATED_INCLUDE}/hexstruct/hexstruct_generate_export.h

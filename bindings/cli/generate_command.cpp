@@ -116,7 +116,7 @@ int run_generate(const Args& args) {
     if (e.size() != 1) throw UsageError{"--edge takes one fraction of the diagonal"};
     o.edge_fraction = e[0];
   }
-  o.threads = args.threads;
+  o.threads = threads_option(args);
   bool quiet = args.quiet || args.json;
   o.progress = progress_line;
   o.user_data = &quiet;
@@ -127,7 +127,7 @@ int run_generate(const Args& args) {
   hxs_mesh_t* raw = nullptr;
   const hxs_status status = hxs_generate_sweep(surface.get(), &o, &raw, &report);
   if (status != HXS_OK) {
-    std::cerr << "hexstruct: generating from " << in_path << ": " << hxs_generate_last_error() << " ("
+    std::cerr << "hexstruct: generating from " << in_path << ": " << hxs_last_error() << " ("
               << hxs_status_string(status) << ")\n";
     return status == HXS_ERROR_INVALID_MESH || status == HXS_ERROR_UNSUPPORTED || status == HXS_ERROR_INVALID_ARGUMENT ||
                    status == HXS_ERROR_OUT_OF_RANGE
@@ -174,11 +174,12 @@ extern const Command kGenerateCommand = {
     "                        (default: the two ends of the principal axis)\n"
     "  --slices N            level sets, ends included (default 120)\n"
     "  --resolution U,V,W    cells across (U, V) and along (W); or --elements N (default 8000)\n"
+    "  --threads N           for the checks and the optimiser (default 0 = all cores)\n"
     "  --edge FRACTION       TetGen edge as a fraction of the bounding-box diagonal (default\n"
     "                        0.02; the dissertation's 0.005 takes minutes)\n"
     "  --json                hexes, components, min/avg scaled Jacobian, hausdorff_relative, seconds\n"
     "Needs libhexstruct_generate (TetGen AGPL-3, CGAL GPL-3); otherwise reports unsupported.\n",
-    {"min", "max", "min-ids", "max-ids", "slices", "resolution", "elements", "edge"},
+    {"min", "max", "min-ids", "max-ids", "slices", "resolution", "elements", "edge", "threads"},
     {},
     run_generate};
 

@@ -230,6 +230,37 @@ class hxs_remesh_report(ctypes.Structure):
                 ('stopped_by_limit', ctypes.c_int32)]
 
 
+class hxs_generate_options(ctypes.Structure):
+    """Mirrors the C struct hxs_generate_options."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('min_points', ctypes.c_void_p),
+                ('num_min_points', ctypes.c_int64), ('min_radius', ctypes.c_double),
+                ('min_vertex_ids', ctypes.c_void_p), ('num_min_vertex_ids', ctypes.c_int64),
+                ('min_use_plane', ctypes.c_int32), ('min_plane_point', ctypes.c_double * 3),
+                ('min_plane_normal', ctypes.c_double * 3), ('max_points', ctypes.c_void_p),
+                ('num_max_points', ctypes.c_int64), ('max_radius', ctypes.c_double),
+                ('max_vertex_ids', ctypes.c_void_p), ('num_max_vertex_ids', ctypes.c_int64),
+                ('max_use_plane', ctypes.c_int32), ('max_plane_point', ctypes.c_double * 3),
+                ('max_plane_normal', ctypes.c_double * 3), ('edge_fraction', ctypes.c_double),
+                ('slices', ctypes.c_int64), ('resolution', ctypes.c_int64 * 3),
+                ('target_hexes', ctypes.c_int64), ('corner_ratio_epsilon', ctypes.c_double),
+                ('svdsa_iterations', ctypes.c_int64), ('smoothing_iterations', ctypes.c_int64),
+                ('threads', ctypes.c_int32), ('progress', hxs_progress_fn), ('user_data', ctypes.c_void_p),
+                ('max_hausdorff_relative', ctypes.c_double), ('optimize_seconds', ctypes.c_double)]
+
+
+class hxs_generate_report(ctypes.Structure):
+    """Mirrors the C struct hxs_generate_report."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('hexes', ctypes.c_int64), ('components', ctypes.c_int64),
+                ('min_scaled_jacobian', ctypes.c_double), ('avg_scaled_jacobian', ctypes.c_double),
+                ('hausdorff_relative', ctypes.c_double), ('seconds', ctypes.c_double),
+                ('seconds_tetrahedralize', ctypes.c_double), ('seconds_harmonic', ctypes.c_double),
+                ('seconds_slicing', ctypes.c_double), ('seconds_corners', ctypes.c_double),
+                ('seconds_parameterize', ctypes.c_double), ('seconds_smoothing', ctypes.c_double),
+                ('seconds_checks', ctypes.c_double), ('num_tets', ctypes.c_int64),
+                ('num_slices', ctypes.c_int64), ('num_saddles', ctypes.c_int64),
+                ('max_slice_components', ctypes.c_int64), ('resolution', ctypes.c_int64 * 3)]
+
+
 PROTOTYPES = {
     'hxs_version': ('hexstruct', ctypes.c_int32, []),
     'hxs_version_string': ('hexstruct', ctypes.c_char_p, []),
@@ -325,6 +356,10 @@ PROTOTYPES = {
     'hxs_remesh_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_remesh_options)]),
     'hxs_remesh_report_init': ('hexstruct', None, [ctypes.POINTER(hxs_remesh_report)]),
     'hxs_remesh': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(hxs_remesh_report)]),
+    'hxs_generate_options_init': ('hexstruct_generate', None, [ctypes.POINTER(hxs_generate_options)]),
+    'hxs_generate_report_init': ('hexstruct_generate', None, [ctypes.POINTER(hxs_generate_report)]),
+    'hxs_generate_sweep': ('hexstruct_generate', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(hxs_generate_report)]),
+    'hxs_generate_sweep_arrays': ('hexstruct_generate', ctypes.c_int32, [ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(hxs_generate_report)]),
 }
 
 class HexstructError(RuntimeError):
@@ -1033,4 +1068,35 @@ def remesh(mesh, options=None):
     report = hxs_remesh_report()
     remesh_report_init(report)
     check(library('hexstruct').hxs_remesh(mesh, _struct_arg(options, hxs_remesh_options), ctypes.byref(out_mesh), ctypes.byref(report)))
+    return (out_mesh.value, report)
+
+
+def generate_options_init(options):
+    """Set struct_size and every default. NULL is a no-op."""
+    library('hexstruct_generate').hxs_generate_options_init(ctypes.byref(options))
+
+
+def generate_report_init(report):
+    """Set struct_size; zero the rest. NULL is a no-op."""
+    library('hexstruct_generate').hxs_generate_report_init(ctypes.byref(report))
+
+
+def generate_sweep(surface, options=None):
+    """Sweep-mesh the volume inside a closed triangle surface."""
+    out_mesh = ctypes.c_void_p()
+    report = hxs_generate_report()
+    generate_report_init(report)
+    check(library('hexstruct_generate').hxs_generate_sweep(surface, _struct_arg(options, hxs_generate_options), ctypes.byref(out_mesh), ctypes.byref(report)))
+    return (out_mesh.value, report)
+
+
+def generate_sweep_arrays(coordinates, triangles, options=None):
+    """hxs_generate_sweep() on caller arrays, which are copied."""
+    import numpy as np
+    coordinates_a, coordinates_n = _array_in(coordinates, ctypes.c_double, 3, np)
+    triangles_a, triangles_n = _array_in(triangles, ctypes.c_int64, 3, np)
+    out_mesh = ctypes.c_void_p()
+    report = hxs_generate_report()
+    generate_report_init(report)
+    check(library('hexstruct_generate').hxs_generate_sweep_arrays(coordinates_a.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), coordinates_n, triangles_a.ctypes.data_as(ctypes.POINTER(ctypes.c_int64)), triangles_n, _struct_arg(options, hxs_generate_options), ctypes.byref(out_mesh), ctypes.byref(report)))
     return (out_mesh.value, report)

@@ -3951,6 +3951,308 @@ static void hxs_structure_write_wireframe__null_path(void** state) {
   assert_true(hxs_last_error()[0] != '\0');
 }
 
+static void hxs_optimize__null_mesh(void** state) {
+  hxs_status status;
+  hxs_optimize_options options;
+  hxs_optimize_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_optimize_report report;
+  hxs_optimize_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_optimize(NULL, NULL, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_optimize__stale_mesh(void** state) {
+  hxs_status status;
+  hxs_optimize_options options;
+  hxs_optimize_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_optimize_report report;
+  hxs_optimize_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_optimize((const hxs_mesh_t*)(void*)stale_bytes, NULL, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_optimize__size0_options(void** state) {
+  hxs_status status;
+  hxs_optimize_options options;
+  hxs_optimize_options_init(&options);
+  options.struct_size = 0;
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_optimize_report report;
+  hxs_optimize_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_optimize(fx.mesh, &options, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_optimize__sizebig_options(void** state) {
+  hxs_status status;
+  hxs_optimize_options options;
+  hxs_optimize_options_init(&options);
+  options.struct_size = sizeof(hxs_optimize_options) + 64;
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_optimize_report report;
+  hxs_optimize_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_optimize(fx.mesh, &options, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_optimize__null_out_mesh(void** state) {
+  hxs_status status;
+  hxs_optimize_options options;
+  hxs_optimize_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_optimize_report report;
+  hxs_optimize_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_optimize(fx.mesh, NULL, NULL, &report);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_optimize__null_report(void** state) {
+  hxs_status status;
+  hxs_optimize_options options;
+  hxs_optimize_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_optimize_report report;
+  hxs_optimize_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_optimize(fx.mesh, NULL, &out_mesh, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_optimize__size0_report(void** state) {
+  hxs_status status;
+  hxs_optimize_options options;
+  hxs_optimize_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_optimize_report report;
+  hxs_optimize_report_init(&report);
+  report.struct_size = 0;
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  (void)report.struct_size;
+  if (!fx.mesh) skip();
+  status = hxs_optimize(fx.mesh, NULL, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_optimize__sizebig_report(void** state) {
+  hxs_status status;
+  hxs_optimize_options options;
+  hxs_optimize_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_optimize_report report;
+  hxs_optimize_report_init(&report);
+  report.struct_size = sizeof(hxs_optimize_report) + 64;
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  (void)report.struct_size;
+  if (!fx.mesh) skip();
+  status = hxs_optimize(fx.mesh, NULL, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_remesh__null_mesh(void** state) {
+  hxs_status status;
+  hxs_remesh_options options;
+  hxs_remesh_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_remesh_report report;
+  hxs_remesh_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_remesh(NULL, NULL, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_remesh__stale_mesh(void** state) {
+  hxs_status status;
+  hxs_remesh_options options;
+  hxs_remesh_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_remesh_report report;
+  hxs_remesh_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_remesh((const hxs_mesh_t*)(void*)stale_bytes, NULL, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_remesh__size0_options(void** state) {
+  hxs_status status;
+  hxs_remesh_options options;
+  hxs_remesh_options_init(&options);
+  options.struct_size = 0;
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_remesh_report report;
+  hxs_remesh_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_remesh(fx.mesh, &options, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_remesh__sizebig_options(void** state) {
+  hxs_status status;
+  hxs_remesh_options options;
+  hxs_remesh_options_init(&options);
+  options.struct_size = sizeof(hxs_remesh_options) + 64;
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_remesh_report report;
+  hxs_remesh_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_remesh(fx.mesh, &options, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_remesh__null_out_mesh(void** state) {
+  hxs_status status;
+  hxs_remesh_options options;
+  hxs_remesh_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_remesh_report report;
+  hxs_remesh_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_remesh(fx.mesh, NULL, NULL, &report);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_remesh__null_report(void** state) {
+  hxs_status status;
+  hxs_remesh_options options;
+  hxs_remesh_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_remesh_report report;
+  hxs_remesh_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_remesh(fx.mesh, NULL, &out_mesh, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_remesh__size0_report(void** state) {
+  hxs_status status;
+  hxs_remesh_options options;
+  hxs_remesh_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_remesh_report report;
+  hxs_remesh_report_init(&report);
+  report.struct_size = 0;
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  (void)report.struct_size;
+  if (!fx.mesh) skip();
+  status = hxs_remesh(fx.mesh, NULL, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_remesh__sizebig_report(void** state) {
+  hxs_status status;
+  hxs_remesh_options options;
+  hxs_remesh_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_remesh_report report;
+  hxs_remesh_report_init(&report);
+  report.struct_size = sizeof(hxs_remesh_report) + 64;
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  (void)report.struct_size;
+  if (!fx.mesh) skip();
+  status = hxs_remesh(fx.mesh, NULL, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(hxs_mesh_create__null_out_mesh),
@@ -4210,6 +4512,22 @@ int main(void) {
     cmocka_unit_test(hxs_structure_write_wireframe__null_mesh),
     cmocka_unit_test(hxs_structure_write_wireframe__stale_mesh),
     cmocka_unit_test(hxs_structure_write_wireframe__null_path),
+    cmocka_unit_test(hxs_optimize__null_mesh),
+    cmocka_unit_test(hxs_optimize__stale_mesh),
+    cmocka_unit_test(hxs_optimize__size0_options),
+    cmocka_unit_test(hxs_optimize__sizebig_options),
+    cmocka_unit_test(hxs_optimize__null_out_mesh),
+    cmocka_unit_test(hxs_optimize__null_report),
+    cmocka_unit_test(hxs_optimize__size0_report),
+    cmocka_unit_test(hxs_optimize__sizebig_report),
+    cmocka_unit_test(hxs_remesh__null_mesh),
+    cmocka_unit_test(hxs_remesh__stale_mesh),
+    cmocka_unit_test(hxs_remesh__size0_options),
+    cmocka_unit_test(hxs_remesh__sizebig_options),
+    cmocka_unit_test(hxs_remesh__null_out_mesh),
+    cmocka_unit_test(hxs_remesh__null_report),
+    cmocka_unit_test(hxs_remesh__size0_report),
+    cmocka_unit_test(hxs_remesh__sizebig_report),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

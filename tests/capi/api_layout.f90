@@ -15,6 +15,10 @@ program api_layout
   type(hxs_quality_report), target :: v_hxs_quality_report
   type(hxs_structure_options), target :: v_hxs_structure_options
   type(hxs_structure_summary), target :: v_hxs_structure_summary
+  type(hxs_optimize_options), target :: v_hxs_optimize_options
+  type(hxs_optimize_report), target :: v_hxs_optimize_report
+  type(hxs_remesh_options), target :: v_hxs_remesh_options
+  type(hxs_remesh_report), target :: v_hxs_remesh_report
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_read_options", "-", 0, c_sizeof(v_hxs_read_options)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_read_options", "struct_size", &
     transfer(c_loc(v_hxs_read_options%struct_size), 0_c_intptr_t) - &
@@ -401,4 +405,188 @@ program api_layout
     transfer(c_loc(v_hxs_structure_summary%num_tangled_chords), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_structure_summary), 0_c_intptr_t), &
     c_sizeof(v_hxs_structure_summary%num_tangled_chords)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "-", 0, c_sizeof(v_hxs_optimize_options)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "struct_size", &
+    transfer(c_loc(v_hxs_optimize_options%struct_size), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_options%struct_size)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "boundary", &
+    transfer(c_loc(v_hxs_optimize_options%boundary), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_options%boundary)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "feature_angle_degrees", &
+    transfer(c_loc(v_hxs_optimize_options%feature_angle_degrees), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_options%feature_angle_degrees)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "max_iterations", &
+    transfer(c_loc(v_hxs_optimize_options%max_iterations), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_options%max_iterations)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "time_limit_seconds", &
+    transfer(c_loc(v_hxs_optimize_options%time_limit_seconds), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_options%time_limit_seconds)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "threads", &
+    transfer(c_loc(v_hxs_optimize_options%threads), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_options%threads)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "accept_inverted", &
+    transfer(c_loc(v_hxs_optimize_options%accept_inverted), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_options%accept_inverted)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "progress", &
+    transfer(c_loc(v_hxs_optimize_options%progress), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_options%progress)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "user_data", &
+    transfer(c_loc(v_hxs_optimize_options%user_data), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_options%user_data)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_report", "-", 0, c_sizeof(v_hxs_optimize_report)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_report", "struct_size", &
+    transfer(c_loc(v_hxs_optimize_report%struct_size), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_report%struct_size)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_report", "min_scaled_jacobian_before", &
+    transfer(c_loc(v_hxs_optimize_report%min_scaled_jacobian_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_report%min_scaled_jacobian_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_report", "avg_scaled_jacobian_before", &
+    transfer(c_loc(v_hxs_optimize_report%avg_scaled_jacobian_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_report%avg_scaled_jacobian_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_report", "inverted_before", &
+    transfer(c_loc(v_hxs_optimize_report%inverted_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_report%inverted_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_report", "min_scaled_jacobian", &
+    transfer(c_loc(v_hxs_optimize_report%min_scaled_jacobian), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_report%min_scaled_jacobian)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_report", "avg_scaled_jacobian", &
+    transfer(c_loc(v_hxs_optimize_report%avg_scaled_jacobian), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_report%avg_scaled_jacobian)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_report", "inverted", &
+    transfer(c_loc(v_hxs_optimize_report%inverted), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_report%inverted)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_report", "hausdorff_relative", &
+    transfer(c_loc(v_hxs_optimize_report%hausdorff_relative), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_report%hausdorff_relative)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_report", "iterations", &
+    transfer(c_loc(v_hxs_optimize_report%iterations), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_report%iterations)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_report", "seconds", &
+    transfer(c_loc(v_hxs_optimize_report%seconds), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_report%seconds)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_report", "stopped_by_limit", &
+    transfer(c_loc(v_hxs_optimize_report%stopped_by_limit), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_report%stopped_by_limit)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_options", "-", 0, c_sizeof(v_hxs_remesh_options)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_options", "struct_size", &
+    transfer(c_loc(v_hxs_remesh_options%struct_size), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_options%struct_size)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_options", "target_hexes", &
+    transfer(c_loc(v_hxs_remesh_options%target_hexes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_options%target_hexes)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_options", "optimize", &
+    transfer(c_loc(v_hxs_remesh_options%optimize), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_options%optimize)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_options", "boundary", &
+    transfer(c_loc(v_hxs_remesh_options%boundary), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_options%boundary)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_options", "feature_angle_degrees", &
+    transfer(c_loc(v_hxs_remesh_options%feature_angle_degrees), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_options%feature_angle_degrees)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_options", "max_iterations", &
+    transfer(c_loc(v_hxs_remesh_options%max_iterations), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_options%max_iterations)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_options", "time_limit_seconds", &
+    transfer(c_loc(v_hxs_remesh_options%time_limit_seconds), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_options%time_limit_seconds)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_options", "threads", &
+    transfer(c_loc(v_hxs_remesh_options%threads), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_options%threads)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_options", "accept_inverted", &
+    transfer(c_loc(v_hxs_remesh_options%accept_inverted), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_options%accept_inverted)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_options", "progress", &
+    transfer(c_loc(v_hxs_remesh_options%progress), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_options%progress)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_options", "user_data", &
+    transfer(c_loc(v_hxs_remesh_options%user_data), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_options%user_data)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "-", 0, c_sizeof(v_hxs_remesh_report)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "struct_size", &
+    transfer(c_loc(v_hxs_remesh_report%struct_size), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_report%struct_size)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "hexes", &
+    transfer(c_loc(v_hxs_remesh_report%hexes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_report%hexes)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "components_before", &
+    transfer(c_loc(v_hxs_remesh_report%components_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_report%components_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "components_after", &
+    transfer(c_loc(v_hxs_remesh_report%components_after), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_report%components_after)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "min_scaled_jacobian_before", &
+    transfer(c_loc(v_hxs_remesh_report%min_scaled_jacobian_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_report%min_scaled_jacobian_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "avg_scaled_jacobian_before", &
+    transfer(c_loc(v_hxs_remesh_report%avg_scaled_jacobian_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_report%avg_scaled_jacobian_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "inverted_before", &
+    transfer(c_loc(v_hxs_remesh_report%inverted_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_report%inverted_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "min_scaled_jacobian", &
+    transfer(c_loc(v_hxs_remesh_report%min_scaled_jacobian), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_report%min_scaled_jacobian)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "avg_scaled_jacobian", &
+    transfer(c_loc(v_hxs_remesh_report%avg_scaled_jacobian), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_report%avg_scaled_jacobian)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "inverted", &
+    transfer(c_loc(v_hxs_remesh_report%inverted), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_report%inverted)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "hausdorff_relative", &
+    transfer(c_loc(v_hxs_remesh_report%hausdorff_relative), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_report%hausdorff_relative)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "iterations", &
+    transfer(c_loc(v_hxs_remesh_report%iterations), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_report%iterations)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "seconds", &
+    transfer(c_loc(v_hxs_remesh_report%seconds), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_report%seconds)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "stopped_by_limit", &
+    transfer(c_loc(v_hxs_remesh_report%stopped_by_limit), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_report%stopped_by_limit)
 end program api_layout

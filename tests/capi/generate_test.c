@@ -60,7 +60,7 @@ static void options_for_test(hxs_generate_options* o) {
 
 static void expect_failure(hxs_status got, hxs_status want) {
   assert_int_equal(got, want);
-  assert_true(strlen(hxs_generate_last_error()) > 0);
+  assert_true(strlen(hxs_last_error()) > 0);
 }
 
 static void sweep_arrays_gives_a_checked_mesh(void** state) {
@@ -89,7 +89,7 @@ static void sweep_arrays_gives_a_checked_mesh(void** state) {
   hxs_mesh_destroy(mesh);
 }
 
-static void report_may_be_null_and_short(void** state) {
+static void report_is_required_and_size_checked(void** state) {
   hxs_generate_options o;
   hxs_mesh_t* mesh = NULL;
   struct {
@@ -98,13 +98,14 @@ static void report_may_be_null_and_short(void** state) {
   } old_report;
   (void)state;
   options_for_test(&o);
-  assert_int_equal(hxs_generate_sweep_arrays(xyz, NV, tri, NT, &o, &mesh, NULL), HXS_OK);
-  hxs_mesh_destroy(mesh);
+  expect_failure(hxs_generate_sweep_arrays(xyz, NV, tri, NT, &o, &mesh, NULL), HXS_ERROR_INVALID_ARGUMENT);
+  assert_null(mesh);
+  /* a size no release shipped */
   old_report.struct_size = sizeof old_report;
   old_report.hexes = -7;
-  assert_int_equal(hxs_generate_sweep_arrays(xyz, NV, tri, NT, &o, &mesh, (hxs_generate_report*)&old_report), HXS_OK);
-  assert_int_equal(old_report.hexes, 8 * 32);
-  hxs_mesh_destroy(mesh);
+  expect_failure(hxs_generate_sweep_arrays(xyz, NV, tri, NT, &o, &mesh, (hxs_generate_report*)&old_report),
+                 HXS_ERROR_VERSION_MISMATCH);
+  assert_int_equal(old_report.hexes, -7);
 }
 
 static void bad_arguments(void** state) {
@@ -140,8 +141,10 @@ static void open_surface_is_refused(void** state) {
   hxs_mesh_t* mesh = NULL;
   (void)state;
   options_for_test(&o);
-  expect_failure(hxs_generate_sweep_arrays(xyz, NV, tri, NT - 1, &o, &mesh, NULL), HXS_ERROR_INVALID_MESH);
-  assert_non_null(strstr(hxs_generate_last_error(), "open surface"));
+  hxs_generate_report r;
+  hxs_generate_report_init(&r);
+  expect_failure(hxs_generate_sweep_arrays(xyz, NV, tri, NT - 1, &o, &mesh, &r), HXS_ERROR_INVALID_MESH);
+  assert_non_null(strstr(hxs_last_error(), "open surface"));
   assert_null(mesh);
 }
 
@@ -157,9 +160,11 @@ static void cancelling_callback(void** state) {
   int calls = 0;
   (void)state;
   options_for_test(&o);
+  hxs_generate_report r;
+  hxs_generate_report_init(&r);
   o.progress = cancel_at_slicing;
   o.user_data = &calls;
-  expect_failure(hxs_generate_sweep_arrays(xyz, NV, tri, NT, &o, &mesh, NULL), HXS_ERROR_CANCELLED);
+  expect_failure(hxs_generate_sweep_arrays(xyz, NV, tri, NT, &o, &mesh, &r), HXS_ERROR_CANCELLED);
   assert_null(mesh);
   assert_true(calls >= 3);
 }
@@ -177,7 +182,7 @@ static void init_functions_accept_null(void** state) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(sweep_arrays_gives_a_checked_mesh), cmocka_unit_test(report_may_be_null_and_short),
+      cmocka_unit_test(sweep_arrays_gives_a_checked_mesh), cmocka_unit_test(report_is_required_and_size_checked),
       cmocka_unit_test(bad_arguments),                     cmocka_unit_test(open_surface_is_refused),
       cmocka_unit_test(cancelling_callback),               cmocka_unit_test(init_functions_accept_null),
   };

@@ -1,20 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The C boundary of libhexstruct_generate: options and reports converted, the input read and
-// the output built through hexstruct.h only (no libhexstruct internals cross), errors kept
-// in this library's own thread-local message.
+// the output built through hexstruct.h only (no libhexstruct internals cross); failures are
+// recorded with hxs_set_error(), so hxs_last_error() explains them as any other call's.
 #include <cstring>
 #include <new>
 #include <string>
 #include <vector>
 
+#include "api_structs_generate.hpp"
 #include "core/error.hpp"
 #include "generate/generate_sweep.hpp"
 #include "hexstruct/generate.h"
 #include "hexstruct/hexstruct.h"
 
 namespace {
-
-thread_local std::string last_error;
 
 [[noreturn]] void fail(hxs::ErrorCode code, const std::string& message) { throw hxs::Error(code, message); }
 
@@ -29,18 +28,25 @@ hxs_status guarded(F&& f) noexcept {
     f();
     return HXS_OK;
   } catch (const hxs::Error& e) {
-    last_error = e.what();
-    return static_cast<hxs_status>(e.code());
+    return hxs_set_error(static_cast<hxs_status>(e.code()), e.what());
   } catch (const std::bad_alloc&) {
-    last_error = "out of memory";
-    return HXS_ERROR_OUT_OF_MEMORY;
+    return hxs_set_error(HXS_ERROR_OUT_OF_MEMORY, "out of memory");
   } catch (const std::exception& e) {
-    last_error = std::string("internal error: ") + e.what();
-    return HXS_ERROR_INTERNAL;
+    return hxs_set_error(HXS_ERROR_INTERNAL, (std::string("internal error: ") + e.what()).c_str());
   } catch (...) {
-    last_error = "internal error: unknown exception";
-    return HXS_ERROR_INTERNAL;
+    return hxs_set_error(HXS_ERROR_INTERNAL, "internal error: unknown exception");
   }
+}
+
+// struct_size must be one a release shipped (capi/api: api_structs_generate.hpp).
+template <class T>
+void check_struct_size(const T* given, const char* name) {
+  size_t count = 0;
+  const hxs::capi::ShippedSize* sizes = hxs::capi::shipped_sizes(given, &count);
+  for (size_t i = 0; i < count; ++i)
+    if (given->struct_size == sizes[i].size) return;
+  fail(hxs::ErrorCode::VersionMismatch, std::string(name) + ".struct_size " + std::to_string(given->struct_size) +
+                                            " is not a size any release shipped (call its _init function first)");
 }
 
 // Reads the caller's options: only the bytes inside struct_size, the rest defaults.
@@ -48,9 +54,7 @@ hxs_generate_options read_options(const hxs_generate_options* in) {
   hxs_generate_options o;
   hxs_generate_options_init(&o);
   if (!in) return o;
-  if (in->struct_size < sizeof(size_t) || in->struct_size > sizeof(hxs_generate_options))
-    fail(hxs::ErrorCode::VersionMismatch, "hxs_generate_options.struct_size " + std::to_string(in->struct_size) +
-                                              " is not a known size (call hxs_generate_options_init)");
+  check_struct_size(in, "options");
   std::memcpy(static_cast<void*>(&o), in, in->struct_size);
   o.struct_size = sizeof o;
   return o;
@@ -73,9 +77,8 @@ void sweep(const double* coordinates, hxs_id num_vertices, const hxs_id* triangl
            const hxs_generate_options* options, hxs_mesh_t** out_mesh, hxs_generate_report* report) {
   if (!out_mesh) fail(hxs::ErrorCode::InvalidArgument, "out_mesh is NULL");
   *out_mesh = nullptr;
-  if (report && (report->struct_size < sizeof(size_t) || report->struct_size > sizeof(hxs_generate_report)))
-    fail(hxs::ErrorCode::VersionMismatch, "hxs_generate_report.struct_size " + std::to_string(report->struct_size) +
-                                              " is not a known size (call hxs_generate_report_init)");
+  if (!report) fail(hxs::ErrorCode::InvalidArgument, "report is NULL");
+  check_struct_size(report, "report");
   if (num_vertices < 0 || num_triangles < 0 || (num_vertices > 0 && !coordinates) || (num_triangles > 0 && !triangles))
     fail(hxs::ErrorCode::InvalidArgument, "surface arrays: NULL pointer with a non-zero count, or a negative count");
   const hxs_generate_options o = read_options(options);
@@ -108,7 +111,7 @@ void sweep(const double* coordinates, hxs_id num_vertices, const hxs_id* triangl
                         result.mesh.num_hexes(), &mesh),
         "building the output mesh");
   *out_mesh = mesh;
-  if (report) {
+  {
     hxs_generate_report full;
     hxs_generate_report_init(&full);
     full.hexes = r.hexes, full.components = r.components;
@@ -130,29 +133,6 @@ void sweep(const double* coordinates, hxs_id num_vertices, const hxs_id* triangl
 }  // namespace
 
 extern "C" {
-
-void hxs_generate_options_init(hxs_generate_options* o) {
-  if (!o) return;
-  std::memset(static_cast<void*>(o), 0, sizeof *o);
-  o->struct_size = sizeof *o;
-  o->min_plane_normal[2] = 1;
-  o->max_plane_normal[2] = 1;
-  const hxs::SweepOptions d;
-  o->edge_fraction = d.edge_fraction;
-  o->slices = d.slices;
-  o->target_hexes = d.target_hexes;
-  o->corner_ratio_epsilon = d.corner_ratio_epsilon;
-  o->svdsa_iterations = d.svdsa_iterations;
-  o->smoothing_iterations = d.smoothing_iterations;
-  o->max_hausdorff_relative = d.max_hausdorff_relative;
-  o->optimize_seconds = d.optimize_seconds;
-}
-
-void hxs_generate_report_init(hxs_generate_report* report) {
-  if (!report) return;
-  std::memset(static_cast<void*>(report), 0, sizeof *report);
-  report->struct_size = sizeof *report;
-}
 
 hxs_status hxs_generate_sweep(const hxs_surface_t* surface, const hxs_generate_options* options, hxs_mesh_t** out_mesh,
                               hxs_generate_report* report) {
@@ -179,7 +159,5 @@ hxs_status hxs_generate_sweep_arrays(const double* coordinates, hxs_id num_verti
     sweep(coordinates, num_vertices, triangles, num_triangles, options, out_mesh, report);
   });
 }
-
-const char* hxs_generate_last_error(void) { return last_error.c_str(); }
 
 }  // extern "C"
