@@ -5,6 +5,9 @@
 # HXS_PYTHON: an interpreter with numpy and pytest, found in tests/CMakeLists.txt.
 if(HXS_PYTHON)
   set(HXS_PYTHON_ENV "HEXSTRUCT_LIBRARY=$<TARGET_FILE:hexstruct>;HEXSTRUCT_CLI=$<TARGET_FILE:hexstruct_cli>;PYTHONDONTWRITEBYTECODE=1")
+  if(TARGET hexstruct_generate)
+    list(APPEND HXS_PYTHON_ENV "HEXSTRUCT_GENERATE_LIBRARY=$<TARGET_FILE:hexstruct_generate>")
+  endif()
   if(HXS_SANITIZE)
     # The interpreter is not instrumented: the ASan runtime must be loaded first, with
     # libstdc++ beside it so that ASan can intercept C++ throws, and the interpreter's own
@@ -15,7 +18,7 @@ if(HXS_PYTHON)
       OUTPUT_STRIP_TRAILING_WHITESPACE)
     list(APPEND HXS_PYTHON_ENV "LD_PRELOAD=${HXS_LIBASAN}:${HXS_LIBSTDCXX}" "ASAN_OPTIONS=detect_leaks=0")
   endif()
-  add_test(NAME python_binding COMMAND ${HXS_PYTHON} -m pytest -q -p no:cacheprovider test_hexstruct.py test_numpy_api.py
+  add_test(NAME python_binding COMMAND ${HXS_PYTHON} -m pytest -q -p no:cacheprovider test_hexstruct.py test_numpy_api.py test_generate.py
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python_binding PROPERTIES LABELS unit ENVIRONMENT "${HXS_PYTHON_ENV}")
 else()
