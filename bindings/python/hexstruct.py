@@ -224,6 +224,20 @@ class Mesh(_Handle):
             fields.update(use_reference_volume=1, reference_volume=reference_volume)
         return _progress_options(capi.hxs_quality_options, progress, fields)
 
+    def optimize(self, progress=None, **options):
+        """Untangle and improve (hxs_optimize): a new Mesh and the report as a dict. Keyword
+        options are hxs_optimize_options fields (boundary=BOUNDARY_FIXED, feature_angle_degrees,
+        max_iterations, time_limit_seconds, threads, accept_inverted)."""
+        handle, report = capi.optimize(self._handle, _progress_options(capi.hxs_optimize_options, progress, options))
+        return Mesh(handle), _struct_dict(report)
+
+    def remesh(self, target_hexes=0, progress=None, **options):
+        """Re-sample at about target_hexes hexes keeping the base-complex (hxs_remesh): a new Mesh
+        and the report as a dict; other keyword options are hxs_remesh_options fields."""
+        options["target_hexes"] = target_hexes
+        handle, report = capi.remesh(self._handle, _progress_options(capi.hxs_remesh_options, progress, options))
+        return Mesh(handle), _struct_dict(report)
+
     def structure(self, progress=None):
         """Extract the structure (Structure); progress(fraction, stage) returning True cancels."""
         return Structure.extract(self, progress)

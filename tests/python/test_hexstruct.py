@@ -185,5 +185,27 @@ class StructureTest(unittest.TestCase):
         s.close()
 
 
+class OptimizeTest(unittest.TestCase):
+    def test_tangled_grid_is_untangled_and_remeshed(self):
+        xyz, hexes = grid(4, 4, 4)
+        centre = 2 + 5 * (2 + 5 * 2)
+        xyz[3 * centre] += 1.6  # the centre vertex pushed through its neighbours
+        with hexstruct.Mesh.create(xyz, hexes) as mesh:
+            out, report = mesh.optimize(threads=2)
+            with out:
+                self.assertGreater(report["inverted_before"], 0)
+                self.assertEqual(report["inverted"], 0)
+                self.assertGreater(out.quality()["min_scaled_jacobian"], 0.95)
+            fixed, report = mesh.optimize(boundary=hexstruct.BOUNDARY_FIXED)
+            fixed.close()
+            self.assertLess(report["hausdorff_relative"], 1e-12)
+            finer, report = mesh.remesh(target_hexes=512, max_iterations=200)
+            with finer:
+                self.assertEqual(finer.num_hexes, 512)
+                self.assertEqual(report["components_after"], 1)
+            with self.assertRaises(hexstruct.HexstructError):
+                mesh.optimize(max_iterations=0)
+
+
 if __name__ == "__main__":
     unittest.main()
