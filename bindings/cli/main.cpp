@@ -15,6 +15,7 @@ extern const Command kQualityCommand;
 extern const Command kBlocksCommand;
 extern const Command kOptimizeCommand;
 extern const Command kRemeshCommand;
+extern const Command kGenerateCommand;
 }  // namespace cli
 
 namespace {
@@ -27,6 +28,7 @@ const cli::Command* const kCommands[] = {
     &cli::kBlocksCommand,
     &cli::kOptimizeCommand,
     &cli::kRemeshCommand,
+    &cli::kGenerateCommand,
 };
 
 void print_overview(std::ostream& out) {
@@ -52,7 +54,11 @@ int main(int argc, char** argv) {
   }
   if (name == "--version") {
     std::cout << "hexstruct " << hxs_version_string() << "\nfeatures:" << (hxs_has_feature(HXS_FEATURE_VTU) ? " vtu" : "")
-              << (hxs_has_feature(HXS_FEATURE_SURFACES) ? " surfaces" : "") << "\n";
+              << (hxs_has_feature(HXS_FEATURE_SURFACES) ? " surfaces" : "")
+#ifdef HXS_CLI_HAVE_GENERATE
+              << " generate"  // linked with libhexstruct_generate (AGPL-3/GPL-3)
+#endif
+              << "\n";
     return cli::kOk;
   }
   const cli::Command* command = nullptr;
