@@ -77,6 +77,17 @@ void require_optimisable(const HexMesh& mesh) {
     throw Error(ErrorCode::InvalidMesh, "hex " + std::to_string(r.duplicate_hexes[0].value()) + " duplicates another hex");
 }
 
+// det[x_a − x_c, x_b − x_c, x_d − x_c] of corner c's right-handed tripod, for the hex whose 8
+// vertex ids are hv, in coordinates xyz (3 per vertex).
+double corner_det(const double* xyz, const int64_t* hv, int c) {
+  const auto& tri = hex_ref::kCornerTripod[c];
+  double e[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int a = 0; a < 3; ++a) e[i][a] = xyz[3 * hv[tri[i]] + a] - xyz[3 * hv[c] + a];
+  return e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) - e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+         e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+}
+
 class ConstrainedOptimiser {
  public:
   ConstrainedOptimiser(const HexMesh& mesh, const SurfaceModel& surface, const BoundaryConstraints& constraints,
@@ -153,12 +164,7 @@ class ConstrainedOptimiser {
           bool pinned = true;
           for (int64_t v : q) pinned = pinned && (roles_[v] == SurfaceRole::Corner || roles_[v] == SurfaceRole::Curve);
           if (!pinned) continue;
-          double e[3][3];
-          for (int i = 0; i < 3; ++i)
-            for (int a = 0; a < 3; ++a) e[i][a] = xyz[3 * q[i + 1] + a] - xyz[3 * q[0] + a];
-          const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-                             e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-                             e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+          const double det = corner_det(xyz.data(), &hv[8 * h], c);
           if (det > 0) continue;
           for (int64_t v : q) roles_[v] = SurfaceRole::Surface, curves_[v] = -1;
         }
@@ -246,12 +252,7 @@ class ConstrainedOptimiser {
         bool all_fixed = roles_[hv[c]] == SurfaceRole::Corner;
         for (int i = 0; i < 3; ++i) all_fixed = all_fixed && roles_[hv[tri[i]]] == SurfaceRole::Corner;
         if (!all_fixed) continue;
-        double e[3][3];
-        for (int i = 0; i < 3; ++i)
-          for (int a = 0; a < 3; ++a) e[i][a] = x_[3 * hv[tri[i]] + a] - x_[3 * hv[c] + a];
-        const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-                           e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-                           e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+        const double det = corner_det(x_.data(), hv, c);
         if (!(det > 0)) return true;
       }
     return false;
@@ -299,13 +300,7 @@ class ConstrainedOptimiser {
       for (HexId h : t.vertex_hexes(VertexId(v))) {
         const int64_t* hv = &hexes[static_cast<size_t>(8 * h.value())];
         for (int c = 0; c < 8; ++c) {
-          const auto& tri = hex_ref::kCornerTripod[c];
-          double e[3][3];
-          for (int i = 0; i < 3; ++i)
-            for (int a = 0; a < 3; ++a) e[i][a] = x_[3 * hv[tri[i]] + a] - x_[3 * hv[c] + a];
-          const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-                             e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-                             e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+          const double det = corner_det(x_.data(), hv, c);
           if (!(det > 0)) return false;
         }
       }
