@@ -45,7 +45,10 @@ TEST(ParallelChunks, CancellingStopsEarlyAndThrowsCancelled) {
   for (int threads : {1, 2}) {
     std::atomic<int> ran{0};
     int calls = 0;
-    Progress progress([&](double, const char*) { return ++calls >= 3; });
+    // With a helper thread the calling thread may get no chunk at all on a busy machine, so it
+    // reports only at 0 and at the end: cancel at the second call then (the final report).
+    const int cancel_at = threads == 1 ? 3 : 2;
+    Progress progress([&](double, const char*) { return ++calls >= cancel_at; });
     try {
       parallel_chunks(100000, threads, progress, "test", [&](int64_t) { ran++; });
       FAIL() << "not cancelled";
