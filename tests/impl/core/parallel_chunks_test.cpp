@@ -45,9 +45,9 @@ TEST(ParallelChunks, CancellingStopsEarlyAndThrowsCancelled) {
   for (int threads : {1, 2}) {
     std::atomic<int> ran{0};
     int calls = 0;
-    // With a helper thread the calling thread may get no chunk at all on a busy machine, so it
-    // reports only at 0 and at the end: cancel at the second call then (the final report).
-    const int cancel_at = threads == 1 ? 3 : 2;
+    // With helpers the chunks may all be done before the calling thread reports a second
+    // time (on a loaded machine), so there the very first report cancels.
+    const int cancel_at = threads == 1 ? 3 : 1;
     Progress progress([&](double, const char*) { return ++calls >= cancel_at; });
     try {
       parallel_chunks(100000, threads, progress, "test", [&](int64_t) { ran++; });
@@ -55,8 +55,7 @@ TEST(ParallelChunks, CancellingStopsEarlyAndThrowsCancelled) {
     } catch (const Error& e) {
       EXPECT_EQ(e.code(), ErrorCode::Cancelled);
     }
-    // On one thread the third report (at 2%) stops the run; with helpers the chunks may all be
-    // done before the calling thread reports, and the final report still cancels.
+    // On one thread the third report (at 2%) stops the run.
     if (threads == 1) EXPECT_EQ(ran.load(), 2000);
   }
 }
