@@ -56,6 +56,12 @@ endforeach()
 add_library(hxs_impl INTERFACE)
 target_link_libraries(hxs_impl INTERFACE ${HXS_CONCEPT_TARGETS})
 
+# generate (TetGen AGPL-3, CGAL GPL-3) is deliberately not part of hxs_impl: it links only
+# into libhexstruct_generate (capi/src/generate), so libhexstruct stays permissive.
+if(HXS_HAVE_GENERATE)
+  add_subdirectory(generate)
+endif()
+
 get_property(HXS_LAYERING GLOBAL PROPERTY HXS_LAYERING)
 string(REPLACE ";" "|" HXS_LAYERING_ARG "${HXS_LAYERING}")
 add_custom_target(hxs_check_layering ALL

@@ -4,6 +4,10 @@ file(GLOB HXS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(hexstruct_cli ${HXS_CLI_SOURCES})
 set_target_properties(hexstruct_cli PROPERTIES OUTPUT_NAME hexstruct RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(hexstruct_cli PRIVATE hexstruct::hexstruct)
+if(TARGET hexstruct_generate)
+  target_link_libraries(hexstruct_cli PRIVATE hexstruct::generate)
+  target_compile_definitions(hexstruct_cli PRIVATE HXS_CLI_HAVE_GENERATE=1)
+endif()
 target_compile_options(hexstruct_cli PRIVATE -Wall -Wextra)
 # Installed, it finds libhexstruct relative to itself ($ORIGIN/../lib), so an installed tree
 # runs from any prefix without LD_LIBRARY_PATH.

@@ -14,6 +14,7 @@ extern const Command kStructureCommand;
 extern const Command kQualityCommand;
 extern const Command kOptimizeCommand;
 extern const Command kRemeshCommand;
+extern const Command kGenerateCommand;
 }  // namespace cli
 
 namespace {
@@ -25,6 +26,7 @@ const cli::Command* const kCommands[] = {
     &cli::kQualityCommand,
     &cli::kOptimizeCommand,
     &cli::kRemeshCommand,
+    &cli::kGenerateCommand,
 };
 
 void print_overview(std::ostream& out) {
@@ -50,7 +52,11 @@ int main(int argc, char** argv) {
   }
   if (name == "--version") {
     std::cout << "hexstruct " << hxs_version_string() << "\nfeatures:" << (hxs_has_feature(HXS_FEATURE_VTU) ? " vtu" : "")
-              << (hxs_has_feature(HXS_FEATURE_SURFACES) ? " surfaces" : "") << "\n";
+              << (hxs_has_feature(HXS_FEATURE_SURFACES) ? " surfaces" : "")
+#ifdef HXS_CLI_HAVE_GENERATE
+              << " generate"  // linked with libhexstruct_generate (AGPL-3/GPL-3)
+#endif
+              << "\n";
     return cli::kOk;
   }
   const cli::Command* command = nullptr;
