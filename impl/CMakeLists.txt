@@ -12,7 +12,8 @@
 # hxs_add_concept(NAME FOLDER [DEPENDS targets...]): the folder's *.cpp as target NAME.
 function(hxs_add_concept name folder)
   cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  # Paths are relative to impl/ (this file), also when called from a folder's own CMakeLists.txt.
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/${folder}/*.cpp)
   if(NOT HXS_HAVE_VTK)
     list(FILTER sources EXCLUDE REGEX "/vtk_[^/]*\\.cpp$")
   endif()
@@ -20,7 +21,7 @@ function(hxs_add_concept name folder)
     list(FILTER sources EXCLUDE REGEX "/openmesh_[^/]*\\.cpp$")
   endif()
   add_library(${name} STATIC ${sources})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   target_link_libraries(${name} PUBLIC Eigen3::Eigen Threads::Threads ${ARG_DEPENDS})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A symmetric (generalised) eigenproblem A x = λ M x given by its operators, restricted to an
+// admissible subspace: the kernel of a constraint (applied as an orthogonal projection, Eq. 7.5)
+// intersected with the M-orthogonal complement of a known null space of A. Solved by
+// spectra_largest_eigenvalue() and lobpcg_smallest_eigenvalue().
+#pragma once
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+
+namespace hxs {
+
+using LinearMap = std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd& y)>;
+
+struct SymmetricEigenproblem {
+  int64_t size = 0;
+  LinearMap apply_a;  ///< y = A x; A symmetric positive semidefinite
+  LinearMap apply_m;  ///< y = M x, M symmetric positive definite; empty: M = I
+  LinearMap solve_m;  ///< y = M⁻¹ x; needed with apply_m
+  /// y ≈ (A + δM)⁻¹ x for a small δ > 0 (LOBPCG's preconditioner); required by the smallest.
+  LinearMap precondition;
+  /// x ← x projected onto the constraint kernel; empty: no constraint. Only with M = I.
+  std::function<void(Eigen::VectorXd& x)> constrain;
+  /// size × k: a basis of the null space of A inside the constraint kernel (need not be
+  /// orthonormal); its eigenvalue 0 is trivial and excluded.
+  Eigen::MatrixXd null_space;
+};
+
+struct EigenSolverOptions {
+  double tolerance = 1e-8;   ///< relative residual ‖A x − λ M x‖ / (λ ‖M x‖)
+  int max_iterations = 500;  ///< LOBPCG iterations / Spectra restarts
+};
+
+struct EigenEstimate {
+  double value = 0;
+  int iterations = 0;
+};
+
+}  // namespace hxs
