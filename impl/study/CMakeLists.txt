@@ -4,7 +4,7 @@
 # (spectra_*.cpp, cholmod_*.cpp) build only with Spectra and CHOLMOD (HXS_HAVE_STUDY_SOLVERS);
 # without them fem_eigenvalues() throws Error(Unsupported) and the rest still works.
 # MPI is not used here: the CLI splits samples over ranks (bindings/cli/mpi_*.cpp).
-hxs_add_concept(hxs_study study DEPENDS hxs_core hxs_quality)
+hxs_add_concept(hxs_study study DEPENDS hxs_core hxs_io hxs_quality)
 if(HXS_HAVE_STUDY_SOLVERS)
   target_link_libraries(hxs_study PRIVATE Spectra::Spectra ${HXS_CHOLMOD_LIBRARY})
   target_include_directories(hxs_study PRIVATE ${HXS_CHOLMOD_INCLUDE_DIR})

@@ -18,7 +18,10 @@ CholmodSparseFactor::CholmodSparseFactor(const Eigen::SparseMatrix<double>& matr
     throw Error(ErrorCode::InvalidArgument, "Cholesky factor of a " + std::to_string(matrix.rows()) + " x " +
                                                 std::to_string(matrix.cols()) + " matrix");
   impl_->n = matrix.rows();
-  impl_->llt.setMode(Eigen::CholmodSimplicialLLt);
+  // Simplicial (no BLAS) up to kSimplicialLimit rows, so small systems factor bit for bit alike
+  // whatever BLAS the machine has; supernodal above, where BLAS-3 pays (reproducible with a
+  // BLAS whose results do not depend on its thread count, as Debian's reference BLAS).
+  impl_->llt.setMode(matrix.rows() <= kSimplicialLimit ? Eigen::CholmodSimplicialLLt : Eigen::CholmodSupernodalLLt);
   impl_->llt.compute(matrix);
   if (impl_->llt.info() != Eigen::Success)
     throw Error(ErrorCode::NotConverged, "CHOLMOD: the " + std::to_string(matrix.rows()) +

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A sparse Cholesky factorisation of a symmetric positive definite matrix through SuiteSparse
 // CHOLMOD (T. Davis et al., ACM TOMS 35(3), 2008), kept opaque so CHOLMOD's header stays in
-// cholmod_sparse_factor.cpp. Simplicial (no BLAS), so solves are bit-for-bit reproducible
-// whatever BLAS or thread count the machine has.
+// cholmod_sparse_factor.cpp.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -12,6 +11,10 @@ namespace hxs {
 
 class CholmodSparseFactor {
  public:
+  /// Matrices up to this many rows use CHOLMOD's simplicial factorisation (no BLAS, so the
+  /// same bits whatever BLAS or thread count the machine has), larger ones the supernodal one.
+  static constexpr int64_t kSimplicialLimit = 20000;
+
   /// Factorises `matrix` (square, symmetric; only its lower triangle is read). Throws
   /// Error(NotConverged) if it is not numerically positive definite, Error(Unsupported) when
   /// built without CHOLMOD.

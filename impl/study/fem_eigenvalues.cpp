@@ -53,7 +53,7 @@ FemEigenvalues fem_eigenvalues(const HexMesh& mesh, FemApplication app, const Fe
       if (options.mass == FemMass::Consistent) m = assemble_mass(mesh);
       break;
     case FemApplication::Stokes:
-      a = expand_components(assemble_laplacian(mesh));
+      a = expand_components(assemble_laplacian(mesh));  // scalar block assembled again below
       null_space = constant_modes(mesh.num_vertices(), 3);
       break;
   }
@@ -63,7 +63,12 @@ FemEigenvalues fem_eigenvalues(const HexMesh& mesh, FemApplication app, const Fe
   // The shift keeps A + δM positive definite on the null space; small against the smallest
   // non-trivial eigenvalue, so the preconditioner is nearly (A − 0·M)⁻¹ on the rest.
   const double delta = 1e-6 * mean_diagonal(a) / (with_mass ? mean_diagonal(m) : 1.0);
-  const CholmodSparseFactor shifted(FemMatrix(a + delta * (with_mass ? m : identity)));
+  // Stokes: A ⊗ I₃ is factorised through its scalar block, one solve per component.
+  const FemMatrix scalar = app == FemApplication::Stokes ? assemble_laplacian(mesh) : FemMatrix();
+  FemMatrix scalar_identity(scalar.rows(), scalar.rows());
+  scalar_identity.setIdentity();
+  const CholmodSparseFactor shifted(app == FemApplication::Stokes ? FemMatrix(scalar + delta * scalar_identity)
+                                                                  : FemMatrix(a + delta * (with_mass ? m : identity)));
   std::unique_ptr<CholmodSparseFactor> mass_factor;
   if (with_mass) mass_factor = std::make_unique<CholmodSparseFactor>(m);
 
@@ -74,7 +79,18 @@ FemEigenvalues fem_eigenvalues(const HexMesh& mesh, FemApplication app, const Fe
     problem.apply_m = [&m](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y.noalias() = m * x; };
     problem.solve_m = [&mass_factor](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y = mass_factor->solve(x); };
   }
-  problem.precondition = [&shifted](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y = shifted.solve(x); };
+  if (app == FemApplication::Stokes) {
+    problem.precondition = [&shifted](const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+      y.resize(x.size());
+      const Eigen::Index n = x.size() / 3;
+      for (int c = 0; c < 3; ++c) {
+        const Eigen::VectorXd part = shifted.solve(Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<3>>(x.data() + c, n));
+        Eigen::Map<Eigen::VectorXd, 0, Eigen::InnerStride<3>>(y.data() + c, n) = part;
+      }
+    };
+  } else {
+    problem.precondition = [&shifted](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y = shifted.solve(x); };
+  }
   problem.null_space = null_space;
 
   FemMatrix b;

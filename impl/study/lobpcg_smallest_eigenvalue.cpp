@@ -54,27 +54,33 @@ class Solver {
   Eigen::MatrixXd basis_, m_basis_;  // N̂ and M N̂, N̂ᵀ M N̂ = I
 };
 
-// Rayleigh-Ritz on the columns of S (with A S and M S): the smallest Ritz pair, after
-// scaling the columns to unit M-norm. False when S's M-Gram matrix is numerically singular.
-bool rayleigh_ritz(const Eigen::MatrixXd& s, const Eigen::MatrixXd& as, const Eigen::MatrixXd& ms, double& theta,
-                   Eigen::VectorXd& y) {
+// Rayleigh-Ritz on the columns of S (with A S and M S), made robust against a nearly
+// dependent S as in SVQB (Stathopoulos and Wu, SIAM J. Sci. Comput. 23(6), 2002): columns
+// scaled to unit M-norm, then only the directions of S's M-Gram matrix above 1e-10 of its
+// largest eigenvalue kept. Returns the coefficients (S.cols() × b) of the b smallest Ritz
+// vectors and their values; false when fewer than b directions remain.
+bool rayleigh_ritz(const Eigen::MatrixXd& s, const Eigen::MatrixXd& as, const Eigen::MatrixXd& ms, Eigen::Index b,
+                   Eigen::VectorXd& theta, Eigen::MatrixXd& coefficients) {
   Eigen::MatrixXd ga = s.transpose() * as, gm = s.transpose() * ms;
   ga = 0.5 * (ga + ga.transpose());
   gm = 0.5 * (gm + gm.transpose());
   Eigen::VectorXd scale(s.cols());
-  for (Eigen::Index i = 0; i < s.cols(); ++i) {
-    if (!(gm(i, i) > 0.0)) return false;
-    scale[i] = 1.0 / std::sqrt(gm(i, i));
-  }
+  for (Eigen::Index i = 0; i < s.cols(); ++i) scale[i] = gm(i, i) > 0.0 ? 1.0 / std::sqrt(gm(i, i)) : 0.0;
   ga = scale.asDiagonal() * ga * scale.asDiagonal();
   gm = scale.asDiagonal() * gm * scale.asDiagonal();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> gram(gm);
-  if (gram.info() != Eigen::Success || !(gram.eigenvalues().minCoeff() > 1e-10 * gram.eigenvalues().maxCoeff()))
-    return false;
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ritz(ga, gm);
+  if (gram.info() != Eigen::Success) return false;
+  const double top = gram.eigenvalues().maxCoeff();
+  Eigen::Index kept = 0;
+  for (Eigen::Index i = 0; i < gm.rows(); ++i) kept += gram.eigenvalues()[i] > 1e-10 * top;
+  if (kept < b) return false;
+  Eigen::MatrixXd c(gm.rows(), kept);  // S·diag(scale)·c is M-orthonormal
+  for (Eigen::Index i = gm.rows() - kept, j = 0; i < gm.rows(); ++i, ++j)
+    c.col(j) = gram.eigenvectors().col(i) / std::sqrt(gram.eigenvalues()[i]);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz(c.transpose() * ga * c);
   if (ritz.info() != Eigen::Success) return false;
-  theta = ritz.eigenvalues()[0];
-  y = scale.asDiagonal() * ritz.eigenvectors().col(0);
+  theta = ritz.eigenvalues().head(b);
+  coefficients = scale.asDiagonal() * c * ritz.eigenvectors().leftCols(b);
   return true;
 }
 
@@ -87,61 +93,73 @@ EigenEstimate lobpcg_smallest_eigenvalue(const SymmetricEigenproblem& problem, c
   if (problem.apply_m && problem.constrain)
     throw Error(ErrorCode::Unsupported, "LOBPCG: a constraint projection with a mass matrix");
   const Solver solver(problem);
+  // A block of a few vectors: the smallest eigenvalue is often (nearly) multiple — 3 on a
+  // cube — and one vector would then converge at the rate of the tiny gap.
+  const Eigen::Index b = std::max<Eigen::Index>(1, std::min<Eigen::Index>(options.block_size, n / 4));
 
-  // Start: a fixed pseudo-random vector (64-bit LCG), made admissible and M-normalised.
-  Eigen::VectorXd x(n);
+  // Start: fixed pseudo-random vectors (64-bit LCG), made admissible.
+  Eigen::MatrixXd x(n, b);
   uint64_t state = 0x9E3779B97F4A7C15ull;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    state = state * 6364136223846793005ull + 1442695040888963407ull;
-    x[i] = static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0) - 0.5;
+  for (Eigen::Index j = 0; j < b; ++j) {
+    Eigen::VectorXd v(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      v[i] = static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0) - 0.5;
+    }
+    solver.admit(v);
+    x.col(j) = v;
   }
-  solver.admit(x);
-  Eigen::VectorXd mx = solver.apply_m(x);
-  const double x_norm = std::sqrt(std::max(0.0, x.dot(mx)));
-  if (!(x_norm > 0.0))
-    throw Error(ErrorCode::InvalidArgument, "the admissible subspace of the eigenproblem is empty (" +
+  auto apply_all = [&](const Eigen::MatrixXd& v, bool mass) {
+    Eigen::MatrixXd out(n, v.cols());
+    for (Eigen::Index j = 0; j < v.cols(); ++j) out.col(j) = mass ? solver.apply_m(v.col(j)) : solver.apply_a(v.col(j));
+    return out;
+  };
+  Eigen::MatrixXd ax = apply_all(x, false), mx = apply_all(x, true), p, ap, mp;
+  Eigen::VectorXd theta;
+  Eigen::MatrixXd coefficients;
+  if (!rayleigh_ritz(x, ax, mx, b, theta, coefficients))
+    throw Error(ErrorCode::InvalidArgument, "the admissible subspace of the eigenproblem is too small (" +
                                                 std::to_string(n) + " unknowns)");
-  x /= x_norm;
-  mx /= x_norm;
-  Eigen::VectorXd ax = solver.apply_a(x), p, ap, mp;
-  double theta = x.dot(ax);
+  x = x * coefficients, ax = ax * coefficients, mx = mx * coefficients;
   double residual = 0;
   for (int it = 1; it <= options.max_iterations; ++it) {
-    Eigen::VectorXd r = ax - theta * mx;
-    if (problem.constrain) problem.constrain(r);
-    residual = r.norm() / std::max(1e-300, std::abs(theta) * mx.norm());
-    if (residual <= options.tolerance) return {theta, it};
-    Eigen::VectorXd w(n);
-    problem.precondition(r, w);
-    solver.admit(w);
-    const Eigen::VectorXd aw = solver.apply_a(w), mw = solver.apply_m(w);
-    const bool with_p = p.size() == n;
-    Eigen::Index cols = with_p ? 3 : 2;
-    Eigen::MatrixXd s(n, cols), as(n, cols), ms(n, cols);
-    s.col(0) = x, s.col(1) = w, as.col(0) = ax, as.col(1) = aw, ms.col(0) = mx, ms.col(1) = mw;
-    if (with_p) s.col(2) = p, as.col(2) = ap, ms.col(2) = mp;
-    Eigen::VectorXd y;
-    double next = theta;
-    bool ok = rayleigh_ritz(s, as, ms, next, y);
-    if (!ok && with_p) {  // p has become dependent: restart without it
-      cols = 2;
-      ok = rayleigh_ritz(s.leftCols(2), as.leftCols(2), ms.leftCols(2), next, y);
+    Eigen::MatrixXd w(n, b);
+    for (Eigen::Index j = 0; j < b; ++j) {
+      Eigen::VectorXd r = ax.col(j) - theta[j] * mx.col(j);
+      if (problem.constrain) problem.constrain(r);
+      if (j == 0) {
+        residual = r.norm() / std::max(1e-300, std::abs(theta[0]) * mx.col(0).norm());
+        if (residual <= options.tolerance) return {theta[0], it};
+      }
+      Eigen::VectorXd z(n);
+      problem.precondition(r, z);
+      solver.admit(z);
+      w.col(j) = z;
     }
-    if (!ok) {  // w is numerically inside span{x}: x is as good as this precision allows
-      if (residual <= 1e3 * options.tolerance) return {theta, it};
+    const Eigen::MatrixXd aw = apply_all(w, false), mw = apply_all(w, true);
+    const Eigen::Index cols = p.cols() == b ? 3 * b : 2 * b;
+    Eigen::MatrixXd s(n, cols), as(n, cols), ms(n, cols);
+    s << x, w, (cols == 3 * b ? p : Eigen::MatrixXd(n, 0));
+    as << ax, aw, (cols == 3 * b ? ap : Eigen::MatrixXd(n, 0));
+    ms << mx, mw, (cols == 3 * b ? mp : Eigen::MatrixXd(n, 0));
+    if (!rayleigh_ritz(s, as, ms, b, theta, coefficients)) {
+      if (residual <= 1e3 * options.tolerance) return {theta[0], it};  // as good as this precision allows
       break;
     }
-    p = s.middleCols(1, cols - 1) * y.tail(cols - 1);
-    ap = as.middleCols(1, cols - 1) * y.tail(cols - 1);
-    mp = ms.middleCols(1, cols - 1) * y.tail(cols - 1);
-    x = s.leftCols(cols) * y;
-    // Refresh x and its products from scratch: keeps x admissible against round-off drift.
-    solver.admit(x);
-    mx = solver.apply_m(x);
-    const double norm = std::sqrt(std::max(0.0, x.dot(mx)));
-    x /= norm, mx /= norm;
-    ax = solver.apply_a(x);
-    theta = x.dot(ax);
+    const Eigen::MatrixXd tail = coefficients.bottomRows(cols - b);
+    p = s.rightCols(cols - b) * tail, ap = as.rightCols(cols - b) * tail, mp = ms.rightCols(cols - b) * tail;
+    x = s * coefficients, ax = as * coefficients, mx = ms * coefficients;
+    if (it % 16 == 0) {  // against round-off drift: re-admit x and recompute its products
+      for (Eigen::Index j = 0; j < b; ++j) {
+        Eigen::VectorXd v = x.col(j);
+        solver.admit(v);
+        x.col(j) = v;
+      }
+      ax = apply_all(x, false), mx = apply_all(x, true);
+      if (!rayleigh_ritz(x, ax, mx, b, theta, coefficients)) break;
+      x = x * coefficients, ax = ax * coefficients, mx = mx * coefficients;
+      p.resize(0, 0);
+    }
   }
   throw Error(ErrorCode::NotConverged, "LOBPCG: smallest eigenvalue not converged in " +
                                            std::to_string(options.max_iterations) + " iterations (relative residual " +

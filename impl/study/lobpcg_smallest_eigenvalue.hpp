@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The smallest non-trivial eigenvalue of a SymmetricEigenproblem by the locally optimal block
-// preconditioned conjugate gradient method with one vector (A. Knyazev, SIAM J. Sci. Comput.
+// preconditioned conjugate gradient method, a block of a few vectors (A. Knyazev, SIAM J. Sci. Comput.
 // 23(2), 2001) — the preconditioned Rayleigh-quotient minimisation of dissertation §7.2.2 —
 // with every search direction projected onto the constraint kernel (Eq. 7.5) and made
 // M-orthogonal to the null space, so the trivial eigenvalue 0 is never found. With the

@@ -27,8 +27,9 @@ struct SymmetricEigenproblem {
 };
 
 struct EigenSolverOptions {
-  double tolerance = 1e-8;   ///< relative residual ‖A x − λ M x‖ / (λ ‖M x‖)
+  double tolerance = 1e-6;   ///< relative residual ‖A x − λ M x‖ / (λ ‖M x‖)
   int max_iterations = 500;  ///< LOBPCG iterations / Spectra restarts
+  int block_size = 4;        ///< LOBPCG block (capped at size/4); >= 1
 };
 
 struct EigenEstimate {
