@@ -98,7 +98,8 @@ HXS_API void hxs_free(void* pointer);
 typedef int32_t hxs_feature;
 enum {
   HXS_FEATURE_VTU = 1,      /* .vtu reading and writing (the VTK part) */
-  HXS_FEATURE_SURFACES = 2  /* OFF/OBJ/STL/PLY triangle surfaces (the OpenMesh part) */
+  HXS_FEATURE_SURFACES = 2, /* OFF/OBJ/STL/PLY triangle surfaces (the OpenMesh part) */
+  HXS_FEATURE_STUDY_EIGENVALUES = 3 /* FEM eigenvalues of the metric study (Spectra, CHOLMOD) */
 };
 
 /** 1 if the optional part is compiled in, 0 if not or unknown. A call that needs a missing
@@ -761,6 +762,213 @@ HXS_API hxs_status hxs_structure_write_wireframe(const hxs_structure_t* structur
 
 /* ======================================================================================
  * Structure — section ends
+ * ====================================================================================== */
+
+/* ======================================================================================
+ * Metric study (hand-written section: to move into the API description when it lands)
+ *
+ * The quality-metric study of dissertation ch. 7. A dataset (hxs_dataset_t) holds the
+ * perturbed samples of one input mesh made by Algorithm 4: first the Hmin samples (level 1,
+ * ids 0 .. num_minimum-1, each aiming one of the 11 minimum statistics at one of alpha
+ * sub-ranges), then the Have samples (level 2, ids num_minimum .. num_samples-1, each aiming
+ * one of 10 average statistics of its Hmin parent at one of beta sub-ranges). Every sample
+ * has the input's connectivity and its own coordinates; none has an inverted hex. The same
+ * seed gives the same bytes for any thread count.
+ *
+ * hxs_dataset_evaluate() gives the data matrix: one row per sample with the 38 statistics
+ * of Table 3.1 then, per application, the largest and smallest non-trivial eigenvalue of its
+ * FEM system (Max.E., Min.E.; trilinear hexes, 2x2x2 Gauss). Rows can be computed in any
+ * pieces (the CLI splits them over MPI ranks) and are the same bits whichever way.
+ * hxs_correlation_matrix() and hxs_ward_clustering() work on any such matrix; a study handle
+ * (hxs_study_t) collects the rows of one or more models and writes the whole analysis
+ * (averaged correlation, Ward groups, rankings by |r|, findings, CSV, SVG, summary.json).
+ * ====================================================================================== */
+
+/** FEM applications of the study; values pinned. */
+typedef int32_t hxs_fem_application;
+enum {
+  HXS_FEM_ELASTICITY = 0, /* linear elasticity, null space: the 6 rigid-body motions */
+  HXS_FEM_POISSON = 1,    /* the Laplacian, null space: the constants */
+  HXS_FEM_STOKES = 2,     /* velocity Laplacian on the kernel of the Q0 divergence (Eq. 7.5) */
+  HXS_FEM_COUNT = 3
+};
+
+typedef struct hxs_dataset_s hxs_dataset_t;
+typedef struct hxs_study_s hxs_study_t;
+
+/** Options of hxs_dataset_generate(); defaults as in the dissertation's Table 7.1. */
+typedef struct hxs_dataset_options {
+  size_t struct_size;       /* set by hxs_dataset_options_init() */
+  int32_t alpha;            /* sub-ranges per minimum statistic, 1..1000; default 8 */
+  int32_t beta;             /* sub-ranges per average statistic, 0..1000 (0: Hmin only); default 8 */
+  int32_t max_trials;       /* Imax, trials per target, 1..100; default 5 */
+  double noise;             /* initial noise s as a fraction of the mean edge length, (0, 1]; default 0.1 */
+  double vertex_fraction;   /* level 2: chance that an interior vertex moves, (0, 1]; default 0.5 */
+  int64_t seed;             /* any value; default 1 */
+  int32_t threads;          /* >= 0; 0 (default) = all hardware threads; the result does not depend on it */
+  hxs_progress_fn progress; /* may be NULL (default); non-zero cancels */
+  void* user_data;          /* passed to progress; default NULL */
+} hxs_dataset_options;
+
+/** Set struct_size and every default. NULL is a no-op. Thread safety: any. Since: 0.1 */
+HXS_API void hxs_dataset_options_init(hxs_dataset_options* options);
+
+/** Make the perturbed dataset of a mesh (Algorithm 4).
+ *  @param[in] options  NULL = defaults
+ *  @param[out] out_dataset  the new dataset; NULL on failure
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (NULL out_dataset,
+ *          option out of range, no hexes, zero mean edge length), HXS_ERROR_INVALID_MESH (a
+ *          hex repeats a vertex), HXS_ERROR_VERSION_MISMATCH, HXS_ERROR_CANCELLED,
+ *          HXS_ERROR_OUT_OF_MEMORY
+ *  Ownership: the caller destroys *out_dataset with hxs_dataset_destroy(); it does not borrow
+ *  the mesh. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_dataset_generate(const hxs_mesh_t* mesh, const hxs_dataset_options* options,
+                                        hxs_dataset_t** out_dataset);
+
+/** Destroy a dataset. NULL is a no-op. Cannot fail. Thread safety: not while in use. Since: 0.1 */
+HXS_API void hxs_dataset_destroy(hxs_dataset_t* dataset);
+
+/** Counts of a dataset.
+ *  @param[out] out_samples  all samples; out_minimum: the Hmin ones (ids 0..out_minimum-1);
+ *              out_vertices: vertices per sample. Each may be NULL.
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_dataset_get_counts(const hxs_dataset_t* dataset, hxs_id* out_samples, hxs_id* out_minimum,
+                                          hxs_id* out_vertices);
+
+/** What one sample aimed at.
+ *  @param[out] out_level  1 (Hmin) or 2 (Have); out_statistic: the controlled statistic
+ *              (0..37, Table 3.1 order); out_sub_range: 0 = lowest; out_parent: the Hmin
+ *              sample it was made from (HXS_ID_INVALID for level 1). Each may be NULL.
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_OUT_OF_RANGE (sample). Since: 0.1 */
+HXS_API hxs_status hxs_dataset_get_sample(const hxs_dataset_t* dataset, hxs_id sample, int32_t* out_level,
+                                          int32_t* out_statistic, int32_t* out_sub_range, hxs_id* out_parent);
+
+/** Copy one sample's coordinates: 3*num_vertices doubles, xyz interleaved (its connectivity
+ *  is the input mesh's). Protocol as hxs_mesh_copy_vertices().
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_OUT_OF_RANGE (sample),
+ *          HXS_ERROR_INVALID_ARGUMENT, HXS_ERROR_BUFFER_TOO_SMALL (nothing written)
+ *  Ownership: caller owns the buffer. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_dataset_copy_sample_coordinates(const hxs_dataset_t* dataset, hxs_id sample, double* out_xyz,
+                                                       hxs_id capacity, hxs_id* out_required);
+
+/** Write the dataset as one file, atomically: a text header ("hexstruct-dataset 1", then
+ *  "vertices V", "hexes H", "samples S", S lines "level statistic sub_range parent", then the
+ *  line "binary"), followed by 8*H little-endian int64 vertex ids (VTK_HEXAHEDRON order) and
+ *  S*3*V little-endian float64 coordinates, sample after sample (numpy.fromfile reads them).
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (NULL path),
+ *          HXS_ERROR_IO. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_dataset_write(const hxs_dataset_t* dataset, const char* path);
+
+/** Options of the FEM eigenvalues and the sample evaluation. */
+typedef struct hxs_study_options {
+  size_t struct_size;        /* set by hxs_study_options_init() */
+  const char* applications;  /* comma-separated "elasticity,poisson,stokes" in column order;
+                                NULL (default) = all three in that order; copied by the callee */
+  double lame_lambda;        /* elasticity, >= 0; default 1 */
+  double lame_mu;            /* elasticity, > 0; default 1 */
+  double tolerance;          /* relative eigen-residual, (0, 0.1]; default 1e-6 */
+  int32_t max_iterations;    /* per eigenvalue, 1..100000; default 500 */
+  int32_t threads;           /* >= 0; 0 (default) = all hardware threads; values do not depend on it */
+  hxs_progress_fn progress;  /* may be NULL (default); non-zero cancels */
+  void* user_data;           /* passed to progress */
+} hxs_study_options;
+
+/** Set struct_size and every default. NULL is a no-op. Thread safety: any. Since: 0.1 */
+HXS_API void hxs_study_options_init(hxs_study_options* options);
+
+/** The number of columns of the data matrix for these options: 38 + 2 per application.
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out, unknown or repeated application),
+ *          HXS_ERROR_VERSION_MISMATCH. Thread safety: any. Since: 0.1 */
+HXS_API hxs_status hxs_study_num_columns(const hxs_study_options* options, hxs_id* out_columns);
+
+/** The key of a column: the statistic keys of Table 3.1 ("min_scaled_jacobian", ...), then
+ *  "max_eigen_<app>", "min_eigen_<app>" per application.
+ *  @param[out] out_key  a static string
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT, HXS_ERROR_OUT_OF_RANGE (column),
+ *          HXS_ERROR_VERSION_MISMATCH. Thread safety: any. Since: 0.1 */
+HXS_API hxs_status hxs_study_column_key(const hxs_study_options* options, hxs_id column, const char** out_key);
+
+/** Rows first .. first+count-1 of the data matrix of a dataset, row-major (count *
+ *  hxs_study_num_columns() doubles). An eigenvalue whose solver did not converge is NaN.
+ *  Computed before anything is written.
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT, HXS_ERROR_OUT_OF_RANGE
+ *          (rows outside the dataset), HXS_ERROR_BUFFER_TOO_SMALL (nothing written),
+ *          HXS_ERROR_INVALID_MESH, HXS_ERROR_UNSUPPORTED (built without the solvers),
+ *          HXS_ERROR_VERSION_MISMATCH, HXS_ERROR_CANCELLED, HXS_ERROR_OUT_OF_MEMORY
+ *  Ownership: caller owns the buffer. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_dataset_evaluate(const hxs_dataset_t* dataset, const hxs_study_options* options, hxs_id first,
+                                        hxs_id count, double* out_values, hxs_id capacity, hxs_id* out_required);
+
+/** The smallest non-trivial and the largest eigenvalue of one application's FEM system on a
+ *  mesh (the plain Rayleigh quotient x'Ax/x'x, as the dissertation; null spaces removed).
+ *  options->applications and threads are ignored.
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (NULL out, bad Lame
+ *          parameters), HXS_ERROR_OUT_OF_RANGE (application), HXS_ERROR_INVALID_MESH (no hexes,
+ *          an inverted or degenerate hex), HXS_ERROR_NOT_CONVERGED, HXS_ERROR_UNSUPPORTED,
+ *          HXS_ERROR_VERSION_MISMATCH. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_mesh_fem_eigenvalues(const hxs_mesh_t* mesh, hxs_fem_application application,
+                                            const hxs_study_options* options, double* out_smallest,
+                                            double* out_largest);
+
+/** Pearson correlation matrix (Eq. 7.1-7.2) of the columns of a row-major num_samples x
+ *  num_columns matrix: num_columns^2 doubles. A constant column has r = 0 with every other.
+ *  Protocol as hxs_mesh_copy_vertices().
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL values, fewer than 2 samples, a value not
+ *          finite), HXS_ERROR_BUFFER_TOO_SMALL. Thread safety: any. Since: 0.1 */
+HXS_API hxs_status hxs_correlation_matrix(const double* values, hxs_id num_samples, hxs_id num_columns,
+                                          double* out_matrix, hxs_id capacity, hxs_id* out_required);
+
+/** Ward agglomerative clustering (Lance-Williams update, Eq. 7.3-7.4) of the rows of a
+ *  row-major num_rows x num_columns feature matrix (for the study: |C|), cut into k groups:
+ *  num_rows group ids 0..k-1, numbered in order of their first row. Protocol as
+ *  hxs_mesh_copy_vertices().
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL features, no rows, k outside
+ *          1..num_rows, a value not finite), HXS_ERROR_BUFFER_TOO_SMALL. Thread safety: any.
+ *  Since: 0.1 */
+HXS_API hxs_status hxs_ward_clustering(const double* features, hxs_id num_rows, hxs_id num_columns, int32_t k,
+                                       int32_t* out_groups, hxs_id capacity, hxs_id* out_required);
+
+/** A study collecting the data matrices of one or more models.
+ *  @param[in] options  the applications fix the columns (NULL = defaults)
+ *  @param[in] k  Ward groups, 1..num_columns
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT, HXS_ERROR_VERSION_MISMATCH
+ *  Ownership: destroy with hxs_study_destroy(). Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_study_create(const hxs_study_options* options, int32_t k, hxs_study_t** out_study);
+
+/** Destroy a study. NULL is a no-op. Cannot fail. Since: 0.1 */
+HXS_API void hxs_study_destroy(hxs_study_t* study);
+
+/** Add one model: its name (file stem in the outputs), hex count, Hmin count and data matrix
+ *  (num_samples rows of hxs_dataset_evaluate(), copied). Rows with a NaN are left out of the
+ *  correlation. Discards an earlier analysis.
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (NULL name or values,
+ *          negative counts). Thread safety: none on this handle. Since: 0.1 */
+HXS_API hxs_status hxs_study_add_model(hxs_study_t* study, const char* name, hxs_id num_hexes,
+                                       hxs_id num_minimum_samples, const double* values, hxs_id num_samples);
+
+/** Copy the averaged correlation matrix (num_columns^2 doubles, row-major), analysing first
+ *  if needed. Protocol as hxs_mesh_copy_vertices().
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT (no model, a model
+ *          with fewer than 2 usable samples), HXS_ERROR_BUFFER_TOO_SMALL. Thread safety: none
+ *  on this handle (the analysis is cached). Since: 0.1 */
+HXS_API hxs_status hxs_study_copy_correlation(hxs_study_t* study, double* out_matrix, hxs_id capacity,
+                                              hxs_id* out_required);
+
+/** Copy the Ward group of every column (num_columns ids 0..k-1), as hxs_study_copy_correlation().
+ *  Since: 0.1 */
+HXS_API hxs_status hxs_study_copy_groups(hxs_study_t* study, int32_t* out_groups, hxs_id capacity,
+                                         hxs_id* out_required);
+
+/** Write the analysis into an existing folder: summary.json (samples, models, metrics,
+ *  applications, correlation, clusters, rankings, findings, seconds), report.md, CSV tables
+ *  and SVG pictures, each file atomically.
+ *  @param[in] seconds  the run time to record
+ *  @return HXS_OK, HXS_ERROR_INVALID_HANDLE, HXS_ERROR_INVALID_ARGUMENT, HXS_ERROR_IO.
+ *  Thread safety: none on this handle. Since: 0.1 */
+HXS_API hxs_status hxs_study_write(hxs_study_t* study, const char* folder, double seconds);
+
+/* ======================================================================================
+ * Metric study — section ends
  * ====================================================================================== */
 
 #ifdef __cplusplus

@@ -9,6 +9,10 @@
 #include "fixtures/mesh_fixtures.hpp"
 #include "quality/evaluate_mesh_quality.hpp"
 #include "quality/quality_statistic.hpp"
+#include "study/write_perturbed_dataset.hpp"
+
+#include <filesystem>
+#include <fstream>
 
 namespace hxs {
 namespace {
@@ -127,6 +131,33 @@ TEST(PerturbedDataset, CancelledByProgress) {
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ErrorCode::Cancelled);
   }
+}
+
+TEST(PerturbedDataset, OneFileRoundTrip) {
+  const PerturbedDataset d = generate_perturbed_dataset(fixtures::grid(2, 2, 1), small_options(2));
+  const std::string path = (std::filesystem::temp_directory_path() / "hxs_dataset_roundtrip.hxsd").string();
+  write_perturbed_dataset(path, d);
+  const PerturbedDataset back = read_perturbed_dataset(path);
+  EXPECT_EQ(back.coordinates, d.coordinates);
+  EXPECT_EQ(back.hexes, d.hexes);
+  ASSERT_EQ(back.num_samples(), d.num_samples());
+  EXPECT_EQ(back.samples.back().parent, d.samples.back().parent);
+  // The body is raw little-endian: 8 bytes per id and per coordinate after the header.
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t body = bytes.find("\nbinary\n") + 8;
+  ASSERT_EQ(bytes.size() - body, 8 * (d.hexes.size() + d.coordinates.size()));
+  int64_t first_id = 0;
+  for (int b = 7; b >= 0; --b) first_id = (first_id << 8) | static_cast<unsigned char>(bytes[body + b]);
+  EXPECT_EQ(first_id, d.hexes[0]);
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) - 3);
+  try {
+    read_perturbed_dataset(path);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Format);
+  }
+  std::filesystem::remove(path);
 }
 
 }  // namespace
