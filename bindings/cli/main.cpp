@@ -12,6 +12,7 @@ extern const Command kInfoCommand;
 extern const Command kConvertCommand;
 extern const Command kStructureCommand;
 extern const Command kQualityCommand;
+extern const Command kStudyCommand;
 }  // namespace cli
 
 namespace {
@@ -21,6 +22,7 @@ const cli::Command* const kCommands[] = {
     &cli::kConvertCommand,
     &cli::kStructureCommand,
     &cli::kQualityCommand,
+    &cli::kStudyCommand,
 };
 
 void print_overview(std::ostream& out) {

@@ -51,6 +51,9 @@ int32_t hxs_has_feature(hxs_feature feature) {
 #ifdef HXS_HAVE_OPENMESH
     case HXS_FEATURE_SURFACES: return 1;
 #endif
+#ifdef HXS_HAVE_STUDY_SOLVERS
+    case HXS_FEATURE_STUDY_EIGENVALUES: return 1;
+#endif
     default: return 0;
   }
 }
