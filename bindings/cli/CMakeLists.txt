@@ -13,6 +13,7 @@ set_target_properties(hexstruct_cli PROPERTIES OUTPUT_NAME hexstruct RUNTIME_OUT
 target_link_libraries(hexstruct_cli PRIVATE hexstruct::hexstruct)
 if(HXS_HAVE_MPI)
   target_link_libraries(hexstruct_cli PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(hexstruct_cli PRIVATE HXS_CLI_HAVE_MPI=1)
 endif()
 target_compile_options(hexstruct_cli PRIVATE -Wall -Wextra)
 install(TARGETS hexstruct_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -48,7 +48,12 @@ int main(int argc, char** argv) {
   }
   if (name == "--version") {
     std::cout << "hexstruct " << hxs_version_string() << "\nfeatures:" << (hxs_has_feature(HXS_FEATURE_VTU) ? " vtu" : "")
-              << (hxs_has_feature(HXS_FEATURE_SURFACES) ? " surfaces" : "") << "\n";
+              << (hxs_has_feature(HXS_FEATURE_SURFACES) ? " surfaces" : "")
+              << (hxs_has_feature(HXS_FEATURE_STUDY_EIGENVALUES) ? " study-eigenvalues" : "")
+#ifdef HXS_CLI_HAVE_MPI
+              << " mpi"
+#endif
+              << "\n";
     return cli::kOk;
   }
   const cli::Command* command = nullptr;
