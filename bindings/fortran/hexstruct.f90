@@ -186,6 +186,31 @@ module hexstruct
     real(c_double) :: reference_volume = 0
   end type hxs_quality_options
 
+  !> Metric study (hand-written until the API description generates it). HXS_FEM_* ids.
+  integer(c_int32_t), parameter, public :: HXS_FEM_ELASTICITY = 0, HXS_FEM_POISSON = 1, &
+                                           HXS_FEM_STOKES = 2, HXS_FEM_COUNT = 3
+
+  !> Mirrors hxs_dataset_options (set by the C hxs_dataset_options_init).
+  type, public, bind(C) :: hxs_dataset_options
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int32_t) :: alpha = 0, beta = 0, max_trials = 0
+    real(c_double) :: noise = 0, vertex_fraction = 0
+    integer(c_int64_t) :: seed = 0
+    integer(c_int32_t) :: threads = 0
+    type(c_funptr) :: progress = c_null_funptr
+    type(c_ptr) :: user_data = c_null_ptr
+  end type hxs_dataset_options
+
+  !> Mirrors hxs_study_options; applications is a c_loc of a NUL-terminated string or null.
+  type, public, bind(C) :: hxs_study_options
+    integer(c_size_t) :: struct_size = 0
+    type(c_ptr) :: applications = c_null_ptr
+    real(c_double) :: lame_lambda = 0, lame_mu = 0, tolerance = 0
+    integer(c_int32_t) :: max_iterations = 0, threads = 0
+    type(c_funptr) :: progress = c_null_funptr
+    type(c_ptr) :: user_data = c_null_ptr
+  end type hxs_study_options
+
   !> Mirrors hxs_quality_report. Arrays are indexed by metric + 1 (statistic + 1); the hex
   !> ids in min_hex, max_hex and statistic_hex are 1-based here (0 = none).
   type, public, bind(C) :: hxs_quality_report
@@ -242,6 +267,7 @@ module hexstruct
   public :: hxs_structure_copy_sheet_members, hxs_structure_copy_chord_members
   public :: hxs_structure_copy_edge_sheets, hxs_structure_copy_patch_chords
   public :: hxs_structure_write_singular_edges, hxs_structure_write_wireframe
+  public :: hxs_study_options_init, hxs_mesh_fem_eigenvalues, hxs_correlation_matrix, hxs_ward_clustering
 
   interface
     function c_hxs_version() bind(C, name="hxs_version") result(v)
@@ -834,6 +860,142 @@ module hexstruct
       import :: c_ptr, c_size_t
       type(c_ptr), value :: s
       integer(c_size_t) :: n
+    end function
+    ! --- metric study (raw; public wrappers below for the one-call functions)
+    subroutine c_hxs_dataset_options_init(o) bind(C, name="hxs_dataset_options_init")
+      import :: hxs_dataset_options
+      type(hxs_dataset_options), intent(inout) :: o
+    end subroutine
+    function c_hxs_dataset_generate(mesh, o, out) bind(C, name="hxs_dataset_generate") result(s)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: mesh, o
+      type(c_ptr), intent(out) :: out
+      integer(c_int32_t) :: s
+    end function
+    subroutine c_hxs_dataset_destroy(d) bind(C, name="hxs_dataset_destroy")
+      import :: c_ptr
+      type(c_ptr), value :: d
+    end subroutine
+    function c_hxs_dataset_get_counts(d, ns, nm, nv) bind(C, name="hxs_dataset_get_counts") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: d
+      integer(c_int64_t), intent(out) :: ns, nm, nv
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_dataset_get_sample(d, i, level, stat_id, sub, parent) bind(C, name="hxs_dataset_get_sample") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: i
+      integer(c_int32_t), intent(out) :: level, stat_id, sub
+      integer(c_int64_t), intent(out) :: parent
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_dataset_copy_sample_coordinates(d, i, xyz, cap, req) &
+        bind(C, name="hxs_dataset_copy_sample_coordinates") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t, c_double
+      type(c_ptr), value :: d
+      integer(c_int64_t), value :: i, cap
+      real(c_double), intent(out) :: xyz(*)
+      integer(c_int64_t), intent(out) :: req
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_dataset_write(d, path) bind(C, name="hxs_dataset_write") result(s)
+      import :: c_ptr, c_int32_t, c_char
+      type(c_ptr), value :: d
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int32_t) :: s
+    end function
+    subroutine c_hxs_study_options_init(o) bind(C, name="hxs_study_options_init")
+      import :: hxs_study_options
+      type(hxs_study_options), intent(inout) :: o
+    end subroutine
+    function c_hxs_study_num_columns(o, n) bind(C, name="hxs_study_num_columns") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: o
+      integer(c_int64_t), intent(out) :: n
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_study_column_key(o, column, key) bind(C, name="hxs_study_column_key") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: o
+      integer(c_int64_t), value :: column
+      type(c_ptr), intent(out) :: key
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_dataset_evaluate(d, o, first, count, v, cap, req) bind(C, name="hxs_dataset_evaluate") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t, c_double
+      type(c_ptr), value :: d, o
+      integer(c_int64_t), value :: first, count, cap
+      real(c_double), intent(out) :: v(*)
+      integer(c_int64_t), intent(out) :: req
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_mesh_fem_eigenvalues(mesh, app, o, smallest, largest) bind(C, name="hxs_mesh_fem_eigenvalues") result(s)
+      import :: c_ptr, c_int32_t, c_double, hxs_study_options
+      type(c_ptr), value :: mesh
+      integer(c_int32_t), value :: app
+      type(hxs_study_options), intent(in) :: o
+      real(c_double), intent(out) :: smallest, largest
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_correlation_matrix(v, rows, cols, out, cap, req) bind(C, name="hxs_correlation_matrix") result(s)
+      import :: c_int32_t, c_int64_t, c_double
+      real(c_double), intent(in) :: v(*)
+      integer(c_int64_t), value :: rows, cols, cap
+      real(c_double), intent(out) :: out(*)
+      integer(c_int64_t), intent(out) :: req
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_ward_clustering(f, rows, cols, k, groups, cap, req) bind(C, name="hxs_ward_clustering") result(s)
+      import :: c_int32_t, c_int64_t, c_double
+      real(c_double), intent(in) :: f(*)
+      integer(c_int64_t), value :: rows, cols, cap
+      integer(c_int32_t), value :: k
+      integer(c_int32_t), intent(out) :: groups(*)
+      integer(c_int64_t), intent(out) :: req
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_study_create(o, k, out) bind(C, name="hxs_study_create") result(s)
+      import :: c_ptr, c_int32_t
+      type(c_ptr), value :: o
+      integer(c_int32_t), value :: k
+      type(c_ptr), intent(out) :: out
+      integer(c_int32_t) :: s
+    end function
+    subroutine c_hxs_study_destroy(st) bind(C, name="hxs_study_destroy")
+      import :: c_ptr
+      type(c_ptr), value :: st
+    end subroutine
+    function c_hxs_study_add_model(st, name, hexes, nmin, v, n) bind(C, name="hxs_study_add_model") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t, c_double, c_char
+      type(c_ptr), value :: st
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_int64_t), value :: hexes, nmin, n
+      real(c_double), intent(in) :: v(*)
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_study_copy_correlation(st, out, cap, req) bind(C, name="hxs_study_copy_correlation") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t, c_double
+      type(c_ptr), value :: st
+      integer(c_int64_t), value :: cap
+      real(c_double), intent(out) :: out(*)
+      integer(c_int64_t), intent(out) :: req
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_study_copy_groups(st, out, cap, req) bind(C, name="hxs_study_copy_groups") result(s)
+      import :: c_ptr, c_int32_t, c_int64_t
+      type(c_ptr), value :: st
+      integer(c_int64_t), value :: cap
+      integer(c_int32_t), intent(out) :: out(*)
+      integer(c_int64_t), intent(out) :: req
+      integer(c_int32_t) :: s
+    end function
+    function c_hxs_study_write(st, folder, seconds) bind(C, name="hxs_study_write") result(s)
+      import :: c_ptr, c_int32_t, c_double, c_char
+      type(c_ptr), value :: st
+      character(kind=c_char), intent(in) :: folder(*)
+      real(c_double), value :: seconds
+      integer(c_int32_t) :: s
     end function
   end interface
 
@@ -1752,5 +1914,47 @@ contains
     integer(c_int32_t), intent(out) :: stat
     stat = c_hxs_structure_write_wireframe(structure%p, mesh%p, to_c_string(path))
   end subroutine hxs_structure_write_wireframe
+
+  ! --- metric study: the one-call functions (the handle-based ones stay raw until the API
+  !     description generates their wrappers)
+  subroutine hxs_study_options_init(options)
+    type(hxs_study_options), intent(inout) :: options
+    call c_hxs_study_options_init(options)
+  end subroutine hxs_study_options_init
+
+  !> Smallest non-trivial and largest eigenvalue of an application (HXS_FEM_*) on a mesh.
+  subroutine hxs_mesh_fem_eigenvalues(mesh, application, options, smallest, largest, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int32_t), intent(in) :: application
+    type(hxs_study_options), intent(in) :: options
+    real(c_double), intent(out) :: smallest, largest
+    integer(c_int32_t), intent(out) :: stat
+    smallest = 0
+    largest = 0
+    stat = c_hxs_mesh_fem_eigenvalues(mesh%p, application, options, smallest, largest)
+  end subroutine hxs_mesh_fem_eigenvalues
+
+  !> values(num_columns, num_samples) (one sample per column, the C row-major layout);
+  !> matrix(num_columns, num_columns).
+  subroutine hxs_correlation_matrix(values, matrix, stat)
+    real(c_double), intent(in), contiguous :: values(:, :)
+    real(c_double), intent(out), contiguous :: matrix(:, :)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    stat = c_hxs_correlation_matrix(values, int(size(values, 2), c_int64_t), int(size(values, 1), c_int64_t), &
+                                    matrix, int(size(matrix), c_int64_t), required)
+  end subroutine hxs_correlation_matrix
+
+  !> features(num_columns, num_rows); groups(num_rows) get 1..k (1-based here).
+  subroutine hxs_ward_clustering(features, k, groups, stat)
+    real(c_double), intent(in), contiguous :: features(:, :)
+    integer(c_int32_t), intent(in) :: k
+    integer(c_int32_t), intent(out), contiguous :: groups(:)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    stat = c_hxs_ward_clustering(features, int(size(features, 2), c_int64_t), int(size(features, 1), c_int64_t), k, &
+                                 groups, int(size(groups), c_int64_t), required)
+    if (stat == HXS_OK) groups = groups + 1
+  end subroutine hxs_ward_clustering
 
 end module hexstruct

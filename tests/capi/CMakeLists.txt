@@ -13,7 +13,8 @@ foreach(src ${HXS_CAPI_TESTS})
   target_compile_definitions(capi_${name} PRIVATE
     HXS_SHARED_DATA_DIR="${HXS_SHARED_DATA_DIR}" HXS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     HXS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-    HXS_EXPECT_VTU=$<BOOL:${HXS_HAVE_VTK}> HXS_EXPECT_SURFACES=$<BOOL:${HXS_HAVE_OPENMESH}>)
+    HXS_EXPECT_VTU=$<BOOL:${HXS_HAVE_VTK}> HXS_EXPECT_SURFACES=$<BOOL:${HXS_HAVE_OPENMESH}>
+    HXS_EXPECT_STUDY_EIGENVALUES=$<BOOL:${HXS_HAVE_STUDY_SOLVERS}>)
   target_link_libraries(capi_${name} PRIVATE hexstruct::hexstruct ${CMOCKA_LIBRARY} m)
   add_test(NAME capi_${name} COMMAND capi_${name})
   set_tests_properties(capi_${name} PROPERTIES LABELS unit)

@@ -20,6 +20,12 @@ namespace {
 
 const double kPi = 3.14159265358979323846;
 
+#if HXS_HAVE_STUDY_SOLVERS
+#define HXS_REQUIRE_SOLVERS()
+#else
+#define HXS_REQUIRE_SOLVERS() GTEST_SKIP() << "built without Spectra and CHOLMOD"
+#endif
+
 // The unit cube as an n³ grid, optionally with jittered interior vertices.
 HexMesh unit_cube_grid(int n, double jitter = 0.0) {
   const HexMesh g = fixtures::grid(n, n, n, jitter, 7);
@@ -150,6 +156,7 @@ double mode_1d(int k, double h) {
 }
 
 TEST(FemEigenvalues, CubeNeumannLaplacianMatchesTheAnalyticSpectrum) {
+  HXS_REQUIRE_SOLVERS();
   FemEigenOptions options;
   options.mass = FemMass::Consistent;
   options.solver.tolerance = 1e-10;
@@ -196,6 +203,7 @@ Eigen::VectorXd dense_restricted_spectrum(const Eigen::MatrixXd& a, const Eigen:
 class FemEigenvaluesAgainstDense : public ::testing::TestWithParam<FemApplication> {};
 
 TEST_P(FemEigenvaluesAgainstDense, ExtremesMatch) {
+  HXS_REQUIRE_SOLVERS();
   const FemApplication app = GetParam();
   const HexMesh mesh = unit_cube_grid(3, 0.25);
   const LameParameters lame{2.0, 0.7};
@@ -230,6 +238,7 @@ INSTANTIATE_TEST_SUITE_P(AllApplications, FemEigenvaluesAgainstDense,
                          [](const auto& info) { return std::string(fem_application_name(info.param)); });
 
 TEST(FemEigenvalues, StokesWithMassIsUnsupportedAndEmptyMeshInvalid) {
+  HXS_REQUIRE_SOLVERS();
   FemEigenOptions options;
   options.mass = FemMass::Consistent;
   try {

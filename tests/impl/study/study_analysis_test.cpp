@@ -120,6 +120,9 @@ TEST(WriteStudyOutputs, WritesEveryTableAndPicture) {
 }
 
 TEST(EvaluateSamples, RowsAreStatisticsThenEigenvaluesForAnyThreadCount) {
+#if !HXS_HAVE_STUDY_SOLVERS
+  GTEST_SKIP() << "built without Spectra and CHOLMOD";
+#endif
   const HexMesh mesh = fixtures::grid(2, 2, 2, 0.1, 5);
   DatasetOptions d;
   d.alpha = 2;
