@@ -7,7 +7,7 @@
 # does not depend on fails the build.
 #
 #   core <- core/io <- quality, structure <- param <- optimize <- simplify, align
-#   study (core, quality)      generate: its own shared library (TetGen, CGAL), see generate/
+#   study (core, core/io, quality)    generate: its own shared library (TetGen, CGAL), see generate/
 
 set(HXS_IMPL_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
