@@ -107,13 +107,13 @@ class Perturber {
     return true;
   }
 
-  // Level 1: the vertices of one random hex.
+  // Level 1: the vertices of one random hex h_t, the same in every trial of the target.
   std::optional<Candidate> aim_minimum(int statistic, double lo, double hi, Random& rng) const {
     std::vector<double> current = mesh_.coordinates();
     double s = options_.noise * mean_edge_;
+    const HexId h(rng.below(mesh_.num_hexes()));  // one element h_t per target, as Algorithm 4
     for (int trial = 0; trial < options_.max_trials; ++trial) {
       std::vector<double> cand = current;
-      const HexId h(rng.below(mesh_.num_hexes()));
       for (int a = 0; a < 8; ++a) move(cand, mesh_.hex_vertex(h, a).value(), s, rng);
       if (auto done = judge(statistic, lo, hi, std::move(cand), current, s)) return done;
     }
