@@ -97,7 +97,8 @@ int run_study_ranked(const Args& args, const StudyRanks& ranks) {
   sopt.lame_lambda = parse_number(args, "lambda", sopt.lame_lambda);
   sopt.lame_mu = parse_number(args, "mu", sopt.lame_mu);
   // All local cores in one process; one thread per rank under MPI unless --threads says.
-  const int32_t threads = args.threads > 0 ? args.threads : ranks.size() > 1 ? 1 : 0;
+  const int32_t given_threads = threads_option(args);
+  const int32_t threads = given_threads > 0 ? given_threads : ranks.size() > 1 ? 1 : 0;
   dopt.threads = sopt.threads = threads;
   const int32_t k = static_cast<int32_t>(parse_integer(args, "k", 8, 1, 1000));
 
@@ -125,7 +126,8 @@ int run_study_ranked(const Args& args, const StudyRanks& ranks) {
     h.dataset = nullptr;
     check(hxs_dataset_generate(mesh.get(), &dopt, &h.dataset), "dataset of " + path);
     hxs_id samples = 0, minimum = 0, hexes = 0;
-    check(hxs_dataset_get_counts(h.dataset, &samples, &minimum, nullptr), "dataset counts");
+    check(hxs_dataset_num_samples(h.dataset, &samples), "dataset counts");
+    check(hxs_dataset_num_minimum_samples(h.dataset, &minimum), "dataset counts");
     check(hxs_mesh_num_hexes(mesh.get(), &hexes), "hex count");
     // The Have samples, split into contiguous blocks in rank order.
     const hxs_id have = samples - minimum;
@@ -138,7 +140,8 @@ int run_study_ranked(const Args& args, const StudyRanks& ranks) {
     const std::vector<double> all = ranks.gather(mine);
     end_progress_line(progress);
     if (ranks.rank() != 0) continue;
-    check(hxs_study_add_model(h.study, name.c_str(), hexes, minimum, all.data(), have), "adding " + path);
+    check(hxs_study_add_model(h.study, name.c_str(), hexes, minimum, all.data(), static_cast<hxs_id>(all.size())),
+          "adding " + path);
     if (args.has("write-dataset")) {
       const std::string file = out + "/" + name + ".hxsd";
       check(hxs_dataset_write(h.dataset, file.c_str()), "writing " + file);
@@ -190,7 +193,7 @@ extern const Command kStudyCommand = {
     "  --write-dataset each mesh's samples as one file <mesh>.hxsd. Uses all cores (--threads N\n"
     "  to limit); under mpirun the samples are split over the ranks (one thread each unless\n"
     "  --threads) and gathered in rank order: the same results as one process.\n",
-    {"out", "alpha", "beta", "seed", "apps", "k", "noise", "lambda", "mu"},
+    {"out", "alpha", "beta", "seed", "apps", "k", "noise", "lambda", "mu", "threads"},
     {"write-dataset"},
     run_study};
 

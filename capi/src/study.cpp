@@ -47,35 +47,12 @@ using hxs::capi::require;
 
 namespace {
 
-hxs_dataset_options dataset_defaults() {
-  hxs_dataset_options o{};
-  o.struct_size = sizeof(o);
-  const hxs::DatasetOptions d;
-  o.alpha = d.alpha, o.beta = d.beta, o.max_trials = d.max_trials, o.noise = d.noise;
-  o.vertex_fraction = d.vertex_fraction, o.seed = static_cast<int64_t>(d.seed), o.threads = 0;
-  return o;
-}
-
-hxs_study_options study_defaults() {
-  hxs_study_options o{};
-  o.struct_size = sizeof(o);
-  const hxs::FemEigenOptions f;
-  o.lame_lambda = f.lame.lambda, o.lame_mu = f.lame.mu, o.tolerance = f.solver.tolerance;
-  o.max_iterations = f.solver.max_iterations;
-  return o;
-}
-
-hxs::Progress progress_of(hxs_progress_fn fn, void* user_data) {
-  if (!fn) return {};
-  return hxs::Progress([fn, user_data](double f, const char* stage) { return fn(f, stage, user_data) != 0; });
-}
-
 struct StudySettings {
   hxs::SampleEvaluationOptions evaluation;
 };
 
 StudySettings study_settings(const hxs_study_options* given) {
-  const hxs_study_options o = hxs::capi::read_options(given, study_defaults(), "options");
+  const hxs_study_options o = hxs::capi::read_options(given, hxs_study_options_init, "options");
   if (o.threads < 0) fail(ErrorCode::InvalidArgument, "options.threads is negative (" + std::to_string(o.threads) + ")");
   if (!(o.tolerance > 0.0 && o.tolerance <= 0.1))
     fail(ErrorCode::InvalidArgument, "options.tolerance " + std::to_string(o.tolerance) + " outside (0, 0.1]");
@@ -89,7 +66,7 @@ StudySettings study_settings(const hxs_study_options* given) {
   s.evaluation.fem.solver.tolerance = o.tolerance;
   s.evaluation.fem.solver.max_iterations = o.max_iterations;
   s.evaluation.threads = o.threads;
-  s.evaluation.progress = progress_of(o.progress, o.user_data);
+  s.evaluation.progress = hxs::capi::to_progress(o.progress, o.user_data);
   return s;
 }
 
@@ -107,25 +84,30 @@ const hxs::StudyAnalysis& analysed(hxs_study_t* study) {
   return *s.analysis;
 }
 
+// num_values = rows * num_columns, checked.
+hxs_id rows_of(hxs_id num_values, hxs_id num_columns) {
+  hxs::capi::checked_count(num_values, "num_values");
+  if (num_columns < 1 || num_values % num_columns != 0)
+    fail(ErrorCode::InvalidArgument, "num_values " + std::to_string(num_values) + " is not a multiple of num_columns " +
+                                         std::to_string(num_columns));
+  return num_values / num_columns;
+}
+
 }  // namespace
 
 extern "C" {
-
-void hxs_dataset_options_init(hxs_dataset_options* options) {
-  if (options) *options = dataset_defaults();
-}
 
 hxs_status hxs_dataset_generate(const hxs_mesh_t* mesh, const hxs_dataset_options* options, hxs_dataset_t** out_dataset) {
   if (out_dataset) *out_dataset = nullptr;
   return hxs::capi::guarded([&] {
     const hxs::HexMesh& m = hxs::capi::deref(mesh).mesh;
     require(out_dataset, "out_dataset");
-    const hxs_dataset_options o = hxs::capi::read_options(options, dataset_defaults(), "options");
+    const hxs_dataset_options o = hxs::capi::read_options(options, hxs_dataset_options_init, "options");
     if (o.threads < 0) fail(ErrorCode::InvalidArgument, "options.threads is negative (" + std::to_string(o.threads) + ")");
     hxs::DatasetOptions d;
     d.alpha = o.alpha, d.beta = o.beta, d.max_trials = o.max_trials, d.noise = o.noise;
     d.vertex_fraction = o.vertex_fraction, d.seed = static_cast<uint64_t>(o.seed), d.threads = o.threads;
-    d.progress = progress_of(o.progress, o.user_data);
+    d.progress = hxs::capi::to_progress(o.progress, o.user_data);
     auto handle = std::make_unique<hxs_dataset_s>();
     handle->dataset = hxs::generate_perturbed_dataset(m, d);
     handle->num_minimum = handle->dataset.num_samples() - static_cast<int64_t>(handle->dataset.average_samples().size());
@@ -139,13 +121,19 @@ void hxs_dataset_destroy(hxs_dataset_t* dataset) {
   delete dataset;
 }
 
-hxs_status hxs_dataset_get_counts(const hxs_dataset_t* dataset, hxs_id* out_samples, hxs_id* out_minimum,
-                                  hxs_id* out_vertices) {
+hxs_status hxs_dataset_num_samples(const hxs_dataset_t* dataset, hxs_id* out_count) {
   return hxs::capi::guarded([&] {
     const hxs_dataset_s& d = hxs::capi::deref(dataset);
-    if (out_samples) *out_samples = d.dataset.num_samples();
-    if (out_minimum) *out_minimum = d.num_minimum;
-    if (out_vertices) *out_vertices = d.dataset.num_vertices;
+    require(out_count, "out_count");
+    *out_count = d.dataset.num_samples();
+  });
+}
+
+hxs_status hxs_dataset_num_minimum_samples(const hxs_dataset_t* dataset, hxs_id* out_count) {
+  return hxs::capi::guarded([&] {
+    const hxs_dataset_s& d = hxs::capi::deref(dataset);
+    require(out_count, "out_count");
+    *out_count = d.num_minimum;
   });
 }
 
@@ -153,12 +141,16 @@ hxs_status hxs_dataset_get_sample(const hxs_dataset_t* dataset, hxs_id sample, i
                                   int32_t* out_sub_range, hxs_id* out_parent) {
   return hxs::capi::guarded([&] {
     const hxs_dataset_s& d = hxs::capi::deref(dataset);
+    require(out_level, "out_level");
+    require(out_statistic, "out_statistic");
+    require(out_sub_range, "out_sub_range");
+    require(out_parent, "out_parent");
     d.dataset.sample_coordinates(sample);  // range check
     const hxs::DatasetSample& s = d.dataset.samples[static_cast<size_t>(sample)];
-    if (out_level) *out_level = static_cast<int32_t>(s.level);
-    if (out_statistic) *out_statistic = s.statistic;
-    if (out_sub_range) *out_sub_range = s.sub_range;
-    if (out_parent) *out_parent = s.parent;
+    *out_level = static_cast<int32_t>(s.level);
+    *out_statistic = s.statistic;
+    *out_sub_range = s.sub_range;
+    *out_parent = s.parent;
   });
 }
 
@@ -179,14 +171,10 @@ hxs_status hxs_dataset_write(const hxs_dataset_t* dataset, const char* path) {
   });
 }
 
-void hxs_study_options_init(hxs_study_options* options) {
-  if (options) *options = study_defaults();
-}
-
-hxs_status hxs_study_num_columns(const hxs_study_options* options, hxs_id* out_columns) {
+hxs_status hxs_study_num_columns(const hxs_study_options* options, hxs_id* out_count) {
   return hxs::capi::guarded([&] {
-    require(out_columns, "out_columns");
-    *out_columns = static_cast<hxs_id>(hxs::kNumQualityStatistics + 2 * study_settings(options).evaluation.apps.size());
+    require(out_count, "out_count");
+    *out_count = static_cast<hxs_id>(hxs::kNumQualityStatistics + 2 * study_settings(options).evaluation.apps.size());
   });
 }
 
@@ -242,24 +230,22 @@ hxs_status hxs_mesh_fem_eigenvalues(const hxs_mesh_t* mesh, hxs_fem_application 
   });
 }
 
-hxs_status hxs_correlation_matrix(const double* values, hxs_id num_samples, hxs_id num_columns, double* out_matrix,
+hxs_status hxs_correlation_matrix(const double* values, hxs_id num_values, hxs_id num_columns, double* out_matrix,
                                   hxs_id capacity, hxs_id* out_required) {
   return hxs::capi::guarded([&] {
     require(values, "values");
-    hxs::capi::checked_count(num_samples, "num_samples");
-    hxs::capi::checked_count(num_columns, "num_columns");
+    const hxs_id num_samples = rows_of(num_values, num_columns);
     const Eigen::MatrixXd c = hxs::correlation_matrix(values, num_samples, num_columns);
     const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = c;
     hxs::capi::copy_out(rows.data(), static_cast<size_t>(rows.size()), out_matrix, capacity, out_required);
   });
 }
 
-hxs_status hxs_ward_clustering(const double* features, hxs_id num_rows, hxs_id num_columns, int32_t k, int32_t* out_groups,
-                               hxs_id capacity, hxs_id* out_required) {
+hxs_status hxs_ward_clustering(const double* features, hxs_id num_values, hxs_id num_columns, int32_t k,
+                               int32_t* out_groups, hxs_id capacity, hxs_id* out_required) {
   return hxs::capi::guarded([&] {
     require(features, "features");
-    hxs::capi::checked_count(num_rows, "num_rows");
-    hxs::capi::checked_count(num_columns, "num_columns");
+    const hxs_id num_rows = rows_of(num_values, num_columns);
     const Eigen::MatrixXd f =
         Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(features, num_rows, num_columns);
     const std::vector<int> groups = hxs::cut_ward_tree(hxs::ward_clustering(f), k);
@@ -289,15 +275,16 @@ void hxs_study_destroy(hxs_study_t* study) {
 }
 
 hxs_status hxs_study_add_model(hxs_study_t* study, const char* name, hxs_id num_hexes, hxs_id num_minimum_samples,
-                               const double* values, hxs_id num_samples) {
+                               const double* values, hxs_id num_values) {
   return hxs::capi::guarded([&] {
     hxs_study_s& s = const_cast<hxs_study_s&>(hxs::capi::deref(study));
     require(name, "name");
-    const size_t rows = hxs::capi::checked_count(num_samples, "num_samples");
+    const size_t cols = hxs::kNumQualityStatistics + 2 * s.apps.size();
+    const hxs_id num_samples = rows_of(num_values, static_cast<hxs_id>(cols));
+    const size_t rows = static_cast<size_t>(num_samples);
     hxs::capi::checked_count(num_hexes, "num_hexes");
     hxs::capi::checked_count(num_minimum_samples, "num_minimum_samples");
     if (rows > 0) require(values, "values");
-    const size_t cols = hxs::kNumQualityStatistics + 2 * s.apps.size();
     hxs::StudyModel m;
     m.name = name;
     m.num_hexes = num_hexes;

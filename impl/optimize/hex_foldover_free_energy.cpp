@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "core/hex_reference.hpp"
-#include "quality/parallel_chunks.hpp"
+#include "core/parallel_chunks.hpp"
 
 namespace hxs {
 namespace {

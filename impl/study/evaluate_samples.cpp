@@ -6,7 +6,7 @@
 
 #include "core/error.hpp"
 #include "quality/evaluate_mesh_quality.hpp"
-#include "quality/parallel_chunks.hpp"
+#include "core/parallel_chunks.hpp"
 #include "quality/quality_statistic.hpp"
 
 namespace hxs {

@@ -13,7 +13,7 @@
 #include "core/hex_topology.hpp"
 #include "quality/evaluate_hex_metrics.hpp"
 #include "quality/evaluate_mesh_quality.hpp"
-#include "quality/parallel_chunks.hpp"
+#include "core/parallel_chunks.hpp"
 #include "quality/quality_statistic.hpp"
 
 namespace hxs {
@@ -302,7 +302,7 @@ PerturbedDataset generate_perturbed_dataset(const HexMesh& mesh, const DatasetOp
   const int64_t tasks1 = static_cast<int64_t>(mins.size()) * options.alpha;
   std::vector<std::optional<Candidate>> level1(static_cast<size_t>(tasks1));
   const double level1_share = options.beta > 0 ? 0.1 : 1.0;
-  parallel_chunks(tasks1, options.threads, progress_range(options.progress, 0.0, level1_share), "dataset: minimum metrics",
+  parallel_chunks(tasks1, options.threads, options.progress.slice(0.0, level1_share), "dataset: minimum metrics",
                   [&](int64_t t) {
                     const size_t i = static_cast<size_t>(t / options.alpha);
                     const int j = static_cast<int>(t % options.alpha);
@@ -331,7 +331,7 @@ PerturbedDataset generate_perturbed_dataset(const HexMesh& mesh, const DatasetOp
     std::vector<std::optional<Candidate>> level2(static_cast<size_t>(tasks2));
     const double begin = level1_share + (1.0 - level1_share) * static_cast<double>(p) / static_cast<double>(parents);
     const double end = level1_share + (1.0 - level1_share) * static_cast<double>(p + 1) / static_cast<double>(parents);
-    parallel_chunks(tasks2, options.threads, progress_range(options.progress, begin, end), "dataset: average metrics",
+    parallel_chunks(tasks2, options.threads, options.progress.slice(begin, end), "dataset: average metrics",
                     [&](int64_t t) {
                       const size_t k = static_cast<size_t>(t / options.beta);
                       const int j = static_cast<int>(t % options.beta);
