@@ -118,7 +118,7 @@ function("hxs_correlation_matrix",
          "Pearson correlation matrix (Eq. 7.1-7.2) of the columns of a row-major matrix of num_values =\n"
          "num_samples * num_columns values: num_columns^2 doubles. A constant column has r = 0 with\n"
          "every other.",
-         [ArrayIn("double", "values", 1, "num_values"), Value("hxs_id", "num_values", "samples * columns"),
+         [ArrayIn("double", "values", 1, "num_values"), Value("hxs_id", "num_values", "samples * columns", test="2"),
           Value("hxs_id", "num_columns", ">= 1, divides num_values", test="1"), Copy("double", "out_matrix")],
          statuses=[("INVALID_ARGUMENT", "fewer than 2 samples, num_columns not dividing num_values, a value not finite")],
          threads="any")
@@ -126,7 +126,7 @@ function("hxs_ward_clustering",
          "Ward agglomerative clustering (Lance-Williams update, Eq. 7.3-7.4) of the rows of a row-major\n"
          "feature matrix of num_values = num_rows * num_columns values (for the study: |C|), cut into k\n"
          "groups: num_rows group ids 0..k-1, numbered in order of their first row.",
-         [ArrayIn("double", "features", 1, "num_values"), Value("hxs_id", "num_values", "rows * columns"),
+         [ArrayIn("double", "features", 1, "num_values"), Value("hxs_id", "num_values", "rows * columns", test="2"),
           Value("hxs_id", "num_columns", ">= 1, divides num_values", test="1"),
           Value("int32_t", "k", "groups, 1..num_rows", test="1"), Copy("int32_t", "out_groups")],
          statuses=[("INVALID_ARGUMENT", "no rows, k outside 1..num_rows, a value not finite")], threads="any")

@@ -235,6 +235,12 @@ hxs_status hxs_correlation_matrix(const double* values, hxs_id num_values, hxs_i
   return hxs::capi::guarded([&] {
     require(values, "values");
     const hxs_id num_samples = rows_of(num_values, num_columns);
+    const size_t size = static_cast<size_t>(num_columns) * static_cast<size_t>(num_columns);
+    if (!out_matrix || capacity < 0 || static_cast<size_t>(capacity) < size) {  // the size first, no work
+      const double* none = nullptr;
+      hxs::capi::copy_out(none, size, out_matrix, capacity, out_required);
+      return;
+    }
     const Eigen::MatrixXd c = hxs::correlation_matrix(values, num_samples, num_columns);
     const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = c;
     hxs::capi::copy_out(rows.data(), static_cast<size_t>(rows.size()), out_matrix, capacity, out_required);
@@ -246,6 +252,11 @@ hxs_status hxs_ward_clustering(const double* features, hxs_id num_values, hxs_id
   return hxs::capi::guarded([&] {
     require(features, "features");
     const hxs_id num_rows = rows_of(num_values, num_columns);
+    if (!out_groups || capacity < 0 || capacity < num_rows) {  // the size first, no work
+      const int32_t* none = nullptr;
+      hxs::capi::copy_out(none, static_cast<size_t>(num_rows), out_groups, capacity, out_required);
+      return;
+    }
     const Eigen::MatrixXd f =
         Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(features, num_rows, num_columns);
     const std::vector<int> groups = hxs::cut_ward_tree(hxs::ward_clustering(f), k);

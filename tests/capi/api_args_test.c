@@ -4627,7 +4627,7 @@ static void hxs_correlation_matrix__null_out_matrix(void** state) {
   (void)state;
   (void)buffer;
   (void)required;
-  status = hxs_correlation_matrix(api_doubles, 0, 1, NULL, 0, NULL);
+  status = hxs_correlation_matrix(api_doubles, 2, 1, NULL, 0, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }
@@ -4642,7 +4642,7 @@ static void hxs_correlation_matrix__small_out_matrix(void** state) {
   {
     hxs_id capacity;
     size_t k;
-    assert_int_equal(hxs_correlation_matrix(api_doubles, 0, 1, NULL, 0, &required), HXS_OK);
+    assert_int_equal(hxs_correlation_matrix(api_doubles, 2, 1, NULL, 0, &required), HXS_OK);
     if (required == 0) skip();
     capacity = (hxs_id)required - 1;
     buffer = (double*)malloc(((size_t)required + 1) * sizeof(double));
@@ -4650,7 +4650,7 @@ static void hxs_correlation_matrix__small_out_matrix(void** state) {
     memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(double));
     {
       const hxs_id before = (hxs_id)required;
-      status = hxs_correlation_matrix(api_doubles, 0, 1, buffer, capacity, &required);
+      status = hxs_correlation_matrix(api_doubles, 2, 1, buffer, capacity, &required);
       assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
       assert_true((hxs_id)required == before);
     }
@@ -4658,7 +4658,7 @@ static void hxs_correlation_matrix__small_out_matrix(void** state) {
       assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
     assert_true(hxs_last_error()[0] != '\0');
     capacity = (hxs_id)required;
-    assert_int_equal(hxs_correlation_matrix(api_doubles, 0, 1, buffer, capacity, &required), HXS_OK);
+    assert_int_equal(hxs_correlation_matrix(api_doubles, 2, 1, buffer, capacity, &required), HXS_OK);
     free(buffer);
   }
 }
@@ -4670,7 +4670,7 @@ static void hxs_ward_clustering__null_out_groups(void** state) {
   (void)state;
   (void)buffer;
   (void)required;
-  status = hxs_ward_clustering(api_doubles, 0, 1, 1, NULL, 0, NULL);
+  status = hxs_ward_clustering(api_doubles, 2, 1, 1, NULL, 0, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }
@@ -4685,7 +4685,7 @@ static void hxs_ward_clustering__small_out_groups(void** state) {
   {
     hxs_id capacity;
     size_t k;
-    assert_int_equal(hxs_ward_clustering(api_doubles, 0, 1, 1, NULL, 0, &required), HXS_OK);
+    assert_int_equal(hxs_ward_clustering(api_doubles, 2, 1, 1, NULL, 0, &required), HXS_OK);
     if (required == 0) skip();
     capacity = (hxs_id)required - 1;
     buffer = (int32_t*)malloc(((size_t)required + 1) * sizeof(int32_t));
@@ -4693,7 +4693,7 @@ static void hxs_ward_clustering__small_out_groups(void** state) {
     memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(int32_t));
     {
       const hxs_id before = (hxs_id)required;
-      status = hxs_ward_clustering(api_doubles, 0, 1, 1, buffer, capacity, &required);
+      status = hxs_ward_clustering(api_doubles, 2, 1, 1, buffer, capacity, &required);
       assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
       assert_true((hxs_id)required == before);
     }
@@ -4701,7 +4701,7 @@ static void hxs_ward_clustering__small_out_groups(void** state) {
       assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
     assert_true(hxs_last_error()[0] != '\0');
     capacity = (hxs_id)required;
-    assert_int_equal(hxs_ward_clustering(api_doubles, 0, 1, 1, buffer, capacity, &required), HXS_OK);
+    assert_int_equal(hxs_ward_clustering(api_doubles, 2, 1, 1, buffer, capacity, &required), HXS_OK);
     free(buffer);
   }
 }

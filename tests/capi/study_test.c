@@ -43,8 +43,10 @@ static void dataset_happy_path(void** state) {
   const char* key = NULL;
   (void)state;
   assert_non_null(d);
-  assert_status(hxs_dataset_get_counts(d, &samples, &minimum, &vertices), HXS_OK);
+  assert_status(hxs_dataset_num_samples(d, &samples), HXS_OK);
+  assert_status(hxs_dataset_num_minimum_samples(d, &minimum), HXS_OK);
   assert_true(minimum > 0 && samples > minimum);
+  assert_status(hxs_mesh_num_vertices(mesh, &vertices), HXS_OK);
   assert_int_equal(vertices, 27);
   assert_status(hxs_dataset_get_sample(d, 0, &level, &statistic, &sub, &parent), HXS_OK);
   assert_int_equal(level, 1);
@@ -110,13 +112,18 @@ static void dataset_bad_arguments(void** state) {
   o.progress = cancel_now;
   assert_status(hxs_dataset_generate(mesh, &o, &d), HXS_ERROR_CANCELLED);
   assert_null(d);
-  assert_status(hxs_dataset_get_counts(NULL, &n, NULL, NULL), HXS_ERROR_INVALID_HANDLE);
+  assert_status(hxs_dataset_num_samples(NULL, &n), HXS_ERROR_INVALID_HANDLE);
   assert_status(hxs_dataset_copy_sample_coordinates(NULL, 0, NULL, 0, &n), HXS_ERROR_INVALID_HANDLE);
   hxs_dataset_options_init(&o);
   o.alpha = 2;
   o.beta = 1;
   assert_status(hxs_dataset_generate(mesh, &o, &d), HXS_OK);
-  assert_status(hxs_dataset_get_sample(d, -1, NULL, NULL, NULL, NULL), HXS_ERROR_OUT_OF_RANGE);
+  {
+    int32_t level, statistic, sub;
+    hxs_id parent;
+    assert_status(hxs_dataset_get_sample(d, -1, &level, &statistic, &sub, &parent), HXS_ERROR_OUT_OF_RANGE);
+    assert_status(hxs_dataset_get_sample(d, 0, NULL, &statistic, &sub, &parent), HXS_ERROR_INVALID_ARGUMENT);
+  }
   assert_status(hxs_dataset_copy_sample_coordinates(d, 1 << 20, NULL, 0, &n), HXS_ERROR_OUT_OF_RANGE);
   assert_status(hxs_dataset_copy_sample_coordinates(d, 0, NULL, 0, NULL), HXS_ERROR_INVALID_ARGUMENT);
   assert_status(hxs_dataset_write(d, NULL), HXS_ERROR_INVALID_ARGUMENT);
@@ -169,22 +176,23 @@ static void correlation_and_clustering(void** state) {
   hxs_id required = 0;
   double feat[8] = {0, 0, 0.1, 0, 5, 5, 5.2, 5};
   (void)state;
-  assert_status(hxs_correlation_matrix(v, 5, 4, c, 16, &required), HXS_OK);
+  assert_status(hxs_correlation_matrix(v, 20, 4, c, 16, &required), HXS_OK);
   assert_double_near(c[1], 1, 1e-15, 0);
   assert_double_near(c[2], -1, 1e-15, 0);
   assert_double_near(c[3], 0.8, 1e-15, 0);
   assert_double_near(c[15], 1, 0, 0);
-  assert_status(hxs_correlation_matrix(v, 1, 4, c, 16, &required), HXS_ERROR_INVALID_ARGUMENT);
-  assert_status(hxs_correlation_matrix(v, 5, 4, c, 15, &required), HXS_ERROR_BUFFER_TOO_SMALL);
+  assert_status(hxs_correlation_matrix(v, 4, 4, c, 16, &required), HXS_ERROR_INVALID_ARGUMENT); /* 1 sample */
+  assert_status(hxs_correlation_matrix(v, 19, 4, c, 16, &required), HXS_ERROR_INVALID_ARGUMENT); /* not a multiple */
+  assert_status(hxs_correlation_matrix(v, 20, 4, c, 15, &required), HXS_ERROR_BUFFER_TOO_SMALL);
   assert_int_equal(required, 16);
-  assert_status(hxs_correlation_matrix(NULL, 5, 4, c, 16, &required), HXS_ERROR_INVALID_ARGUMENT);
-  assert_status(hxs_ward_clustering(feat, 4, 2, 2, groups, 4, &required), HXS_OK);
+  assert_status(hxs_correlation_matrix(NULL, 20, 4, c, 16, &required), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_ward_clustering(feat, 8, 2, 2, groups, 4, &required), HXS_OK);
   assert_int_equal(groups[0], 0);
   assert_int_equal(groups[1], 0);
   assert_int_equal(groups[2], 1);
   assert_int_equal(groups[3], 1);
-  assert_status(hxs_ward_clustering(feat, 4, 2, 5, groups, 4, &required), HXS_ERROR_INVALID_ARGUMENT);
-  assert_status(hxs_ward_clustering(feat, -1, 2, 1, groups, 4, &required), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_ward_clustering(feat, 8, 2, 5, groups, 4, &required), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_ward_clustering(feat, -2, 2, 1, groups, 4, &required), HXS_ERROR_INVALID_ARGUMENT);
 }
 
 static void study_handle(void** state) {
@@ -206,11 +214,13 @@ static void study_handle(void** state) {
   assert_null(s);
   assert_status(hxs_study_create(&so, 6, &s), HXS_OK);
   assert_status(hxs_study_copy_correlation(s, c, 1600, &required), HXS_ERROR_INVALID_ARGUMENT); /* no model yet */
-  assert_status(hxs_dataset_get_counts(d, &samples, &minimum, NULL), HXS_OK);
+  assert_status(hxs_dataset_num_samples(d, &samples), HXS_OK);
+  assert_status(hxs_dataset_num_minimum_samples(d, &minimum), HXS_OK);
   values = (double*)malloc(sizeof(double) * (size_t)(samples - minimum) * 40);
   assert_status(hxs_dataset_evaluate(d, &so, minimum, samples - minimum, values, (samples - minimum) * 40, &required), HXS_OK);
-  assert_status(hxs_study_add_model(s, NULL, 4, minimum, values, samples - minimum), HXS_ERROR_INVALID_ARGUMENT);
-  assert_status(hxs_study_add_model(s, "grid", 4, minimum, values, samples - minimum), HXS_OK);
+  assert_status(hxs_study_add_model(s, NULL, 4, minimum, values, (samples - minimum) * 40), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_study_add_model(s, "grid", 4, minimum, values, 41), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_study_add_model(s, "grid", 4, minimum, values, (samples - minimum) * 40), HXS_OK);
   assert_status(hxs_study_copy_correlation(s, c, 1600, &required), HXS_OK);
   assert_double_near(c[20 * 40 + 20], 1, 0, 0);
   assert_status(hxs_study_copy_groups(s, groups, 39, &required), HXS_ERROR_BUFFER_TOO_SMALL);
