@@ -111,7 +111,7 @@ int run_study_ranked(const Args& args, const StudyRanks& ranks) {
   hxs_id columns = 0;
   check(hxs_study_num_columns(&sopt, &columns), "--apps " + apps);
   Handles h;
-  check(hxs_study_create(&sopt, k, &h.study), "study options");
+  check(hxs_study_create(k, &sopt, &h.study), "study options");
   if (ranks.rank() == 0) {
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
@@ -135,7 +135,7 @@ int run_study_ranked(const Args& args, const StudyRanks& ranks) {
     const hxs_id last = minimum + have * (ranks.rank() + 1) / ranks.size();
     std::vector<double> mine(static_cast<size_t>((last - first) * columns));
     hxs_id required = 0;
-    check(hxs_dataset_evaluate(h.dataset, &sopt, first, last - first, mine.data(), static_cast<hxs_id>(mine.size()), &required),
+    check(hxs_dataset_evaluate(h.dataset, first, last - first, &sopt, mine.data(), static_cast<hxs_id>(mine.size()), &required),
           "evaluating the samples of " + path);
     const std::vector<double> all = ranks.gather(mine);
     end_progress_line(progress);

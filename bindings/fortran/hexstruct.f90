@@ -1066,20 +1066,20 @@ module hexstruct
       integer(c_int64_t), intent(out) :: out_count
       integer(c_int32_t) :: r
     end function
-    function c_hxs_study_column_key(options, column, out_key) bind(C, name="hxs_study_column_key") result(r)
+    function c_hxs_study_column_key(column, options, out_key) bind(C, name="hxs_study_column_key") result(r)
       import
-      type(c_ptr), value :: options
       integer(c_int64_t), value :: column
+      type(c_ptr), value :: options
       type(c_ptr), intent(out) :: out_key
       integer(c_int32_t) :: r
     end function
-    function c_hxs_dataset_evaluate(dataset, options, first, count, out_values, capacity, out_required) bind(C, &
+    function c_hxs_dataset_evaluate(dataset, first, count, options, out_values, capacity, out_required) bind(C, &
       name="hxs_dataset_evaluate") result(r)
       import
       type(c_ptr), value :: dataset
-      type(c_ptr), value :: options
       integer(c_int64_t), value :: first
       integer(c_int64_t), value :: count
+      type(c_ptr), value :: options
       type(c_ptr), value :: out_values
       integer(c_int64_t), value :: capacity
       integer(c_int64_t), intent(out) :: out_required
@@ -1118,10 +1118,10 @@ module hexstruct
       integer(c_int64_t), intent(out) :: out_required
       integer(c_int32_t) :: r
     end function
-    function c_hxs_study_create(options, k, out_study) bind(C, name="hxs_study_create") result(r)
+    function c_hxs_study_create(k, options, out_study) bind(C, name="hxs_study_create") result(r)
       import
-      type(c_ptr), value :: options
       integer(c_int32_t), value :: k
+      type(c_ptr), value :: options
       type(c_ptr), intent(out) :: out_study
       integer(c_int32_t) :: r
     end function
@@ -2456,8 +2456,8 @@ contains
 
   !> The key of a column: the statistic keys of Table 3.1 ("min_scaled_jacobian", ...), then
   subroutine hxs_study_column_key(column, out_key, stat, options)
-    type(hxs_study_options), intent(in), optional, target :: options
     integer(c_int64_t), intent(in) :: column
+    type(hxs_study_options), intent(in), optional, target :: options
     character(len=:), allocatable, intent(out) :: out_key
     integer(c_int32_t), intent(out) :: stat
     type(c_ptr) :: options_p
@@ -2465,16 +2465,16 @@ contains
     options_p = c_null_ptr
     if (present(options)) options_p = c_loc(options)
     out_key_p = c_null_ptr
-    stat = c_hxs_study_column_key(options_p, column, out_key_p)
+    stat = c_hxs_study_column_key(column, options_p, out_key_p)
     out_key = from_c_string(out_key_p)
   end subroutine hxs_study_column_key
 
   !> Rows first .. first+count-1 of the data matrix of a dataset, row-major (count *
   subroutine hxs_dataset_evaluate(dataset, first, count, out_values, stat, options)
     type(hxs_dataset), intent(in) :: dataset
-    type(hxs_study_options), intent(in), optional, target :: options
     integer(c_int64_t), intent(in) :: first
     integer(c_int64_t), intent(in) :: count
+    type(hxs_study_options), intent(in), optional, target :: options
     real(c_double), allocatable, target, intent(out) :: out_values(:)
     integer(c_int32_t), intent(out) :: stat
     type(c_ptr) :: options_p
@@ -2483,13 +2483,13 @@ contains
     options_p = c_null_ptr
     if (present(options)) options_p = c_loc(options)
     allocate(out_values(0))
-    stat = c_hxs_dataset_evaluate(dataset%p, options_p, first, count, c_null_ptr, 0_c_int64_t, required)
+    stat = c_hxs_dataset_evaluate(dataset%p, first, count, options_p, c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_values)
     allocate(out_values(required))
     if (required == 0) return
     capacity = required
-    stat = c_hxs_dataset_evaluate(dataset%p, options_p, first, count, c_loc(out_values(1)), capacity, required)
+    stat = c_hxs_dataset_evaluate(dataset%p, first, count, options_p, c_loc(out_values(1)), capacity, required)
     if (stat /= HXS_OK) return
   end subroutine hxs_dataset_evaluate
 
@@ -2554,14 +2554,14 @@ contains
 
   !> A study collecting the data matrices of one or more models.
   subroutine hxs_study_create(k, out_study, stat, options)
-    type(hxs_study_options), intent(in), optional, target :: options
     integer(c_int32_t), intent(in) :: k
+    type(hxs_study_options), intent(in), optional, target :: options
     type(hxs_study), intent(out) :: out_study
     integer(c_int32_t), intent(out) :: stat
     type(c_ptr) :: options_p
     options_p = c_null_ptr
     if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_study_create(options_p, k, out_study%p)
+    stat = c_hxs_study_create(k, options_p, out_study%p)
   end subroutine hxs_study_create
 
   !> Destroy a study. NULL is a no-op.

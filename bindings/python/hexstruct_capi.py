@@ -306,12 +306,12 @@ PROTOTYPES = {
     'hxs_dataset_write': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_char_p]),
     'hxs_study_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_study_options)]),
     'hxs_study_num_columns': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64)]),
-    'hxs_study_column_key': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.POINTER(ctypes.c_char_p)]),
-    'hxs_dataset_evaluate': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_study_column_key': ('hexstruct', ctypes.c_int32, [ctypes.c_int64, ctypes.c_void_p, ctypes.POINTER(ctypes.c_char_p)]),
+    'hxs_dataset_evaluate': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_mesh_fem_eigenvalues': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int32, ctypes.c_void_p, ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double)]),
     'hxs_correlation_matrix': ('hexstruct', ctypes.c_int32, [ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.c_int64, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_ward_clustering': ('hexstruct', ctypes.c_int32, [ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.c_int64, ctypes.c_int32, ctypes.POINTER(ctypes.c_int32), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
-    'hxs_study_create': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int32, ctypes.POINTER(ctypes.c_void_p)]),
+    'hxs_study_create': ('hexstruct', ctypes.c_int32, [ctypes.c_int32, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p)]),
     'hxs_study_destroy': ('hexstruct', None, [ctypes.c_void_p]),
     'hxs_study_add_model': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int64, ctypes.c_int64, ctypes.POINTER(ctypes.c_double), ctypes.c_int64]),
     'hxs_study_copy_correlation': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
@@ -1055,17 +1055,17 @@ def study_num_columns(options=None):
     return out_count.value
 
 
-def study_column_key(options=None, column):
+def study_column_key(column, options=None):
     """The key of a column: the statistic keys of Table 3.1 ("min_scaled_jacobian", ...), then"""
     out_key = ctypes.c_char_p()
-    check(library('hexstruct').hxs_study_column_key(_struct_arg(options, hxs_study_options), column, ctypes.byref(out_key)))
+    check(library('hexstruct').hxs_study_column_key(column, _struct_arg(options, hxs_study_options), ctypes.byref(out_key)))
     return (out_key.value or b'').decode('utf-8', 'replace')
 
 
-def dataset_evaluate(dataset, options=None, first, count):
+def dataset_evaluate(dataset, first, count, options=None):
     """Rows first .. first+count-1 of the data matrix of a dataset, row-major (count *"""
     import numpy as np
-    out_values = _copy(library('hexstruct').hxs_dataset_evaluate, (dataset, _struct_arg(options, hxs_study_options), first, count,), ctypes.c_double, 1, np)
+    out_values = _copy(library('hexstruct').hxs_dataset_evaluate, (dataset, first, count, _struct_arg(options, hxs_study_options),), ctypes.c_double, 1, np)
     return out_values
 
 
@@ -1093,10 +1093,10 @@ def ward_clustering(features, num_columns, k):
     return out_groups
 
 
-def study_create(options=None, k):
+def study_create(k, options=None):
     """A study collecting the data matrices of one or more models."""
     out_study = ctypes.c_void_p()
-    check(library('hexstruct').hxs_study_create(_struct_arg(options, hxs_study_options), k, ctypes.byref(out_study)))
+    check(library('hexstruct').hxs_study_create(k, _struct_arg(options, hxs_study_options), ctypes.byref(out_study)))
     return out_study.value
 
 

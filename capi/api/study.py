@@ -95,14 +95,14 @@ function("hxs_study_num_columns", "The number of columns of the data matrix: 38 
 function("hxs_study_column_key",
          "The key of a column: the statistic keys of Table 3.1 (\"min_scaled_jacobian\", ...), then\n"
          "\"max_eigen_<app>\", \"min_eigen_<app>\" per application.",
-         [Options("hxs_study_options"), Value("hxs_id", "column", "0 <= column < hxs_study_num_columns()"),
+         [Value("hxs_id", "column", "0 <= column < hxs_study_num_columns()"), Options("hxs_study_options"),
           StaticTextOut("out_key", "a static string")], statuses=APPS + [("OUT_OF_RANGE", "column")], threads="any")
 function("hxs_dataset_evaluate",
          "Rows first .. first+count-1 of the data matrix of a dataset, row-major (count *\n"
          "hxs_study_num_columns() doubles). An eigenvalue whose solver did not converge is NaN. Computed\n"
          "before anything is written.",
-         [Handle("dataset"), Options("hxs_study_options"), Value("hxs_id", "first", "the first sample"),
-          Value("hxs_id", "count", "samples, >= 0"), Copy("double", "out_values")],
+         [Handle("dataset"), Value("hxs_id", "first", "the first sample"),
+          Value("hxs_id", "count", "samples, >= 0"), Options("hxs_study_options"), Copy("double", "out_values")],
          statuses=APPS + [("OUT_OF_RANGE", "rows outside the dataset"), ("INVALID_MESH", ""),
                           ("UNSUPPORTED", "built without the solvers"), ("CANCELLED", ""), ("OUT_OF_MEMORY", "")])
 function("hxs_mesh_fem_eigenvalues",
@@ -131,8 +131,8 @@ function("hxs_ward_clustering",
           Value("int32_t", "k", "groups, 1..num_rows", test="1"), Copy("int32_t", "out_groups")],
          statuses=[("INVALID_ARGUMENT", "no rows, k outside 1..num_rows, a value not finite")], threads="any")
 function("hxs_study_create", "A study collecting the data matrices of one or more models.",
-         [Options("hxs_study_options", doc="the applications fix the columns; NULL = defaults"),
-          Value("int32_t", "k", "Ward groups, 1..num_columns", test="8"), HandleOut("study")],
+         [Value("int32_t", "k", "Ward groups, 1..num_columns", test="8"),
+          Options("hxs_study_options", doc="the applications fix the columns; NULL = defaults"), HandleOut("study")],
          statuses=APPS + [("INVALID_ARGUMENT", "k out of range")],
          ownership="the caller destroys *out_study with hxs_study_destroy")
 function("hxs_study_destroy", "Destroy a study. NULL is a no-op.", [Handle("study", mutable=True)],

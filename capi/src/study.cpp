@@ -178,7 +178,7 @@ hxs_status hxs_study_num_columns(const hxs_study_options* options, hxs_id* out_c
   });
 }
 
-hxs_status hxs_study_column_key(const hxs_study_options* options, hxs_id column, const char** out_key) {
+hxs_status hxs_study_column_key(hxs_id column, const hxs_study_options* options, const char** out_key) {
   return hxs::capi::guarded([&] {
     require(out_key, "out_key");
     const std::vector<hxs::FemApplication> apps = study_settings(options).evaluation.apps;
@@ -194,7 +194,7 @@ hxs_status hxs_study_column_key(const hxs_study_options* options, hxs_id column,
   });
 }
 
-hxs_status hxs_dataset_evaluate(const hxs_dataset_t* dataset, const hxs_study_options* options, hxs_id first, hxs_id count,
+hxs_status hxs_dataset_evaluate(const hxs_dataset_t* dataset, hxs_id first, hxs_id count, const hxs_study_options* options,
                                 double* out_values, hxs_id capacity, hxs_id* out_required) {
   return hxs::capi::guarded([&] {
     const hxs_dataset_s& d = hxs::capi::deref(dataset);
@@ -264,7 +264,7 @@ hxs_status hxs_ward_clustering(const double* features, hxs_id num_values, hxs_id
   });
 }
 
-hxs_status hxs_study_create(const hxs_study_options* options, int32_t k, hxs_study_t** out_study) {
+hxs_status hxs_study_create(int32_t k, const hxs_study_options* options, hxs_study_t** out_study) {
   if (out_study) *out_study = nullptr;
   return hxs::capi::guarded([&] {
     require(out_study, "out_study");

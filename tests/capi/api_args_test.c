@@ -4352,7 +4352,7 @@ static void hxs_study_column_key__size0_options(void** state) {
   (void)options;
   (void)options.struct_size;
   (void)out_key;
-  status = hxs_study_column_key(&options, 0, &out_key);
+  status = hxs_study_column_key(0, &options, &out_key);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
 }
@@ -4367,7 +4367,7 @@ static void hxs_study_column_key__sizebig_options(void** state) {
   (void)options;
   (void)options.struct_size;
   (void)out_key;
-  status = hxs_study_column_key(&options, 0, &out_key);
+  status = hxs_study_column_key(0, &options, &out_key);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
 }
@@ -4380,7 +4380,7 @@ static void hxs_study_column_key__null_out_key(void** state) {
   (void)state;
   (void)options;
   (void)out_key;
-  status = hxs_study_column_key(NULL, 0, NULL);
+  status = hxs_study_column_key(0, NULL, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }
@@ -4396,7 +4396,7 @@ static void hxs_dataset_evaluate__null_dataset(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.dataset) skip();
-  status = hxs_dataset_evaluate(NULL, NULL, 0, 0, NULL, 0, &required);
+  status = hxs_dataset_evaluate(NULL, 0, 0, NULL, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
@@ -4412,7 +4412,7 @@ static void hxs_dataset_evaluate__stale_dataset(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.dataset) skip();
-  status = hxs_dataset_evaluate((const hxs_dataset_t*)(void*)stale_bytes, NULL, 0, 0, NULL, 0, &required);
+  status = hxs_dataset_evaluate((const hxs_dataset_t*)(void*)stale_bytes, 0, 0, NULL, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
   assert_true(hxs_last_error()[0] != '\0');
 }
@@ -4430,7 +4430,7 @@ static void hxs_dataset_evaluate__size0_options(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.dataset) skip();
-  status = hxs_dataset_evaluate(fx.dataset, &options, 0, 0, NULL, 0, &required);
+  status = hxs_dataset_evaluate(fx.dataset, 0, 0, &options, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
 }
@@ -4448,7 +4448,7 @@ static void hxs_dataset_evaluate__sizebig_options(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.dataset) skip();
-  status = hxs_dataset_evaluate(fx.dataset, &options, 0, 0, NULL, 0, &required);
+  status = hxs_dataset_evaluate(fx.dataset, 0, 0, &options, NULL, 0, &required);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
 }
@@ -4464,7 +4464,7 @@ static void hxs_dataset_evaluate__null_out_values(void** state) {
   (void)buffer;
   (void)required;
   if (!fx.dataset) skip();
-  status = hxs_dataset_evaluate(fx.dataset, NULL, 0, 0, NULL, 0, NULL);
+  status = hxs_dataset_evaluate(fx.dataset, 0, 0, NULL, NULL, 0, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }
@@ -4483,7 +4483,7 @@ static void hxs_dataset_evaluate__small_out_values(void** state) {
   {
     hxs_id capacity;
     size_t k;
-    assert_int_equal(hxs_dataset_evaluate(fx.dataset, NULL, 0, 0, NULL, 0, &required), HXS_OK);
+    assert_int_equal(hxs_dataset_evaluate(fx.dataset, 0, 0, NULL, NULL, 0, &required), HXS_OK);
     if (required == 0) skip();
     capacity = (hxs_id)required - 1;
     buffer = (double*)malloc(((size_t)required + 1) * sizeof(double));
@@ -4491,7 +4491,7 @@ static void hxs_dataset_evaluate__small_out_values(void** state) {
     memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(double));
     {
       const hxs_id before = (hxs_id)required;
-      status = hxs_dataset_evaluate(fx.dataset, NULL, 0, 0, buffer, capacity, &required);
+      status = hxs_dataset_evaluate(fx.dataset, 0, 0, NULL, buffer, capacity, &required);
       assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
       assert_true((hxs_id)required == before);
     }
@@ -4499,7 +4499,7 @@ static void hxs_dataset_evaluate__small_out_values(void** state) {
       assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
     assert_true(hxs_last_error()[0] != '\0');
     capacity = (hxs_id)required;
-    assert_int_equal(hxs_dataset_evaluate(fx.dataset, NULL, 0, 0, buffer, capacity, &required), HXS_OK);
+    assert_int_equal(hxs_dataset_evaluate(fx.dataset, 0, 0, NULL, buffer, capacity, &required), HXS_OK);
     free(buffer);
   }
 }
@@ -4716,7 +4716,7 @@ static void hxs_study_create__size0_options(void** state) {
   (void)options;
   (void)options.struct_size;
   (void)out_study;
-  status = hxs_study_create(&options, 8, &out_study);
+  status = hxs_study_create(8, &options, &out_study);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
   if (status == HXS_OK) hxs_study_destroy(out_study); else assert_null(out_study);
@@ -4732,7 +4732,7 @@ static void hxs_study_create__sizebig_options(void** state) {
   (void)options;
   (void)options.struct_size;
   (void)out_study;
-  status = hxs_study_create(&options, 8, &out_study);
+  status = hxs_study_create(8, &options, &out_study);
   assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
   assert_true(hxs_last_error()[0] != '\0');
   if (status == HXS_OK) hxs_study_destroy(out_study); else assert_null(out_study);
@@ -4746,7 +4746,7 @@ static void hxs_study_create__null_out_study(void** state) {
   (void)state;
   (void)options;
   (void)out_study;
-  status = hxs_study_create(NULL, 8, NULL);
+  status = hxs_study_create(8, NULL, NULL);
   assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
   assert_true(hxs_last_error()[0] != '\0');
 }

@@ -70,17 +70,17 @@ static void dataset_happy_path(void** state) {
   so.applications = "poisson";
   assert_status(hxs_study_num_columns(&so, &columns), HXS_OK);
   assert_int_equal(columns, 40);
-  assert_status(hxs_study_column_key(&so, 39, &key), HXS_OK);
+  assert_status(hxs_study_column_key(39, &so, &key), HXS_OK);
   assert_string_equal(key, "min_eigen_poisson");
-  assert_status(hxs_study_column_key(&so, 20, &key), HXS_OK);
+  assert_status(hxs_study_column_key(20, &so, &key), HXS_OK);
   assert_string_equal(key, "min_scaled_jacobian");
   values = (double*)malloc(sizeof(double) * 2 * 40);
-  assert_status(hxs_dataset_evaluate(d, &so, minimum, 2, values, 80, &required), HXS_OK);
+  assert_status(hxs_dataset_evaluate(d, minimum, 2, &so, values, 80, &required), HXS_OK);
   for (i = 0; i < 2; ++i) {
     assert_true(values[40 * i + 20] > 0); /* min scaled Jacobian */
     assert_true(values[40 * i + 39] > 0 && values[40 * i + 38] > values[40 * i + 39]);
   }
-  assert_status(hxs_dataset_evaluate(d, &so, samples - 1, 2, values, 80, &required), HXS_ERROR_OUT_OF_RANGE);
+  assert_status(hxs_dataset_evaluate(d, samples - 1, 2, &so, values, 80, &required), HXS_ERROR_OUT_OF_RANGE);
   free(values);
   assert_status(hxs_dataset_write(d, HXS_TEST_OUTPUT_DIR "/study_test.hxsd"), HXS_OK);
   assert_status(hxs_dataset_write(d, "/nonexistent-folder/x.hxsd"), HXS_ERROR_IO);
@@ -210,14 +210,14 @@ static void study_handle(void** state) {
   d = small_dataset(mesh);
   hxs_study_options_init(&so);
   so.applications = "poisson";
-  assert_status(hxs_study_create(&so, 0, &s), HXS_ERROR_INVALID_ARGUMENT);
+  assert_status(hxs_study_create(0, &so, &s), HXS_ERROR_INVALID_ARGUMENT);
   assert_null(s);
-  assert_status(hxs_study_create(&so, 6, &s), HXS_OK);
+  assert_status(hxs_study_create(6, &so, &s), HXS_OK);
   assert_status(hxs_study_copy_correlation(s, c, 1600, &required), HXS_ERROR_INVALID_ARGUMENT); /* no model yet */
   assert_status(hxs_dataset_num_samples(d, &samples), HXS_OK);
   assert_status(hxs_dataset_num_minimum_samples(d, &minimum), HXS_OK);
   values = (double*)malloc(sizeof(double) * (size_t)(samples - minimum) * 40);
-  assert_status(hxs_dataset_evaluate(d, &so, minimum, samples - minimum, values, (samples - minimum) * 40, &required), HXS_OK);
+  assert_status(hxs_dataset_evaluate(d, minimum, samples - minimum, &so, values, (samples - minimum) * 40, &required), HXS_OK);
   assert_status(hxs_study_add_model(s, NULL, 4, minimum, values, (samples - minimum) * 40), HXS_ERROR_INVALID_ARGUMENT);
   assert_status(hxs_study_add_model(s, "grid", 4, minimum, values, 41), HXS_ERROR_INVALID_ARGUMENT);
   assert_status(hxs_study_add_model(s, "grid", 4, minimum, values, (samples - minimum) * 40), HXS_OK);

@@ -1478,22 +1478,22 @@ HXS_API hxs_status hxs_study_num_columns(const hxs_study_options* options, hxs_i
 
 /** The key of a column: the statistic keys of Table 3.1 ("min_scaled_jacobian", ...), then
  *  "max_eigen_<app>", "min_eigen_<app>" per application.
- *  @param[in] options  NULL = defaults; else initialised by hxs_study_options_init()
  *  @param[in] column  0 <= column < hxs_study_num_columns()
+ *  @param[in] options  NULL = defaults; else initialised by hxs_study_options_init()
  *  @param[out] out_key  a static string
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_key; an unknown or repeated
  *          application, an option out of range), HXS_ERROR_OUT_OF_RANGE (column),
  *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped)
  *  Ownership: nothing is retained. Thread safety: any. Since: 0.1 */
-HXS_API hxs_status hxs_study_column_key(const hxs_study_options* options, hxs_id column, const char** out_key);
+HXS_API hxs_status hxs_study_column_key(hxs_id column, const hxs_study_options* options, const char** out_key);
 
 /** Rows first .. first+count-1 of the data matrix of a dataset, row-major (count *
  *  hxs_study_num_columns() doubles). An eigenvalue whose solver did not converge is NaN. Computed
  *  before anything is written.
  *  @param[in] dataset  a dataset handle
- *  @param[in] options  NULL = defaults; else initialised by hxs_study_options_init()
  *  @param[in] first  the first sample
  *  @param[in] count  samples, >= 0
+ *  @param[in] options  NULL = defaults; else initialised by hxs_study_options_init()
  *  @param[out] out_values  n values, or NULL to query *out_required only
  *  @param[in] capacity  values available in out_values
  *  @param[out] out_required  the number of values (may be NULL when out_values is not)
@@ -1505,8 +1505,9 @@ HXS_API hxs_status hxs_study_column_key(const hxs_study_options* options, hxs_id
  *          without the solvers), HXS_ERROR_VERSION_MISMATCH (a struct_size no release has
  *          shipped), HXS_ERROR_CANCELLED
  *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.1 */
-HXS_API hxs_status hxs_dataset_evaluate(const hxs_dataset_t* dataset, const hxs_study_options* options, hxs_id first,
-                                        hxs_id count, double* out_values, hxs_id capacity, hxs_id* out_required);
+HXS_API hxs_status hxs_dataset_evaluate(const hxs_dataset_t* dataset, hxs_id first, hxs_id count,
+                                        const hxs_study_options* options, double* out_values, hxs_id capacity,
+                                        hxs_id* out_required);
 
 /** The smallest non-trivial and the largest eigenvalue of one application's FEM system on a mesh
  *  (the plain Rayleigh quotient x'Ax/x'x, as the dissertation; null spaces removed).
@@ -1562,15 +1563,15 @@ HXS_API hxs_status hxs_ward_clustering(const double* features, hxs_id num_values
                                        int32_t* out_groups, hxs_id capacity, hxs_id* out_required);
 
 /** A study collecting the data matrices of one or more models.
- *  @param[in] options  the applications fix the columns; NULL = defaults
  *  @param[in] k  Ward groups, 1..num_columns
+ *  @param[in] options  the applications fix the columns; NULL = defaults
  *  @param[out] out_study  the new study, NULL on failure
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_study; an unknown or repeated
  *          application, an option out of range; k out of range), HXS_ERROR_VERSION_MISMATCH (a
  *          struct_size no release has shipped)
  *  Ownership: the caller destroys *out_study with hxs_study_destroy. Thread safety: per handle.
  *  Since: 0.1 */
-HXS_API hxs_status hxs_study_create(const hxs_study_options* options, int32_t k, hxs_study_t** out_study);
+HXS_API hxs_status hxs_study_create(int32_t k, const hxs_study_options* options, hxs_study_t** out_study);
 
 /** Destroy a study. NULL is a no-op.
  *  @param[in] study  a study handle
