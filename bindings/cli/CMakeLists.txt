@@ -15,6 +15,10 @@ if(HXS_HAVE_MPI)
   target_link_libraries(hexstruct_cli PRIVATE MPI::MPI_CXX)
   target_compile_definitions(hexstruct_cli PRIVATE HXS_CLI_HAVE_MPI=1)
 endif()
+if(TARGET hexstruct_generate)
+  target_link_libraries(hexstruct_cli PRIVATE hexstruct::generate)
+  target_compile_definitions(hexstruct_cli PRIVATE HXS_CLI_HAVE_GENERATE=1)
+endif()
 target_compile_options(hexstruct_cli PRIVATE -Wall -Wextra)
 # Installed, it finds libhexstruct relative to itself ($ORIGIN/../lib), so an installed tree
 # runs from any prefix without LD_LIBRARY_PATH.

@@ -15,6 +15,7 @@ extern const Command kQualityCommand;
 extern const Command kStudyCommand;
 extern const Command kOptimizeCommand;
 extern const Command kRemeshCommand;
+extern const Command kGenerateCommand;
 }  // namespace cli
 
 namespace {
@@ -27,6 +28,7 @@ const cli::Command* const kCommands[] = {
     &cli::kStudyCommand,
     &cli::kOptimizeCommand,
     &cli::kRemeshCommand,
+    &cli::kGenerateCommand,
 };
 
 void print_overview(std::ostream& out) {
@@ -56,6 +58,9 @@ int main(int argc, char** argv) {
               << (hxs_has_feature(HXS_FEATURE_STUDY_EIGENVALUES) ? " study-eigenvalues" : "")
 #ifdef HXS_CLI_HAVE_MPI
               << " mpi"
+#endif
+#ifdef HXS_CLI_HAVE_GENERATE
+              << " generate"  // linked with libhexstruct_generate (AGPL-3/GPL-3)
 #endif
               << "\n";
     return cli::kOk;
