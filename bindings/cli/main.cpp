@@ -13,6 +13,7 @@ extern const Command kConvertCommand;
 extern const Command kStructureCommand;
 extern const Command kQualityCommand;
 extern const Command kBlocksCommand;
+extern const Command kStudyCommand;
 extern const Command kOptimizeCommand;
 extern const Command kRemeshCommand;
 extern const Command kGenerateCommand;
@@ -26,6 +27,7 @@ const cli::Command* const kCommands[] = {
     &cli::kStructureCommand,
     &cli::kQualityCommand,
     &cli::kBlocksCommand,
+    &cli::kStudyCommand,
     &cli::kOptimizeCommand,
     &cli::kRemeshCommand,
     &cli::kGenerateCommand,
@@ -55,6 +57,10 @@ int main(int argc, char** argv) {
   if (name == "--version") {
     std::cout << "hexstruct " << hxs_version_string() << "\nfeatures:" << (hxs_has_feature(HXS_FEATURE_VTU) ? " vtu" : "")
               << (hxs_has_feature(HXS_FEATURE_SURFACES) ? " surfaces" : "")
+              << (hxs_has_feature(HXS_FEATURE_STUDY_EIGENVALUES) ? " study-eigenvalues" : "")
+#ifdef HXS_CLI_HAVE_MPI
+              << " mpi"
+#endif
 #ifdef HXS_CLI_HAVE_GENERATE
               << " generate"  // linked with libhexstruct_generate (AGPL-3/GPL-3)
 #endif

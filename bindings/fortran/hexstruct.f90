@@ -44,6 +44,7 @@ module hexstruct
   integer(c_int32_t), parameter, public :: HXS_FEATURE_SURFACES = 2
   integer(c_int32_t), parameter, public :: HXS_FEATURE_EXODUS = 3
   integer(c_int32_t), parameter, public :: HXS_FEATURE_CGNS = 4
+  integer(c_int32_t), parameter, public :: HXS_FEATURE_STUDY_EIGENVALUES = 5
 
   !> A hex mesh; destroy with hxs_mesh_destroy.
   type, public :: hxs_mesh
@@ -298,6 +299,49 @@ module hexstruct
     integer(c_int32_t) :: id_base = 0
   end type hxs_mesh_arrays
 
+  ! FEM applications of the study; values pinned.
+  integer(c_int32_t), parameter, public :: HXS_FEM_ELASTICITY = 0
+  integer(c_int32_t), parameter, public :: HXS_FEM_POISSON = 1
+  integer(c_int32_t), parameter, public :: HXS_FEM_STOKES = 2
+  integer(c_int32_t), parameter, public :: HXS_FEM_COUNT = 3
+
+  !> A perturbed dataset of one mesh (hxs_dataset_generate); destroy with hxs_dataset_destroy.
+  type, public :: hxs_dataset
+    type(c_ptr) :: p = c_null_ptr
+  end type hxs_dataset
+
+  !> A study of one or more models (hxs_study_create); destroy with hxs_study_destroy.
+  type, public :: hxs_study
+    type(c_ptr) :: p = c_null_ptr
+  end type hxs_study
+
+  !> Mirrors hxs_dataset_options.
+  type, public, bind(C) :: hxs_dataset_options
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int32_t) :: alpha = 0
+    integer(c_int32_t) :: beta = 0
+    integer(c_int32_t) :: max_trials = 0
+    real(c_double) :: noise = 0
+    real(c_double) :: vertex_fraction = 0
+    integer(c_int64_t) :: seed = 0
+    integer(c_int32_t) :: threads = 0
+    type(c_funptr) :: progress = c_null_funptr
+    type(c_ptr) :: user_data = c_null_ptr
+  end type hxs_dataset_options
+
+  !> Mirrors hxs_study_options.
+  type, public, bind(C) :: hxs_study_options
+    integer(c_size_t) :: struct_size = 0
+    type(c_ptr) :: applications = c_null_ptr
+    real(c_double) :: lame_lambda = 0
+    real(c_double) :: lame_mu = 0
+    real(c_double) :: tolerance = 0
+    integer(c_int32_t) :: max_iterations = 0
+    integer(c_int32_t) :: threads = 0
+    type(c_funptr) :: progress = c_null_funptr
+    type(c_ptr) :: user_data = c_null_ptr
+  end type hxs_study_options
+
   ! What may happen to boundary vertices.
   integer(c_int32_t), parameter, public :: HXS_BOUNDARY_FIXED = 0
   integer(c_int32_t), parameter, public :: HXS_BOUNDARY_SURFACE = 1
@@ -416,10 +460,21 @@ module hexstruct
   public :: hxs_mesh_arrays_init, hxs_mesh_create_from
   public :: hxs_structure_copy_lattice_hexes, hxs_structure_copy_lattice_vertices
   public :: hxs_structure_num_block_interfaces, hxs_structure_copy_block_interfaces
-  public :: hxs_structure_write_blocks, hxs_optimize_options_init
-  public :: hxs_optimize_report_init, hxs_optimize
-  public :: hxs_remesh_options_init, hxs_remesh_report_init
-  public :: hxs_remesh, hxs_c_string
+  public :: hxs_structure_write_blocks, hxs_dataset_options_init
+  public :: hxs_dataset_generate, hxs_dataset_destroy
+  public :: hxs_dataset_num_samples, hxs_dataset_num_minimum_samples
+  public :: hxs_dataset_get_sample, hxs_dataset_copy_sample_coordinates
+  public :: hxs_dataset_write, hxs_study_options_init
+  public :: hxs_study_num_columns, hxs_study_column_key
+  public :: hxs_dataset_evaluate, hxs_mesh_fem_eigenvalues
+  public :: hxs_correlation_matrix, hxs_ward_clustering
+  public :: hxs_study_create, hxs_study_destroy
+  public :: hxs_study_add_model, hxs_study_copy_correlation
+  public :: hxs_study_copy_groups, hxs_study_write
+  public :: hxs_optimize_options_init, hxs_optimize_report_init
+  public :: hxs_optimize, hxs_remesh_options_init
+  public :: hxs_remesh_report_init, hxs_remesh
+  public :: hxs_c_string
 
   interface
     function c_hxs_version() bind(C, name="hxs_version") result(r)
@@ -1207,6 +1262,170 @@ module hexstruct
       type(c_ptr), value :: structure
       type(c_ptr), value :: mesh
       character(kind=c_char), intent(in) :: path(*)
+      integer(c_int32_t) :: r
+    end function
+    subroutine c_hxs_dataset_options_init(options) bind(C, name="hxs_dataset_options_init")
+      import
+      type(hxs_dataset_options), intent(inout) :: options
+    end subroutine
+    function c_hxs_dataset_generate(mesh, options, out_dataset) bind(C, name="hxs_dataset_generate") result(r)
+      import
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: options
+      type(c_ptr), intent(out) :: out_dataset
+      integer(c_int32_t) :: r
+    end function
+    subroutine c_hxs_dataset_destroy(dataset) bind(C, name="hxs_dataset_destroy")
+      import
+      type(c_ptr), value :: dataset
+    end subroutine
+    function c_hxs_dataset_num_samples(dataset, out_count) bind(C, name="hxs_dataset_num_samples") result(r)
+      import
+      type(c_ptr), value :: dataset
+      integer(c_int64_t), intent(out) :: out_count
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_dataset_num_minimum_samples(dataset, out_count) bind(C, &
+      name="hxs_dataset_num_minimum_samples") result(r)
+      import
+      type(c_ptr), value :: dataset
+      integer(c_int64_t), intent(out) :: out_count
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_dataset_get_sample(dataset, sample, out_level, out_statistic, out_sub_range, &
+      out_parent) bind(C, name="hxs_dataset_get_sample") result(r)
+      import
+      type(c_ptr), value :: dataset
+      integer(c_int64_t), value :: sample
+      integer(c_int32_t), intent(out) :: out_level
+      integer(c_int32_t), intent(out) :: out_statistic
+      integer(c_int32_t), intent(out) :: out_sub_range
+      integer(c_int64_t), intent(out) :: out_parent
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_dataset_copy_sample_coordinates(dataset, sample, out_xyz, capacity, out_required) bind(C, &
+      name="hxs_dataset_copy_sample_coordinates") result(r)
+      import
+      type(c_ptr), value :: dataset
+      integer(c_int64_t), value :: sample
+      type(c_ptr), value :: out_xyz
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: out_required
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_dataset_write(dataset, path) bind(C, name="hxs_dataset_write") result(r)
+      import
+      type(c_ptr), value :: dataset
+      character(kind=c_char), intent(in) :: path(*)
+      integer(c_int32_t) :: r
+    end function
+    subroutine c_hxs_study_options_init(options) bind(C, name="hxs_study_options_init")
+      import
+      type(hxs_study_options), intent(inout) :: options
+    end subroutine
+    function c_hxs_study_num_columns(options, out_count) bind(C, name="hxs_study_num_columns") result(r)
+      import
+      type(c_ptr), value :: options
+      integer(c_int64_t), intent(out) :: out_count
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_study_column_key(column, options, out_key) bind(C, name="hxs_study_column_key") result(r)
+      import
+      integer(c_int64_t), value :: column
+      type(c_ptr), value :: options
+      type(c_ptr), intent(out) :: out_key
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_dataset_evaluate(dataset, first, count, options, out_values, capacity, out_required) bind(C, &
+      name="hxs_dataset_evaluate") result(r)
+      import
+      type(c_ptr), value :: dataset
+      integer(c_int64_t), value :: first
+      integer(c_int64_t), value :: count
+      type(c_ptr), value :: options
+      type(c_ptr), value :: out_values
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: out_required
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_mesh_fem_eigenvalues(mesh, application, options, out_smallest, out_largest) bind(C, &
+      name="hxs_mesh_fem_eigenvalues") result(r)
+      import
+      type(c_ptr), value :: mesh
+      integer(c_int32_t), value :: application
+      type(c_ptr), value :: options
+      real(c_double), intent(out) :: out_smallest
+      real(c_double), intent(out) :: out_largest
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_correlation_matrix(values, num_values, num_columns, out_matrix, capacity, out_required) bind(C, &
+      name="hxs_correlation_matrix") result(r)
+      import
+      real(c_double), intent(in) :: values(*)
+      integer(c_int64_t), value :: num_values
+      integer(c_int64_t), value :: num_columns
+      type(c_ptr), value :: out_matrix
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: out_required
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_ward_clustering(features, num_values, num_columns, k, out_groups, capacity, &
+      out_required) bind(C, name="hxs_ward_clustering") result(r)
+      import
+      real(c_double), intent(in) :: features(*)
+      integer(c_int64_t), value :: num_values
+      integer(c_int64_t), value :: num_columns
+      integer(c_int32_t), value :: k
+      type(c_ptr), value :: out_groups
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: out_required
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_study_create(k, options, out_study) bind(C, name="hxs_study_create") result(r)
+      import
+      integer(c_int32_t), value :: k
+      type(c_ptr), value :: options
+      type(c_ptr), intent(out) :: out_study
+      integer(c_int32_t) :: r
+    end function
+    subroutine c_hxs_study_destroy(study) bind(C, name="hxs_study_destroy")
+      import
+      type(c_ptr), value :: study
+    end subroutine
+    function c_hxs_study_add_model(study, name, num_hexes, num_minimum_samples, values, num_values) bind(C, &
+      name="hxs_study_add_model") result(r)
+      import
+      type(c_ptr), value :: study
+      character(kind=c_char), intent(in) :: name(*)
+      integer(c_int64_t), value :: num_hexes
+      integer(c_int64_t), value :: num_minimum_samples
+      real(c_double), intent(in) :: values(*)
+      integer(c_int64_t), value :: num_values
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_study_copy_correlation(study, out_matrix, capacity, out_required) bind(C, &
+      name="hxs_study_copy_correlation") result(r)
+      import
+      type(c_ptr), value :: study
+      type(c_ptr), value :: out_matrix
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: out_required
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_study_copy_groups(study, out_groups, capacity, out_required) bind(C, &
+      name="hxs_study_copy_groups") result(r)
+      import
+      type(c_ptr), value :: study
+      type(c_ptr), value :: out_groups
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: out_required
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_study_write(study, folder, seconds) bind(C, name="hxs_study_write") result(r)
+      import
+      type(c_ptr), value :: study
+      character(kind=c_char), intent(in) :: folder(*)
+      real(c_double), value :: seconds
       integer(c_int32_t) :: r
     end function
     subroutine c_hxs_optimize_options_init(options) bind(C, name="hxs_optimize_options_init")
@@ -2700,6 +2919,288 @@ contains
     integer(c_int32_t), intent(out) :: stat
     stat = c_hxs_structure_write_blocks(structure%p, mesh%p, trim(path) // c_null_char)
   end subroutine hxs_structure_write_blocks
+
+  !> Set struct_size and every default. NULL is a no-op.
+  subroutine hxs_dataset_options_init(options)
+    type(hxs_dataset_options), intent(out) :: options
+    call c_hxs_dataset_options_init(options)
+  end subroutine hxs_dataset_options_init
+
+  !> Make the perturbed dataset of a mesh (Algorithm 4).
+  subroutine hxs_dataset_generate(mesh, out_dataset, stat, options)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_dataset_options), intent(in), optional, target :: options
+    type(hxs_dataset), intent(out) :: out_dataset
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: options_p
+    options_p = c_null_ptr
+    if (present(options)) options_p = c_loc(options)
+    stat = c_hxs_dataset_generate(mesh%p, options_p, out_dataset%p)
+  end subroutine hxs_dataset_generate
+
+  !> Destroy a dataset. NULL is a no-op.
+  subroutine hxs_dataset_destroy(dataset)
+    type(hxs_dataset), intent(inout) :: dataset
+    call c_hxs_dataset_destroy(dataset%p)
+    dataset%p = c_null_ptr
+  end subroutine hxs_dataset_destroy
+
+  !> Number of samples (Hmin and Have).
+  subroutine hxs_dataset_num_samples(dataset, out_count, stat)
+    type(hxs_dataset), intent(in) :: dataset
+    integer(c_int64_t), intent(out) :: out_count
+    integer(c_int32_t), intent(out) :: stat
+    out_count = 0
+    stat = c_hxs_dataset_num_samples(dataset%p, out_count)
+  end subroutine hxs_dataset_num_samples
+
+  !> Number of Hmin samples (ids 0 .. count-1; the Have ones follow).
+  subroutine hxs_dataset_num_minimum_samples(dataset, out_count, stat)
+    type(hxs_dataset), intent(in) :: dataset
+    integer(c_int64_t), intent(out) :: out_count
+    integer(c_int32_t), intent(out) :: stat
+    out_count = 0
+    stat = c_hxs_dataset_num_minimum_samples(dataset%p, out_count)
+  end subroutine hxs_dataset_num_minimum_samples
+
+  !> What one sample aimed at.
+  subroutine hxs_dataset_get_sample(dataset, sample, out_level, out_statistic, out_sub_range, out_parent, stat)
+    type(hxs_dataset), intent(in) :: dataset
+    integer(c_int64_t), intent(in) :: sample
+    integer(c_int32_t), intent(out) :: out_level
+    integer(c_int32_t), intent(out) :: out_statistic
+    integer(c_int32_t), intent(out) :: out_sub_range
+    integer(c_int64_t), intent(out) :: out_parent
+    integer(c_int32_t), intent(out) :: stat
+    out_level = 0
+    out_statistic = 0
+    out_sub_range = 0
+    out_parent = 0
+    stat = c_hxs_dataset_get_sample(dataset%p, sample, out_level, out_statistic, out_sub_range, out_parent)
+  end subroutine hxs_dataset_get_sample
+
+  !> Copy one sample's coordinates: 3*num_vertices doubles, xyz interleaved (its connectivity is the
+  subroutine hxs_dataset_copy_sample_coordinates(dataset, sample, out_xyz, stat)
+    type(hxs_dataset), intent(in) :: dataset
+    integer(c_int64_t), intent(in) :: sample
+    real(c_double), allocatable, target, intent(out) :: out_xyz(:, :)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
+    allocate(out_xyz(3, 0))
+    stat = c_hxs_dataset_copy_sample_coordinates(dataset%p, sample, c_null_ptr, 0_c_int64_t, required)
+    if (stat /= HXS_OK) return
+    deallocate(out_xyz)
+    allocate(out_xyz(3, required / 3))
+    if (required == 0) return
+    capacity = required
+    stat = c_hxs_dataset_copy_sample_coordinates(dataset%p, sample, c_loc(out_xyz(1, 1)), capacity, required)
+    if (stat /= HXS_OK) return
+  end subroutine hxs_dataset_copy_sample_coordinates
+
+  !> Write the dataset as one file, atomically: a text header ("hexstruct-dataset 1", then
+  subroutine hxs_dataset_write(dataset, path, stat)
+    type(hxs_dataset), intent(in) :: dataset
+    character(len=*), intent(in) :: path
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_dataset_write(dataset%p, trim(path) // c_null_char)
+  end subroutine hxs_dataset_write
+
+  !> Set struct_size and every default. NULL is a no-op.
+  subroutine hxs_study_options_init(options)
+    type(hxs_study_options), intent(out) :: options
+    call c_hxs_study_options_init(options)
+  end subroutine hxs_study_options_init
+
+  !> The number of columns of the data matrix: 38 + 2 per application.
+  subroutine hxs_study_num_columns(out_count, stat, options)
+    type(hxs_study_options), intent(in), optional, target :: options
+    integer(c_int64_t), intent(out) :: out_count
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: options_p
+    options_p = c_null_ptr
+    if (present(options)) options_p = c_loc(options)
+    out_count = 0
+    stat = c_hxs_study_num_columns(options_p, out_count)
+  end subroutine hxs_study_num_columns
+
+  !> The key of a column: the statistic keys of Table 3.1 ("min_scaled_jacobian", ...), then
+  subroutine hxs_study_column_key(column, out_key, stat, options)
+    integer(c_int64_t), intent(in) :: column
+    type(hxs_study_options), intent(in), optional, target :: options
+    character(len=:), allocatable, intent(out) :: out_key
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: options_p
+    type(c_ptr) :: out_key_p
+    options_p = c_null_ptr
+    if (present(options)) options_p = c_loc(options)
+    out_key_p = c_null_ptr
+    stat = c_hxs_study_column_key(column, options_p, out_key_p)
+    out_key = from_c_string(out_key_p)
+  end subroutine hxs_study_column_key
+
+  !> Rows first .. first+count-1 of the data matrix of a dataset, row-major (count *
+  subroutine hxs_dataset_evaluate(dataset, first, count, out_values, stat, options)
+    type(hxs_dataset), intent(in) :: dataset
+    integer(c_int64_t), intent(in) :: first
+    integer(c_int64_t), intent(in) :: count
+    type(hxs_study_options), intent(in), optional, target :: options
+    real(c_double), allocatable, target, intent(out) :: out_values(:)
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: options_p
+    integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
+    options_p = c_null_ptr
+    if (present(options)) options_p = c_loc(options)
+    allocate(out_values(0))
+    stat = c_hxs_dataset_evaluate(dataset%p, first, count, options_p, c_null_ptr, 0_c_int64_t, required)
+    if (stat /= HXS_OK) return
+    deallocate(out_values)
+    allocate(out_values(required))
+    if (required == 0) return
+    capacity = required
+    stat = c_hxs_dataset_evaluate(dataset%p, first, count, options_p, c_loc(out_values(1)), capacity, required)
+    if (stat /= HXS_OK) return
+  end subroutine hxs_dataset_evaluate
+
+  !> The smallest non-trivial and the largest eigenvalue of one application's FEM system on a mesh
+  subroutine hxs_mesh_fem_eigenvalues(mesh, application, out_smallest, out_largest, stat, options)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int32_t), intent(in) :: application
+    type(hxs_study_options), intent(in), optional, target :: options
+    real(c_double), intent(out) :: out_smallest
+    real(c_double), intent(out) :: out_largest
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: options_p
+    options_p = c_null_ptr
+    if (present(options)) options_p = c_loc(options)
+    out_smallest = 0
+    out_largest = 0
+    stat = c_hxs_mesh_fem_eigenvalues(mesh%p, application, options_p, out_smallest, out_largest)
+  end subroutine hxs_mesh_fem_eigenvalues
+
+  !> Pearson correlation matrix (Eq. 7.1-7.2) of the columns of a row-major matrix of num_values =
+  subroutine hxs_correlation_matrix(values, num_columns, out_matrix, stat)
+    real(c_double), intent(in), contiguous :: values(:)
+    integer(c_int64_t), intent(in) :: num_columns
+    real(c_double), allocatable, target, intent(out) :: out_matrix(:)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
+    allocate(out_matrix(0))
+    stat = c_hxs_correlation_matrix(values, int(size(values, 1), c_int64_t), num_columns, c_null_ptr, 0_c_int64_t, &
+      required)
+    if (stat /= HXS_OK) return
+    deallocate(out_matrix)
+    allocate(out_matrix(required))
+    if (required == 0) return
+    capacity = required
+    stat = c_hxs_correlation_matrix(values, int(size(values, 1), c_int64_t), num_columns, c_loc(out_matrix(1)), &
+      capacity, required)
+    if (stat /= HXS_OK) return
+  end subroutine hxs_correlation_matrix
+
+  !> Ward agglomerative clustering (Lance-Williams update, Eq. 7.3-7.4) of the rows of a row-major
+  subroutine hxs_ward_clustering(features, num_columns, k, out_groups, stat)
+    real(c_double), intent(in), contiguous :: features(:)
+    integer(c_int64_t), intent(in) :: num_columns
+    integer(c_int32_t), intent(in) :: k
+    integer(c_int32_t), allocatable, target, intent(out) :: out_groups(:)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
+    allocate(out_groups(0))
+    stat = c_hxs_ward_clustering(features, int(size(features, 1), c_int64_t), num_columns, k, c_null_ptr, &
+      0_c_int64_t, required)
+    if (stat /= HXS_OK) return
+    deallocate(out_groups)
+    allocate(out_groups(required))
+    if (required == 0) return
+    capacity = required
+    stat = c_hxs_ward_clustering(features, int(size(features, 1), c_int64_t), num_columns, k, &
+      c_loc(out_groups(1)), capacity, required)
+    if (stat /= HXS_OK) return
+  end subroutine hxs_ward_clustering
+
+  !> A study collecting the data matrices of one or more models.
+  subroutine hxs_study_create(k, out_study, stat, options)
+    integer(c_int32_t), intent(in) :: k
+    type(hxs_study_options), intent(in), optional, target :: options
+    type(hxs_study), intent(out) :: out_study
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: options_p
+    options_p = c_null_ptr
+    if (present(options)) options_p = c_loc(options)
+    stat = c_hxs_study_create(k, options_p, out_study%p)
+  end subroutine hxs_study_create
+
+  !> Destroy a study. NULL is a no-op.
+  subroutine hxs_study_destroy(study)
+    type(hxs_study), intent(inout) :: study
+    call c_hxs_study_destroy(study%p)
+    study%p = c_null_ptr
+  end subroutine hxs_study_destroy
+
+  !> Add one model: its name (file stem in the outputs), hex count, Hmin count and data matrix
+  subroutine hxs_study_add_model(study, name, num_hexes, num_minimum_samples, values, stat)
+    type(hxs_study), intent(inout) :: study
+    character(len=*), intent(in) :: name
+    integer(c_int64_t), intent(in) :: num_hexes
+    integer(c_int64_t), intent(in) :: num_minimum_samples
+    real(c_double), intent(in), contiguous :: values(:)
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_study_add_model(study%p, trim(name) // c_null_char, num_hexes, num_minimum_samples, values, &
+      int(size(values, 1), c_int64_t))
+    study%p = c_null_ptr
+  end subroutine hxs_study_add_model
+
+  !> Copy the averaged correlation matrix (num_columns^2 doubles, row-major), analysing first if needed.
+  subroutine hxs_study_copy_correlation(study, out_matrix, stat)
+    type(hxs_study), intent(inout) :: study
+    real(c_double), allocatable, target, intent(out) :: out_matrix(:)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
+    allocate(out_matrix(0))
+    stat = c_hxs_study_copy_correlation(study%p, c_null_ptr, 0_c_int64_t, required)
+    if (stat /= HXS_OK) return
+    deallocate(out_matrix)
+    allocate(out_matrix(required))
+    if (required == 0) return
+    capacity = required
+    stat = c_hxs_study_copy_correlation(study%p, c_loc(out_matrix(1)), capacity, required)
+    if (stat /= HXS_OK) return
+    study%p = c_null_ptr
+  end subroutine hxs_study_copy_correlation
+
+  !> Copy the Ward group of every column (num_columns ids 0..k-1).
+  subroutine hxs_study_copy_groups(study, out_groups, stat)
+    type(hxs_study), intent(inout) :: study
+    integer(c_int32_t), allocatable, target, intent(out) :: out_groups(:)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
+    allocate(out_groups(0))
+    stat = c_hxs_study_copy_groups(study%p, c_null_ptr, 0_c_int64_t, required)
+    if (stat /= HXS_OK) return
+    deallocate(out_groups)
+    allocate(out_groups(required))
+    if (required == 0) return
+    capacity = required
+    stat = c_hxs_study_copy_groups(study%p, c_loc(out_groups(1)), capacity, required)
+    if (stat /= HXS_OK) return
+    study%p = c_null_ptr
+  end subroutine hxs_study_copy_groups
+
+  !> Write the analysis into an existing folder: summary.json (samples, models, metrics,
+  subroutine hxs_study_write(study, folder, seconds, stat)
+    type(hxs_study), intent(inout) :: study
+    character(len=*), intent(in) :: folder
+    real(c_double), intent(in) :: seconds
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_study_write(study%p, trim(folder) // c_null_char, seconds)
+    study%p = c_null_ptr
+  end subroutine hxs_study_write
 
   !> Set struct_size and every default. NULL is a no-op.
   subroutine hxs_optimize_options_init(options)

@@ -30,7 +30,8 @@ HXS_FEATURE_VTU = 1
 HXS_FEATURE_SURFACES = 2
 HXS_FEATURE_EXODUS = 3
 HXS_FEATURE_CGNS = 4
-ENUMS['hxs_feature'] = {'HXS_FEATURE_VTU': 1, 'HXS_FEATURE_SURFACES': 2, 'HXS_FEATURE_EXODUS': 3, 'HXS_FEATURE_CGNS': 4}
+HXS_FEATURE_STUDY_EIGENVALUES = 5
+ENUMS['hxs_feature'] = {'HXS_FEATURE_VTU': 1, 'HXS_FEATURE_SURFACES': 2, 'HXS_FEATURE_EXODUS': 3, 'HXS_FEATURE_CGNS': 4, 'HXS_FEATURE_STUDY_EIGENVALUES': 5}
 HXS_FORMAT_AUTO = 0
 HXS_FORMAT_VTK_LEGACY = 1
 HXS_FORMAT_VTU = 2
@@ -104,6 +105,11 @@ HXS_SET_NODE = 0
 HXS_SET_SIDE = 1
 HXS_SET_ELEMENT_BLOCK = 2
 ENUMS['hxs_set_kind'] = {'HXS_SET_NODE': 0, 'HXS_SET_SIDE': 1, 'HXS_SET_ELEMENT_BLOCK': 2}
+HXS_FEM_ELASTICITY = 0
+HXS_FEM_POISSON = 1
+HXS_FEM_STOKES = 2
+HXS_FEM_COUNT = 3
+ENUMS['hxs_fem_application'] = {'HXS_FEM_ELASTICITY': 0, 'HXS_FEM_POISSON': 1, 'HXS_FEM_STOKES': 2, 'HXS_FEM_COUNT': 3}
 HXS_BOUNDARY_FIXED = 0
 HXS_BOUNDARY_SURFACE = 1
 HXS_BOUNDARY_SURFACE_FEATURES = 2
@@ -206,6 +212,22 @@ class hxs_mesh_arrays(ctypes.Structure):
                 ('num_hexes', ctypes.c_int64), ('xyz', ctypes.c_void_p), ('x', ctypes.c_void_p),
                 ('y', ctypes.c_void_p), ('z', ctypes.c_void_p), ('hexes32', ctypes.c_void_p),
                 ('hexes64', ctypes.c_void_p), ('id_base', ctypes.c_int32)]
+
+
+class hxs_dataset_options(ctypes.Structure):
+    """Mirrors the C struct hxs_dataset_options."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('alpha', ctypes.c_int32), ('beta', ctypes.c_int32),
+                ('max_trials', ctypes.c_int32), ('noise', ctypes.c_double),
+                ('vertex_fraction', ctypes.c_double), ('seed', ctypes.c_int64), ('threads', ctypes.c_int32),
+                ('progress', hxs_progress_fn), ('user_data', ctypes.c_void_p)]
+
+
+class hxs_study_options(ctypes.Structure):
+    """Mirrors the C struct hxs_study_options."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('applications', ctypes.c_char_p),
+                ('lame_lambda', ctypes.c_double), ('lame_mu', ctypes.c_double),
+                ('tolerance', ctypes.c_double), ('max_iterations', ctypes.c_int32),
+                ('threads', ctypes.c_int32), ('progress', hxs_progress_fn), ('user_data', ctypes.c_void_p)]
 
 
 class hxs_optimize_options(ctypes.Structure):
@@ -386,6 +408,27 @@ PROTOTYPES = {
     'hxs_structure_num_block_interfaces': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_copy_block_interfaces': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_structure_write_blocks': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.c_char_p]),
+    'hxs_dataset_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_dataset_options)]),
+    'hxs_dataset_generate': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p)]),
+    'hxs_dataset_destroy': ('hexstruct', None, [ctypes.c_void_p]),
+    'hxs_dataset_num_samples': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_dataset_num_minimum_samples': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_dataset_get_sample': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.POINTER(ctypes.c_int32), ctypes.POINTER(ctypes.c_int32), ctypes.POINTER(ctypes.c_int32), ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_dataset_copy_sample_coordinates': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_dataset_write': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_char_p]),
+    'hxs_study_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_study_options)]),
+    'hxs_study_num_columns': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_study_column_key': ('hexstruct', ctypes.c_int32, [ctypes.c_int64, ctypes.c_void_p, ctypes.POINTER(ctypes.c_char_p)]),
+    'hxs_dataset_evaluate': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.c_int64, ctypes.c_void_p, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_mesh_fem_eigenvalues': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int32, ctypes.c_void_p, ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double)]),
+    'hxs_correlation_matrix': ('hexstruct', ctypes.c_int32, [ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.c_int64, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_ward_clustering': ('hexstruct', ctypes.c_int32, [ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.c_int64, ctypes.c_int32, ctypes.POINTER(ctypes.c_int32), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_study_create': ('hexstruct', ctypes.c_int32, [ctypes.c_int32, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p)]),
+    'hxs_study_destroy': ('hexstruct', None, [ctypes.c_void_p]),
+    'hxs_study_add_model': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int64, ctypes.c_int64, ctypes.POINTER(ctypes.c_double), ctypes.c_int64]),
+    'hxs_study_copy_correlation': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_study_copy_groups': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int32), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_study_write': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_double]),
     'hxs_optimize_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_optimize_options)]),
     'hxs_optimize_report_init': ('hexstruct', None, [ctypes.POINTER(hxs_optimize_report)]),
     'hxs_optimize': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(hxs_optimize_report)]),
@@ -1193,6 +1236,147 @@ def structure_copy_block_interfaces(structure, mesh):
 def structure_write_blocks(structure, mesh, path):
     """Write the block lattices: .vtm (VTK multiblock of structured grids, one .vts per block in"""
     check(library('hexstruct').hxs_structure_write_blocks(structure, mesh, os.fsencode(path)))
+
+
+def dataset_options_init(options):
+    """Set struct_size and every default. NULL is a no-op."""
+    library('hexstruct').hxs_dataset_options_init(ctypes.byref(options))
+
+
+def dataset_generate(mesh, options=None):
+    """Make the perturbed dataset of a mesh (Algorithm 4)."""
+    out_dataset = ctypes.c_void_p()
+    check(library('hexstruct').hxs_dataset_generate(mesh, _struct_arg(options, hxs_dataset_options), ctypes.byref(out_dataset)))
+    return out_dataset.value
+
+
+def dataset_destroy(dataset):
+    """Destroy a dataset. NULL is a no-op."""
+    library('hexstruct').hxs_dataset_destroy(dataset)
+
+
+def dataset_num_samples(dataset):
+    """Number of samples (Hmin and Have)."""
+    out_count = ctypes.c_int64()
+    check(library('hexstruct').hxs_dataset_num_samples(dataset, ctypes.byref(out_count)))
+    return out_count.value
+
+
+def dataset_num_minimum_samples(dataset):
+    """Number of Hmin samples (ids 0 .. count-1; the Have ones follow)."""
+    out_count = ctypes.c_int64()
+    check(library('hexstruct').hxs_dataset_num_minimum_samples(dataset, ctypes.byref(out_count)))
+    return out_count.value
+
+
+def dataset_get_sample(dataset, sample):
+    """What one sample aimed at."""
+    out_level = ctypes.c_int32()
+    out_statistic = ctypes.c_int32()
+    out_sub_range = ctypes.c_int32()
+    out_parent = ctypes.c_int64()
+    check(library('hexstruct').hxs_dataset_get_sample(dataset, sample, ctypes.byref(out_level), ctypes.byref(out_statistic), ctypes.byref(out_sub_range), ctypes.byref(out_parent)))
+    return (out_level.value, out_statistic.value, out_sub_range.value, out_parent.value)
+
+
+def dataset_copy_sample_coordinates(dataset, sample):
+    """Copy one sample's coordinates: 3*num_vertices doubles, xyz interleaved (its connectivity is the"""
+    import numpy as np
+    out_xyz = _copy(library('hexstruct').hxs_dataset_copy_sample_coordinates, (dataset, sample,), ctypes.c_double, 3, np)
+    return out_xyz
+
+
+def dataset_write(dataset, path):
+    """Write the dataset as one file, atomically: a text header ("hexstruct-dataset 1", then"""
+    check(library('hexstruct').hxs_dataset_write(dataset, os.fsencode(path)))
+
+
+def study_options_init(options):
+    """Set struct_size and every default. NULL is a no-op."""
+    library('hexstruct').hxs_study_options_init(ctypes.byref(options))
+
+
+def study_num_columns(options=None):
+    """The number of columns of the data matrix: 38 + 2 per application."""
+    out_count = ctypes.c_int64()
+    check(library('hexstruct').hxs_study_num_columns(_struct_arg(options, hxs_study_options), ctypes.byref(out_count)))
+    return out_count.value
+
+
+def study_column_key(column, options=None):
+    """The key of a column: the statistic keys of Table 3.1 ("min_scaled_jacobian", ...), then"""
+    out_key = ctypes.c_char_p()
+    check(library('hexstruct').hxs_study_column_key(column, _struct_arg(options, hxs_study_options), ctypes.byref(out_key)))
+    return (out_key.value or b'').decode('utf-8', 'replace')
+
+
+def dataset_evaluate(dataset, first, count, options=None):
+    """Rows first .. first+count-1 of the data matrix of a dataset, row-major (count *"""
+    import numpy as np
+    out_values = _copy(library('hexstruct').hxs_dataset_evaluate, (dataset, first, count, _struct_arg(options, hxs_study_options),), ctypes.c_double, 1, np)
+    return out_values
+
+
+def mesh_fem_eigenvalues(mesh, application, options=None):
+    """The smallest non-trivial and the largest eigenvalue of one application's FEM system on a mesh"""
+    out_smallest = ctypes.c_double()
+    out_largest = ctypes.c_double()
+    check(library('hexstruct').hxs_mesh_fem_eigenvalues(mesh, application, _struct_arg(options, hxs_study_options), ctypes.byref(out_smallest), ctypes.byref(out_largest)))
+    return (out_smallest.value, out_largest.value)
+
+
+def correlation_matrix(values, num_columns):
+    """Pearson correlation matrix (Eq. 7.1-7.2) of the columns of a row-major matrix of num_values ="""
+    import numpy as np
+    values_a, values_n = _array_in(values, ctypes.c_double, 1, np)
+    out_matrix = _copy(library('hexstruct').hxs_correlation_matrix, (values_a.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), values_n, num_columns,), ctypes.c_double, 1, np)
+    return out_matrix
+
+
+def ward_clustering(features, num_columns, k):
+    """Ward agglomerative clustering (Lance-Williams update, Eq. 7.3-7.4) of the rows of a row-major"""
+    import numpy as np
+    features_a, features_n = _array_in(features, ctypes.c_double, 1, np)
+    out_groups = _copy(library('hexstruct').hxs_ward_clustering, (features_a.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), features_n, num_columns, k,), ctypes.c_int32, 1, np)
+    return out_groups
+
+
+def study_create(k, options=None):
+    """A study collecting the data matrices of one or more models."""
+    out_study = ctypes.c_void_p()
+    check(library('hexstruct').hxs_study_create(k, _struct_arg(options, hxs_study_options), ctypes.byref(out_study)))
+    return out_study.value
+
+
+def study_destroy(study):
+    """Destroy a study. NULL is a no-op."""
+    library('hexstruct').hxs_study_destroy(study)
+
+
+def study_add_model(study, name, num_hexes, num_minimum_samples, values):
+    """Add one model: its name (file stem in the outputs), hex count, Hmin count and data matrix"""
+    import numpy as np
+    values_a, values_n = _array_in(values, ctypes.c_double, 1, np)
+    check(library('hexstruct').hxs_study_add_model(study, os.fsencode(name), num_hexes, num_minimum_samples, values_a.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), values_n))
+
+
+def study_copy_correlation(study):
+    """Copy the averaged correlation matrix (num_columns^2 doubles, row-major), analysing first if needed."""
+    import numpy as np
+    out_matrix = _copy(library('hexstruct').hxs_study_copy_correlation, (study,), ctypes.c_double, 1, np)
+    return out_matrix
+
+
+def study_copy_groups(study):
+    """Copy the Ward group of every column (num_columns ids 0..k-1)."""
+    import numpy as np
+    out_groups = _copy(library('hexstruct').hxs_study_copy_groups, (study,), ctypes.c_int32, 1, np)
+    return out_groups
+
+
+def study_write(study, folder, seconds):
+    """Write the analysis into an existing folder: summary.json (samples, models, metrics,"""
+    check(library('hexstruct').hxs_study_write(study, os.fsencode(folder), seconds))
 
 
 def optimize_options_init(options):

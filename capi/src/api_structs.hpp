@@ -79,6 +79,18 @@ inline const ShippedSize* shipped_sizes(const hxs_mesh_arrays*, size_t* count) {
   return sizes;
 }
 
+inline const ShippedSize* shipped_sizes(const hxs_dataset_options*, size_t* count) {
+  static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_dataset_options, user_data)}};
+  *count = sizeof sizes / sizeof sizes[0];
+  return sizes;
+}
+
+inline const ShippedSize* shipped_sizes(const hxs_study_options*, size_t* count) {
+  static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_study_options, user_data)}};
+  *count = sizeof sizes / sizeof sizes[0];
+  return sizes;
+}
+
 inline const ShippedSize* shipped_sizes(const hxs_optimize_options*, size_t* count) {
   static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_optimize_options, user_data)}};
   *count = sizeof sizes / sizeof sizes[0];

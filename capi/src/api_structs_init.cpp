@@ -69,6 +69,28 @@ void hxs_mesh_arrays_init(hxs_mesh_arrays* options) {
   options->struct_size = sizeof(*options);
 }
 
+void hxs_dataset_options_init(hxs_dataset_options* options) {
+  if (!options) return;
+  std::memset(options, 0, sizeof(*options));
+  options->struct_size = sizeof(*options);
+  options->alpha = 8;
+  options->beta = 8;
+  options->max_trials = 5;
+  options->noise = 0.1;
+  options->vertex_fraction = 0.5;
+  options->seed = 1;
+}
+
+void hxs_study_options_init(hxs_study_options* options) {
+  if (!options) return;
+  std::memset(options, 0, sizeof(*options));
+  options->struct_size = sizeof(*options);
+  options->lame_lambda = 1;
+  options->lame_mu = 1;
+  options->tolerance = 1e-6;
+  options->max_iterations = 500;
+}
+
 void hxs_optimize_options_init(hxs_optimize_options* options) {
   if (!options) return;
   std::memset(options, 0, sizeof(*options));

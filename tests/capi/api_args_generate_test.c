@@ -24,6 +24,8 @@ static struct {
   hxs_mesh_t* mesh;
   hxs_surface_t* surface;
   hxs_structure_t* structure;
+  hxs_dataset_t* dataset;
+  hxs_study_t* study;
 } fx;
 
 static int setup(void** state) {
@@ -42,6 +44,8 @@ static int teardown(void** state) {
   hxs_mesh_destroy(fx.mesh);
   hxs_surface_destroy(fx.surface);
   hxs_structure_destroy(fx.structure);
+  hxs_dataset_destroy(fx.dataset);
+  hxs_study_destroy(fx.study);
   return 0;
 }
 

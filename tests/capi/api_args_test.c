@@ -23,6 +23,8 @@ static struct {
   hxs_mesh_t* mesh;
   hxs_surface_t* surface;
   hxs_structure_t* structure;
+  hxs_dataset_t* dataset;
+  hxs_study_t* study;
 } fx;
 
 static int setup(void** state) {
@@ -41,6 +43,8 @@ static int teardown(void** state) {
   hxs_mesh_destroy(fx.mesh);
   hxs_surface_destroy(fx.surface);
   hxs_structure_destroy(fx.structure);
+  hxs_dataset_destroy(fx.dataset);
+  hxs_study_destroy(fx.study);
   return 0;
 }
 
@@ -4713,6 +4717,998 @@ static void hxs_structure_write_blocks__null_path(void** state) {
   assert_true(hxs_last_error()[0] != '\0');
 }
 
+static void hxs_dataset_generate__null_mesh(void** state) {
+  hxs_status status;
+  hxs_dataset_options options;
+  hxs_dataset_options_init(&options);
+  hxs_dataset_t* out_dataset = (hxs_dataset_t*)(void*)stale_bytes;
+  (void)state;
+  (void)options;
+  (void)out_dataset;
+  if (!fx.mesh) skip();
+  status = hxs_dataset_generate(NULL, NULL, &out_dataset);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_dataset_destroy(out_dataset); else assert_null(out_dataset);
+}
+
+static void hxs_dataset_generate__stale_mesh(void** state) {
+  hxs_status status;
+  hxs_dataset_options options;
+  hxs_dataset_options_init(&options);
+  hxs_dataset_t* out_dataset = (hxs_dataset_t*)(void*)stale_bytes;
+  (void)state;
+  (void)options;
+  (void)out_dataset;
+  if (!fx.mesh) skip();
+  status = hxs_dataset_generate((const hxs_mesh_t*)(void*)stale_bytes, NULL, &out_dataset);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_dataset_destroy(out_dataset); else assert_null(out_dataset);
+}
+
+static void hxs_dataset_generate__size0_options(void** state) {
+  hxs_status status;
+  hxs_dataset_options options;
+  hxs_dataset_options_init(&options);
+  options.struct_size = 0;
+  hxs_dataset_t* out_dataset = (hxs_dataset_t*)(void*)stale_bytes;
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_dataset;
+  if (!fx.mesh) skip();
+  status = hxs_dataset_generate(fx.mesh, &options, &out_dataset);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_dataset_destroy(out_dataset); else assert_null(out_dataset);
+}
+
+static void hxs_dataset_generate__sizebig_options(void** state) {
+  hxs_status status;
+  hxs_dataset_options options;
+  hxs_dataset_options_init(&options);
+  options.struct_size = sizeof(hxs_dataset_options) + 64;
+  hxs_dataset_t* out_dataset = (hxs_dataset_t*)(void*)stale_bytes;
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_dataset;
+  if (!fx.mesh) skip();
+  status = hxs_dataset_generate(fx.mesh, &options, &out_dataset);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_dataset_destroy(out_dataset); else assert_null(out_dataset);
+}
+
+static void hxs_dataset_generate__null_out_dataset(void** state) {
+  hxs_status status;
+  hxs_dataset_options options;
+  hxs_dataset_options_init(&options);
+  hxs_dataset_t* out_dataset = (hxs_dataset_t*)(void*)stale_bytes;
+  (void)state;
+  (void)options;
+  (void)out_dataset;
+  if (!fx.mesh) skip();
+  status = hxs_dataset_generate(fx.mesh, NULL, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_num_samples__null_dataset(void** state) {
+  hxs_status status;
+  hxs_id out_count = 0;
+  (void)state;
+  (void)out_count;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_num_samples(NULL, &out_count);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_num_samples__stale_dataset(void** state) {
+  hxs_status status;
+  hxs_id out_count = 0;
+  (void)state;
+  (void)out_count;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_num_samples((const hxs_dataset_t*)(void*)stale_bytes, &out_count);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_num_samples__null_out_count(void** state) {
+  hxs_status status;
+  hxs_id out_count = 0;
+  (void)state;
+  (void)out_count;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_num_samples(fx.dataset, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_num_minimum_samples__null_dataset(void** state) {
+  hxs_status status;
+  hxs_id out_count = 0;
+  (void)state;
+  (void)out_count;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_num_minimum_samples(NULL, &out_count);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_num_minimum_samples__stale_dataset(void** state) {
+  hxs_status status;
+  hxs_id out_count = 0;
+  (void)state;
+  (void)out_count;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_num_minimum_samples((const hxs_dataset_t*)(void*)stale_bytes, &out_count);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_num_minimum_samples__null_out_count(void** state) {
+  hxs_status status;
+  hxs_id out_count = 0;
+  (void)state;
+  (void)out_count;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_num_minimum_samples(fx.dataset, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_get_sample__null_dataset(void** state) {
+  hxs_status status;
+  int32_t out_level = 0;
+  int32_t out_statistic = 0;
+  int32_t out_sub_range = 0;
+  hxs_id out_parent = 0;
+  (void)state;
+  (void)out_level;
+  (void)out_statistic;
+  (void)out_sub_range;
+  (void)out_parent;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_get_sample(NULL, 0, &out_level, &out_statistic, &out_sub_range, &out_parent);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_get_sample__stale_dataset(void** state) {
+  hxs_status status;
+  int32_t out_level = 0;
+  int32_t out_statistic = 0;
+  int32_t out_sub_range = 0;
+  hxs_id out_parent = 0;
+  (void)state;
+  (void)out_level;
+  (void)out_statistic;
+  (void)out_sub_range;
+  (void)out_parent;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_get_sample((const hxs_dataset_t*)(void*)stale_bytes, 0, &out_level, &out_statistic, &out_sub_range, &out_parent);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_get_sample__null_out_level(void** state) {
+  hxs_status status;
+  int32_t out_level = 0;
+  int32_t out_statistic = 0;
+  int32_t out_sub_range = 0;
+  hxs_id out_parent = 0;
+  (void)state;
+  (void)out_level;
+  (void)out_statistic;
+  (void)out_sub_range;
+  (void)out_parent;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_get_sample(fx.dataset, 0, NULL, &out_statistic, &out_sub_range, &out_parent);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_get_sample__null_out_statistic(void** state) {
+  hxs_status status;
+  int32_t out_level = 0;
+  int32_t out_statistic = 0;
+  int32_t out_sub_range = 0;
+  hxs_id out_parent = 0;
+  (void)state;
+  (void)out_level;
+  (void)out_statistic;
+  (void)out_sub_range;
+  (void)out_parent;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_get_sample(fx.dataset, 0, &out_level, NULL, &out_sub_range, &out_parent);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_get_sample__null_out_sub_range(void** state) {
+  hxs_status status;
+  int32_t out_level = 0;
+  int32_t out_statistic = 0;
+  int32_t out_sub_range = 0;
+  hxs_id out_parent = 0;
+  (void)state;
+  (void)out_level;
+  (void)out_statistic;
+  (void)out_sub_range;
+  (void)out_parent;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_get_sample(fx.dataset, 0, &out_level, &out_statistic, NULL, &out_parent);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_get_sample__null_out_parent(void** state) {
+  hxs_status status;
+  int32_t out_level = 0;
+  int32_t out_statistic = 0;
+  int32_t out_sub_range = 0;
+  hxs_id out_parent = 0;
+  (void)state;
+  (void)out_level;
+  (void)out_statistic;
+  (void)out_sub_range;
+  (void)out_parent;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_get_sample(fx.dataset, 0, &out_level, &out_statistic, &out_sub_range, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_copy_sample_coordinates__null_dataset(void** state) {
+  hxs_status status;
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_copy_sample_coordinates(NULL, 0, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_copy_sample_coordinates__stale_dataset(void** state) {
+  hxs_status status;
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_copy_sample_coordinates((const hxs_dataset_t*)(void*)stale_bytes, 0, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_copy_sample_coordinates__null_out_xyz(void** state) {
+  hxs_status status;
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_copy_sample_coordinates(fx.dataset, 0, NULL, 0, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_copy_sample_coordinates__small_out_xyz(void** state) {
+  hxs_status status;
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.dataset) skip();
+  {
+    hxs_id capacity;
+    size_t k;
+    assert_int_equal(hxs_dataset_copy_sample_coordinates(fx.dataset, 0, NULL, 0, &required), HXS_OK);
+    if (required == 0) skip();
+    capacity = (hxs_id)required - 1;
+    buffer = (double*)malloc(((size_t)required + 1) * sizeof(double));
+    assert_non_null(buffer);
+    memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(double));
+    {
+      const hxs_id before = (hxs_id)required;
+      status = hxs_dataset_copy_sample_coordinates(fx.dataset, 0, buffer, capacity, &required);
+      assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
+      assert_true((hxs_id)required == before);
+    }
+    for (k = 0; k < ((size_t)required + 1) * sizeof(double); ++k)
+      assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
+    assert_true(hxs_last_error()[0] != '\0');
+    capacity = (hxs_id)required;
+    assert_int_equal(hxs_dataset_copy_sample_coordinates(fx.dataset, 0, buffer, capacity, &required), HXS_OK);
+    free(buffer);
+  }
+}
+
+static void hxs_dataset_write__null_dataset(void** state) {
+  hxs_status status;
+  (void)state;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_write(NULL, "api_args.tmp");
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_write__stale_dataset(void** state) {
+  hxs_status status;
+  (void)state;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_write((const hxs_dataset_t*)(void*)stale_bytes, "api_args.tmp");
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_write__null_path(void** state) {
+  hxs_status status;
+  (void)state;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_write(fx.dataset, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_num_columns__size0_options(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  options.struct_size = 0;
+  hxs_id out_count = 0;
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_count;
+  status = hxs_study_num_columns(&options, &out_count);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_num_columns__sizebig_options(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  options.struct_size = sizeof(hxs_study_options) + 64;
+  hxs_id out_count = 0;
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_count;
+  status = hxs_study_num_columns(&options, &out_count);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_num_columns__null_out_count(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  hxs_id out_count = 0;
+  (void)state;
+  (void)options;
+  (void)out_count;
+  status = hxs_study_num_columns(NULL, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_column_key__size0_options(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  options.struct_size = 0;
+  const char* out_key = 0;
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_key;
+  status = hxs_study_column_key(0, &options, &out_key);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_column_key__sizebig_options(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  options.struct_size = sizeof(hxs_study_options) + 64;
+  const char* out_key = 0;
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_key;
+  status = hxs_study_column_key(0, &options, &out_key);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_column_key__null_out_key(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  const char* out_key = 0;
+  (void)state;
+  (void)options;
+  (void)out_key;
+  status = hxs_study_column_key(0, NULL, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_evaluate__null_dataset(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)options;
+  (void)buffer;
+  (void)required;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_evaluate(NULL, 0, 0, NULL, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_evaluate__stale_dataset(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)options;
+  (void)buffer;
+  (void)required;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_evaluate((const hxs_dataset_t*)(void*)stale_bytes, 0, 0, NULL, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_evaluate__size0_options(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  options.struct_size = 0;
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)buffer;
+  (void)required;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_evaluate(fx.dataset, 0, 0, &options, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_evaluate__sizebig_options(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  options.struct_size = sizeof(hxs_study_options) + 64;
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)buffer;
+  (void)required;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_evaluate(fx.dataset, 0, 0, &options, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_evaluate__null_out_values(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)options;
+  (void)buffer;
+  (void)required;
+  if (!fx.dataset) skip();
+  status = hxs_dataset_evaluate(fx.dataset, 0, 0, NULL, NULL, 0, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_dataset_evaluate__small_out_values(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)options;
+  (void)buffer;
+  (void)required;
+  if (!fx.dataset) skip();
+  {
+    hxs_id capacity;
+    size_t k;
+    assert_int_equal(hxs_dataset_evaluate(fx.dataset, 0, 0, NULL, NULL, 0, &required), HXS_OK);
+    if (required == 0) skip();
+    capacity = (hxs_id)required - 1;
+    buffer = (double*)malloc(((size_t)required + 1) * sizeof(double));
+    assert_non_null(buffer);
+    memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(double));
+    {
+      const hxs_id before = (hxs_id)required;
+      status = hxs_dataset_evaluate(fx.dataset, 0, 0, NULL, buffer, capacity, &required);
+      assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
+      assert_true((hxs_id)required == before);
+    }
+    for (k = 0; k < ((size_t)required + 1) * sizeof(double); ++k)
+      assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
+    assert_true(hxs_last_error()[0] != '\0');
+    capacity = (hxs_id)required;
+    assert_int_equal(hxs_dataset_evaluate(fx.dataset, 0, 0, NULL, buffer, capacity, &required), HXS_OK);
+    free(buffer);
+  }
+}
+
+static void hxs_mesh_fem_eigenvalues__null_mesh(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  double out_smallest = 0;
+  double out_largest = 0;
+  (void)state;
+  (void)options;
+  (void)out_smallest;
+  (void)out_largest;
+  if (!fx.mesh) skip();
+  status = hxs_mesh_fem_eigenvalues(NULL, HXS_FEM_ELASTICITY, NULL, &out_smallest, &out_largest);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_mesh_fem_eigenvalues__stale_mesh(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  double out_smallest = 0;
+  double out_largest = 0;
+  (void)state;
+  (void)options;
+  (void)out_smallest;
+  (void)out_largest;
+  if (!fx.mesh) skip();
+  status = hxs_mesh_fem_eigenvalues((const hxs_mesh_t*)(void*)stale_bytes, HXS_FEM_ELASTICITY, NULL, &out_smallest, &out_largest);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_mesh_fem_eigenvalues__bad_application(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  double out_smallest = 0;
+  double out_largest = 0;
+  (void)state;
+  (void)options;
+  (void)out_smallest;
+  (void)out_largest;
+  if (!fx.mesh) skip();
+  status = hxs_mesh_fem_eigenvalues(fx.mesh, (hxs_fem_application)9999, NULL, &out_smallest, &out_largest);
+  assert_int_equal(status, HXS_ERROR_OUT_OF_RANGE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_mesh_fem_eigenvalues__size0_options(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  options.struct_size = 0;
+  double out_smallest = 0;
+  double out_largest = 0;
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_smallest;
+  (void)out_largest;
+  if (!fx.mesh) skip();
+  status = hxs_mesh_fem_eigenvalues(fx.mesh, HXS_FEM_ELASTICITY, &options, &out_smallest, &out_largest);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_mesh_fem_eigenvalues__sizebig_options(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  options.struct_size = sizeof(hxs_study_options) + 64;
+  double out_smallest = 0;
+  double out_largest = 0;
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_smallest;
+  (void)out_largest;
+  if (!fx.mesh) skip();
+  status = hxs_mesh_fem_eigenvalues(fx.mesh, HXS_FEM_ELASTICITY, &options, &out_smallest, &out_largest);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_mesh_fem_eigenvalues__null_out_smallest(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  double out_smallest = 0;
+  double out_largest = 0;
+  (void)state;
+  (void)options;
+  (void)out_smallest;
+  (void)out_largest;
+  if (!fx.mesh) skip();
+  status = hxs_mesh_fem_eigenvalues(fx.mesh, HXS_FEM_ELASTICITY, NULL, NULL, &out_largest);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_mesh_fem_eigenvalues__null_out_largest(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  double out_smallest = 0;
+  double out_largest = 0;
+  (void)state;
+  (void)options;
+  (void)out_smallest;
+  (void)out_largest;
+  if (!fx.mesh) skip();
+  status = hxs_mesh_fem_eigenvalues(fx.mesh, HXS_FEM_ELASTICITY, NULL, &out_smallest, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_correlation_matrix__null_out_matrix(void** state) {
+  hxs_status status;
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  status = hxs_correlation_matrix(api_doubles, 2, 1, NULL, 0, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_correlation_matrix__small_out_matrix(void** state) {
+  hxs_status status;
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  {
+    hxs_id capacity;
+    size_t k;
+    assert_int_equal(hxs_correlation_matrix(api_doubles, 2, 1, NULL, 0, &required), HXS_OK);
+    if (required == 0) skip();
+    capacity = (hxs_id)required - 1;
+    buffer = (double*)malloc(((size_t)required + 1) * sizeof(double));
+    assert_non_null(buffer);
+    memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(double));
+    {
+      const hxs_id before = (hxs_id)required;
+      status = hxs_correlation_matrix(api_doubles, 2, 1, buffer, capacity, &required);
+      assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
+      assert_true((hxs_id)required == before);
+    }
+    for (k = 0; k < ((size_t)required + 1) * sizeof(double); ++k)
+      assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
+    assert_true(hxs_last_error()[0] != '\0');
+    capacity = (hxs_id)required;
+    assert_int_equal(hxs_correlation_matrix(api_doubles, 2, 1, buffer, capacity, &required), HXS_OK);
+    free(buffer);
+  }
+}
+
+static void hxs_ward_clustering__null_out_groups(void** state) {
+  hxs_status status;
+  int32_t* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  status = hxs_ward_clustering(api_doubles, 2, 1, 1, NULL, 0, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_ward_clustering__small_out_groups(void** state) {
+  hxs_status status;
+  int32_t* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  {
+    hxs_id capacity;
+    size_t k;
+    assert_int_equal(hxs_ward_clustering(api_doubles, 2, 1, 1, NULL, 0, &required), HXS_OK);
+    if (required == 0) skip();
+    capacity = (hxs_id)required - 1;
+    buffer = (int32_t*)malloc(((size_t)required + 1) * sizeof(int32_t));
+    assert_non_null(buffer);
+    memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(int32_t));
+    {
+      const hxs_id before = (hxs_id)required;
+      status = hxs_ward_clustering(api_doubles, 2, 1, 1, buffer, capacity, &required);
+      assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
+      assert_true((hxs_id)required == before);
+    }
+    for (k = 0; k < ((size_t)required + 1) * sizeof(int32_t); ++k)
+      assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
+    assert_true(hxs_last_error()[0] != '\0');
+    capacity = (hxs_id)required;
+    assert_int_equal(hxs_ward_clustering(api_doubles, 2, 1, 1, buffer, capacity, &required), HXS_OK);
+    free(buffer);
+  }
+}
+
+static void hxs_study_create__size0_options(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  options.struct_size = 0;
+  hxs_study_t* out_study = (hxs_study_t*)(void*)stale_bytes;
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_study;
+  status = hxs_study_create(8, &options, &out_study);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_study_destroy(out_study); else assert_null(out_study);
+}
+
+static void hxs_study_create__sizebig_options(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  options.struct_size = sizeof(hxs_study_options) + 64;
+  hxs_study_t* out_study = (hxs_study_t*)(void*)stale_bytes;
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_study;
+  status = hxs_study_create(8, &options, &out_study);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_study_destroy(out_study); else assert_null(out_study);
+}
+
+static void hxs_study_create__null_out_study(void** state) {
+  hxs_status status;
+  hxs_study_options options;
+  hxs_study_options_init(&options);
+  hxs_study_t* out_study = (hxs_study_t*)(void*)stale_bytes;
+  (void)state;
+  (void)options;
+  (void)out_study;
+  status = hxs_study_create(8, NULL, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_add_model__null_study(void** state) {
+  hxs_status status;
+  (void)state;
+  if (!fx.study) skip();
+  status = hxs_study_add_model(NULL, "api_args.tmp", 0, 0, api_doubles, 0);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_add_model__stale_study(void** state) {
+  hxs_status status;
+  (void)state;
+  if (!fx.study) skip();
+  status = hxs_study_add_model((hxs_study_t*)(void*)stale_bytes, "api_args.tmp", 0, 0, api_doubles, 0);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_add_model__null_name(void** state) {
+  hxs_status status;
+  (void)state;
+  if (!fx.study) skip();
+  status = hxs_study_add_model(fx.study, NULL, 0, 0, api_doubles, 0);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_copy_correlation__null_study(void** state) {
+  hxs_status status;
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.study) skip();
+  status = hxs_study_copy_correlation(NULL, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_copy_correlation__stale_study(void** state) {
+  hxs_status status;
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.study) skip();
+  status = hxs_study_copy_correlation((hxs_study_t*)(void*)stale_bytes, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_copy_correlation__null_out_matrix(void** state) {
+  hxs_status status;
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.study) skip();
+  status = hxs_study_copy_correlation(fx.study, NULL, 0, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_copy_correlation__small_out_matrix(void** state) {
+  hxs_status status;
+  double* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.study) skip();
+  {
+    hxs_id capacity;
+    size_t k;
+    assert_int_equal(hxs_study_copy_correlation(fx.study, NULL, 0, &required), HXS_OK);
+    if (required == 0) skip();
+    capacity = (hxs_id)required - 1;
+    buffer = (double*)malloc(((size_t)required + 1) * sizeof(double));
+    assert_non_null(buffer);
+    memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(double));
+    {
+      const hxs_id before = (hxs_id)required;
+      status = hxs_study_copy_correlation(fx.study, buffer, capacity, &required);
+      assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
+      assert_true((hxs_id)required == before);
+    }
+    for (k = 0; k < ((size_t)required + 1) * sizeof(double); ++k)
+      assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
+    assert_true(hxs_last_error()[0] != '\0');
+    capacity = (hxs_id)required;
+    assert_int_equal(hxs_study_copy_correlation(fx.study, buffer, capacity, &required), HXS_OK);
+    free(buffer);
+  }
+}
+
+static void hxs_study_copy_groups__null_study(void** state) {
+  hxs_status status;
+  int32_t* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.study) skip();
+  status = hxs_study_copy_groups(NULL, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_copy_groups__stale_study(void** state) {
+  hxs_status status;
+  int32_t* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.study) skip();
+  status = hxs_study_copy_groups((hxs_study_t*)(void*)stale_bytes, NULL, 0, &required);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_copy_groups__null_out_groups(void** state) {
+  hxs_status status;
+  int32_t* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.study) skip();
+  status = hxs_study_copy_groups(fx.study, NULL, 0, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_copy_groups__small_out_groups(void** state) {
+  hxs_status status;
+  int32_t* buffer = NULL;
+  hxs_id required = -7;
+  (void)state;
+  (void)buffer;
+  (void)required;
+  if (!fx.study) skip();
+  {
+    hxs_id capacity;
+    size_t k;
+    assert_int_equal(hxs_study_copy_groups(fx.study, NULL, 0, &required), HXS_OK);
+    if (required == 0) skip();
+    capacity = (hxs_id)required - 1;
+    buffer = (int32_t*)malloc(((size_t)required + 1) * sizeof(int32_t));
+    assert_non_null(buffer);
+    memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(int32_t));
+    {
+      const hxs_id before = (hxs_id)required;
+      status = hxs_study_copy_groups(fx.study, buffer, capacity, &required);
+      assert_int_equal(status, HXS_ERROR_BUFFER_TOO_SMALL);
+      assert_true((hxs_id)required == before);
+    }
+    for (k = 0; k < ((size_t)required + 1) * sizeof(int32_t); ++k)
+      assert_int_equal(((unsigned char*)buffer)[k], 0x5a);
+    assert_true(hxs_last_error()[0] != '\0');
+    capacity = (hxs_id)required;
+    assert_int_equal(hxs_study_copy_groups(fx.study, buffer, capacity, &required), HXS_OK);
+    free(buffer);
+  }
+}
+
+static void hxs_study_write__null_study(void** state) {
+  hxs_status status;
+  (void)state;
+  if (!fx.study) skip();
+  status = hxs_study_write(NULL, "api_args.tmp", 0);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_write__stale_study(void** state) {
+  hxs_status status;
+  (void)state;
+  if (!fx.study) skip();
+  status = hxs_study_write((hxs_study_t*)(void*)stale_bytes, "api_args.tmp", 0);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_study_write__null_folder(void** state) {
+  hxs_status status;
+  (void)state;
+  if (!fx.study) skip();
+  status = hxs_study_write(fx.study, NULL, 0);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
 static void hxs_optimize__null_mesh(void** state) {
   hxs_status status;
   hxs_optimize_options options;
@@ -5329,6 +6325,70 @@ int main(void) {
     cmocka_unit_test(hxs_structure_write_blocks__null_mesh),
     cmocka_unit_test(hxs_structure_write_blocks__stale_mesh),
     cmocka_unit_test(hxs_structure_write_blocks__null_path),
+    cmocka_unit_test(hxs_dataset_generate__null_mesh),
+    cmocka_unit_test(hxs_dataset_generate__stale_mesh),
+    cmocka_unit_test(hxs_dataset_generate__size0_options),
+    cmocka_unit_test(hxs_dataset_generate__sizebig_options),
+    cmocka_unit_test(hxs_dataset_generate__null_out_dataset),
+    cmocka_unit_test(hxs_dataset_num_samples__null_dataset),
+    cmocka_unit_test(hxs_dataset_num_samples__stale_dataset),
+    cmocka_unit_test(hxs_dataset_num_samples__null_out_count),
+    cmocka_unit_test(hxs_dataset_num_minimum_samples__null_dataset),
+    cmocka_unit_test(hxs_dataset_num_minimum_samples__stale_dataset),
+    cmocka_unit_test(hxs_dataset_num_minimum_samples__null_out_count),
+    cmocka_unit_test(hxs_dataset_get_sample__null_dataset),
+    cmocka_unit_test(hxs_dataset_get_sample__stale_dataset),
+    cmocka_unit_test(hxs_dataset_get_sample__null_out_level),
+    cmocka_unit_test(hxs_dataset_get_sample__null_out_statistic),
+    cmocka_unit_test(hxs_dataset_get_sample__null_out_sub_range),
+    cmocka_unit_test(hxs_dataset_get_sample__null_out_parent),
+    cmocka_unit_test(hxs_dataset_copy_sample_coordinates__null_dataset),
+    cmocka_unit_test(hxs_dataset_copy_sample_coordinates__stale_dataset),
+    cmocka_unit_test(hxs_dataset_copy_sample_coordinates__null_out_xyz),
+    cmocka_unit_test(hxs_dataset_copy_sample_coordinates__small_out_xyz),
+    cmocka_unit_test(hxs_dataset_write__null_dataset),
+    cmocka_unit_test(hxs_dataset_write__stale_dataset),
+    cmocka_unit_test(hxs_dataset_write__null_path),
+    cmocka_unit_test(hxs_study_num_columns__size0_options),
+    cmocka_unit_test(hxs_study_num_columns__sizebig_options),
+    cmocka_unit_test(hxs_study_num_columns__null_out_count),
+    cmocka_unit_test(hxs_study_column_key__size0_options),
+    cmocka_unit_test(hxs_study_column_key__sizebig_options),
+    cmocka_unit_test(hxs_study_column_key__null_out_key),
+    cmocka_unit_test(hxs_dataset_evaluate__null_dataset),
+    cmocka_unit_test(hxs_dataset_evaluate__stale_dataset),
+    cmocka_unit_test(hxs_dataset_evaluate__size0_options),
+    cmocka_unit_test(hxs_dataset_evaluate__sizebig_options),
+    cmocka_unit_test(hxs_dataset_evaluate__null_out_values),
+    cmocka_unit_test(hxs_dataset_evaluate__small_out_values),
+    cmocka_unit_test(hxs_mesh_fem_eigenvalues__null_mesh),
+    cmocka_unit_test(hxs_mesh_fem_eigenvalues__stale_mesh),
+    cmocka_unit_test(hxs_mesh_fem_eigenvalues__bad_application),
+    cmocka_unit_test(hxs_mesh_fem_eigenvalues__size0_options),
+    cmocka_unit_test(hxs_mesh_fem_eigenvalues__sizebig_options),
+    cmocka_unit_test(hxs_mesh_fem_eigenvalues__null_out_smallest),
+    cmocka_unit_test(hxs_mesh_fem_eigenvalues__null_out_largest),
+    cmocka_unit_test(hxs_correlation_matrix__null_out_matrix),
+    cmocka_unit_test(hxs_correlation_matrix__small_out_matrix),
+    cmocka_unit_test(hxs_ward_clustering__null_out_groups),
+    cmocka_unit_test(hxs_ward_clustering__small_out_groups),
+    cmocka_unit_test(hxs_study_create__size0_options),
+    cmocka_unit_test(hxs_study_create__sizebig_options),
+    cmocka_unit_test(hxs_study_create__null_out_study),
+    cmocka_unit_test(hxs_study_add_model__null_study),
+    cmocka_unit_test(hxs_study_add_model__stale_study),
+    cmocka_unit_test(hxs_study_add_model__null_name),
+    cmocka_unit_test(hxs_study_copy_correlation__null_study),
+    cmocka_unit_test(hxs_study_copy_correlation__stale_study),
+    cmocka_unit_test(hxs_study_copy_correlation__null_out_matrix),
+    cmocka_unit_test(hxs_study_copy_correlation__small_out_matrix),
+    cmocka_unit_test(hxs_study_copy_groups__null_study),
+    cmocka_unit_test(hxs_study_copy_groups__stale_study),
+    cmocka_unit_test(hxs_study_copy_groups__null_out_groups),
+    cmocka_unit_test(hxs_study_copy_groups__small_out_groups),
+    cmocka_unit_test(hxs_study_write__null_study),
+    cmocka_unit_test(hxs_study_write__stale_study),
+    cmocka_unit_test(hxs_study_write__null_folder),
     cmocka_unit_test(hxs_optimize__null_mesh),
     cmocka_unit_test(hxs_optimize__stale_mesh),
     cmocka_unit_test(hxs_optimize__size0_options),

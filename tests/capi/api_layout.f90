@@ -16,6 +16,8 @@ program api_layout
   type(hxs_structure_options), target :: v_hxs_structure_options
   type(hxs_structure_summary), target :: v_hxs_structure_summary
   type(hxs_mesh_arrays), target :: v_hxs_mesh_arrays
+  type(hxs_dataset_options), target :: v_hxs_dataset_options
+  type(hxs_study_options), target :: v_hxs_study_options
   type(hxs_optimize_options), target :: v_hxs_optimize_options
   type(hxs_optimize_report), target :: v_hxs_optimize_report
   type(hxs_remesh_options), target :: v_hxs_remesh_options
@@ -455,6 +457,84 @@ program api_layout
     transfer(c_loc(v_hxs_mesh_arrays%id_base), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_mesh_arrays), 0_c_intptr_t), &
     c_sizeof(v_hxs_mesh_arrays%id_base)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_dataset_options", "-", 0, c_sizeof(v_hxs_dataset_options)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_dataset_options", "struct_size", &
+    transfer(c_loc(v_hxs_dataset_options%struct_size), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_dataset_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_dataset_options%struct_size)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_dataset_options", "alpha", &
+    transfer(c_loc(v_hxs_dataset_options%alpha), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_dataset_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_dataset_options%alpha)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_dataset_options", "beta", &
+    transfer(c_loc(v_hxs_dataset_options%beta), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_dataset_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_dataset_options%beta)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_dataset_options", "max_trials", &
+    transfer(c_loc(v_hxs_dataset_options%max_trials), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_dataset_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_dataset_options%max_trials)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_dataset_options", "noise", &
+    transfer(c_loc(v_hxs_dataset_options%noise), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_dataset_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_dataset_options%noise)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_dataset_options", "vertex_fraction", &
+    transfer(c_loc(v_hxs_dataset_options%vertex_fraction), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_dataset_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_dataset_options%vertex_fraction)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_dataset_options", "seed", &
+    transfer(c_loc(v_hxs_dataset_options%seed), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_dataset_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_dataset_options%seed)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_dataset_options", "threads", &
+    transfer(c_loc(v_hxs_dataset_options%threads), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_dataset_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_dataset_options%threads)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_dataset_options", "progress", &
+    transfer(c_loc(v_hxs_dataset_options%progress), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_dataset_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_dataset_options%progress)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_dataset_options", "user_data", &
+    transfer(c_loc(v_hxs_dataset_options%user_data), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_dataset_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_dataset_options%user_data)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_study_options", "-", 0, c_sizeof(v_hxs_study_options)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_study_options", "struct_size", &
+    transfer(c_loc(v_hxs_study_options%struct_size), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_study_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_study_options%struct_size)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_study_options", "applications", &
+    transfer(c_loc(v_hxs_study_options%applications), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_study_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_study_options%applications)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_study_options", "lame_lambda", &
+    transfer(c_loc(v_hxs_study_options%lame_lambda), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_study_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_study_options%lame_lambda)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_study_options", "lame_mu", &
+    transfer(c_loc(v_hxs_study_options%lame_mu), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_study_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_study_options%lame_mu)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_study_options", "tolerance", &
+    transfer(c_loc(v_hxs_study_options%tolerance), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_study_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_study_options%tolerance)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_study_options", "max_iterations", &
+    transfer(c_loc(v_hxs_study_options%max_iterations), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_study_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_study_options%max_iterations)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_study_options", "threads", &
+    transfer(c_loc(v_hxs_study_options%threads), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_study_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_study_options%threads)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_study_options", "progress", &
+    transfer(c_loc(v_hxs_study_options%progress), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_study_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_study_options%progress)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_study_options", "user_data", &
+    transfer(c_loc(v_hxs_study_options%user_data), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_study_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_study_options%user_data)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "-", 0, c_sizeof(v_hxs_optimize_options)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "struct_size", &
     transfer(c_loc(v_hxs_optimize_options%struct_size), 0_c_intptr_t) - &

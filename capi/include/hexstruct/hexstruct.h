@@ -112,7 +112,8 @@ enum {
   HXS_FEATURE_VTU = 1, /* .vtu reading and writing (the VTK part) */
   HXS_FEATURE_SURFACES = 2, /* OFF/OBJ/STL/PLY triangle surfaces (the OpenMesh part) */
   HXS_FEATURE_EXODUS = 3, /* Exodus II reading and writing (libexodusii) */
-  HXS_FEATURE_CGNS = 4 /* CGNS reading and writing (libcgns) */
+  HXS_FEATURE_CGNS = 4, /* CGNS reading and writing (libcgns) */
+  HXS_FEATURE_STUDY_EIGENVALUES = 5 /* FEM eigenvalues of the metric study (the Spectra and CHOLMOD part) */
 };
 
 /** 1 if the optional part is compiled in, 0 if not or unknown. A call that needs a missing
@@ -1602,6 +1603,327 @@ HXS_API hxs_status hxs_structure_copy_block_interfaces(const hxs_structure_t* st
  *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.2 */
 HXS_API hxs_status hxs_structure_write_blocks(const hxs_structure_t* structure, const hxs_mesh_t* mesh,
                                               const char* path);
+
+/* ======================================================================================
+ * Metric study
+ *
+ * The quality-metric study of dissertation ch. 7. A dataset (hxs_dataset_t) holds the perturbed
+ * samples of one input mesh made by Algorithm 4: first the Hmin samples (level 1, ids
+ * 0 .. num_minimum-1, each aiming one of the 11 minimum statistics at one of alpha sub-ranges),
+ * then the Have samples (level 2, ids num_minimum .. num_samples-1, each aiming one of 10 average
+ * statistics of its Hmin parent at one of beta sub-ranges). Every sample has the input's
+ * connectivity and its own coordinates; none has an inverted hex. The same seed gives the same
+ * bytes for any thread count.
+ * hxs_dataset_evaluate() gives the data matrix: one row per sample with the 38 statistics of
+ * Table 3.1 then, per application, the largest and the smallest non-trivial eigenvalue of its FEM
+ * system (Max.E., Min.E.; trilinear hexes, 2x2x2 Gauss). Rows can be computed in any pieces (the
+ * CLI splits them over MPI ranks) and are the same bits whichever way. hxs_correlation_matrix()
+ * and hxs_ward_clustering() work on any such matrix; a study (hxs_study_t) collects the rows of one
+ * or more models and writes the whole analysis (averaged correlation, Ward groups, rankings by
+ * |r|, findings, CSV, SVG, summary.json).
+ * ====================================================================================== */
+
+/** FEM applications of the study; values pinned. */
+typedef int32_t hxs_fem_application;
+enum {
+  HXS_FEM_ELASTICITY = 0, /* linear elasticity; null space: the 6 rigid-body motions */
+  HXS_FEM_POISSON = 1, /* the Laplacian; null space: the constants */
+  HXS_FEM_STOKES = 2, /* velocity Laplacian on the kernel of the Q0 divergence (Eq. 7.5) */
+  HXS_FEM_COUNT = 3 /* the number of applications today */
+};
+
+/** A perturbed dataset of one mesh (hxs_dataset_generate); destroy with hxs_dataset_destroy. */
+typedef struct hxs_dataset_s hxs_dataset_t;
+
+/** A study of one or more models (hxs_study_create); destroy with hxs_study_destroy. */
+typedef struct hxs_study_s hxs_study_t;
+
+/** Options of hxs_dataset_generate(); defaults as the dissertation's Table 7.1. */
+typedef struct hxs_dataset_options {
+  size_t struct_size; /* set by hxs_dataset_options_init() */
+  int32_t alpha; /* sub-ranges per minimum statistic, 1..1000; default 8 */
+  int32_t beta; /* sub-ranges per average statistic, 0..1000 (0: Hmin only); default 8 */
+  int32_t max_trials; /* Imax, trials per target, 1..100; default 5 */
+  double noise; /* initial noise s as a fraction of the mean edge length, (0, 1]; default 0.1 */
+  double vertex_fraction; /* level 2: chance that an interior vertex moves, (0, 1]; default 0.5 */
+  int64_t seed; /* any value; default 1 */
+  int32_t threads; /* >= 0; 0 (default) = all hardware threads; the result does not depend on it */
+  hxs_progress_fn progress; /* may be NULL (default); non-zero cancels */
+  void* user_data; /* passed to progress; default NULL */
+} hxs_dataset_options;
+
+/** Set struct_size and every default. NULL is a no-op.
+ *  @param[out] options  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.1 */
+HXS_API void hxs_dataset_options_init(hxs_dataset_options* options);
+
+/** Make the perturbed dataset of a mesh (Algorithm 4).
+ *  @param[in] mesh  a mesh handle
+ *  @param[in] options  NULL = defaults; else initialised by hxs_dataset_options_init()
+ *  @param[out] out_dataset  the new dataset, NULL on failure
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_dataset; an option out of range, no
+ *          hexes, a zero mean edge length), HXS_ERROR_INVALID_HANDLE (NULL or stale mesh),
+ *          HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (a hex repeats a vertex),
+ *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped),
+ *          HXS_ERROR_CANCELLED (the progress callback returned non-zero)
+ *  Ownership: the caller destroys *out_dataset with hxs_dataset_destroy; it does not borrow the
+ *  mesh. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_dataset_generate(const hxs_mesh_t* mesh, const hxs_dataset_options* options,
+                                        hxs_dataset_t** out_dataset);
+
+/** Destroy a dataset. NULL is a no-op.
+ *  @param[in] dataset  a dataset handle
+ *  Cannot fail.
+ *  Ownership: releases the handle and everything it owns. Thread safety: per handle (never
+ *  while the dataset is in use). Since: 0.1 */
+HXS_API void hxs_dataset_destroy(hxs_dataset_t* dataset);
+
+/** Number of samples (Hmin and Have).
+ *  @param[in] dataset  a dataset handle
+ *  @param[out] out_count  the count
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_count), HXS_ERROR_INVALID_HANDLE (NULL
+ *          or stale dataset)
+ *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_dataset_num_samples(const hxs_dataset_t* dataset, hxs_id* out_count);
+
+/** Number of Hmin samples (ids 0 .. count-1; the Have ones follow).
+ *  @param[in] dataset  a dataset handle
+ *  @param[out] out_count  the count
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_count), HXS_ERROR_INVALID_HANDLE (NULL
+ *          or stale dataset)
+ *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_dataset_num_minimum_samples(const hxs_dataset_t* dataset, hxs_id* out_count);
+
+/** What one sample aimed at.
+ *  @param[in] dataset  a dataset handle
+ *  @param[in] sample  0 <= sample < hxs_dataset_num_samples()
+ *  @param[out] out_level  1 (Hmin) or 2 (Have)
+ *  @param[out] out_statistic  the controlled statistic (0..37, Table 3.1 order)
+ *  @param[out] out_sub_range  0 = the lowest
+ *  @param[out] out_parent  the Hmin sample it was made from; HXS_ID_INVALID for level 1
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_level; NULL out_statistic; NULL
+ *          out_sub_range; NULL out_parent), HXS_ERROR_INVALID_HANDLE (NULL or stale dataset),
+ *          HXS_ERROR_OUT_OF_RANGE (sample)
+ *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_dataset_get_sample(const hxs_dataset_t* dataset, hxs_id sample, int32_t* out_level,
+                                          int32_t* out_statistic, int32_t* out_sub_range, hxs_id* out_parent);
+
+/** Copy one sample's coordinates: 3*num_vertices doubles, xyz interleaved (its connectivity is the
+ *  input mesh's).
+ *  @param[in] dataset  a dataset handle
+ *  @param[in] sample  0 <= sample < hxs_dataset_num_samples()
+ *  @param[out] out_xyz  3*n values, or NULL to query *out_required only
+ *  @param[in] capacity  values available in out_xyz
+ *  @param[out] out_required  the number of values (may be NULL when out_xyz is not)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_xyz and out_required both NULL),
+ *          HXS_ERROR_INVALID_HANDLE (NULL or stale dataset), HXS_ERROR_OUT_OF_RANGE (sample),
+ *          HXS_ERROR_BUFFER_TOO_SMALL (capacity below *out_required; nothing written)
+ *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_dataset_copy_sample_coordinates(const hxs_dataset_t* dataset, hxs_id sample, double* out_xyz,
+                                                       hxs_id capacity, hxs_id* out_required);
+
+/** Write the dataset as one file, atomically: a text header ("hexstruct-dataset 1", then
+ *  "vertices V", "hexes H", "samples S", S lines "level statistic sub_range parent", then the
+ *  line "binary"), followed by 8*H little-endian int64 vertex ids (VTK_HEXAHEDRON order) and
+ *  S*3*V little-endian float64 coordinates, sample after sample (numpy.fromfile reads them).
+ *  @param[in] dataset  a dataset handle
+ *  @param[in] path  
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL path), HXS_ERROR_INVALID_HANDLE (NULL or
+ *          stale dataset), HXS_ERROR_IO (the file could not be written)
+ *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_dataset_write(const hxs_dataset_t* dataset, const char* path);
+
+/** Options of the FEM eigenvalues and the sample evaluation. */
+typedef struct hxs_study_options {
+  size_t struct_size; /* set by hxs_study_options_init() */
+  /* comma-separated "elasticity,poisson,stokes" in column order; NULL
+   * (default) = all three in that order; read during the call only */
+  const char* applications;
+  double lame_lambda; /* elasticity, >= 0; default 1 */
+  double lame_mu; /* elasticity, > 0; default 1 */
+  double tolerance; /* relative eigen-residual, (0, 0.1]; default 1e-6 */
+  int32_t max_iterations; /* per eigenvalue, 1..100000; default 500 */
+  int32_t threads; /* >= 0; 0 (default) = all hardware threads; values do not depend on it */
+  hxs_progress_fn progress; /* may be NULL (default); non-zero cancels */
+  void* user_data; /* passed to progress; default NULL */
+} hxs_study_options;
+
+/** Set struct_size and every default. NULL is a no-op.
+ *  @param[out] options  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.1 */
+HXS_API void hxs_study_options_init(hxs_study_options* options);
+
+/** The number of columns of the data matrix: 38 + 2 per application.
+ *  @param[in] options  NULL = defaults; else initialised by hxs_study_options_init()
+ *  @param[out] out_count  the count
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_count; an unknown or repeated
+ *          application, an option out of range), HXS_ERROR_VERSION_MISMATCH (a struct_size no
+ *          release has shipped)
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.1 */
+HXS_API hxs_status hxs_study_num_columns(const hxs_study_options* options, hxs_id* out_count);
+
+/** The key of a column: the statistic keys of Table 3.1 ("min_scaled_jacobian", ...), then
+ *  "max_eigen_<app>", "min_eigen_<app>" per application.
+ *  @param[in] column  0 <= column < hxs_study_num_columns()
+ *  @param[in] options  NULL = defaults; else initialised by hxs_study_options_init()
+ *  @param[out] out_key  a static string
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_key; an unknown or repeated
+ *          application, an option out of range), HXS_ERROR_OUT_OF_RANGE (column),
+ *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped)
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.1 */
+HXS_API hxs_status hxs_study_column_key(hxs_id column, const hxs_study_options* options, const char** out_key);
+
+/** Rows first .. first+count-1 of the data matrix of a dataset, row-major (count *
+ *  hxs_study_num_columns() doubles). An eigenvalue whose solver did not converge is NaN. Computed
+ *  before anything is written.
+ *  @param[in] dataset  a dataset handle
+ *  @param[in] first  the first sample
+ *  @param[in] count  samples, >= 0
+ *  @param[in] options  NULL = defaults; else initialised by hxs_study_options_init()
+ *  @param[out] out_values  n values, or NULL to query *out_required only
+ *  @param[in] capacity  values available in out_values
+ *  @param[out] out_required  the number of values (may be NULL when out_values is not)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_values and out_required both NULL; an
+ *          unknown or repeated application, an option out of range), HXS_ERROR_INVALID_HANDLE
+ *          (NULL or stale dataset), HXS_ERROR_OUT_OF_RANGE (rows outside the dataset),
+ *          HXS_ERROR_BUFFER_TOO_SMALL (capacity below *out_required; nothing written),
+ *          HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH, HXS_ERROR_UNSUPPORTED (built
+ *          without the solvers), HXS_ERROR_VERSION_MISMATCH (a struct_size no release has
+ *          shipped), HXS_ERROR_CANCELLED
+ *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_dataset_evaluate(const hxs_dataset_t* dataset, hxs_id first, hxs_id count,
+                                        const hxs_study_options* options, double* out_values, hxs_id capacity,
+                                        hxs_id* out_required);
+
+/** The smallest non-trivial and the largest eigenvalue of one application's FEM system on a mesh
+ *  (the plain Rayleigh quotient x'Ax/x'x, as the dissertation; null spaces removed).
+ *  options->applications and threads are ignored.
+ *  @param[in] mesh  a mesh handle
+ *  @param[in] application  HXS_FEM_*
+ *  @param[in] options  NULL = defaults; else initialised by hxs_study_options_init()
+ *  @param[out] out_smallest  Min.E.
+ *  @param[out] out_largest  Max.E.
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_smallest; NULL out_largest; bad Lame
+ *          parameters or tolerance), HXS_ERROR_INVALID_HANDLE (NULL or stale mesh),
+ *          HXS_ERROR_OUT_OF_RANGE (unknown application; application), HXS_ERROR_INVALID_MESH
+ *          (no hexes, an inverted or degenerate hex), HXS_ERROR_NOT_CONVERGED,
+ *          HXS_ERROR_UNSUPPORTED (built without Spectra and CHOLMOD),
+ *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped)
+ *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.1 */
+HXS_API hxs_status hxs_mesh_fem_eigenvalues(const hxs_mesh_t* mesh, hxs_fem_application application,
+                                            const hxs_study_options* options, double* out_smallest,
+                                            double* out_largest);
+
+/** Pearson correlation matrix (Eq. 7.1-7.2) of the columns of a row-major matrix of num_values =
+ *  num_samples * num_columns values: num_columns^2 doubles. A constant column has r = 0 with
+ *  every other.
+ *  @param[in] values  
+ *  @param[in] num_values  samples * columns
+ *  @param[in] num_columns  >= 1, divides num_values
+ *  @param[out] out_matrix  n values, or NULL to query *out_required only
+ *  @param[in] capacity  values available in out_matrix
+ *  @param[out] out_required  the number of values (may be NULL when out_matrix is not)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL values with a non-zero num_values;
+ *          out_matrix and out_required both NULL; fewer than 2 samples, num_columns not
+ *          dividing num_values, a value not finite), HXS_ERROR_BUFFER_TOO_SMALL (capacity below
+ *          *out_required; nothing written)
+ *  Ownership: the caller owns the buffers. Thread safety: any. Since: 0.1 */
+HXS_API hxs_status hxs_correlation_matrix(const double* values, hxs_id num_values, hxs_id num_columns,
+                                          double* out_matrix, hxs_id capacity, hxs_id* out_required);
+
+/** Ward agglomerative clustering (Lance-Williams update, Eq. 7.3-7.4) of the rows of a row-major
+ *  feature matrix of num_values = num_rows * num_columns values (for the study: |C|), cut into k
+ *  groups: num_rows group ids 0..k-1, numbered in order of their first row.
+ *  @param[in] features  
+ *  @param[in] num_values  rows * columns
+ *  @param[in] num_columns  >= 1, divides num_values
+ *  @param[in] k  groups, 1..num_rows
+ *  @param[out] out_groups  n values, or NULL to query *out_required only
+ *  @param[in] capacity  values available in out_groups
+ *  @param[out] out_required  the number of values (may be NULL when out_groups is not)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL features with a non-zero num_values;
+ *          out_groups and out_required both NULL; no rows, k outside 1..num_rows, a value not
+ *          finite), HXS_ERROR_BUFFER_TOO_SMALL (capacity below *out_required; nothing written)
+ *  Ownership: the caller owns the buffers. Thread safety: any. Since: 0.1 */
+HXS_API hxs_status hxs_ward_clustering(const double* features, hxs_id num_values, hxs_id num_columns, int32_t k,
+                                       int32_t* out_groups, hxs_id capacity, hxs_id* out_required);
+
+/** A study collecting the data matrices of one or more models.
+ *  @param[in] k  Ward groups, 1..num_columns
+ *  @param[in] options  the applications fix the columns; NULL = defaults
+ *  @param[out] out_study  the new study, NULL on failure
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_study; an unknown or repeated
+ *          application, an option out of range; k out of range), HXS_ERROR_VERSION_MISMATCH (a
+ *          struct_size no release has shipped)
+ *  Ownership: the caller destroys *out_study with hxs_study_destroy. Thread safety: per handle.
+ *  Since: 0.1 */
+HXS_API hxs_status hxs_study_create(int32_t k, const hxs_study_options* options, hxs_study_t** out_study);
+
+/** Destroy a study. NULL is a no-op.
+ *  @param[in] study  a study handle
+ *  Cannot fail.
+ *  Ownership: releases the handle and everything it owns. Thread safety: per handle (never
+ *  while the study is in use). Since: 0.1 */
+HXS_API void hxs_study_destroy(hxs_study_t* study);
+
+/** Add one model: its name (file stem in the outputs), hex count, Hmin count and data matrix
+ *  (num_values = samples * hxs_study_num_columns() values of hxs_dataset_evaluate(), copied). Rows
+ *  with a NaN are left out of the correlation. Discards an earlier analysis.
+ *  @param[in] study  a study handle
+ *  @param[in] name  
+ *  @param[in] num_hexes  >= 0
+ *  @param[in] num_minimum_samples  >= 0
+ *  @param[in] values  
+ *  @param[in] num_values  a multiple of the column count
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL name; NULL values with a non-zero
+ *          num_values; negative counts, num_values not a multiple of the column count),
+ *          HXS_ERROR_INVALID_HANDLE (NULL or stale study)
+ *  Ownership: releases the handle and everything it owns. Thread safety: none on this handle.
+ *  Since: 0.1 */
+HXS_API hxs_status hxs_study_add_model(hxs_study_t* study, const char* name, hxs_id num_hexes,
+                                       hxs_id num_minimum_samples, const double* values, hxs_id num_values);
+
+/** Copy the averaged correlation matrix (num_columns^2 doubles, row-major), analysing first if needed.
+ *  @param[in] study  a study handle
+ *  @param[out] out_matrix  n values, or NULL to query *out_required only
+ *  @param[in] capacity  values available in out_matrix
+ *  @param[out] out_required  the number of values (may be NULL when out_matrix is not)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_matrix and out_required both NULL; no model,
+ *          or a model with fewer than 2 usable samples), HXS_ERROR_INVALID_HANDLE (NULL or
+ *          stale study), HXS_ERROR_BUFFER_TOO_SMALL (capacity below *out_required; nothing
+ *          written)
+ *  Ownership: the caller owns the buffers. Thread safety: none on this handle (the analysis is
+ *  cached). Since: 0.1 */
+HXS_API hxs_status hxs_study_copy_correlation(hxs_study_t* study, double* out_matrix, hxs_id capacity,
+                                              hxs_id* out_required);
+
+/** Copy the Ward group of every column (num_columns ids 0..k-1).
+ *  @param[in] study  a study handle
+ *  @param[out] out_groups  n values, or NULL to query *out_required only
+ *  @param[in] capacity  values available in out_groups
+ *  @param[out] out_required  the number of values (may be NULL when out_groups is not)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_groups and out_required both NULL; no model,
+ *          or a model with fewer than 2 usable samples), HXS_ERROR_INVALID_HANDLE (NULL or
+ *          stale study), HXS_ERROR_BUFFER_TOO_SMALL (capacity below *out_required; nothing
+ *          written)
+ *  Ownership: the caller owns the buffers. Thread safety: none on this handle (the analysis is
+ *  cached). Since: 0.1 */
+HXS_API hxs_status hxs_study_copy_groups(hxs_study_t* study, int32_t* out_groups, hxs_id capacity,
+                                         hxs_id* out_required);
+
+/** Write the analysis into an existing folder: summary.json (samples, models, metrics,
+ *  applications, correlation, clusters, rankings, findings, seconds), report.md, CSV tables and
+ *  SVG pictures, each file atomically.
+ *  @param[in] study  a study handle
+ *  @param[in] folder  
+ *  @param[in] seconds  the run time to record
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL folder; no model, or a model with fewer
+ *          than 2 usable samples), HXS_ERROR_INVALID_HANDLE (NULL or stale study), HXS_ERROR_IO
+ *  Ownership: releases the handle and everything it owns. Thread safety: none on this handle.
+ *  Since: 0.1 */
+HXS_API hxs_status hxs_study_write(hxs_study_t* study, const char* folder, double seconds);
 
 /* ======================================================================================
  * Remesh and optimise
