@@ -127,9 +127,10 @@ TEST(OptimizeMesh, RefusesBadInput) {
   };
   EXPECT_EQ(code_of(HexMesh(), {}), ErrorCode::InvalidMesh);
   // Two cubes sharing only an edge: a non-manifold edge.
-  std::vector<double> xyz = fixtures::unit_cube().coordinates();
+  const HexMesh cube = fixtures::unit_cube();
+  const std::vector<double>& c = cube.coordinates();
+  std::vector<double> xyz = c;
   for (int v = 0; v < 8; ++v) {
-    const auto& c = fixtures::unit_cube().coordinates();
     xyz.insert(xyz.end(), {c[3 * v] + 1.0, c[3 * v + 1] + 1.0, c[3 * v + 2]});
   }
   // Second cube's vertices 8..15; make it share the first cube's edge 2-6 (x=1, y=1).
