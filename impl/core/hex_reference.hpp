@@ -72,6 +72,18 @@ constexpr int edge_between(int a, int b) {
   return -1;
 }
 
+/// The edge along `axis` whose corners sit on side sb (0 or 1) of the next axis and side sc of
+/// the one after (axes in cyclic order u, v, w), or -1.
+constexpr int edge_along(int axis, int sb, int sc) {
+  const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+  for (int e = 0; e < kEdges; ++e) {
+    if (kEdgeDirection[e] != axis) continue;
+    const auto& uvw = kCornerUvw[kEdgeCorners[e][0]];
+    if (uvw[b] == sb && uvw[c] == sc) return e;
+  }
+  return -1;
+}
+
 /// The 4 edges parallel to edge e's direction: the edges of that direction.
 constexpr std::array<int, 4> parallel_edges(int e) {
   std::array<int, 4> out{};

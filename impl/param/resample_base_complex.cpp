@@ -26,17 +26,6 @@ struct KeyHash {
   }
 };
 
-// The hex_ref block edge along `axis` at side sb of the next axis and sc of the one after.
-int block_edge(int axis, int sb, int sc) {
-  const int b = (axis + 1) % 3, c = (axis + 2) % 3;
-  for (int e = 0; e < 12; ++e) {
-    if (hex_ref::kEdgeDirection[e] != axis) continue;
-    const auto& uvw = hex_ref::kCornerUvw[hex_ref::kEdgeCorners[e][0]];
-    if (uvw[b] == sb && uvw[c] == sc) return e;
-  }
-  return -1;
-}
-
 class Resampler {
  public:
   Resampler(const HexMesh& mesh, const Structure& s, const std::vector<int64_t>& layers)
@@ -162,7 +151,7 @@ class Resampler {
       int a = 0;
       while (side[a] >= 0) ++a;
       const int b = (a + 1) % 3, cc = (a + 2) % 3;
-      const int32_t be = bc.component_edges[static_cast<size_t>(c)][static_cast<size_t>(block_edge(a, side[b], side[cc]))];
+      const int32_t be = bc.component_edges[static_cast<size_t>(c)][static_cast<size_t>(hex_ref::edge_along(a, side[b], side[cc]))];
       // Forward when the lattice's step 1 along the edge is the chain's second vertex.
       std::array<int64_t, 3> p0{}, p1{};
       p0[b] = p1[b] = side[b] * d[b];

@@ -32,24 +32,12 @@ constexpr int corner_at(int u, int v, int w) {
   return -1;
 }
 
-// The reference edge along `axis` whose corners sit on side sb of the next axis and sc of the
-// one after (axes in cyclic order).
-constexpr int block_edge(int axis, int sb, int sc) {
-  const int b = (axis + 1) % 3, c = (axis + 2) % 3;
-  for (int e = 0; e < 12; ++e) {
-    if (hex_ref::kEdgeDirection[e] != axis) continue;
-    const auto& uvw = kCornerUvw[hex_ref::kEdgeCorners[e][0]];
-    if (uvw[b] == sb && uvw[c] == sc) return e;
-  }
-  return -1;
-}
-
-// Tables of the two functions above, so the per-hex loops only index.
+// Tables of corner_at and hex_ref::edge_along, so the per-hex loops only index.
 constexpr std::array<std::array<std::array<int8_t, 2>, 2>, 3> make_block_edges() {
   std::array<std::array<std::array<int8_t, 2>, 2>, 3> t{};
   for (int a = 0; a < 3; ++a)
     for (int sb = 0; sb < 2; ++sb)
-      for (int sc = 0; sc < 2; ++sc) t[a][sb][sc] = static_cast<int8_t>(block_edge(a, sb, sc));
+      for (int sc = 0; sc < 2; ++sc) t[a][sb][sc] = static_cast<int8_t>(hex_ref::edge_along(a, sb, sc));
   return t;
 }
 constexpr auto kBlockEdge = make_block_edges();
