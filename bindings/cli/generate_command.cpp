@@ -116,6 +116,18 @@ int run_generate(const Args& args) {
     if (e.size() != 1) throw UsageError{"--edge takes one fraction of the diagonal"};
     o.edge_fraction = e[0];
   }
+  if (args.has("interior-edge")) {
+    const std::vector<double> e = numbers(args.get("interior-edge"), "--interior-edge");
+    if (e.size() != 1) throw UsageError{"--interior-edge takes one fraction of the diagonal"};
+    o.interior_edge_fraction = e[0];
+  }
+  if (args.has("padding")) {
+    const std::string& p = args.get("padding");
+    if (p == "auto") o.padding = -1;
+    else if (p == "on") o.padding = 1;
+    else if (p == "off") o.padding = 0;
+    else throw UsageError{"--padding takes auto, on or off"};
+  }
   o.threads = threads_option(args);
   bool quiet = args.quiet || args.json;
   o.progress = progress_line;
@@ -147,6 +159,9 @@ int run_generate(const Args& args) {
         .add("tets", static_cast<int64_t>(report.num_tets))
         .add("slices", static_cast<int64_t>(report.num_slices))
         .add("saddles", static_cast<int64_t>(report.num_saddles))
+        .add("padded", report.padded != 0)
+        .add("medial_axis_slices", static_cast<int64_t>(report.medial_axis_slices))
+        .add("distance_field_layers", static_cast<int64_t>(report.distance_field_layers))
         .add_array("resolution", std::vector<int64_t>{report.resolution[0], report.resolution[1], report.resolution[2]})
         .add_array("seconds_per_stage",
                    std::vector<double>{report.seconds_tetrahedralize, report.seconds_harmonic, report.seconds_slicing,
@@ -167,7 +182,8 @@ int run_generate(const Args& args) {
 extern const Command kGenerateCommand = {
     "generate", "hex-mesh a closed surface by sweeping along a harmonic field",
     "usage: hexstruct generate SURFACE OUT [--min P --max P | --min-ids F --max-ids F] [--slices N]\n"
-    "                          [--resolution U,V,W | --elements N] [--edge FRACTION] [--json]\n"
+    "                          [--resolution U,V,W | --elements N] [--edge FRACTION]\n"
+    "                          [--interior-edge FRACTION] [--padding auto|on|off] [--json]\n"
     "  SURFACE  closed triangle surface (OFF, OBJ, STL, PLY); OUT hex mesh (.vtk, .mesh, ...)\n"
     "  --min P, --max P      where the sweep starts and ends: x,y,z or x,y,z,radius\n"
     "  --min-ids F, --max-ids F  files of 0-based surface vertex ids\n"
@@ -175,11 +191,16 @@ extern const Command kGenerateCommand = {
     "  --slices N            level sets, ends included (default 120)\n"
     "  --resolution U,V,W    cells across (U, V) and along (W); or --elements N (default 8000)\n"
     "  --threads N           for the checks and the optimiser (default 0 = all cores)\n"
-    "  --edge FRACTION       TetGen edge as a fraction of the bounding-box diagonal (default\n"
-    "                        0.02; the dissertation's 0.005 takes minutes)\n"
+    "  --edge FRACTION       TetGen edge at the surface as a fraction of the bounding-box\n"
+    "                        diagonal (default 0.005, as in the dissertation)\n"
+    "  --interior-edge FRACTION  the edge grows inwards up to this (default 0.02; <= --edge:\n"
+    "                        uniform)\n"
+    "  --padding auto|on|off one hex layer over the boundary (default auto: where an end\n"
+    "                        region's rim is smooth)\n"
     "  --json                hexes, components, min/avg scaled Jacobian, hausdorff_relative, seconds\n"
     "Needs libhexstruct_generate (TetGen AGPL-3, CGAL GPL-3); otherwise reports unsupported.\n",
-    {"min", "max", "min-ids", "max-ids", "slices", "resolution", "elements", "edge", "threads"},
+    {"min", "max", "min-ids", "max-ids", "slices", "resolution", "elements", "edge", "interior-edge", "padding",
+     "threads"},
     {},
     run_generate};
 

@@ -51,6 +51,8 @@ module hexstruct_generate
     type(c_ptr) :: user_data = c_null_ptr
     real(c_double) :: max_hausdorff_relative = 0
     real(c_double) :: optimize_seconds = 0
+    real(c_double) :: interior_edge_fraction = 0
+    integer(c_int32_t) :: padding = 0
   end type hxs_generate_options
 
   !> Mirrors hxs_generate_report.
@@ -74,6 +76,9 @@ module hexstruct_generate
     integer(c_int64_t) :: num_saddles = 0
     integer(c_int64_t) :: max_slice_components = 0
     integer(c_int64_t) :: resolution(3) = 0
+    integer(c_int32_t) :: padded = 0
+    integer(c_int64_t) :: medial_axis_slices = 0
+    integer(c_int64_t) :: distance_field_layers = 0
   end type hxs_generate_report
 
   public :: hxs_generate_options_init, hxs_generate_report_init

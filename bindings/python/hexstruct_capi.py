@@ -286,7 +286,8 @@ class hxs_generate_options(ctypes.Structure):
                 ('target_hexes', ctypes.c_int64), ('corner_ratio_epsilon', ctypes.c_double),
                 ('svdsa_iterations', ctypes.c_int64), ('smoothing_iterations', ctypes.c_int64),
                 ('threads', ctypes.c_int32), ('progress', hxs_progress_fn), ('user_data', ctypes.c_void_p),
-                ('max_hausdorff_relative', ctypes.c_double), ('optimize_seconds', ctypes.c_double)]
+                ('max_hausdorff_relative', ctypes.c_double), ('optimize_seconds', ctypes.c_double),
+                ('interior_edge_fraction', ctypes.c_double), ('padding', ctypes.c_int32)]
 
 
 class hxs_generate_report(ctypes.Structure):
@@ -299,7 +300,9 @@ class hxs_generate_report(ctypes.Structure):
                 ('seconds_parameterize', ctypes.c_double), ('seconds_smoothing', ctypes.c_double),
                 ('seconds_checks', ctypes.c_double), ('num_tets', ctypes.c_int64),
                 ('num_slices', ctypes.c_int64), ('num_saddles', ctypes.c_int64),
-                ('max_slice_components', ctypes.c_int64), ('resolution', ctypes.c_int64 * 3)]
+                ('max_slice_components', ctypes.c_int64), ('resolution', ctypes.c_int64 * 3),
+                ('padded', ctypes.c_int32), ('medial_axis_slices', ctypes.c_int64),
+                ('distance_field_layers', ctypes.c_int64)]
 
 
 PROTOTYPES = {

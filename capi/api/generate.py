@@ -45,8 +45,8 @@ struct("hxs_generate_options",
        "Options of hxs_generate_sweep(). With no point, id or plane on both ends the principal-axis\n"
        "default is used; give both ends or neither.",
        END_FIELDS["min"] + END_FIELDS["max"] + [
-           field("double", "edge_fraction", "TetGen target edge / bounding-box diagonal, [1e-4, 0.2]; default\n"
-                 "0.02 (the dissertation's 0.005 costs minutes)", default="0.02"),
+           field("double", "edge_fraction", "TetGen target edge at the surface / bounding-box diagonal,\n"
+                 "[1e-4, 0.2]; default 0.005 (dissertation §4.1)", default="0.005"),
            field("hxs_id", "slices", "level sets including the two ends, [3, 100000]; default 120", default="120"),
            field("hxs_id", "resolution", "(nU, nV, nW) >= 1 each, or all 0 (default): from target_hexes", count=3,
                  default="0"),
@@ -66,6 +66,11 @@ struct("hxs_generate_options",
                  "exceeds this; 0 = no limit; default 0.05", default="0.05"),
            field("double", "optimize_seconds", "time limit of the final optimiser pass (run when a corner\n"
                  "scaled Jacobian is below 0.5), [0, 1e6]; 0 = skip; default 10", default="10"),
+           field("double", "interior_edge_fraction", "the tet edge grows inwards (by half the distance to\n"
+                 "the surface) up to this fraction of the diagonal, [0, 0.2]; <= edge_fraction = uniform;\n"
+                 "default 0.02", default="0.02", since="0.2"),
+           field("int32_t", "padding", "one hex layer over the whole boundary (§4.4): -1 (default) where\n"
+                 "an end region's rim is smooth, 0 never, 1 always", default="-1", since="0.2"),
        ], since="0.2")
 
 struct("hxs_generate_report",
@@ -89,6 +94,11 @@ struct("hxs_generate_report",
            field("hxs_id", "num_saddles", "saddles of u found (interior and surface)"),
            field("hxs_id", "max_slice_components", "components of the most branched level set"),
            field("hxs_id", "resolution", "(nU, nV, nW) used", count=3),
+           field("int32_t", "padded", "1 when a padding layer was added", since="0.2"),
+           field("hxs_id", "medial_axis_slices", "slices cornered by the two-endpoint medial-axis rule\n"
+                 "(§4.2.1); the others by the PCA box", since="0.2"),
+           field("hxs_id", "distance_field_layers", "layers whose inner quad came from the boundary\n"
+                 "distance field (§4.2.3); the others from the uniform square layout", since="0.2"),
        ], role="report", since="0.2")
 
 SWEEP_STATUSES = [

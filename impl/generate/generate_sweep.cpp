@@ -14,6 +14,7 @@
 #include "core/hex_reference.hpp"
 #include "core/validate_mesh.hpp"
 #include "generate/cgal_lscm.hpp"
+#include "generate/cgal_medial_axis_corners.hpp"
 #include "generate/check_closed_surface.hpp"
 #include "generate/check_self_intersections.hpp"
 #include "generate/corner_chains.hpp"
@@ -21,6 +22,8 @@
 #include "generate/find_saddles.hpp"
 #include "generate/five_patch_grid.hpp"
 #include "generate/harmonic_field.hpp"
+#include "generate/improve_swept_mesh.hpp"
+#include "generate/inner_quad_layout.hpp"
 #include "generate/select_extrema.hpp"
 #include "generate/slice_corners.hpp"
 #include "generate/smooth_swept_mesh.hpp"
@@ -63,13 +66,46 @@ Eigen::Vector3d centroid(const Slice& s) {
   return area > 0 ? Eigen::Vector3d(c / area) : Eigen::Vector3d::Zero();
 }
 
-double perimeter(const Slice& s) {
-  double len = 0;
+double area(const Slice& s) {
+  double total = 0;
+  for (int64_t t = 0; t < s.num_triangles(); ++t) {
+    Eigen::Vector3d p[3];
+    for (int k = 0; k < 3; ++k) p[k] = Eigen::Map<const Eigen::Vector3d>(&s.coordinates[3 * s.triangles[3 * t + k]]);
+    total += 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
+  }
+  return total;
+}
+
+// How far the sweep moves from slice a to slice b: the smaller of the centroids' distance and
+// the mean distance of b's boundary points to a's boundary. Near a small end region the level
+// sets are nested domes sharing almost one rim; measuring by the centroid alone would put
+// layers there that pinch to nothing at the rim.
+double sweep_step(const Slice& a, const Slice& b) {
+  const auto& la = a.boundary();
+  const auto& lb = b.boundary();
+  const size_t stride_a = std::max<size_t>(1, la.size() / 128), stride_b = std::max<size_t>(1, lb.size() / 128);
+  double rim = 0;
+  int64_t count = 0;
+  for (size_t i = 0; i < lb.size(); i += stride_b) {
+    const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(&b.coordinates[3 * lb[i]]);
+    double best = 1e300;
+    for (size_t j = 0; j < la.size(); j += stride_a)
+      best = std::min(best, (Eigen::Map<const Eigen::Vector3d>(&a.coordinates[3 * la[j]]) - p).squaredNorm());
+    rim += std::sqrt(best), ++count;
+  }
+  return std::min((centroid(a) - centroid(b)).norm(), count > 0 ? rim / double(count) : 0.0);
+}
+
+// Lengths of the four boundary sides between consecutive corners.
+std::array<double, 4> side_lengths(const Slice& s, const std::array<int64_t, 4>& corners) {
   const auto& loop = s.boundary();
-  for (size_t i = 0; i < loop.size(); ++i)
-    len += (Eigen::Map<const Eigen::Vector3d>(&s.coordinates[3 * loop[i]]) -
-            Eigen::Map<const Eigen::Vector3d>(&s.coordinates[3 * loop[(i + 1) % loop.size()]])).norm();
-  return len;
+  const int64_t m = static_cast<int64_t>(loop.size());
+  std::array<double, 4> out{};
+  for (int j = 0; j < 4; ++j)
+    for (int64_t i = corners[j]; i != corners[(j + 1) % 4]; i = (i + 1) % m)
+      out[j] += (Eigen::Map<const Eigen::Vector3d>(&s.coordinates[3 * loop[i]]) -
+                 Eigen::Map<const Eigen::Vector3d>(&s.coordinates[3 * loop[(i + 1) % m]])).norm();
+  return out;
 }
 
 // The sweep's slices: one disk per level, ends = the Dirichlet caps. Refuses branching and
@@ -165,12 +201,15 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
     throw Error(ErrorCode::InvalidArgument, "target_hexes must be in [10, 1e8]");
   if (!(options.edge_fraction >= 1e-4 && options.edge_fraction <= 0.2))
     throw Error(ErrorCode::InvalidArgument, "edge_fraction must be in [1e-4, 0.2]");
+  if (!(options.interior_edge_fraction >= 0 && options.interior_edge_fraction <= 0.2))
+    throw Error(ErrorCode::InvalidArgument, "interior_edge_fraction must be in [0, 0.2]");
   if (!(options.optimize_seconds >= 0 && options.optimize_seconds <= 1e6))
     throw Error(ErrorCode::InvalidArgument, "optimize_seconds must be in [0, 1e6]");
   if (!(options.max_hausdorff_relative >= 0)) throw Error(ErrorCode::InvalidArgument, "max_hausdorff_relative must be >= 0");
   if (!(options.corner_ratio_epsilon >= 1) || options.svdsa_iterations < 0 || options.svdsa_iterations > 10000 ||
       options.smoothing_iterations < 0 || options.smoothing_iterations > 10000)
     throw Error(ErrorCode::InvalidArgument, "corner_ratio_epsilon must be >= 1 and iteration counts in [0, 10000]");
+  if (options.padding < -1 || options.padding > 1) throw Error(ErrorCode::InvalidArgument, "padding must be -1, 0 or 1");
 
   // 1. Surface checks; unreferenced vertices dropped (TetGen would treat them as interior points).
   check_closed_surface(input);
@@ -195,25 +234,52 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
   // 2. Tet mesh.
   progress.report(0.0, "tetrahedralize");
   auto t0 = Clock::now();
-  const TetMesh tets = tetgen_tetrahedralize(surface, options.edge_fraction * diagonal);
+  const TetMesh tets =
+      tetgen_tetrahedralize(surface, options.edge_fraction * diagonal, options.interior_edge_fraction * diagonal);
   report.num_tets = tets.num_tets();
+  double volume = 0;
+  for (int64_t t = 0; t < tets.num_tets(); ++t) {
+    Eigen::Matrix3d e;
+    for (int k = 0; k < 3; ++k)
+      e.col(k) = Eigen::Map<const Eigen::Vector3d>(&tets.coordinates[3 * tets.tets[4 * t + k + 1]]) -
+                 Eigen::Map<const Eigen::Vector3d>(&tets.coordinates[3 * tets.tets[4 * t]]);
+    volume += std::abs(e.determinant()) / 6.0;
+  }
   report.num_tet_vertices = tets.num_vertices();
   report.seconds_tetrahedralize = seconds_since(t0);
 
   // 3. Harmonic field and saddles.
   progress.report(0.1, "harmonic field");
   t0 = Clock::now();
-  std::vector<uint8_t> in_min(static_cast<size_t>(surface.num_vertices()), 0), in_max = in_min,
+  // The Dirichlet sets on the refined boundary: the chosen input vertices and every point TetGen
+  // added on an input triangle whose three corners are chosen.
+  const TriangleSurface& boundary = tets.boundary;
+  const int64_t nb = boundary.num_vertices();
+  std::vector<uint8_t> in_min(static_cast<size_t>(nb), 0), in_max = in_min,
                        fixed(static_cast<size_t>(tets.num_vertices()), 0);
-  std::vector<int64_t> zero_set, one_set;
+  std::vector<uint8_t> input_min(static_cast<size_t>(surface.num_vertices()), 0), input_max = input_min;
   for (int64_t v : extrema_input.minimum)
-    if (compact[v] >= 0) zero_set.push_back(compact[v]), in_min[compact[v]] = 1, fixed[compact[v]] = 1;
+    if (compact[v] >= 0) input_min[compact[v]] = in_min[compact[v]] = 1;
   for (int64_t v : extrema_input.maximum)
-    if (compact[v] >= 0) one_set.push_back(compact[v]), in_max[compact[v]] = 1, fixed[compact[v]] = 1;
+    if (compact[v] >= 0) input_max[compact[v]] = in_max[compact[v]] = 1;
+  for (int64_t f = 0; f < boundary.num_triangles(); ++f) {
+    const int64_t* source = &surface.triangles[3 * tets.boundary_source[f]];
+    const bool whole_min = input_min[source[0]] && input_min[source[1]] && input_min[source[2]];
+    const bool whole_max = input_max[source[0]] && input_max[source[1]] && input_max[source[2]];
+    for (int k = 0; k < 3; ++k) {
+      if (whole_min) in_min[boundary.triangles[3 * f + k]] = 1;
+      if (whole_max) in_max[boundary.triangles[3 * f + k]] = 1;
+    }
+  }
+  std::vector<int64_t> zero_set, one_set;
+  for (int64_t v = 0; v < nb; ++v) {
+    if (in_min[v]) zero_set.push_back(v), fixed[v] = 1;
+    if (in_max[v]) one_set.push_back(v), fixed[v] = 1;
+  }
   if (zero_set.empty() || one_set.empty())
     throw Error(ErrorCode::InvalidArgument, "an extremum set has only vertices that no triangle uses");
   const std::vector<double> u = harmonic_field(tets, zero_set, one_set);
-  report.saddles = find_saddles(tets, surface, u, fixed);
+  report.saddles = find_saddles(tets, boundary, u, fixed);
 
   report.seconds_harmonic = seconds_since(t0);
 
@@ -221,35 +287,56 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
   int64_t slice_count = options.slices;
   std::vector<Slice> slices;
   std::vector<std::array<int64_t, 4>> corners;
+  std::vector<std::vector<double>> flats;
   std::vector<double> arc;
-  int64_t nu = 0, nv = 0, nw = 0;
+  int64_t nu = 0, nv = 0, nw = 0, nr = 0;
   for (int attempt = 0; attempt < 2; ++attempt) {
     t0 = Clock::now();
-    slices = sweep_slices(tets, surface, u, in_min, in_max, slice_count, report.saddles, report, progress);
+    slices = sweep_slices(tets, boundary, u, in_min, in_max, slice_count, report.saddles, report, progress);
     report.seconds_slicing += seconds_since(t0);
     t0 = Clock::now();
     std::vector<SliceCorners> own;
     std::vector<const Slice*> chain;
+    flats.clear();
+    int64_t medial_slices = 0;
     for (size_t i = 0; i < slices.size(); ++i) {
       progress.report(0.4 + 0.15 * double(i) / slices.size(), "corners");
-      own.push_back(pca_box_corners(slices[i], cgal_lscm(slices[i])));
+      flats.push_back(cgal_lscm(slices[i]));
+      // The two-endpoint medial-axis rule where it applies, else the PCA box (§4.2.1); the
+      // eigenvalue ratio for Algorithm 2's ε test comes from the area moments either way.
+      own.push_back(pca_box_corners(slices[i], flats.back()));
+      const MedialCorners medial = medial_axis_corners(slices[i], flats.back());
+      if (medial.found) own.back().loop_index = medial.loop_index, ++medial_slices;
       chain.push_back(&slices[i]);
     }
+    report.medial_axis_slices = medial_slices;
     corners = match_corner_chains(chain, own, options.corner_ratio_epsilon, options.svdsa_iterations);
     report.seconds_corners += seconds_since(t0);
     arc.assign(slices.size(), 0.0);
-    double mean_perimeter = 0;
+    double side_u = 0, side_v = 0, offset = 0;  // mean lengths of sides 0/2 and 1/3, and of d
     for (size_t i = 0; i < slices.size(); ++i) {
-      if (i > 0) arc[i] = arc[i - 1] + (centroid(slices[i]) - centroid(slices[i - 1])).norm();
-      mean_perimeter += perimeter(slices[i]) / static_cast<double>(slices.size());
+      if (i > 0) arc[i] = arc[i - 1] + sweep_step(slices[i - 1], slices[i]);
+      const auto sides = side_lengths(slices[i], corners[i]);
+      const double weight = 1.0 / static_cast<double>(slices.size());
+      side_u += weight * 0.5 * (sides[0] + sides[2]), side_v += weight * 0.5 * (sides[1] + sides[3]);
+      // d_max / 3 is R/3 for a disk and W/6 for a strip; area / (2 · perimeter) lies between.
+      offset += weight * area(slices[i]) / (2.0 * (sides[0] + sides[1] + sides[2] + sides[3]));
     }
     if (explicit_resolution) {
       nu = options.resolution[0], nv = options.resolution[1], nw = options.resolution[2];
+      nr = std::max<int64_t>(1, std::llround((nu + nv) / 8.0));
     } else {
-      // Hexes ≈ nW · (nU·nV + 2·nR·(nU + nV)) ≈ nW · 2n² with n = P/(4h), nW = L/h.
-      const double h = std::cbrt(mean_perimeter * mean_perimeter * arc.back() / (8.0 * options.target_hexes));
-      nu = nv = std::max<int64_t>(2, std::llround(mean_perimeter / (4 * h)));
-      nw = std::max<int64_t>(1, std::llround(arc.back() / h));
+      // Cells of about one size h: Q's sides are about a side minus 2d, the side patches d thick.
+      // Hexes = nW · (nU·nV + 2·nR·(nU + nV)), decreasing in h: a few scaling steps hit the target.
+      double h = std::cbrt(volume / static_cast<double>(options.target_hexes));
+      for (int step = 0; step < 12; ++step) {
+        nu = std::max<int64_t>(2, std::llround(std::max(side_u - offset, 0.5 * side_u) / h));
+        nv = std::max<int64_t>(2, std::llround(std::max(side_v - offset, 0.5 * side_v) / h));
+        nr = std::max<int64_t>(1, std::llround(offset / h));
+        nw = std::max<int64_t>(1, std::llround(arc.back() / h));
+        const double count = double(nw) * double(nu * nv + 2 * nr * (nu + nv));
+        h *= std::cbrt(count / static_cast<double>(options.target_hexes));
+      }
     }
     if (nw + 1 <= slice_count) break;
     if (attempt == 1 || 2 * nw + 1 > 100000)
@@ -257,7 +344,6 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
     slice_count = 2 * nw + 1;
   }
   report.num_slices = static_cast<int64_t>(slices.size());
-  const int64_t nr = std::max<int64_t>(1, std::llround((nu + nv) / 8.0));
   report.resolution = {{nu, nv, nw}};
 
   // 5. Layers at uniform arc length; per-slice mean-value maps carry the five-patch grid.
@@ -277,8 +363,11 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
   for (int64_t k = 0; k <= nw; ++k) {
     progress.report(0.55 + 0.15 * double(k) / (nw + 1), "parameterize");
     const SquareMap map(slices[layer[k]], corners[layer[k]]);
+    const InnerQuad inner = inner_quad_layout(slices[layer[k]], flats[layer[k]], map.uv(), corners[layer[k]], grid);
+    if (!inner.q_loop.empty()) ++report.distance_field_layers;
+    const std::vector<double> square = inner.q_loop.empty() ? grid.points : place_five_patch_grid(grid, inner.q_loop);
     for (int64_t p = 0; p < m; ++p) {
-      const auto x = map.point(grid.points[2 * p], grid.points[2 * p + 1]);
+      const auto x = map.point(square[2 * p], square[2 * p + 1]);
       for (int d = 0; d < 3; ++d) coordinates[3 * (k * m + p) + d] = x[d];
     }
   }
@@ -304,49 +393,15 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
   t0 = Clock::now();
   const SurfaceTree tree(surface.coordinates, surface.triangles);
   std::vector<SmoothKind> kinds(static_cast<size_t>(m * (nw + 1)), SmoothKind::Interior);
-  const bool sharp_rim[2] = {rim_is_sharp(surface, in_min), rim_is_sharp(surface, in_max)};
+  const bool sharp_rim[2] = {rim_is_sharp(surface, input_min), rim_is_sharp(surface, input_max)};
   for (int64_t k = 0; k <= nw; ++k)
     for (int64_t p = 0; p < m; ++p) {
       const bool cap = k == 0 || k == nw;
       if (grid.on_boundary[p] && cap && sharp_rim[k == 0 ? 0 : 1]) kinds[k * m + p] = SmoothKind::Fixed;
       else if (grid.on_boundary[p] || cap) kinds[k * m + p] = SmoothKind::Surface;
     }
-  smooth_swept_mesh(coordinates, hexes, kinds, tree, options.smoothing_iterations);
-  // Then, where the mesh needs it (a corner scaled Jacobian below 0.5), the project's
-  // optimiser (foldover-free energy, boundary on the input surface, sharp rims on their
-  // feature curves); its result is kept only if it is at least as good.
-  double laplacian_min = 1.0;
-  for (size_t h = 0; h < hexes.size() / 8; ++h)
-    laplacian_min = std::min(laplacian_min, min_corner_scaled_jacobian(coordinates, &hexes[8 * h]));
-  if (options.optimize_seconds > 0 && laplacian_min < 0.5) {
-    const SurfaceModel model = SurfaceModel::from_triangles(surface);
-    BoundaryConstraints constraints;
-    constraints.roles.assign(kinds.size(), SurfaceRole::Interior);
-    constraints.curves.assign(kinds.size(), -1);
-    for (size_t v = 0; v < kinds.size(); ++v) {
-      if (kinds[v] == SmoothKind::Interior) continue;
-      constraints.roles[v] = SurfaceRole::Surface;
-      if (kinds[v] != SmoothKind::Fixed || model.num_curves() == 0) continue;
-      const Point3 p{{coordinates[3 * v], coordinates[3 * v + 1], coordinates[3 * v + 2]}};
-      double best = 1e-6 * diagonal;
-      for (int32_t c = 0; c < static_cast<int32_t>(model.num_curves()); ++c) {
-        const Point3 q = model.project_to_curve(c, p);
-        const double d = std::sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]));
-        if (d <= best) best = d, constraints.roles[v] = SurfaceRole::Curve, constraints.curves[v] = c;
-      }
-    }
-    OptimizeOptions oo;
-    oo.boundary = BoundaryMode::SurfaceFeatures;
-    oo.max_iterations = 2000;
-    oo.time_limit_seconds = options.optimize_seconds;
-    oo.threads = options.threads;
-    const HexMesh before(coordinates, hexes);
-    const OptimizeResult optimized = optimize_mesh(before, model, constraints, oo);
-    const OptimizeReport& o = optimized.report;
-    if (o.inverted == 0 && o.min_scaled_jacobian >= o.min_scaled_jacobian_before &&
-        o.avg_scaled_jacobian >= o.avg_scaled_jacobian_before - 0.01)
-      coordinates = optimized.mesh.coordinates();
-  }
+  const bool pad = options.padding == 1 || (options.padding < 0 && !(sharp_rim[0] && sharp_rim[1]));
+  report.padded = improve_swept_mesh(coordinates, hexes, kinds, surface, diagonal, pad, options);
   report.seconds_smoothing = seconds_since(t0);
 
   // 7. Checks: valid manifold mesh, quality, structure, boundary distance.

@@ -25,9 +25,12 @@ struct SweepExtremum {
 struct SweepOptions {
   SweepExtremum minimum;            ///< u = 0
   SweepExtremum maximum;            ///< u = 1
-  /// TetGen target edge / bounding-box diagonal. §4.1 uses 0.5 %; that gives millions of tets
-  /// for a sphere (3.4 GB, more than 10 minutes here), so the default is 2 %.
-  double edge_fraction = 0.02;
+  /// TetGen target edge at the surface / bounding-box diagonal: §4.1's 0.5 %.
+  double edge_fraction = 0.005;
+  /// The edge grows inwards (by half the distance to the surface) up to this fraction; a value
+  /// <= edge_fraction meshes the whole volume at edge_fraction (0.5 % everywhere would be
+  /// millions of tets for a sphere: 3.4 GB and more than 10 minutes here).
+  double interior_edge_fraction = 0.02;
   double default_end_band = 0.01;   ///< default extrema: vertices within this fraction of the
                                     ///< principal-axis extent from either end
   int64_t slices = 120;             ///< level sets (>= 3), ends included
@@ -42,6 +45,10 @@ struct SweepOptions {
   /// A result whose two-sided boundary distance exceeds this fraction of the diagonal is
   /// refused (NotConverged): the sweep missed part of the shape. 0 = no limit.
   double max_hausdorff_relative = 0.05;
+  /// Padding (§4.4): one layer of hexes over the whole boundary, which moves the valence-1
+  /// rim edges of the end regions inside. -1 (default) = where an end region's rim is smooth
+  /// (there the rim hexes are flat without it), 0 = never, 1 = always.
+  int32_t padding = -1;
 };
 
 struct SweepSaddle {
@@ -55,6 +62,7 @@ struct SweepReport {
   int64_t num_tet_vertices = 0;
   int64_t num_slices = 0;
   int64_t max_slice_components = 0;  ///< components of the most branched level set
+  int64_t junctions = 0;            ///< bifurcations meshed (2-way splits and merges, §4.3.1)
   std::vector<SweepSaddle> saddles;
   std::array<int64_t, 3> resolution{{0, 0, 0}};  ///< (nU, nV, nW) used
   int64_t hexes = 0;
@@ -62,6 +70,11 @@ struct SweepReport {
   double min_scaled_jacobian = 0;
   double avg_scaled_jacobian = 0;
   double hausdorff_relative = 0;    ///< two-sided boundary distance / input bbox diagonal
+  bool padded = false;              ///< a padding layer was added
+  int64_t medial_axis_slices = 0;   ///< slices cornered by the two-endpoint rule (§4.2.1), the
+                                    ///< others by the PCA box
+  int64_t distance_field_layers = 0;  ///< layers whose inner quad came from the distance field
+                                      ///< (§4.2.3); the others used the uniform square layout
   // seconds per stage
   double seconds_tetrahedralize = 0, seconds_harmonic = 0, seconds_slicing = 0, seconds_corners = 0,
          seconds_parameterize = 0, seconds_smoothing = 0, seconds_checks = 0, seconds_total = 0;

@@ -8,12 +8,16 @@
 
 namespace hxs {
 
-/// Quality tetrahedralisation (radius-edge ≤ 1.5, volume ≤ that of a regular tet with edge
-/// `target_edge`) keeping the boundary triangles as given (no Steiner points on it), so the
-/// first surface.num_vertices() vertices are the surface's and the boundary faces are its
-/// triangles. The surface must pass check_closed_surface() and use all its vertices.
+/// Quality tetrahedralisation (radius-edge ≤ 1.5) of the volume; the boundary triangles are
+/// refined with points on them (TetMesh::boundary, each face knowing its input triangle), the
+/// first surface.num_vertices() vertices are the surface's, in order. Edges are about `boundary_edge` at the surface and
+/// grow inwards by half the distance to it up to `interior_edge` (TetGen's -m sizing from a
+/// background mesh: a first, unsized tetrahedralisation); interior_edge <= boundary_edge gives
+/// one uniform size (volume ≤ that of a regular tet with that edge). The grading keeps §4.1's
+/// 0.5 % edge where slices meet the surface without filling the whole volume at that size.
+/// The surface must pass check_closed_surface() and use all its vertices.
 /// Throws Error(InvalidMesh) for a self-intersecting surface (TetGen's detection, with the
 /// message saying so), Error(NotConverged) for other TetGen failures.
-TetMesh tetgen_tetrahedralize(const TriangleSurface& surface, double target_edge);
+TetMesh tetgen_tetrahedralize(const TriangleSurface& surface, double boundary_edge, double interior_edge = 0);
 
 }  // namespace hxs

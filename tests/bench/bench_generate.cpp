@@ -2,10 +2,15 @@
 // Sweep hex-meshing benchmark: per shape the components, scaled Jacobian, boundary distance
 // and seconds per stage (tets / harmonic / slicing / corners / parameterise / smoothing /
 // checks), or the refusal message. Analytic tubes, then the closed surfaces of
-// ../shared/data/surf with default extrema. Usage: bench_generate [edge_fraction] [surface...]
+// ../shared/data/surf with the sweep designs listed below.
+// Usage: bench_generate [--edge F] [--interior F] [--padding -1|0|1] [--optimize S]
+//                       [--elements N] [--out DIR] [--analytic-only | --surfaces-only] [name...]
+// (names filter the shapes by substring).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,55 +21,94 @@
 
 namespace {
 
-void run(const std::string& name, const hxs::TriangleSurface& surface, hxs::SweepOptions options) {
-  try {
-    const hxs::SweepResult r = hxs::generate_sweep(surface, options);
-    const hxs::SweepReport& p = r.report;
-    std::printf("| %s | %lld | %lld | %.3f / %.3f | %.4f | %.1f (%.1f / %.1f / %.1f / %.1f / %.1f / %.1f / %.1f) |\n",
-                name.c_str(), (long long)p.hexes, (long long)p.components, p.min_scaled_jacobian, p.avg_scaled_jacobian,
-                p.hausdorff_relative, p.seconds_total, p.seconds_tetrahedralize, p.seconds_harmonic, p.seconds_slicing,
-                p.seconds_corners, p.seconds_parameterize, p.seconds_smoothing, p.seconds_checks);
-  } catch (const hxs::Error& e) {
-    std::printf("| %s | refused (%d): %s |\n", name.c_str(), static_cast<int>(e.code()), e.what());
-  }
-  std::fflush(stdout);
-}
-
-hxs::SweepExtremum around(double x, double y, double z, double radius) {
+hxs::SweepExtremum around(std::vector<std::array<double, 3>> points, double radius) {
   hxs::SweepExtremum e;
-  e.points.push_back({{x, y, z}});
+  e.points = std::move(points);
   e.radius = radius;
   return e;
+}
+
+struct Shape {
+  std::string name;
+  std::function<hxs::TriangleSurface()> surface;
+  std::function<void(hxs::SweepOptions&)> design;  // extrema; none = the principal-axis default
+};
+
+void run(const Shape& shape, hxs::SweepOptions options, const std::string& out_dir) {
+  try {
+    shape.design(options);
+    const hxs::SweepResult r = hxs::generate_sweep(shape.surface(), options);
+    const hxs::SweepReport& p = r.report;
+    std::printf("| %s | %lld | %lld | %.3f / %.3f | %.4f | %.1f (%.1f / %.1f / %.1f / %.1f / %.1f / %.1f / %.1f) | %lld tets, %lld slices, "
+                "%lld saddles, %lld junctions%s |\n",
+                shape.name.c_str(), (long long)p.hexes, (long long)p.components, p.min_scaled_jacobian,
+                p.avg_scaled_jacobian, p.hausdorff_relative, p.seconds_total, p.seconds_tetrahedralize, p.seconds_harmonic,
+                p.seconds_slicing, p.seconds_corners, p.seconds_parameterize, p.seconds_smoothing, p.seconds_checks,
+                (long long)p.num_tets, (long long)p.num_slices, (long long)p.saddles.size(), (long long)p.junctions,
+                p.padded ? ", padded" : "");
+    if (!out_dir.empty()) hxs::write_hex_mesh(out_dir + "/" + shape.name + ".vtk", r.mesh);
+  } catch (const hxs::Error& e) {
+    std::printf("| %s | refused (%d): %s |\n", shape.name.c_str(), static_cast<int>(e.code()), e.what());
+  }
+  std::fflush(stdout);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double edge = argc > 1 ? std::atof(argv[1]) : 0.02;
-  std::printf("edge fraction %g\n| shape | hexes | components | SJ min / avg | distance / diagonal | seconds |\n|---|---|---|---|---|---|\n", edge);
   hxs::SweepOptions o;
-  o.edge_fraction = edge;
-  if (argc <= 2) {
-    run("cylinder", hxs::fixtures::cylinder(6.0), o);
-    hxs::SweepOptions u = o;
-    u.minimum = around(-1.5, 0, 2.0, 0.505), u.maximum = around(1.5, 0, 2.0, 0.505);
-    run("U tube", hxs::fixtures::u_tube(), u);
-    hxs::SweepOptions t = o;
-    const double end = 300.0 * M_PI / 180.0;
-    t.minimum = around(2.0, 0, 0, 0.605), t.maximum = around(2.0 * std::cos(end), 2.0 * std::sin(end), 0, 0.605);
-    run("torus cut open", hxs::fixtures::open_torus(), t);
+  std::string out_dir;
+  bool analytic = true, surfaces = true;
+  std::vector<std::string> filters;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&] {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return std::string(argv[++i]);
+    };
+    if (a == "--edge") o.edge_fraction = std::atof(value().c_str());
+    else if (a == "--interior") o.interior_edge_fraction = std::atof(value().c_str());
+    else if (a == "--padding") o.padding = std::atoi(value().c_str());
+    else if (a == "--optimize") o.optimize_seconds = std::atof(value().c_str());
+    else if (a == "--elements") o.target_hexes = std::atoll(value().c_str());
+    else if (a == "--out") out_dir = value();
+    else if (a == "--analytic-only") surfaces = false;
+    else if (a == "--surfaces-only") analytic = false;
+    else filters.push_back(a);
   }
-  std::vector<std::string> files;
-  for (int i = 2; i < argc; ++i) files.push_back(argv[i]);
-  if (argc <= 2)
+  const std::string data = std::string(HXS_SHARED_DATA_DIR) + "/surf/";
+  auto file = [&](const char* f) { return [path = data + f] { return hxs::read_triangle_surface(path); }; };
+  auto none = [](hxs::SweepOptions&) {};
+  std::vector<Shape> shapes;
+  if (analytic) {
+    shapes.push_back({"cylinder", [] { return hxs::fixtures::cylinder(6.0); }, none});
+    shapes.push_back({"U tube", [] { return hxs::fixtures::u_tube(); }, [](hxs::SweepOptions& s) {
+                        s.minimum = around({{{-1.5, 0, 2.0}}}, 0.505), s.maximum = around({{{1.5, 0, 2.0}}}, 0.505);
+                      }});
+    shapes.push_back({"torus cut open", [] { return hxs::fixtures::open_torus(); }, [](hxs::SweepOptions& s) {
+                        const double end = 300.0 * M_PI / 180.0;
+                        s.minimum = around({{{2.0, 0, 0}}}, 0.605);
+                        s.maximum = around({{{2.0 * std::cos(end), 2.0 * std::sin(end), 0}}}, 0.605);
+                      }});
+  }
+  if (surfaces)
     for (const char* f : {"cinolib_sphere_coarse.obj", "libigl_bunny.off", "cgal_femur.off", "cgal_hand.off",
                           "cgal_knot.off", "cgal_eight.off", "cgal_joint.off", "cinolib_torus.obj"})
-      files.push_back(std::string(HXS_SHARED_DATA_DIR) + "/surf/" + f);
-  for (const std::string& f : files) {
+      shapes.push_back({f, file(f), none});
+  std::printf("edge %g, interior %g, padding %d\n| shape | hexes | components | SJ min / avg | distance / diagonal | seconds | notes |\n"
+              "|---|---|---|---|---|---|---|\n",
+              o.edge_fraction, o.interior_edge_fraction, o.padding);
+  for (const Shape& s : shapes) {
+    bool wanted = filters.empty();
+    for (const auto& f : filters) wanted = wanted || s.name.find(f) != std::string::npos;
+    if (!wanted) continue;
     try {
-      run(f.substr(f.find_last_of('/') + 1), hxs::read_triangle_surface(f), o);
+      run(s, o, out_dir);
     } catch (const hxs::Error& e) {
-      std::printf("| %s | unreadable: %s |\n", f.c_str(), e.what());
+      std::printf("| %s | unreadable: %s |\n", s.name.c_str(), e.what());
     }
   }
   return 0;

@@ -40,6 +40,8 @@ int main(void) {
   FIELD(hxs_generate_options, user_data);
   FIELD(hxs_generate_options, max_hausdorff_relative);
   FIELD(hxs_generate_options, optimize_seconds);
+  FIELD(hxs_generate_options, interior_edge_fraction);
+  FIELD(hxs_generate_options, padding);
   printf("%s - 0 %zu\n", "hxs_generate_report", sizeof(hxs_generate_report));
   FIELD(hxs_generate_report, struct_size);
   FIELD(hxs_generate_report, hexes);
@@ -60,5 +62,8 @@ int main(void) {
   FIELD(hxs_generate_report, num_saddles);
   FIELD(hxs_generate_report, max_slice_components);
   FIELD(hxs_generate_report, resolution);
+  FIELD(hxs_generate_report, padded);
+  FIELD(hxs_generate_report, medial_axis_slices);
+  FIELD(hxs_generate_report, distance_field_layers);
   return 0;
 }

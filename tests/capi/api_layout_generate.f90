@@ -124,6 +124,14 @@ program api_layout
     transfer(c_loc(v_hxs_generate_options%optimize_seconds), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_generate_options), 0_c_intptr_t), &
     c_sizeof(v_hxs_generate_options%optimize_seconds)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_generate_options", "interior_edge_fraction", &
+    transfer(c_loc(v_hxs_generate_options%interior_edge_fraction), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_generate_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_generate_options%interior_edge_fraction)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_generate_options", "padding", &
+    transfer(c_loc(v_hxs_generate_options%padding), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_generate_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_generate_options%padding)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_generate_report", "-", 0, c_sizeof(v_hxs_generate_report)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_generate_report", "struct_size", &
     transfer(c_loc(v_hxs_generate_report%struct_size), 0_c_intptr_t) - &
@@ -201,4 +209,16 @@ program api_layout
     transfer(c_loc(v_hxs_generate_report%resolution(1)), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_generate_report), 0_c_intptr_t), &
     c_sizeof(v_hxs_generate_report%resolution)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_generate_report", "padded", &
+    transfer(c_loc(v_hxs_generate_report%padded), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_generate_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_generate_report%padded)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_generate_report", "medial_axis_slices", &
+    transfer(c_loc(v_hxs_generate_report%medial_axis_slices), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_generate_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_generate_report%medial_axis_slices)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_generate_report", "distance_field_layers", &
+    transfer(c_loc(v_hxs_generate_report%distance_field_layers), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_generate_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_generate_report%distance_field_layers)
 end program api_layout

@@ -54,8 +54,8 @@ typedef struct hxs_generate_options {
   int32_t max_use_plane; /* 1: also the vertices with (x - point).normal >= 0; default 0 */
   double max_plane_point[3]; /* default 0,0,0 */
   double max_plane_normal[3]; /* set it (non-zero) when the plane is used; default 0,0,0 */
-  /* TetGen target edge / bounding-box diagonal, [1e-4, 0.2]; default
-   * 0.02 (the dissertation's 0.005 costs minutes) */
+  /* TetGen target edge at the surface / bounding-box diagonal,
+   * [1e-4, 0.2]; default 0.005 (dissertation §4.1) */
   double edge_fraction;
   hxs_id slices; /* level sets including the two ends, [3, 100000]; default 120 */
   hxs_id resolution[3]; /* (nU, nV, nW) >= 1 each, or all 0 (default): from target_hexes */
@@ -72,6 +72,13 @@ typedef struct hxs_generate_options {
   /* time limit of the final optimiser pass (run when a corner
    * scaled Jacobian is below 0.5), [0, 1e6]; 0 = skip; default 10 */
   double optimize_seconds;
+  /* the tet edge grows inwards (by half the distance to
+   * the surface) up to this fraction of the diagonal, [0, 0.2]; <= edge_fraction = uniform;
+   * default 0.02 (since 0.2) */
+  double interior_edge_fraction;
+  /* one hex layer over the whole boundary (§4.4): -1 (default) where
+   * an end region's rim is smooth, 0 never, 1 always (since 0.2) */
+  int32_t padding;
 } hxs_generate_options;
 
 /** Set struct_size and every default. NULL is a no-op.
@@ -102,6 +109,13 @@ typedef struct hxs_generate_report {
   hxs_id num_saddles; /* saddles of u found (interior and surface) */
   hxs_id max_slice_components; /* components of the most branched level set */
   hxs_id resolution[3]; /* (nU, nV, nW) used */
+  int32_t padded; /* 1 when a padding layer was added (since 0.2) */
+  /* slices cornered by the two-endpoint medial-axis rule
+   * (§4.2.1); the others by the PCA box (since 0.2) */
+  hxs_id medial_axis_slices;
+  /* layers whose inner quad came from the boundary
+   * distance field (§4.2.3); the others from the uniform square layout (since 0.2) */
+  hxs_id distance_field_layers;
 } hxs_generate_report;
 
 /** Set struct_size; zero the rest. NULL is a no-op.

@@ -12,13 +12,13 @@
 namespace hxs::capi {
 
 inline const ShippedSize* shipped_sizes(const hxs_generate_options*, size_t* count) {
-  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_generate_options, optimize_seconds)}};
+  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_generate_options, padding)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
 }
 
 inline const ShippedSize* shipped_sizes(const hxs_generate_report*, size_t* count) {
-  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_generate_report, resolution)}};
+  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_generate_report, distance_field_layers)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
 }

@@ -9,7 +9,7 @@ void hxs_generate_options_init(hxs_generate_options* options) {
   if (!options) return;
   std::memset(options, 0, sizeof(*options));
   options->struct_size = sizeof(*options);
-  options->edge_fraction = 0.02;
+  options->edge_fraction = 0.005;
   options->slices = 120;
   options->target_hexes = 8000;
   options->corner_ratio_epsilon = 1.5;
@@ -17,6 +17,8 @@ void hxs_generate_options_init(hxs_generate_options* options) {
   options->smoothing_iterations = 30;
   options->max_hausdorff_relative = 0.05;
   options->optimize_seconds = 10;
+  options->interior_edge_fraction = 0.02;
+  options->padding = -1;
 }
 
 void hxs_generate_report_init(hxs_generate_report* report) {

@@ -101,6 +101,8 @@ void sweep(const double* coordinates, hxs_id num_vertices, const hxs_id* triangl
   so.threads = o.threads;
   so.max_hausdorff_relative = o.max_hausdorff_relative;
   so.optimize_seconds = o.optimize_seconds;
+  so.interior_edge_fraction = o.interior_edge_fraction;
+  so.padding = o.padding;
   hxs::Progress progress;
   if (o.progress)
     progress = hxs::Progress([fn = o.progress, data = o.user_data](double f, const char* stage) { return fn(f, stage, data) != 0; });
@@ -124,6 +126,8 @@ void sweep(const double* coordinates, hxs_id num_vertices, const hxs_id* triangl
     full.num_tets = r.num_tets, full.num_slices = r.num_slices;
     full.num_saddles = static_cast<hxs_id>(r.saddles.size()), full.max_slice_components = r.max_slice_components;
     for (int d = 0; d < 3; ++d) full.resolution[d] = r.resolution[d];
+    full.padded = r.padded ? 1 : 0;
+    full.medial_axis_slices = r.medial_axis_slices, full.distance_field_layers = r.distance_field_layers;
     const size_t size = report->struct_size;
     std::memcpy(static_cast<void*>(report), &full, size);
     report->struct_size = size;

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "generate/improve_swept_mesh.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/hex_mesh.hpp"
+#include "generate/pad_boundary.hpp"
+#include "generate/surface_tree.hpp"
+#include "optimize/optimize_mesh.hpp"
+#include "optimize/raise_min_scaled_jacobian.hpp"
+#include "optimize/surface_model.hpp"
+
+namespace hxs {
+namespace {
+
+struct Quality {
+  double min = 1.0, avg = 0.0;
+};
+
+Quality quality(const std::vector<double>& coordinates, const std::vector<int64_t>& hexes) {
+  Quality q;
+  const size_t n = hexes.size() / 8;
+  for (size_t h = 0; h < n; ++h) {
+    const double sj = min_corner_scaled_jacobian(coordinates, &hexes[8 * h]);
+    q.min = std::min(q.min, sj), q.avg += sj / static_cast<double>(n);
+  }
+  return q;
+}
+
+}  // namespace
+
+bool improve_swept_mesh(std::vector<double>& coordinates, std::vector<int64_t>& hexes, std::vector<SmoothKind>& kinds,
+                        const TriangleSurface& surface, double diagonal, bool pad, const SweepOptions& options) {
+  const SurfaceTree tree(surface.coordinates, surface.triangles);
+  smooth_swept_mesh(coordinates, hexes, kinds, tree, options.smoothing_iterations);
+  if (pad) {
+    // Half of the outer layer becomes the padding layer; smoothing then evens the two out.
+    PaddedMesh padded = pad_boundary(HexMesh(coordinates, hexes), 0.5);
+    coordinates = std::move(padded.coordinates);
+    hexes = std::move(padded.hexes);
+    kinds.resize(padded.copy_of.size(), SmoothKind::Interior);
+    smooth_swept_mesh(coordinates, hexes, kinds, tree, options.smoothing_iterations);
+  }
+  if (quality(coordinates, hexes).min >= 0.5) return pad;
+  // Roles for the optimiser: fixed rim vertices on the surface model's feature curve they lie on.
+  const SurfaceModel model = SurfaceModel::from_triangles(surface);
+  std::vector<SurfaceRole> roles(kinds.size(), SurfaceRole::Interior);
+  std::vector<int32_t> curves(kinds.size(), -1);
+  for (size_t v = 0; v < kinds.size(); ++v) {
+    if (kinds[v] == SmoothKind::Interior) continue;
+    roles[v] = SurfaceRole::Surface;
+    if (kinds[v] != SmoothKind::Fixed || model.num_curves() == 0) continue;
+    const Point3 p{{coordinates[3 * v], coordinates[3 * v + 1], coordinates[3 * v + 2]}};
+    double best = 1e-6 * diagonal;
+    for (int32_t c = 0; c < static_cast<int32_t>(model.num_curves()); ++c) {
+      const Point3 q = model.project_to_curve(c, p);
+      const double d = std::sqrt((q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]));
+      if (d <= best) best = d, roles[v] = SurfaceRole::Curve, curves[v] = c;
+    }
+  }
+  // The cheap local polish first: it lifts the few worst hexes a sweep leaves (rims, caps).
+  raise_min_scaled_jacobian(coordinates, hexes, roles, curves, model, RaiseMinOptions{});
+  if (options.optimize_seconds <= 0 || quality(coordinates, hexes).min >= 0.5) return pad;
+  OptimizeOptions oo;
+  oo.boundary = BoundaryMode::SurfaceFeatures;
+  oo.max_iterations = 2000;
+  oo.time_limit_seconds = options.optimize_seconds;
+  oo.threads = options.threads;
+  const OptimizeResult optimized = optimize_mesh(HexMesh(coordinates, hexes), model, BoundaryConstraints{roles, curves}, oo);
+  // The optimiser may trade the minimum for the average and stop at its time limit before its
+  // own polish: polish its result here, then keep it if its minimum is no worse, or if it is
+  // still at least 0.3 and the average clearly better.
+  if (optimized.report.inverted == 0) {
+    std::vector<double> candidate = optimized.mesh.coordinates();
+    raise_min_scaled_jacobian(candidate, hexes, roles, curves, model, RaiseMinOptions{});
+    const Quality now = quality(coordinates, hexes), next = quality(candidate, hexes);
+    if (next.min >= now.min || (next.min >= std::min(now.min, 0.3) && next.avg > now.avg + 0.01))
+      coordinates = std::move(candidate);
+  }
+  return pad;
+}
+
+}  // namespace hxs
