@@ -52,6 +52,7 @@ module hexstruct_generate
     real(c_double) :: max_hausdorff_relative = 0
     real(c_double) :: optimize_seconds = 0
     real(c_double) :: interior_edge_fraction = 0
+    integer(c_int64_t) :: optimize_iterations = 0
     integer(c_int32_t) :: padding = 0
   end type hxs_generate_options
 

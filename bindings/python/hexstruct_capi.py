@@ -287,7 +287,8 @@ class hxs_generate_options(ctypes.Structure):
                 ('svdsa_iterations', ctypes.c_int64), ('smoothing_iterations', ctypes.c_int64),
                 ('threads', ctypes.c_int32), ('progress', hxs_progress_fn), ('user_data', ctypes.c_void_p),
                 ('max_hausdorff_relative', ctypes.c_double), ('optimize_seconds', ctypes.c_double),
-                ('interior_edge_fraction', ctypes.c_double), ('padding', ctypes.c_int32)]
+                ('interior_edge_fraction', ctypes.c_double), ('optimize_iterations', ctypes.c_int64),
+                ('padding', ctypes.c_int32)]
 
 
 class hxs_generate_report(ctypes.Structure):

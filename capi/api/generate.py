@@ -45,8 +45,8 @@ struct("hxs_generate_options",
        "Options of hxs_generate_sweep(). With no point, id or plane on both ends the principal-axis\n"
        "default is used; give both ends or neither.",
        END_FIELDS["min"] + END_FIELDS["max"] + [
-           field("double", "edge_fraction", "TetGen target edge at the surface / bounding-box diagonal,\n"
-                 "[1e-4, 0.2]; default 0.005 (dissertation §4.1)", default="0.005"),
+           field("double", "edge_fraction", "tet edge at the surface / bounding-box diagonal (the surface\n"
+                 "is refined to it), [1e-4, 0.2]; default 0.005 (dissertation §4.1)", default="0.005"),
            field("hxs_id", "slices", "level sets including the two ends, [3, 100000]; default 120", default="120"),
            field("hxs_id", "resolution", "(nU, nV, nW) >= 1 each, or all 0 (default): from target_hexes", count=3,
                  default="0"),
@@ -65,10 +65,13 @@ struct("hxs_generate_options",
            field("double", "max_hausdorff_relative", "refuse a result whose boundary distance / diagonal\n"
                  "exceeds this; 0 = no limit; default 0.05", default="0.05"),
            field("double", "optimize_seconds", "time limit of the final optimiser pass (run when a corner\n"
-                 "scaled Jacobian is below 0.5), [0, 1e6]; 0 = skip; default 10", default="10"),
-           field("double", "interior_edge_fraction", "the tet edge grows inwards (by half the distance to\n"
-                 "the surface) up to this fraction of the diagonal, [0, 0.2]; <= edge_fraction = uniform;\n"
-                 "default 0.02", default="0.02", since="0.2"),
+                 "scaled Jacobian is below 0.5), [0, 1e6]; 0 = skip; default 60 (a safety net: the\n"
+                 "iteration limit normally ends it, so results do not depend on the load)", default="60"),
+           field("double", "interior_edge_fraction", "inside, the tets grow from the surface's size up to\n"
+                 "this fraction of the diagonal, [0, 0.2]; <= edge_fraction = uniform; default 0.02",
+                 default="0.02", since="0.2"),
+           field("hxs_id", "optimize_iterations", "L-BFGS iterations of that pass, [0, 1e6]; 0 = skip;\n"
+                 "default 500", default="500", since="0.2"),
            field("int32_t", "padding", "one hex layer over the whole boundary (§4.4): -1 (default) where\n"
                  "an end region's rim is smooth, 0 never, 1 always", default="-1", since="0.2"),
        ], since="0.2")

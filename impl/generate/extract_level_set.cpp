@@ -11,7 +11,7 @@ namespace hxs {
 std::vector<Slice> extract_level_set(const TetMesh& mesh, const std::vector<double>& u, double value) {
   std::unordered_map<uint64_t, int64_t> edge_vertex;
   std::vector<double> coords, exact;  // kept crossings, and the exact ones for orientation
-  std::vector<int64_t> tris;
+  std::vector<int64_t> tris, tri_tets;
   const uint64_t n = static_cast<uint64_t>(mesh.num_vertices());
   auto crossing = [&](int64_t lo, int64_t hi) {  // lo below, hi above
     const uint64_t key = static_cast<uint64_t>(std::min(lo, hi)) * n + static_cast<uint64_t>(std::max(lo, hi));
@@ -26,6 +26,7 @@ std::vector<Slice> extract_level_set(const TetMesh& mesh, const std::vector<doub
     edge_vertex.emplace(key, id);
     return id;
   };
+  int64_t current_tet = -1;
   auto emit = [&](int64_t a, int64_t b, int64_t c, const double g[3]) {
     // The exact cut of a tet by a level of a linear field is planar and convex, so its
     // orientation against the gradient is well defined.
@@ -36,6 +37,7 @@ std::vector<Slice> extract_level_set(const TetMesh& mesh, const std::vector<doub
     const double nx = e1[1] * e2[2] - e1[2] * e2[1], ny = e1[2] * e2[0] - e1[0] * e2[2], nz = e1[0] * e2[1] - e1[1] * e2[0];
     if (nx * g[0] + ny * g[1] + nz * g[2] < 0) std::swap(b, c);
     tris.insert(tris.end(), {a, b, c});
+    tri_tets.push_back(current_tet);
   };
   for (int64_t t = 0; t < mesh.num_tets(); ++t) {
     const int64_t* v = &mesh.tets[4 * t];
@@ -43,6 +45,7 @@ std::vector<Slice> extract_level_set(const TetMesh& mesh, const std::vector<doub
     int nl = 0, nh = 0;
     for (int k = 0; k < 4; ++k) (u[v[k]] >= value ? hi[nh++] : lo[nl++]) = v[k];
     if (nl == 0 || nh == 0) continue;
+    current_tet = t;
     double g[3];
     tet_gradient(mesh, u, t, g);
     if (nl == 1) {
@@ -56,20 +59,21 @@ std::vector<Slice> extract_level_set(const TetMesh& mesh, const std::vector<doub
       emit(a, c, d, g);
     }
   }
-  return split_slices(value, coords, tris);
+  return split_slices(value, coords, tris, tri_tets);
 }
 
 std::vector<Slice> extract_end_cap(const TriangleSurface& boundary, const std::vector<uint8_t>& in_set, bool is_minimum,
-                                   double value) {
-  std::vector<int64_t> tris;
+                                   double value, const std::vector<int64_t>& vertex_tet) {
+  std::vector<int64_t> tris, tri_tets;
   for (int64_t t = 0; t < boundary.num_triangles(); ++t) {
     const int64_t* f = &boundary.triangles[3 * t];
     if (in_set[f[0]] && in_set[f[1]] && in_set[f[2]]) {
       if (is_minimum) tris.insert(tris.end(), {f[0], f[2], f[1]});
       else tris.insert(tris.end(), {f[0], f[1], f[2]});
+      tri_tets.push_back(static_cast<size_t>(f[0]) < vertex_tet.size() ? vertex_tet[f[0]] : -1);
     }
   }
-  return split_slices(value, boundary.coordinates, tris);
+  return split_slices(value, boundary.coordinates, tris, tri_tets);
 }
 
 }  // namespace hxs

@@ -16,8 +16,9 @@ namespace hxs {
 std::vector<Slice> extract_level_set(const TetMesh& mesh, const std::vector<double>& u, double value);
 
 /// The surface triangles (of `boundary`, over the tet mesh's first vertices) whose three
-/// vertices are all in `set`, oriented along grad u: reversed for the u = 0 end.
+/// vertices are all in `set`, oriented along grad u: reversed for the u = 0 end. `vertex_tet`
+/// (per boundary vertex, a tet containing it) gives each part its `tet`.
 std::vector<Slice> extract_end_cap(const TriangleSurface& boundary, const std::vector<uint8_t>& in_set, bool is_minimum,
-                                   double value);
+                                   double value, const std::vector<int64_t>& vertex_tet = {});
 
 }  // namespace hxs

@@ -39,6 +39,11 @@ FivePatchGrid five_patch_grid(int64_t nu, int64_t nv, int64_t nr, double a) {
       };
       g.quads.insert(g.quads.end(), {ring(r, k), ring(r, k1), ring(r + 1, k1), ring(r + 1, k)});
     }
+  g.location.resize(static_cast<size_t>(num_points));
+  for (int64_t j = 0; j <= nv; ++j)
+    for (int64_t i = 0; i <= nu; ++i) g.location[static_cast<size_t>(g.q_point(i, j))] = {{i, j, nr}};
+  for (int64_t r = 0; r < nr; ++r)
+    for (size_t k = 0; k < m; ++k) g.location[static_cast<size_t>(g.rings[static_cast<size_t>(r) * m + k])] = {{g.loop[k][0], g.loop[k][1], r}};
   std::vector<double> q_loop;
   for (const auto& ij : g.loop) {
     q_loop.push_back(a + (1 - 2 * a) * double(ij[0]) / double(nu));
@@ -53,14 +58,7 @@ std::vector<double> place_five_patch_grid(const FivePatchGrid& g, const std::vec
   if (q_loop.size() != 2 * m) throw Error(ErrorCode::Internal, "five-patch layout: Q loop size mismatch");
   const int64_t nu = g.nu, nv = g.nv;
   std::vector<double> points(static_cast<size_t>(2 * ((nu + 1) * (nv + 1) + g.nr * static_cast<int64_t>(m))));
-  // Q's boundary point at (i, j) on its sides.
-  auto loop_index = [&](int64_t i, int64_t j) -> size_t {
-    if (j == 0) return static_cast<size_t>(i == nu ? nu : i);
-    if (i == nu) return static_cast<size_t>(nu + j);
-    if (j == nv) return static_cast<size_t>(nu + nv + (nu - i));
-    return static_cast<size_t>(2 * nu + nv + (nv - j));
-  };
-  auto q = [&](int64_t i, int64_t j, int d) { return q_loop[2 * (loop_index(i, j) % m) + d]; };
+  auto q = [&](int64_t i, int64_t j, int d) { return q_loop[2 * static_cast<size_t>(g.loop_position(i, j)) + d]; };
   for (int64_t j = 0; j <= nv; ++j)
     for (int64_t i = 0; i <= nu; ++i) {
       const double s = double(i) / double(nu), t = double(j) / double(nv);

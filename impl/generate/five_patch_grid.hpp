@@ -23,8 +23,25 @@ struct FivePatchGrid {
   std::vector<std::array<int64_t, 2>> loop;
   std::vector<int64_t> inner;   ///< (nV + 1) × (nU + 1) point ids of Q, row j, column i
   std::vector<int64_t> rings;   ///< nR × #loop point ids: ring r (0 = the square's side) at loop position k
+  /// Per point: (i, j, r), Q's point (i, j) (r = nR) or ring r at the loop position of Q's
+  /// boundary point (i, j).
+  std::vector<std::array<int64_t, 3>> location;
   int64_t num_points() const { return static_cast<int64_t>(points.size() / 2); }
   int64_t num_quads() const { return static_cast<int64_t>(quads.size() / 4); }
+  /// Grid point of Q's point (i, j).
+  int64_t q_point(int64_t i, int64_t j) const { return inner[static_cast<size_t>(j * (nu + 1) + i)]; }
+  /// Loop position of a point (i, j) on Q's boundary (a corner: the side starting there).
+  int64_t loop_position(int64_t i, int64_t j) const {
+    if (j == 0) return i;
+    if (i == nu) return nu + j;
+    if (j == nv) return nu + nv + (nu - i);
+    return (2 * nu + nv + (nv - j)) % static_cast<int64_t>(loop.size());
+  }
+  /// Grid point of ring r at loop position k; r == nR is Q's boundary itself.
+  int64_t ring_point(int64_t k, int64_t r) const {
+    return r == nr ? q_point(loop[static_cast<size_t>(k)][0], loop[static_cast<size_t>(k)][1])
+                   : rings[static_cast<size_t>(r) * loop.size() + static_cast<size_t>(k)];
+  }
   /// The square's boundary point of loop position k: (i / nU, j / nV).
   std::array<double, 2> side_point(size_t k) const {
     return {{double(loop[k][0]) / double(nu), double(loop[k][1]) / double(nv)}};

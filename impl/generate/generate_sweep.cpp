@@ -7,31 +7,30 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <memory>
 #include <string>
 
 #include "core/error.hpp"
-#include "core/hex_reference.hpp"
 #include "core/validate_mesh.hpp"
+#include "generate/assemble_swept_mesh.hpp"
+#include "generate/boundary_distance_relative.hpp"
 #include "generate/cgal_lscm.hpp"
 #include "generate/cgal_medial_axis_corners.hpp"
 #include "generate/check_closed_surface.hpp"
 #include "generate/check_self_intersections.hpp"
-#include "generate/corner_chains.hpp"
 #include "generate/extract_level_set.hpp"
 #include "generate/find_saddles.hpp"
-#include "generate/five_patch_grid.hpp"
 #include "generate/harmonic_field.hpp"
 #include "generate/improve_swept_mesh.hpp"
-#include "generate/inner_quad_layout.hpp"
+#include "generate/refine_surface.hpp"
 #include "generate/select_extrema.hpp"
 #include "generate/slice_corners.hpp"
+#include "generate/slice_measures.hpp"
 #include "generate/smooth_swept_mesh.hpp"
-#include "generate/square_map.hpp"
 #include "generate/surface_tree.hpp"
+#include "generate/sweep_corners.hpp"
+#include "generate/sweep_graph.hpp"
+#include "generate/sweep_resolution.hpp"
 #include "generate/tetgen_tetrahedralize.hpp"
-#include "optimize/optimize_mesh.hpp"
-#include "optimize/surface_model.hpp"
 #include "quality/evaluate_mesh_quality.hpp"
 #include "structure/extract_structure.hpp"
 
@@ -53,67 +52,15 @@ std::string value_text(double u) {
   return buf;
 }
 
-Eigen::Vector3d centroid(const Slice& s) {
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  double area = 0;
-  for (int64_t t = 0; t < s.num_triangles(); ++t) {
-    Eigen::Vector3d p[3];
-    for (int k = 0; k < 3; ++k) p[k] = Eigen::Map<const Eigen::Vector3d>(&s.coordinates[3 * s.triangles[3 * t + k]]);
-    const double a = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
-    c += a * (p[0] + p[1] + p[2]) / 3.0;
-    area += a;
-  }
-  return area > 0 ? Eigen::Vector3d(c / area) : Eigen::Vector3d::Zero();
-}
-
-double area(const Slice& s) {
-  double total = 0;
-  for (int64_t t = 0; t < s.num_triangles(); ++t) {
-    Eigen::Vector3d p[3];
-    for (int k = 0; k < 3; ++k) p[k] = Eigen::Map<const Eigen::Vector3d>(&s.coordinates[3 * s.triangles[3 * t + k]]);
-    total += 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
-  }
-  return total;
-}
-
-// How far the sweep moves from slice a to slice b: the smaller of the centroids' distance and
-// the mean distance of b's boundary points to a's boundary. Near a small end region the level
-// sets are nested domes sharing almost one rim; measuring by the centroid alone would put
-// layers there that pinch to nothing at the rim.
-double sweep_step(const Slice& a, const Slice& b) {
-  const auto& la = a.boundary();
-  const auto& lb = b.boundary();
-  const size_t stride_a = std::max<size_t>(1, la.size() / 128), stride_b = std::max<size_t>(1, lb.size() / 128);
-  double rim = 0;
-  int64_t count = 0;
-  for (size_t i = 0; i < lb.size(); i += stride_b) {
-    const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(&b.coordinates[3 * lb[i]]);
-    double best = 1e300;
-    for (size_t j = 0; j < la.size(); j += stride_a)
-      best = std::min(best, (Eigen::Map<const Eigen::Vector3d>(&a.coordinates[3 * la[j]]) - p).squaredNorm());
-    rim += std::sqrt(best), ++count;
-  }
-  return std::min((centroid(a) - centroid(b)).norm(), count > 0 ? rim / double(count) : 0.0);
-}
-
-// Lengths of the four boundary sides between consecutive corners.
-std::array<double, 4> side_lengths(const Slice& s, const std::array<int64_t, 4>& corners) {
-  const auto& loop = s.boundary();
-  const int64_t m = static_cast<int64_t>(loop.size());
-  std::array<double, 4> out{};
-  for (int j = 0; j < 4; ++j)
-    for (int64_t i = corners[j]; i != corners[(j + 1) % 4]; i = (i + 1) % m)
-      out[j] += (Eigen::Map<const Eigen::Vector3d>(&s.coordinates[3 * loop[i]]) -
-                 Eigen::Map<const Eigen::Vector3d>(&s.coordinates[3 * loop[(i + 1) % m]])).norm();
-  return out;
-}
-
-// The sweep's slices: one disk per level, ends = the Dirichlet caps. Refuses branching and
-// non-disk levels with a message naming the level and the nearest saddle.
-std::vector<Slice> sweep_slices(const TetMesh& tets, const TriangleSurface& surface, const std::vector<double>& u,
-                                const std::vector<uint8_t>& in_min, const std::vector<uint8_t>& in_max, int64_t count,
-                                const std::vector<SweepSaddle>& saddles, SweepReport& report, const Progress& progress) {
-  std::vector<Slice> slices;
+// The sweep's levels: every component of each uniform level set, the first and last levels
+// being the Dirichlet regions. Refuses non-disk components with a message naming the level and
+// the nearest saddle.
+std::vector<std::vector<Slice>> sweep_levels(const TetMesh& tets, const std::vector<double>& u,
+                                             const std::vector<uint8_t>& in_min, const std::vector<uint8_t>& in_max,
+                                             const std::vector<int64_t>& vertex_tet, int64_t count,
+                                             const std::vector<SweepSaddle>& saddles, SweepReport& report,
+                                             const Progress& progress) {
+  std::vector<std::vector<Slice>> levels;
   auto nearest_saddle = [&](double value) {
     std::string text;
     double best = 1e300;
@@ -125,10 +72,10 @@ std::vector<Slice> sweep_slices(const TetMesh& tets, const TriangleSurface& surf
     return text;
   };
   for (int64_t i = 0; i < count; ++i) {
-    progress.report(0.15 + 0.25 * double(i) / count, "slicing");
+    progress.report(0.15 + 0.25 * double(i) / double(count), "slicing");
     const double value = double(i) / double(count - 1);
-    std::vector<Slice> parts = i == 0 ? extract_end_cap(surface, in_min, true, 0.0)
-                              : i == count - 1 ? extract_end_cap(surface, in_max, false, 1.0)
+    std::vector<Slice> parts = i == 0 ? extract_end_cap(tets.boundary, in_min, true, 0.0, vertex_tet)
+                              : i == count - 1 ? extract_end_cap(tets.boundary, in_max, false, 1.0, vertex_tet)
                                                : extract_level_set(tets, u, value);
     report.max_slice_components = std::max<int64_t>(report.max_slice_components, static_cast<int64_t>(parts.size()));
     const char* end = i == 0 ? "the minimum (u=0) region" : i == count - 1 ? "the maximum (u=1) region" : nullptr;
@@ -136,24 +83,17 @@ std::vector<Slice> sweep_slices(const TetMesh& tets, const TriangleSurface& surf
       throw Error(ErrorCode::InvalidArgument,
                   end ? std::string(end) + " covers no whole surface triangle: give a larger radius or more vertices"
                       : "level set u=" + value_text(value) + " is empty");
-    if (parts.size() > 1)
-      throw Error(end ? ErrorCode::InvalidArgument : ErrorCode::Unsupported,
-                  end ? std::string(end) + " has " + std::to_string(parts.size()) +
-                            " separate parts; choose one connected region per extremum"
-                      : "level set u=" + value_text(value) + " has " + std::to_string(parts.size()) +
-                            " components: the sweep branches" + nearest_saddle(value) +
-                            "; bifurcations (saddle patches, §4.3.1) are not implemented yet, choose extrema "
-                            "so that the shape sweeps without splitting");
-    if (!parts[0].is_disk())
-      throw Error(ErrorCode::InvalidArgument,
-                  (end ? std::string(end) : "level set u=" + value_text(value)) + " is not a disk (" +
-                      std::to_string(parts[0].boundary_loops.size()) + " boundary loops, Euler characteristic " +
-                      std::to_string(parts[0].euler) + ")" + (end ? "" : nearest_saddle(value)) +
-                      ": the sweep needs disk-shaped slices; choose other extrema (§4.1.1), e.g. cut a handle "
-                      "with the minimum and maximum sets on either side of it");
-    slices.push_back(std::move(parts[0]));
+    for (const Slice& part : parts)
+      if (!part.is_disk())
+        throw Error(ErrorCode::InvalidArgument,
+                    (end ? std::string(end) : "level set u=" + value_text(value)) + " has a part that is not a disk (" +
+                        std::to_string(part.boundary_loops.size()) + " boundary loops, Euler characteristic " +
+                        std::to_string(part.euler) + ")" + (end ? "" : nearest_saddle(value)) +
+                        ": the sweep needs disk-shaped slices; choose other extrema (§4.1.1), e.g. cut a handle "
+                        "with the minimum and maximum sets on either side of it");
+    levels.push_back(std::move(parts));
   }
-  return slices;
+  return levels;
 }
 
 // True when the rim of an end region (its boundary edges on the surface) is a sharp feature:
@@ -184,6 +124,27 @@ bool rim_is_sharp(const TriangleSurface& surface, const std::vector<uint8_t>& in
   return angles[angles.size() / 2] > M_PI / 6;
 }
 
+// Layer slices of one tube: nw + 1 positions at uniform arc length, both ends included, each
+// slice used at most once.
+std::vector<int64_t> choose_layers(const std::vector<double>& arc, int64_t nw) {
+  const int64_t n = static_cast<int64_t>(arc.size());
+  std::vector<int64_t> layer(static_cast<size_t>(nw + 1));
+  for (int64_t k = 0; k <= nw; ++k) {
+    const double target = arc.back() * double(k) / double(nw);
+    int64_t best = static_cast<int64_t>(std::lower_bound(arc.begin(), arc.end(), target) - arc.begin());
+    if (best > 0 && (best >= n || target - arc[best - 1] < arc[best] - target)) --best;
+    const int64_t low = k == 0 ? 0 : layer[k - 1] + 1, high = n - 1 - (nw - k);
+    layer[k] = k == nw ? n - 1 : std::clamp(best, low, high);
+  }
+  return layer;
+}
+
+// Per tube: arc length along its slices, mean side lengths (sides 0/2, 1/3) and inner offset.
+struct TubeSize {
+  std::vector<double> arc;
+  double side_u = 0, side_v = 0, offset = 0;
+};
+
 }  // namespace
 
 SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& options, const Progress& progress) {
@@ -205,6 +166,8 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
     throw Error(ErrorCode::InvalidArgument, "interior_edge_fraction must be in [0, 0.2]");
   if (!(options.optimize_seconds >= 0 && options.optimize_seconds <= 1e6))
     throw Error(ErrorCode::InvalidArgument, "optimize_seconds must be in [0, 1e6]");
+  if (options.optimize_iterations < 0 || options.optimize_iterations > 1000000)
+    throw Error(ErrorCode::InvalidArgument, "optimize_iterations must be in [0, 1e6]");
   if (!(options.max_hausdorff_relative >= 0)) throw Error(ErrorCode::InvalidArgument, "max_hausdorff_relative must be >= 0");
   if (!(options.corner_ratio_epsilon >= 1) || options.svdsa_iterations < 0 || options.svdsa_iterations > 10000 ||
       options.smoothing_iterations < 0 || options.smoothing_iterations > 10000)
@@ -234,8 +197,10 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
   // 2. Tet mesh.
   progress.report(0.0, "tetrahedralize");
   auto t0 = Clock::now();
-  const TetMesh tets =
-      tetgen_tetrahedralize(surface, options.edge_fraction * diagonal, options.interior_edge_fraction * diagonal);
+  const double boundary_edge = options.edge_fraction * diagonal;
+  const RefinedSurface refined = refine_surface(surface, boundary_edge);
+  TetMesh tets = tetgen_tetrahedralize(refined.surface, std::max(boundary_edge, options.interior_edge_fraction * diagonal));
+  tets.boundary_source = refined.source;
   report.num_tets = tets.num_tets();
   double volume = 0;
   for (int64_t t = 0; t < tets.num_tets(); ++t) {
@@ -283,101 +248,140 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
 
   report.seconds_harmonic = seconds_since(t0);
 
-  // 4. Slices, flattening and corners; sliced again (once) when the layers need more.
+  // 4. Levels, the sweep graph, corners and resolution; sliced again (once) when a tube needs
+  //    more layers than it has slices.
+  std::vector<int64_t> vertex_tet(static_cast<size_t>(nb), -1);
+  for (int64_t t = 0; t < tets.num_tets(); ++t)
+    for (int k = 0; k < 4; ++k)
+      if (tets.tets[4 * t + k] < nb && vertex_tet[tets.tets[4 * t + k]] < 0) vertex_tet[tets.tets[4 * t + k]] = t;
   int64_t slice_count = options.slices;
-  std::vector<Slice> slices;
-  std::vector<std::array<int64_t, 4>> corners;
-  std::vector<std::vector<double>> flats;
-  std::vector<double> arc;
-  int64_t nu = 0, nv = 0, nw = 0, nr = 0;
+  std::vector<std::vector<Slice>> levels;
+  std::vector<std::vector<std::vector<double>>> flats;
+  SweepGraph graph;
+  SweepCorners corners;
+  SweepLayout layout;
   for (int attempt = 0; attempt < 2; ++attempt) {
     t0 = Clock::now();
-    slices = sweep_slices(tets, boundary, u, in_min, in_max, slice_count, report.saddles, report, progress);
+    levels = sweep_levels(tets, u, in_min, in_max, vertex_tet, slice_count, report.saddles, report, progress);
+    std::vector<double> values(static_cast<size_t>(slice_count));
+    for (int64_t i = 0; i < slice_count; ++i) values[i] = double(i) / double(slice_count - 1);
+    graph = build_sweep_graph(tets, u, levels, values);
     report.seconds_slicing += seconds_since(t0);
+    auto slice = [&](const SliceRef& r) -> const Slice& { return levels[r.first][r.second]; };
+    // The whole's layers stop short of a junction by about the inner-quad offset: the wall
+    // between the branches then has about the height of the side patches it carries.
+    for (size_t id = 0; id < graph.junctions.size(); ++id) {
+      SweepTube& whole = graph.tubes[graph.junctions[id].whole];
+      const bool at_end = whole.end_junction == static_cast<int64_t>(id);
+      const Slice& edge = slice(at_end ? whole.slices.back() : whole.slices.front());
+      const std::array<int64_t, 4> quarters = quarter_corners(edge, 0);
+      const auto sides = slice_side_lengths(edge, quarters);
+      const double gap = slice_area(edge) / (2.0 * (sides[0] + sides[1] + sides[2] + sides[3]));
+      double moved = 0;
+      while (whole.slices.size() > 2 && moved < gap) {
+        const size_t n = whole.slices.size();
+        moved += at_end ? sweep_step(slice(whole.slices[n - 2]), slice(whole.slices[n - 1]))
+                        : sweep_step(slice(whole.slices[0]), slice(whole.slices[1]));
+        if (at_end) whole.slices.pop_back();
+        else whole.slices.erase(whole.slices.begin());
+      }
+    }
     t0 = Clock::now();
-    std::vector<SliceCorners> own;
-    std::vector<const Slice*> chain;
-    flats.clear();
-    int64_t medial_slices = 0;
-    for (size_t i = 0; i < slices.size(); ++i) {
-      progress.report(0.4 + 0.15 * double(i) / slices.size(), "corners");
-      flats.push_back(cgal_lscm(slices[i]));
-      // The two-endpoint medial-axis rule where it applies, else the PCA box (§4.2.1); the
-      // eigenvalue ratio for Algorithm 2's ε test comes from the area moments either way.
-      own.push_back(pca_box_corners(slices[i], flats.back()));
-      const MedialCorners medial = medial_axis_corners(slices[i], flats.back());
-      if (medial.found) own.back().loop_index = medial.loop_index, ++medial_slices;
-      chain.push_back(&slices[i]);
-    }
+    flats.assign(levels.size(), {});
+    std::vector<std::vector<SliceCorners>> own(levels.size());
+    int64_t medial_slices = 0, done = 0, total = 0;
+    for (const auto& tube : graph.tubes) total += static_cast<int64_t>(tube.slices.size());
+    for (size_t i = 0; i < levels.size(); ++i) flats[i].resize(levels[i].size()), own[i].resize(levels[i].size());
+    for (const auto& tube : graph.tubes)
+      for (const SliceRef& r : tube.slices) {
+        progress.report(0.4 + 0.15 * double(done++) / double(total), "corners");
+        const Slice& s = slice(r);
+        auto& flat = flats[r.first][r.second] = cgal_lscm(s);
+        // The two-endpoint medial-axis rule where it applies, else the PCA box (§4.2.1); the
+        // eigenvalue ratio for Algorithm 2's ε test comes from the area moments either way.
+        SliceCorners& c = own[r.first][r.second] = pca_box_corners(s, flat);
+        const MedialCorners medial = medial_axis_corners(s, flat);
+        if (medial.found) c.loop_index = medial.loop_index, ++medial_slices;
+      }
     report.medial_axis_slices = medial_slices;
-    corners = match_corner_chains(chain, own, options.corner_ratio_epsilon, options.svdsa_iterations);
+    corners = sweep_corners(levels, own, graph, options.corner_ratio_epsilon, options.svdsa_iterations);
     report.seconds_corners += seconds_since(t0);
-    arc.assign(slices.size(), 0.0);
-    double side_u = 0, side_v = 0, offset = 0;  // mean lengths of sides 0/2 and 1/3, and of d
-    for (size_t i = 0; i < slices.size(); ++i) {
-      if (i > 0) arc[i] = arc[i - 1] + sweep_step(slices[i - 1], slices[i]);
-      const auto sides = side_lengths(slices[i], corners[i]);
-      const double weight = 1.0 / static_cast<double>(slices.size());
-      side_u += weight * 0.5 * (sides[0] + sides[2]), side_v += weight * 0.5 * (sides[1] + sides[3]);
-      // d_max / 3 is R/3 for a disk and W/6 for a strip; area / (2 · perimeter) lies between.
-      offset += weight * area(slices[i]) / (2.0 * (sides[0] + sides[1] + sides[2] + sides[3]));
+
+    const int64_t nt = static_cast<int64_t>(graph.tubes.size());
+    std::vector<TubeSize> sizes(static_cast<size_t>(nt));
+    double offset_sum = 0, arc_sum = 0;
+    for (int64_t t = 0; t < nt; ++t) {
+      const auto& refs = graph.tubes[t].slices;
+      TubeSize& z = sizes[t];
+      z.arc.assign(refs.size(), 0.0);
+      for (size_t i = 0; i < refs.size(); ++i) {
+        if (i > 0) z.arc[i] = z.arc[i - 1] + sweep_step(slice(refs[i - 1]), slice(refs[i]));
+        const auto sides = slice_side_lengths(slice(refs[i]), corners.corners[refs[i].first][refs[i].second]);
+        const double weight = 1.0 / static_cast<double>(refs.size());
+        z.side_u += weight * 0.5 * (sides[0] + sides[2]), z.side_v += weight * 0.5 * (sides[1] + sides[3]);
+        // d_max / 3 is R/3 for a disk and W/6 for a strip; area / (2 · perimeter) lies between.
+        z.offset += weight * slice_area(slice(refs[i])) / (2.0 * (sides[0] + sides[1] + sides[2] + sides[3]));
+      }
+      offset_sum += z.offset * std::max(z.arc.back(), 1e-12), arc_sum += std::max(z.arc.back(), 1e-12);
     }
+    const double offset = offset_sum / arc_sum;
+    layout.counts.assign(static_cast<size_t>(nt), {{1, 1}});
+    std::vector<int64_t> nw(static_cast<size_t>(nt), 1);
     if (explicit_resolution) {
-      nu = options.resolution[0], nv = options.resolution[1], nw = options.resolution[2];
-      nr = std::max<int64_t>(1, std::llround((nu + nv) / 8.0));
+      if (nt != 1)
+        throw Error(ErrorCode::InvalidArgument, "resolution (nU, nV, nW) needs a sweep without junctions; this one has " +
+                                                    std::to_string(graph.junctions.size()) + ": give target_hexes instead");
+      layout.counts[0] = {{options.resolution[0], options.resolution[1]}};
+      nw[0] = options.resolution[2];
+      layout.nr = std::max<int64_t>(1, std::llround((options.resolution[0] + options.resolution[1]) / 8.0));
     } else {
       // Cells of about one size h: Q's sides are about a side minus 2d, the side patches d thick.
-      // Hexes = nW · (nU·nV + 2·nR·(nU + nV)), decreasing in h: a few scaling steps hit the target.
+      // Hexes = Σ nW · (nU·nV + 2·nR·(nU + nV)), decreasing in h: a few scaling steps hit the target.
       double h = std::cbrt(volume / static_cast<double>(options.target_hexes));
       for (int step = 0; step < 12; ++step) {
-        nu = std::max<int64_t>(2, std::llround(std::max(side_u - offset, 0.5 * side_u) / h));
-        nv = std::max<int64_t>(2, std::llround(std::max(side_v - offset, 0.5 * side_v) / h));
-        nr = std::max<int64_t>(1, std::llround(offset / h));
-        nw = std::max<int64_t>(1, std::llround(arc.back() / h));
-        const double count = double(nw) * double(nu * nv + 2 * nr * (nu + nv));
+        std::vector<std::array<double, 2>> desired(static_cast<size_t>(nt));
+        for (int64_t t = 0; t < nt; ++t)
+          desired[t] = {{std::max(2.0, std::max(sizes[t].side_u - offset, 0.5 * sizes[t].side_u) / h),
+                         std::max(2.0, std::max(sizes[t].side_v - offset, 0.5 * sizes[t].side_v) / h)}};
+        layout.counts = solve_sweep_resolution(graph, corners.frames, desired);
+        layout.nr = std::max<int64_t>(1, std::llround(offset / h));
+        double count = 0;
+        for (int64_t t = 0; t < nt; ++t) {
+          const auto& c = layout.counts[t];
+          nw[t] = std::max<int64_t>(1, std::llround(sizes[t].arc.back() / h));
+          count += double(nw[t]) * double(c[0] * c[1] + 2 * layout.nr * (c[0] + c[1]));
+        }
         h *= std::cbrt(count / static_cast<double>(options.target_hexes));
       }
     }
-    if (nw + 1 <= slice_count) break;
-    if (attempt == 1 || 2 * nw + 1 > 100000)
-      throw Error(ErrorCode::InvalidArgument, "nW = " + std::to_string(nw) + " needs more slices than allowed");
-    slice_count = 2 * nw + 1;
+    double need = 1.0;  // how many times more slices the most demanding tube needs
+    for (int64_t t = 0; t < nt; ++t)
+      need = std::max(need, double(nw[t] + 1) / double(graph.tubes[t].slices.size()));
+    if (need <= 1.0) {
+      layout.layers.assign(static_cast<size_t>(nt), {});
+      for (int64_t t = 0; t < nt; ++t)
+        for (int64_t k : choose_layers(sizes[t].arc, nw[t])) layout.layers[t].push_back(graph.tubes[t].slices[k]);
+      report.resolution = {{layout.counts[0][0], layout.counts[0][1], nw[0]}};
+      break;
+    }
+    const int64_t more = static_cast<int64_t>(std::ceil(need * 1.25 * double(slice_count)));
+    if (attempt == 1 || more > 100000)
+      throw Error(ErrorCode::InvalidArgument, "the layers need " + std::to_string(more) + " slices, more than allowed");
+    slice_count = more;
   }
-  report.num_slices = static_cast<int64_t>(slices.size());
-  report.resolution = {{nu, nv, nw}};
+  report.num_slices = slice_count;
+  report.junctions = static_cast<int64_t>(graph.junctions.size());
 
-  // 5. Layers at uniform arc length; per-slice mean-value maps carry the five-patch grid.
+  // 5. The hexes: five-patch grids on the layer slices, junction walls between branches.
+  progress.report(0.55, "parameterize");
   t0 = Clock::now();
-  const int64_t n_slices = static_cast<int64_t>(slices.size());
-  std::vector<int64_t> layer(static_cast<size_t>(nw + 1));
-  for (int64_t k = 0; k <= nw; ++k) {
-    const double target = arc.back() * double(k) / double(nw);
-    int64_t best = static_cast<int64_t>(std::lower_bound(arc.begin(), arc.end(), target) - arc.begin());
-    if (best > 0 && (best >= n_slices || target - arc[best - 1] < arc[best] - target)) --best;
-    const int64_t low = k == 0 ? 0 : layer[k - 1] + 1, high = n_slices - 1 - (nw - k);
-    layer[k] = k == nw ? n_slices - 1 : std::clamp(best, low, high);
-  }
-  const FivePatchGrid grid = five_patch_grid(nu, nv, nr, 1.0 / 6.0);
-  const int64_t m = grid.num_points();
-  std::vector<double> coordinates(static_cast<size_t>(3 * m * (nw + 1)));
-  for (int64_t k = 0; k <= nw; ++k) {
-    progress.report(0.55 + 0.15 * double(k) / (nw + 1), "parameterize");
-    const SquareMap map(slices[layer[k]], corners[layer[k]]);
-    const InnerQuad inner = inner_quad_layout(slices[layer[k]], flats[layer[k]], map.uv(), corners[layer[k]], grid);
-    if (!inner.q_loop.empty()) ++report.distance_field_layers;
-    const std::vector<double> square = inner.q_loop.empty() ? grid.points : place_five_patch_grid(grid, inner.q_loop);
-    for (int64_t p = 0; p < m; ++p) {
-      const auto x = map.point(square[2 * p], square[2 * p + 1]);
-      for (int d = 0; d < 3; ++d) coordinates[3 * (k * m + p) + d] = x[d];
-    }
-  }
-  std::vector<int64_t> hexes;
-  hexes.reserve(static_cast<size_t>(8 * grid.num_quads() * nw));
-  for (int64_t k = 0; k < nw; ++k)
-    for (int64_t q = 0; q < grid.num_quads(); ++q) {
-      for (int c = 0; c < 4; ++c) hexes.push_back(k * m + grid.quads[4 * q + c]);
-      for (int c = 0; c < 4; ++c) hexes.push_back((k + 1) * m + grid.quads[4 * q + c]);
-    }
+  const SurfaceTree tree(surface.coordinates, surface.triangles);
+  layout.levels = &levels, layout.flats = &flats, layout.graph = &graph, layout.corners = &corners;
+  layout.sharp_rim = {{rim_is_sharp(surface, input_min), rim_is_sharp(surface, input_max)}};
+  SweptMesh swept = assemble_swept_mesh(layout, tree, progress);
+  report.distance_field_layers = swept.distance_field_layers;
+  std::vector<double>& coordinates = swept.coordinates;
+  std::vector<int64_t>& hexes = swept.hexes;
   // Quads turn counter-clockwise about grad u and layers rise with u, so hexes are positive;
   // a majority vote guards the convention.
   int64_t negative = 0;
@@ -388,20 +392,11 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
       for (int c = 0; c < 4; ++c) std::swap(hexes[8 * h + c], hexes[8 * h + 4 + c]);
   report.seconds_parameterize = seconds_since(t0);
 
-  // 6. Smoothing: sharp cap rims fixed, boundary on the surface, interior free.
+  // 6. Smoothing (sharp rims fixed, boundary on the surface), padding, optimisation.
   progress.report(0.7, "smoothing");
   t0 = Clock::now();
-  const SurfaceTree tree(surface.coordinates, surface.triangles);
-  std::vector<SmoothKind> kinds(static_cast<size_t>(m * (nw + 1)), SmoothKind::Interior);
-  const bool sharp_rim[2] = {rim_is_sharp(surface, input_min), rim_is_sharp(surface, input_max)};
-  for (int64_t k = 0; k <= nw; ++k)
-    for (int64_t p = 0; p < m; ++p) {
-      const bool cap = k == 0 || k == nw;
-      if (grid.on_boundary[p] && cap && sharp_rim[k == 0 ? 0 : 1]) kinds[k * m + p] = SmoothKind::Fixed;
-      else if (grid.on_boundary[p] || cap) kinds[k * m + p] = SmoothKind::Surface;
-    }
-  const bool pad = options.padding == 1 || (options.padding < 0 && !(sharp_rim[0] && sharp_rim[1]));
-  report.padded = improve_swept_mesh(coordinates, hexes, kinds, surface, diagonal, pad, options);
+  const bool pad = options.padding == 1 || (options.padding < 0 && !(layout.sharp_rim[0] && layout.sharp_rim[1]));
+  report.padded = improve_swept_mesh(coordinates, hexes, swept.kinds, surface, diagonal, pad, options);
   report.seconds_smoothing = seconds_since(t0);
 
   // 7. Checks: valid manifold mesh, quality, structure, boundary distance.
@@ -423,39 +418,12 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
                     std::to_string(validation.non_manifold_vertices.size()) + " non-manifold vertices, min scaled "
                     "Jacobian " + std::to_string(sj.min) + "); try more slices, another resolution or other extrema");
   report.components = extract_structure(mesh).base_complex.num_components();
-  // Two-sided boundary distance: hex boundary vertices to the input, input vertices to the
-  // hex boundary (its quads split into triangles).
-  std::map<std::array<int64_t, 4>, std::pair<int, std::array<int64_t, 4>>> faces;
-  for (int64_t h = 0; h < mesh.num_hexes(); ++h)
-    for (const auto& f : hex_ref::kFaceCorners) {
-      std::array<int64_t, 4> ids, key;
-      for (int c = 0; c < 4; ++c) ids[c] = mesh.hexes()[8 * h + f[c]];
-      key = ids;
-      std::sort(key.begin(), key.end());
-      auto& entry = faces[key];
-      entry.first++, entry.second = ids;
-    }
-  std::vector<int64_t> boundary_triangles;
-  std::vector<uint8_t> boundary_vertex(static_cast<size_t>(mesh.num_vertices()), 0);
-  for (const auto& [key, entry] : faces)
-    if (entry.first == 1) {
-      const auto& q = entry.second;
-      boundary_triangles.insert(boundary_triangles.end(), {q[0], q[1], q[2], q[0], q[2], q[3]});
-      for (int64_t v : q) boundary_vertex[v] = 1;
-    }
-  double hausdorff = 0;
-  for (int64_t v = 0; v < mesh.num_vertices(); ++v)
-    if (boundary_vertex[v]) hausdorff = std::max(hausdorff, tree.distance(Eigen::Map<const Eigen::Vector3d>(&mesh.coordinates()[3 * v])));
-  const SurfaceTree hex_boundary(mesh.coordinates(), boundary_triangles);
-  for (int64_t v = 0; v < surface.num_vertices(); ++v)
-    hausdorff = std::max(hausdorff, hex_boundary.distance(Eigen::Map<const Eigen::Vector3d>(&surface.coordinates[3 * v])));
-  report.hausdorff_relative = hausdorff / diagonal;
+  report.hausdorff_relative = boundary_distance_relative(mesh, surface, tree, diagonal);
   if (options.max_hausdorff_relative > 0 && report.hausdorff_relative > options.max_hausdorff_relative)
     throw Error(ErrorCode::NotConverged,
                 "the swept mesh's boundary is " + std::to_string(100 * report.hausdorff_relative) +
                     " % of the diagonal away from the surface (limit " + std::to_string(100 * options.max_hausdorff_relative) +
-                    " %): the sweep misses parts of the shape (branches need the bifurcation stage); try other "
-                    "extrema or a finer resolution");
+                    " %): the sweep misses parts of the shape; try other extrema or a finer resolution");
   report.seconds_checks = seconds_since(t0);
   report.seconds_total = seconds_since(start);
   progress.report(1.0, "done");

@@ -61,10 +61,10 @@ bool improve_swept_mesh(std::vector<double>& coordinates, std::vector<int64_t>& 
   }
   // The cheap local polish first: it lifts the few worst hexes a sweep leaves (rims, caps).
   raise_min_scaled_jacobian(coordinates, hexes, roles, curves, model, RaiseMinOptions{});
-  if (options.optimize_seconds <= 0 || quality(coordinates, hexes).min >= 0.5) return pad;
+  if (options.optimize_seconds <= 0 || options.optimize_iterations <= 0 || quality(coordinates, hexes).min >= 0.5) return pad;
   OptimizeOptions oo;
   oo.boundary = BoundaryMode::SurfaceFeatures;
-  oo.max_iterations = 2000;
+  oo.max_iterations = static_cast<int>(options.optimize_iterations);
   oo.time_limit_seconds = options.optimize_seconds;
   oo.threads = options.threads;
   const OptimizeResult optimized = optimize_mesh(HexMesh(coordinates, hexes), model, BoundaryConstraints{roles, curves}, oo);

@@ -9,7 +9,7 @@
 namespace hxs {
 
 std::vector<Slice> split_slices(double value, const std::vector<double>& coordinates,
-                                const std::vector<int64_t>& triangles) {
+                                const std::vector<int64_t>& triangles, const std::vector<int64_t>& triangle_tets) {
   const int64_t nv = static_cast<int64_t>(coordinates.size() / 3), nt = static_cast<int64_t>(triangles.size() / 3);
   std::vector<int64_t> parent(static_cast<size_t>(nv));
   std::iota(parent.begin(), parent.end(), 0);
@@ -42,6 +42,7 @@ std::vector<Slice> split_slices(double value, const std::vector<double>& coordin
   for (int64_t t = 0; t < nt; ++t) {
     Slice& s = slices[comp_of_root[find(triangles[3 * t])]];
     for (int k = 0; k < 3; ++k) s.triangles.push_back(local[triangles[3 * t + k]]);
+    if (s.tet < 0 && static_cast<size_t>(t) < triangle_tets.size()) s.tet = triangle_tets[t];
   }
   for (Slice& s : slices) {
     std::map<std::pair<int64_t, int64_t>, int> directed;

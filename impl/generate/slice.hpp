@@ -14,6 +14,8 @@ struct Slice {
   std::vector<int64_t> triangles;
   std::vector<std::vector<int64_t>> boundary_loops;  ///< vertex ids, counter-clockwise about grad u
   int64_t euler = 0;                 ///< V - E + F
+  int64_t tet = -1;                  ///< a tet of the tet mesh the slice passes through (or, for an
+                                     ///< end region, one at its surface): links slices across levels
   int64_t num_vertices() const { return static_cast<int64_t>(coordinates.size() / 3); }
   int64_t num_triangles() const { return static_cast<int64_t>(triangles.size() / 3); }
   /// A topological disk: one boundary loop and Euler characteristic 1.
@@ -23,7 +25,8 @@ struct Slice {
 
 /// Splits a triangle soup into connected slices, computing loops and Euler characteristic.
 /// A slice whose boundary is pinched (a vertex with two outgoing boundary edges) gets no loops.
+/// `triangle_tets` (one per triangle, or empty) gives each slice its `tet`.
 std::vector<Slice> split_slices(double value, const std::vector<double>& coordinates,
-                                const std::vector<int64_t>& triangles);
+                                const std::vector<int64_t>& triangles, const std::vector<int64_t>& triangle_tets = {});
 
 }  // namespace hxs

@@ -25,11 +25,12 @@ struct SweepExtremum {
 struct SweepOptions {
   SweepExtremum minimum;            ///< u = 0
   SweepExtremum maximum;            ///< u = 1
-  /// TetGen target edge at the surface / bounding-box diagonal: §4.1's 0.5 %.
+  /// Tet edge at the surface / bounding-box diagonal: §4.1's 0.5 %. The surface is refined
+  /// (flat, refine_surface) to it and TetGen keeps those triangles.
   double edge_fraction = 0.005;
-  /// The edge grows inwards (by half the distance to the surface) up to this fraction; a value
-  /// <= edge_fraction meshes the whole volume at edge_fraction (0.5 % everywhere would be
-  /// millions of tets for a sphere: 3.4 GB and more than 10 minutes here).
+  /// Inside, TetGen's quality refinement grades the tets up to this fraction; a value <=
+  /// edge_fraction meshes the whole volume at edge_fraction (0.5 % everywhere would be millions
+  /// of tets for a sphere: 3.4 GB and more than 10 minutes here).
   double interior_edge_fraction = 0.02;
   double default_end_band = 0.01;   ///< default extrema: vertices within this fraction of the
                                     ///< principal-axis extent from either end
@@ -39,8 +40,11 @@ struct SweepOptions {
   double corner_ratio_epsilon = 1.5;  ///< ε of Algorithm 2
   int64_t svdsa_iterations = 30;    ///< Algorithm 3 iterations
   int64_t smoothing_iterations = 30;
-  double optimize_seconds = 10;     ///< time limit of the final optimize_mesh pass (run when a
-                                    ///< corner scaled Jacobian is below 0.5); 0 = skip it
+  double optimize_seconds = 60;     ///< time limit of the final optimize_mesh pass (run when a
+                                    ///< corner scaled Jacobian is below 0.5); 0 = skip it. A
+                                    ///< safety net: the iteration limit normally ends the pass,
+                                    ///< so results do not depend on the machine's load
+  int64_t optimize_iterations = 500;  ///< L-BFGS iterations of that pass; 0 = skip it
   int32_t threads = 0;              ///< quality evaluation threads; 0 = all
   /// A result whose two-sided boundary distance exceeds this fraction of the diagonal is
   /// refused (NotConverged): the sweep missed part of the shape. 0 = no limit.

@@ -41,6 +41,7 @@ int main(void) {
   FIELD(hxs_generate_options, max_hausdorff_relative);
   FIELD(hxs_generate_options, optimize_seconds);
   FIELD(hxs_generate_options, interior_edge_fraction);
+  FIELD(hxs_generate_options, optimize_iterations);
   FIELD(hxs_generate_options, padding);
   printf("%s - 0 %zu\n", "hxs_generate_report", sizeof(hxs_generate_report));
   FIELD(hxs_generate_report, struct_size);

@@ -128,6 +128,10 @@ program api_layout
     transfer(c_loc(v_hxs_generate_options%interior_edge_fraction), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_generate_options), 0_c_intptr_t), &
     c_sizeof(v_hxs_generate_options%interior_edge_fraction)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_generate_options", "optimize_iterations", &
+    transfer(c_loc(v_hxs_generate_options%optimize_iterations), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_generate_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_generate_options%optimize_iterations)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_generate_options", "padding", &
     transfer(c_loc(v_hxs_generate_options%padding), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_generate_options), 0_c_intptr_t), &

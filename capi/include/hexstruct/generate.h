@@ -54,8 +54,8 @@ typedef struct hxs_generate_options {
   int32_t max_use_plane; /* 1: also the vertices with (x - point).normal >= 0; default 0 */
   double max_plane_point[3]; /* default 0,0,0 */
   double max_plane_normal[3]; /* set it (non-zero) when the plane is used; default 0,0,0 */
-  /* TetGen target edge at the surface / bounding-box diagonal,
-   * [1e-4, 0.2]; default 0.005 (dissertation §4.1) */
+  /* tet edge at the surface / bounding-box diagonal (the surface
+   * is refined to it), [1e-4, 0.2]; default 0.005 (dissertation §4.1) */
   double edge_fraction;
   hxs_id slices; /* level sets including the two ends, [3, 100000]; default 120 */
   hxs_id resolution[3]; /* (nU, nV, nW) >= 1 each, or all 0 (default): from target_hexes */
@@ -70,12 +70,15 @@ typedef struct hxs_generate_options {
    * exceeds this; 0 = no limit; default 0.05 */
   double max_hausdorff_relative;
   /* time limit of the final optimiser pass (run when a corner
-   * scaled Jacobian is below 0.5), [0, 1e6]; 0 = skip; default 10 */
+   * scaled Jacobian is below 0.5), [0, 1e6]; 0 = skip; default 60 (a safety net: the
+   * iteration limit normally ends it, so results do not depend on the load) */
   double optimize_seconds;
-  /* the tet edge grows inwards (by half the distance to
-   * the surface) up to this fraction of the diagonal, [0, 0.2]; <= edge_fraction = uniform;
-   * default 0.02 (since 0.2) */
+  /* inside, the tets grow from the surface's size up to
+   * this fraction of the diagonal, [0, 0.2]; <= edge_fraction = uniform; default 0.02 (since 0.2) */
   double interior_edge_fraction;
+  /* L-BFGS iterations of that pass, [0, 1e6]; 0 = skip;
+   * default 500 (since 0.2) */
+  hxs_id optimize_iterations;
   /* one hex layer over the whole boundary (§4.4): -1 (default) where
    * an end region's rim is smooth, 0 never, 1 always (since 0.2) */
   int32_t padding;

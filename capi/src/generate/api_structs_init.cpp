@@ -16,8 +16,9 @@ void hxs_generate_options_init(hxs_generate_options* options) {
   options->svdsa_iterations = 30;
   options->smoothing_iterations = 30;
   options->max_hausdorff_relative = 0.05;
-  options->optimize_seconds = 10;
+  options->optimize_seconds = 60;
   options->interior_edge_fraction = 0.02;
+  options->optimize_iterations = 500;
   options->padding = -1;
 }
 

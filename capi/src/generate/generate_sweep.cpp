@@ -103,6 +103,7 @@ void sweep(const double* coordinates, hxs_id num_vertices, const hxs_id* triangl
   so.optimize_seconds = o.optimize_seconds;
   so.interior_edge_fraction = o.interior_edge_fraction;
   so.padding = o.padding;
+  so.optimize_iterations = o.optimize_iterations;
   hxs::Progress progress;
   if (o.progress)
     progress = hxs::Progress([fn = o.progress, data = o.user_data](double f, const char* stage) { return fn(f, stage, data) != 0; });
