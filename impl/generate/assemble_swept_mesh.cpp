@@ -17,19 +17,20 @@ namespace {
 struct Frame {
   int s = 0;
   int64_t nu = 0, nv = 0;
+  // Frame corner 0 is own corner s; frame +i runs along own side s.
   std::array<int64_t, 2> to_own(int64_t i, int64_t j) const {
     switch (s) {
-      case 1: return {{j, nu - i}};
+      case 1: return {{nv - j, i}};
       case 2: return {{nu - i, nv - j}};
-      case 3: return {{nv - j, i}};
+      case 3: return {{j, nu - i}};
       default: return {{i, j}};
     }
   }
   std::array<int64_t, 2> from_own(int64_t i, int64_t j) const {
     switch (s) {
-      case 1: return {{nu - j, i}};
+      case 1: return {{j, nv - i}};
       case 2: return {{nu - i, nv - j}};
-      case 3: return {{j, nv - i}};
+      case 3: return {{nu - j, i}};
       default: return {{i, j}};
     }
   }
@@ -42,6 +43,25 @@ int64_t framed_point(const FivePatchGrid& g, const Frame& f, int64_t i, int64_t 
 }
 
 Eigen::Vector3d at(const std::vector<double>& c, int64_t v) { return Eigen::Map<const Eigen::Vector3d>(&c[3 * v]); }
+
+// Where the segment from a (inside) to b (outside) meets the surface: the point of the segment
+// nearest to the surface (48 samples, then a shrinking local search), projected onto it.
+// Projecting b alone would send neighbouring points of a concave crotch to one spot.
+Eigen::Vector3d segment_crossing(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const SurfaceTree& surface) {
+  auto distance = [&](double t) { return surface.distance(a + t * (b - a)); };
+  double best_t = 0, best = distance(0);
+  for (int k = 1; k <= 48; ++k) {
+    const double d = distance(k / 48.0);
+    if (d < best) best = d, best_t = k / 48.0;
+  }
+  for (double step = 1.0 / 96; step > 1e-6; step *= 0.5)
+    for (double t : {best_t - step, best_t + step})
+      if (t >= 0 && t <= 1) {
+        const double d = distance(t);
+        if (d < best) best = d, best_t = t;
+      }
+  return surface.closest_point(a + best_t * (b - a));
+}
 
 }  // namespace
 
@@ -124,8 +144,8 @@ SweptMesh assemble_swept_mesh(const SweepLayout& layout, const SurfaceTree& surf
     std::vector<Eigen::Vector3d> arch(static_cast<size_t>(nv + 1));
     arch[0] = at(out.coordinates, wall_at(0, nr)), arch[nv] = at(out.coordinates, wall_at(nv, nr));
     for (int64_t jj = 1; jj < nv; ++jj) {
-      const Eigen::Vector3d mid = 0.5 * (at(out.coordinates, part_point(0, cut, jj, 0)) + at(out.coordinates, part_point(1, 0, jj, 0)));
-      arch[jj] = surface.closest_point(mid);
+      const Eigen::Vector3d gap = 0.5 * (at(out.coordinates, part_point(0, cut, jj, 0)) + at(out.coordinates, part_point(1, 0, jj, 0)));
+      arch[jj] = segment_crossing(at(out.coordinates, wall_at(jj, 0)), gap, surface);
     }
     // Coons patch over the four sides; the arch row is on the surface, the rest inside.
     for (int64_t rho = 1; rho <= nr; ++rho)

@@ -18,6 +18,7 @@
 #include "core/io/mesh_io.hpp"
 #include "fixtures/surface_fixtures.hpp"
 #include "generate/generate_sweep.hpp"
+#include "impl/generate/branching_surfaces.hpp"
 
 namespace {
 
@@ -37,7 +38,20 @@ struct Shape {
 void run(const Shape& shape, hxs::SweepOptions options, const std::string& out_dir) {
   try {
     shape.design(options);
-    const hxs::SweepResult r = hxs::generate_sweep(shape.surface(), options);
+    const hxs::TriangleSurface surface = shape.surface();
+    if (!out_dir.empty()) {  // the input too, as OFF, to compare against
+      std::FILE* f = std::fopen((out_dir + "/" + shape.name + ".off").c_str(), "w");
+      if (f) {
+        std::fprintf(f, "OFF\n%lld %lld 0\n", (long long)surface.num_vertices(), (long long)surface.num_triangles());
+        for (int64_t v = 0; v < surface.num_vertices(); ++v)
+          std::fprintf(f, "%.17g %.17g %.17g\n", surface.coordinates[3 * v], surface.coordinates[3 * v + 1], surface.coordinates[3 * v + 2]);
+        for (int64_t t = 0; t < surface.num_triangles(); ++t)
+          std::fprintf(f, "3 %lld %lld %lld\n", (long long)surface.triangles[3 * t], (long long)surface.triangles[3 * t + 1],
+                       (long long)surface.triangles[3 * t + 2]);
+        std::fclose(f);
+      }
+    }
+    const hxs::SweepResult r = hxs::generate_sweep(surface, options);
     const hxs::SweepReport& p = r.report;
     std::printf("| %s | %lld | %lld | %.3f / %.3f | %.4f | %.1f (%.1f / %.1f / %.1f / %.1f / %.1f / %.1f / %.1f) | %lld tets, %lld slices, "
                 "%lld saddles, %lld junctions%s |\n",
@@ -87,6 +101,11 @@ int main(int argc, char** argv) {
     shapes.push_back({"cylinder", [] { return hxs::fixtures::cylinder(6.0); }, none});
     shapes.push_back({"U tube", [] { return hxs::fixtures::u_tube(); }, [](hxs::SweepOptions& s) {
                         s.minimum = around({{{-1.5, 0, 2.0}}}, 0.505), s.maximum = around({{{1.5, 0, 2.0}}}, 0.505);
+                      }});
+    shapes.push_back({"Y tube", [] { return hxs::fixtures::y_tube(); }, [](hxs::SweepOptions& s) {
+                        s.minimum = around({{{0, 0, -2.5}}}, 0.3);
+                        const double tip = 0.45 / std::sqrt(1.5 * 1.5 + 1.8 * 1.8);  // arm ends: fork + (1 + r/len)·arm
+                        s.maximum = around({{{-1.5 * (1 + tip), 0, 1.8 * (1 + tip)}}, {{1.5 * (1 + tip), 0, 1.8 * (1 + tip)}}}, 0.3);
                       }});
     shapes.push_back({"torus cut open", [] { return hxs::fixtures::open_torus(); }, [](hxs::SweepOptions& s) {
                         const double end = 300.0 * M_PI / 180.0;
