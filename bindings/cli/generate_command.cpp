@@ -36,6 +36,22 @@ std::vector<double> numbers(const std::string& text, const char* what) {
 }
 
 #ifdef HXS_CLI_HAVE_GENERATE
+// "x,y,z[,radius];x,y,z[,radius];...": the points, 3 per entry; the radius of the last entry
+// that gives one applies to all (the C API has one radius per end).
+std::vector<double> points(const std::string& text, const char* what, double& radius) {
+  std::vector<double> xyz;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ';')) {
+    const std::vector<double> p = numbers(item, what);
+    if (p.size() != 3 && p.size() != 4) throw UsageError{std::string(what) + " takes x,y,z or x,y,z,radius (several separated by ';')"};
+    xyz.insert(xyz.end(), p.begin(), p.begin() + 3);
+    if (p.size() == 4) radius = p[3];
+  }
+  if (xyz.empty()) throw UsageError{std::string(what) + " needs a point"};
+  return xyz;
+}
+
 std::vector<hxs_id> read_ids(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw UsageError{"cannot read vertex id file " + path};
@@ -78,13 +94,12 @@ int run_generate(const Args& args) {
   hxs_generate_options_init(&o);
   std::vector<double> min_point, max_point;
   std::vector<hxs_id> min_ids, max_ids;
+  double min_radius = 0, max_radius = 0;
   if (args.has("min")) {
-    min_point = numbers(args.get("min"), "--min");
-    max_point = numbers(args.get("max"), "--max");
-    for (auto* p : {&min_point, &max_point})
-      if (p->size() != 3 && p->size() != 4) throw UsageError{"--min/--max take x,y,z or x,y,z,radius"};
-    o.min_points = min_point.data(), o.num_min_points = 1, o.min_radius = min_point.size() == 4 ? min_point[3] : 0;
-    o.max_points = max_point.data(), o.num_max_points = 1, o.max_radius = max_point.size() == 4 ? max_point[3] : 0;
+    min_point = points(args.get("min"), "--min", min_radius);
+    max_point = points(args.get("max"), "--max", max_radius);
+    o.min_points = min_point.data(), o.num_min_points = static_cast<hxs_id>(min_point.size() / 3), o.min_radius = min_radius;
+    o.max_points = max_point.data(), o.num_max_points = static_cast<hxs_id>(max_point.size() / 3), o.max_radius = max_radius;
   }
   if (args.has("min-ids")) {
     min_ids = read_ids(args.get("min-ids"));
@@ -160,6 +175,8 @@ int run_generate(const Args& args) {
         .add("slices", static_cast<int64_t>(report.num_slices))
         .add("saddles", static_cast<int64_t>(report.num_saddles))
         .add("padded", report.padded != 0)
+        .add("junctions", static_cast<int64_t>(report.junctions))
+        .add("tubes", static_cast<int64_t>(report.tubes))
         .add("medial_axis_slices", static_cast<int64_t>(report.medial_axis_slices))
         .add("distance_field_layers", static_cast<int64_t>(report.distance_field_layers))
         .add_array("resolution", std::vector<int64_t>{report.resolution[0], report.resolution[1], report.resolution[2]})
@@ -185,7 +202,8 @@ extern const Command kGenerateCommand = {
     "                          [--resolution U,V,W | --elements N] [--edge FRACTION]\n"
     "                          [--interior-edge FRACTION] [--padding auto|on|off] [--json]\n"
     "  SURFACE  closed triangle surface (OFF, OBJ, STL, PLY); OUT hex mesh (.vtk, .mesh, ...)\n"
-    "  --min P, --max P      where the sweep starts and ends: x,y,z or x,y,z,radius\n"
+    "  --min P, --max P      where the sweep starts and ends: x,y,z or x,y,z,radius, several\n"
+    "                        separated by ';' (e.g. both ear tips of a bunny)\n"
     "  --min-ids F, --max-ids F  files of 0-based surface vertex ids\n"
     "                        (default: the two ends of the principal axis)\n"
     "  --slices N            level sets, ends included (default 120)\n"

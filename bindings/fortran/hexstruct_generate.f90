@@ -80,6 +80,8 @@ module hexstruct_generate
     integer(c_int32_t) :: padded = 0
     integer(c_int64_t) :: medial_axis_slices = 0
     integer(c_int64_t) :: distance_field_layers = 0
+    integer(c_int64_t) :: junctions = 0
+    integer(c_int64_t) :: tubes = 0
   end type hxs_generate_report
 
   public :: hxs_generate_options_init, hxs_generate_report_init

@@ -303,7 +303,8 @@ class hxs_generate_report(ctypes.Structure):
                 ('num_slices', ctypes.c_int64), ('num_saddles', ctypes.c_int64),
                 ('max_slice_components', ctypes.c_int64), ('resolution', ctypes.c_int64 * 3),
                 ('padded', ctypes.c_int32), ('medial_axis_slices', ctypes.c_int64),
-                ('distance_field_layers', ctypes.c_int64)]
+                ('distance_field_layers', ctypes.c_int64), ('junctions', ctypes.c_int64),
+                ('tubes', ctypes.c_int64)]
 
 
 PROTOTYPES = {

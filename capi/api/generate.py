@@ -20,9 +20,9 @@ section("Generate: sweep hex-meshing",
         "principal axis. The result is a new hxs_mesh_t and a report. Every returned mesh has been\n"
         "checked: valid, manifold with one closed boundary, minimum scaled Jacobian > 0, boundary\n"
         "within max_hausdorff_relative of the surface; otherwise HXS_ERROR_NOT_CONVERGED.\n"
-        "Stage implemented: sweeps whose level sets are single disks (five components); a level\n"
-        "set that splits (a bifurcation at a saddle) returns HXS_ERROR_UNSUPPORTED naming the level\n"
-        "and the saddle. Failures are explained by hxs_last_error().")
+        "Level sets may split and merge at saddles (2-way junctions, meshed with saddle-patch walls)\n"
+        "and branches may end where their level sets are born or vanish (capped); every level set\n"
+        "component must be a disk. Failures are explained by hxs_last_error().")
 
 END_FIELDS = {}
 for end, value in (("min", "0"), ("max", "1")):
@@ -80,7 +80,8 @@ struct("hxs_generate_report",
        "What hxs_generate_sweep() produced, measured. Set struct_size (hxs_generate_report_init)\n"
        "before the call; only the fields inside struct_size are written.", [
            field("hxs_id", "hexes", "hexes of the result"),
-           field("hxs_id", "components", "base-complex components (5 for a sweep without split)"),
+           field("hxs_id", "components", "base-complex components (5 for a sweep without junctions and\n"
+                 "padding)"),
            field("double", "min_scaled_jacobian", "> 0 for every returned mesh"),
            field("double", "avg_scaled_jacobian", ""),
            field("double", "hausdorff_relative", "two-sided boundary distance / input bounding-box diagonal"),
@@ -96,12 +97,14 @@ struct("hxs_generate_report",
            field("hxs_id", "num_slices", "level sets used, ends included"),
            field("hxs_id", "num_saddles", "saddles of u found (interior and surface)"),
            field("hxs_id", "max_slice_components", "components of the most branched level set"),
-           field("hxs_id", "resolution", "(nU, nV, nW) used", count=3),
+           field("hxs_id", "resolution", "(nU, nV, nW) used (of the first tube)", count=3),
            field("int32_t", "padded", "1 when a padding layer was added", since="0.2"),
            field("hxs_id", "medial_axis_slices", "slices cornered by the two-endpoint medial-axis rule\n"
                  "(§4.2.1); the others by the PCA box", since="0.2"),
            field("hxs_id", "distance_field_layers", "layers whose inner quad came from the boundary\n"
                  "distance field (§4.2.3); the others from the uniform square layout", since="0.2"),
+           field("hxs_id", "junctions", "2-way splits and merges meshed (§4.3.1)", since="0.2"),
+           field("hxs_id", "tubes", "branches of the sweep between ends and junctions", since="0.2"),
        ], role="report", since="0.2")
 
 SWEEP_STATUSES = [
@@ -110,7 +113,8 @@ SWEEP_STATUSES = [
     ("INVALID_ARGUMENT", "an option out of range, one end given without the other, or extrema whose\n"
      "slices are not disks (the message suggests other extrema)"),
     ("OUT_OF_RANGE", "a vertex id"),
-    ("UNSUPPORTED", "the sweep branches: bifurcations are not implemented yet"),
+    ("UNSUPPORTED", "an n-way junction within one slab of slices, or junctions whose corners cannot\n"
+     "be lined up: the message says where"),
     ("NOT_CONVERGED", "the result would be invalid, inverted or too far from the surface: no mesh"),
     ("CANCELLED", "the progress callback returned non-zero: no mesh"),
     ("OUT_OF_MEMORY", ""),

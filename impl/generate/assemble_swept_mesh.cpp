@@ -92,9 +92,13 @@ SweptMesh assemble_swept_mesh(const SweepLayout& layout, const SurfaceTree& surf
       if (!inner.q_loop.empty()) ++out.distance_field_layers;
       const std::vector<double> square = inner.q_loop.empty() ? grid.points : place_five_patch_grid(grid, inner.q_loop);
       base[t].push_back(static_cast<int64_t>(out.kinds.size()));
-      // The layers at the u = 0 and u = 1 regions lie on the surface; their rims stay put when sharp.
-      const bool cap = (k == 0 && tube.start_junction < 0) || (k + 1 == layers.size() && tube.end_junction < 0);
-      const bool sharp = cap && layout.sharp_rim[k == 0 && tube.start_junction < 0 ? 0 : 1];
+      // A tube's end layers away from junctions lie on the surface: the u = 0 and u = 1 regions,
+      // or the tip where a side branch's level sets are born or vanish (a smooth dome). The
+      // rims of the u = 0 / u = 1 regions stay put when sharp.
+      const bool first_cap = k == 0 && tube.start_junction < 0, last_cap = k + 1 == layers.size() && tube.end_junction < 0;
+      const bool cap = first_cap || last_cap;
+      const bool sharp = (first_cap && r.first == 0 && layout.sharp_rim[0]) ||
+                         (last_cap && r.first + 1 == static_cast<int64_t>(levels.size()) && layout.sharp_rim[1]);
       for (int64_t p = 0; p < m; ++p) {
         const auto x = map.point(square[2 * p], square[2 * p + 1]);
         out.coordinates.insert(out.coordinates.end(), x.begin(), x.end());

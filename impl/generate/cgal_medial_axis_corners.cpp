@@ -141,55 +141,55 @@ MedialCorners medial_axis_corners(const Slice& slice, const std::vector<double>&
       if (j >= 0) adjacent[i].push_back(j);
     }
   }
-  // Subtree areas about a root; the root is then moved to the tree's area centroid (the face
-  // whose largest hanging part is smallest), so that "a branch" means the part away from the middle.
-  std::vector<int64_t> parent(static_cast<size_t>(nf)), order;
-  std::vector<double> below(static_cast<size_t>(nf));
-  auto root_at = [&](int64_t root) {
-    std::fill(parent.begin(), parent.end(), kUnset);
-    order.clear();
-    order.push_back(root);
-    parent[root] = root;
-    for (size_t head = 0; head < order.size(); ++head)
-      for (int64_t j : adjacent[order[head]])
-        if (parent[j] == kUnset) parent[j] = order[head], order.push_back(j);
-    for (int64_t i = 0; i < nf; ++i) below[i] = face_area[i];
-    for (size_t k = order.size(); k-- > 1;) below[parent[order[k]]] += below[order[k]];
+  // Branch pruning (§4.2.1): repeatedly the smallest leaf branch (from a leaf along degree-2
+  // faces to a junction) whose area — its faces' and the branches already cut from them — is
+  // below prune_fraction of the slice, is removed; a path has no branches and keeps its ends.
+  std::vector<int> degree(static_cast<size_t>(nf));
+  std::vector<uint8_t> removed(static_cast<size_t>(nf), 0);
+  std::vector<double> carried(face_area);
+  for (int64_t i = 0; i < nf; ++i) degree[i] = static_cast<int>(adjacent[i].size());
+  auto next_of = [&](int64_t from, int64_t at) {  // the live neighbour of `at` other than `from`
+    for (int64_t j : adjacent[at])
+      if (!removed[j] && j != from) return j;
+    return kUnset;
   };
-  root_at(0);
-  if (static_cast<int64_t>(order.size()) != nf) return out;  // not one tree
-  int64_t centre = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (int64_t i = 0; i < nf; ++i) {
-    double worst = total_area - below[i];
-    for (int64_t j : adjacent[i])
-      if (parent[j] == i) worst = std::max(worst, below[j]);
-    if (worst < best) best = worst, centre = i;
+  // Each removal takes away at least one face, so nf rounds bound the loop.
+  for (int64_t round = 0; round < nf; ++round) {
+    double smallest = prune_fraction * total_area;
+    std::vector<int64_t> best_branch;
+    int64_t best_junction = kUnset;
+    for (int64_t leaf = 0; leaf < nf; ++leaf) {
+      if (removed[leaf] || degree[leaf] != 1) continue;
+      std::vector<int64_t> branch{leaf};
+      double area = carried[leaf];
+      int64_t from = leaf, at = next_of(kUnset, leaf);
+      while (at != kUnset && degree[at] == 2) {
+        branch.push_back(at), area += carried[at];
+        const int64_t next = next_of(from, at);
+        from = at, at = next;
+      }
+      if (at == kUnset || degree[at] < 3) continue;  // the whole tree is a path
+      if (area < smallest) smallest = area, best_branch = branch, best_junction = at;
+    }
+    if (best_junction == kUnset) break;
+    for (int64_t f : best_branch) removed[f] = 1;
+    carried[best_junction] += smallest;
+    --degree[best_junction];
   }
-  root_at(centre);
-  std::vector<uint8_t> kept(static_cast<size_t>(nf), 0);
-  for (int64_t i = 0; i < nf; ++i) kept[i] = i == centre || below[i] >= prune_fraction * total_area;
   std::vector<int64_t> ends;
-  for (int64_t i = 0; i < nf; ++i) {
-    if (!kept[i]) continue;
-    int degree = 0;
-    for (int64_t j : adjacent[i]) degree += kept[j];
-    if (degree <= 1) ends.push_back(i);
-  }
+  for (int64_t i = 0; i < nf; ++i)
+    if (!removed[i] && degree[i] <= 1) ends.push_back(i);
   out.end_points = static_cast<int64_t>(ends.size());
   if (ends.size() != 2) return out;
 
-  // The path between the two ends (through the root), as the sequence of faces.
-  auto to_root = [&](int64_t i) {
-    std::vector<int64_t> path{i};
-    while (path.back() != centre) path.push_back(parent[path.back()]);
-    return path;
-  };
-  std::vector<int64_t> path = to_root(ends[0]), back = to_root(ends[1]);
-  while (path.size() > 1 && back.size() > 1 && path[path.size() - 2] == back[back.size() - 2])
-    path.pop_back(), back.pop_back();
-  back.pop_back();
-  path.insert(path.end(), back.rbegin(), back.rend());
+  // The path between the two ends: a tree with two leaves is a path.
+  std::vector<int64_t> path{ends[0]};
+  for (int64_t from = kUnset, at = ends[0]; at != ends[1];) {
+    const int64_t next = next_of(from, at);
+    if (next == kUnset || static_cast<int64_t>(path.size()) > nf) return out;
+    path.push_back(next);
+    from = at, at = next;
+  }
   if (path.size() < 3) return out;
   // Crossing edges of the path, each with its medial point and separation angle.
   struct Crossing {

@@ -2,8 +2,9 @@
 // The two-endpoint corner rule of §4.2.1 (Algorithm 2): the medial axis of a flattened slice,
 // from its boundary resampled and lightly smoothed, as the dual tree of the constrained
 // Delaunay triangulation of the boundary polygon (CGAL, GPL-3: libhexstruct_generate only);
-// branches cut off by less than `prune_fraction` of the slice's area are removed (the area of a
-// branch is that of its triangles). When two end points remain, each is traced inwards until
+// leaf branches (leaf to junction) cut off by less than `prune_fraction` of the slice's area are
+// removed, smallest first (a branch's area is that of its triangles and of the branches already
+// cut from them). When two end points remain, each is traced inwards until
 // the foot points of the current medial point are separated by more than `separation_degrees`
 // (120°); those four foot points are the corners. Otherwise the caller uses the PCA box.
 #pragma once

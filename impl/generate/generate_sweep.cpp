@@ -371,6 +371,7 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
   }
   report.num_slices = slice_count;
   report.junctions = static_cast<int64_t>(graph.junctions.size());
+  report.tubes = static_cast<int64_t>(graph.tubes.size());
 
   // 5. The hexes: five-patch grids on the layer slices, junction walls between branches.
   progress.report(0.55, "parameterize");
@@ -395,7 +396,12 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
   // 6. Smoothing (sharp rims fixed, boundary on the surface), padding, optimisation.
   progress.report(0.7, "smoothing");
   t0 = Clock::now();
-  const bool pad = options.padding == 1 || (options.padding < 0 && !(layout.sharp_rim[0] && layout.sharp_rim[1]));
+  // Padding where some end is smooth: a non-sharp Dirichlet rim or a born / vanishing branch tip.
+  bool smooth_end = !(layout.sharp_rim[0] && layout.sharp_rim[1]);
+  for (const SweepTube& tube : graph.tubes)
+    smooth_end = smooth_end || (tube.start_junction < 0 && tube.slices.front().first != 0) ||
+                 (tube.end_junction < 0 && tube.slices.back().first + 1 != static_cast<int64_t>(levels.size()));
+  const bool pad = options.padding == 1 || (options.padding < 0 && smooth_end);
   report.padded = improve_swept_mesh(coordinates, hexes, swept.kinds, surface, diagonal, pad, options);
   report.seconds_smoothing = seconds_since(t0);
 

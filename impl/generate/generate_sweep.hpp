@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The sweep hex-mesher of dissertation ch. 4, stage 1 (shapes whose level sets are single
-// disks): TetGen tet mesh → harmonic field between the two Dirichlet sets → uniform level sets
-// by marching tetrahedra (the end caps are the Dirichlet regions themselves) → LSCM flattening
-// and four PCA-box corners per slice → corner chains matched and SVDSA-smoothed → per-slice
-// mean-value map to the unit square carrying the five-patch skeletal structure → quads stacked
-// into hexes between layers chosen at uniform arc length → constrained Laplacian smoothing and,
-// where a corner is poor, the project optimiser (impl/optimize) → checks.
-// Result: five base-complex components for a sweep without branching.
+// The sweep hex-mesher of dissertation ch. 4: the surface refined to the tet size (0.5 % of the
+// diagonal) → TetGen tet mesh → harmonic field between the two Dirichlet sets → uniform level
+// sets by marching tetrahedra (the end regions are the Dirichlet regions themselves), each
+// level's components linked through the volume into a graph of tubes, 2-way splits and merges
+// at saddles, and branch tips where components are born or vanish → LSCM flattening and four
+// corners per slice (two-endpoint medial-axis rule, else the PCA box) → corner chains per tube,
+// matched and SVDSA-smoothed, the single tube at each junction taking its corners from the two
+// branches → integer cell counts per tube that agree at every junction → per layer slice the
+// five-patch grid through its mean-value square map, the inner quad from the boundary distance
+// field → hexes stacked along tubes and joined at junctions through saddle-patch walls →
+// Laplacian smoothing, padding where an end is smooth, the local min-SJ polish and the project
+// optimiser → checks. A sweep without junctions has five base-complex components (before padding).
 #pragma once
 #include "core/hex_mesh.hpp"
 #include "core/progress.hpp"
@@ -22,7 +26,8 @@ struct SweepResult {
 
 /// Throws Error: InvalidMesh (open, non-manifold, self-intersecting surface, naming which),
 /// InvalidArgument (bad options, extrema whose slices are not disks — the message suggests
-/// other extrema), Unsupported (a level set that branches: bifurcations are stage 2),
+/// other extrema — or an explicit resolution for a sweep with junctions), Unsupported (an n-way
+/// junction in one slab, or junctions whose corners cannot be lined up),
 /// NotConverged (the result would be invalid or inverted, or its boundary farther from the
 /// surface than options.max_hausdorff_relative; never returned as success),
 /// Cancelled (progress).

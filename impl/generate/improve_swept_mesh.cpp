@@ -36,7 +36,7 @@ bool improve_swept_mesh(std::vector<double>& coordinates, std::vector<int64_t>& 
   smooth_swept_mesh(coordinates, hexes, kinds, tree, options.smoothing_iterations);
   if (pad) {
     // Half of the outer layer becomes the padding layer; smoothing then evens the two out.
-    PaddedMesh padded = pad_boundary(HexMesh(coordinates, hexes), 0.5);
+    PaddedMesh padded = pad_boundary(HexMesh(coordinates, hexes), 0.4);
     coordinates = std::move(padded.coordinates);
     hexes = std::move(padded.hexes);
     kinds.resize(padded.copy_of.size(), SmoothKind::Interior);

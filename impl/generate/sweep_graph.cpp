@@ -112,15 +112,11 @@ SweepGraph build_sweep_graph(const TetMesh& mesh, const std::vector<double>& u,
       const auto& below = groups[r][0];
       const auto& above = groups[r][1];
       const std::string slab = "between u=" + value_text(v0) + " and u=" + value_text(v1);
-      if (below.empty())
-        throw Error(ErrorCode::Unsupported,
-                    "a level set component appears " + slab + " " + where(levels[i + 1][above[0]]) +
-                        ": u has a local minimum on the surface there; add that place to the minimum set");
-      if (above.empty())
-        throw Error(ErrorCode::Unsupported,
-                    "a level set component vanishes " + slab + " " + where(levels[i][below[0]]) +
-                        ": u has a local maximum on the surface there; add that place to the maximum set");
-      if (below.size() == 1 && above.size() == 1) {
+      if (below.empty() && above.size() == 1) {  // born at a local minimum of u on the surface
+        tube_of[i + 1][above[0]] = static_cast<int64_t>(graph.tubes.size());
+        graph.tubes.push_back({{{i + 1, above[0]}}, -1, -1});
+      } else if (below.size() == 1 && above.empty()) {  // vanishes at a local maximum: the tube ends
+      } else if (below.size() == 1 && above.size() == 1) {
         const int64_t t = tube_of[i][below[0]];
         graph.tubes[t].slices.push_back({i + 1, above[0]});
         tube_of[i + 1][above[0]] = t;

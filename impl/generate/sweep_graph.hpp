@@ -21,8 +21,10 @@ using SliceRef = std::pair<int64_t, int64_t>;
 
 struct SweepTube {
   std::vector<SliceRef> slices;  ///< in increasing u
-  int64_t start_junction = -1;   ///< -1: starts at the u = 0 region
-  int64_t end_junction = -1;     ///< -1: ends at the u = 1 region
+  int64_t start_junction = -1;   ///< -1: starts at an end: the u = 0 region (level 0) or where a
+                                 ///< component is born (a local minimum of u on the surface)
+  int64_t end_junction = -1;     ///< -1: ends at the u = 1 region (last level) or where the
+                                 ///< component vanishes (a local maximum of u on the surface)
 };
 
 struct SweepJunction {
@@ -38,10 +40,10 @@ struct SweepGraph {
 };
 
 /// levels[i]: the components at `values[i]` (increasing; the first and last are the end
-/// regions). Every component's `tet` must be set. Throws Error(Unsupported) for a component that
-/// appears or vanishes inside the sweep (a local extremum of u on the surface: the message names
-/// where and suggests adding it to the extrema), an n-way junction (suggesting more slices), or
-/// a level whose components link ambiguously.
+/// regions). Every component's `tet` must be set. A component that appears or vanishes inside
+/// the sweep (at a local extremum of u on the surface, e.g. the tip of a side branch) starts or
+/// ends a tube; its end is capped like the Dirichlet regions. Throws Error(Unsupported) for an
+/// n-way junction (the message suggests more slices).
 SweepGraph build_sweep_graph(const TetMesh& mesh, const std::vector<double>& u,
                              const std::vector<std::vector<Slice>>& levels, const std::vector<double>& values);
 

@@ -67,8 +67,9 @@ struct SweepReport {
   int64_t num_slices = 0;
   int64_t max_slice_components = 0;  ///< components of the most branched level set
   int64_t junctions = 0;            ///< bifurcations meshed (2-way splits and merges, §4.3.1)
+  int64_t tubes = 0;                ///< branches between ends and junctions
   std::vector<SweepSaddle> saddles;
-  std::array<int64_t, 3> resolution{{0, 0, 0}};  ///< (nU, nV, nW) used
+  std::array<int64_t, 3> resolution{{0, 0, 0}};  ///< (nU, nV, nW) used, of the first tube
   int64_t hexes = 0;
   int64_t components = 0;           ///< base-complex components of the result
   double min_scaled_jacobian = 0;

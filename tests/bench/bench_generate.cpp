@@ -4,7 +4,8 @@
 // checks), or the refusal message. Analytic tubes, then the closed surfaces of
 // ../shared/data/surf with the sweep designs listed below.
 // Usage: bench_generate [--edge F] [--interior F] [--padding -1|0|1] [--optimize S]
-//                       [--elements N] [--out DIR] [--analytic-only | --surfaces-only] [name...]
+//                       [--elements N] [--out DIR] [--no-distance-limit] [--analytic-only | --surfaces-only]
+//                       [name...]
 // (names filter the shapes by substring).
 #include <cmath>
 #include <cstdio>
@@ -89,6 +90,7 @@ int main(int argc, char** argv) {
     else if (a == "--optimize") o.optimize_seconds = std::atof(value().c_str());
     else if (a == "--elements") o.target_hexes = std::atoll(value().c_str());
     else if (a == "--out") out_dir = value();
+    else if (a == "--no-distance-limit") o.max_hausdorff_relative = 0;
     else if (a == "--analytic-only") surfaces = false;
     else if (a == "--surfaces-only") analytic = false;
     else filters.push_back(a);
@@ -113,10 +115,21 @@ int main(int argc, char** argv) {
                         s.maximum = around({{{2.0 * std::cos(end), 2.0 * std::sin(end), 0}}}, 0.605);
                       }});
   }
-  if (surfaces)
+  if (surfaces) {
     for (const char* f : {"cinolib_sphere_coarse.obj", "libigl_bunny.off", "cgal_femur.off", "cgal_hand.off",
                           "cgal_knot.off", "cgal_eight.off", "cgal_joint.off", "cinolib_torus.obj"})
       shapes.push_back({f, file(f), none});
+    // §4.5's designs for the bunny: the maxima at the two ear tips, the minimum at the tail or
+    // on the whole base.
+    shapes.push_back({"libigl_bunny.off, tail to ears", file("libigl_bunny.off"), [](hxs::SweepOptions& s) {
+                        s.minimum = around({{{0.061, 0.0643, 0.0115}}}, 0.012);
+                        s.maximum = around({{{-0.0167, 0.1874, -0.0212}}, {{-0.0616, 0.1711, -0.062}}}, 0.008);
+                      }});
+    shapes.push_back({"libigl_bunny.off, base to ears", file("libigl_bunny.off"), [](hxs::SweepOptions& s) {
+                        s.minimum.use_plane = true, s.minimum.plane_point = {{0, 0.04, 0}}, s.minimum.plane_normal = {{0, -1, 0}};
+                        s.maximum = around({{{-0.0167, 0.1874, -0.0212}}, {{-0.0616, 0.1711, -0.062}}}, 0.008);
+                      }});
+  }
   std::printf("edge %g, interior %g, padding %d\n| shape | hexes | components | SJ min / avg | distance / diagonal | seconds | notes |\n"
               "|---|---|---|---|---|---|---|\n",
               o.edge_fraction, o.interior_edge_fraction, o.padding);

@@ -66,5 +66,7 @@ int main(void) {
   FIELD(hxs_generate_report, padded);
   FIELD(hxs_generate_report, medial_axis_slices);
   FIELD(hxs_generate_report, distance_field_layers);
+  FIELD(hxs_generate_report, junctions);
+  FIELD(hxs_generate_report, tubes);
   return 0;
 }

@@ -225,4 +225,12 @@ program api_layout
     transfer(c_loc(v_hxs_generate_report%distance_field_layers), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_generate_report), 0_c_intptr_t), &
     c_sizeof(v_hxs_generate_report%distance_field_layers)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_generate_report", "junctions", &
+    transfer(c_loc(v_hxs_generate_report%junctions), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_generate_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_generate_report%junctions)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_generate_report", "tubes", &
+    transfer(c_loc(v_hxs_generate_report%tubes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_generate_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_generate_report%tubes)
 end program api_layout

@@ -25,9 +25,9 @@ extern "C" {
  * principal axis. The result is a new hxs_mesh_t and a report. Every returned mesh has been
  * checked: valid, manifold with one closed boundary, minimum scaled Jacobian > 0, boundary
  * within max_hausdorff_relative of the surface; otherwise HXS_ERROR_NOT_CONVERGED.
- * Stage implemented: sweeps whose level sets are single disks (five components); a level
- * set that splits (a bifurcation at a saddle) returns HXS_ERROR_UNSUPPORTED naming the level
- * and the saddle. Failures are explained by hxs_last_error().
+ * Level sets may split and merge at saddles (2-way junctions, meshed with saddle-patch walls)
+ * and branches may end where their level sets are born or vanish (capped); every level set
+ * component must be a disk. Failures are explained by hxs_last_error().
  * ====================================================================================== */
 
 /** Options of hxs_generate_sweep(). With no point, id or plane on both ends the principal-axis
@@ -95,7 +95,9 @@ HXS_GENERATE_API void hxs_generate_options_init(hxs_generate_options* options);
 typedef struct hxs_generate_report {
   size_t struct_size; /* set by hxs_generate_report_init() */
   hxs_id hexes; /* hexes of the result */
-  hxs_id components; /* base-complex components (5 for a sweep without split) */
+  /* base-complex components (5 for a sweep without junctions and
+   * padding) */
+  hxs_id components;
   double min_scaled_jacobian; /* > 0 for every returned mesh */
   double avg_scaled_jacobian;
   double hausdorff_relative; /* two-sided boundary distance / input bounding-box diagonal */
@@ -111,7 +113,7 @@ typedef struct hxs_generate_report {
   hxs_id num_slices; /* level sets used, ends included */
   hxs_id num_saddles; /* saddles of u found (interior and surface) */
   hxs_id max_slice_components; /* components of the most branched level set */
-  hxs_id resolution[3]; /* (nU, nV, nW) used */
+  hxs_id resolution[3]; /* (nU, nV, nW) used (of the first tube) */
   int32_t padded; /* 1 when a padding layer was added (since 0.2) */
   /* slices cornered by the two-endpoint medial-axis rule
    * (§4.2.1); the others by the PCA box (since 0.2) */
@@ -119,6 +121,8 @@ typedef struct hxs_generate_report {
   /* layers whose inner quad came from the boundary
    * distance field (§4.2.3); the others from the uniform square layout (since 0.2) */
   hxs_id distance_field_layers;
+  hxs_id junctions; /* 2-way splits and merges meshed (§4.3.1) (since 0.2) */
+  hxs_id tubes; /* branches of the sweep between ends and junctions (since 0.2) */
 } hxs_generate_report;
 
 /** Set struct_size; zero the rest. NULL is a no-op.
@@ -139,8 +143,9 @@ HXS_GENERATE_API void hxs_generate_report_init(hxs_generate_report* report);
  *          HXS_ERROR_INVALID_MESH (open, non-manifold, inconsistently oriented,
  *          self-intersecting or multi-part surface: the message says which),
  *          HXS_ERROR_NOT_CONVERGED (the result would be invalid, inverted or too far from the
- *          surface: no mesh), HXS_ERROR_UNSUPPORTED (the sweep branches: bifurcations are not
- *          implemented yet), HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped),
+ *          surface: no mesh), HXS_ERROR_UNSUPPORTED (an n-way junction within one slab of
+ *          slices, or junctions whose corners cannot be lined up: the message says where),
+ *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped),
  *          HXS_ERROR_CANCELLED (the progress callback returned non-zero: no mesh)
  *  Ownership: the caller destroys *out_mesh with hxs_mesh_destroy. Thread safety: per handle.
  *  Since: 0.2 */
@@ -162,8 +167,9 @@ HXS_GENERATE_API hxs_status hxs_generate_sweep(const hxs_surface_t* surface, con
  *          HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (open, non-manifold, inconsistently
  *          oriented, self-intersecting or multi-part surface: the message says which),
  *          HXS_ERROR_NOT_CONVERGED (the result would be invalid, inverted or too far from the
- *          surface: no mesh), HXS_ERROR_UNSUPPORTED (the sweep branches: bifurcations are not
- *          implemented yet), HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped),
+ *          surface: no mesh), HXS_ERROR_UNSUPPORTED (an n-way junction within one slab of
+ *          slices, or junctions whose corners cannot be lined up: the message says where),
+ *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped),
  *          HXS_ERROR_CANCELLED (the progress callback returned non-zero: no mesh)
  *  Ownership: the caller destroys *out_mesh with hxs_mesh_destroy. Thread safety: any.
  *  Since: 0.2 */

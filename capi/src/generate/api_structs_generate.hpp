@@ -18,7 +18,7 @@ inline const ShippedSize* shipped_sizes(const hxs_generate_options*, size_t* cou
 }
 
 inline const ShippedSize* shipped_sizes(const hxs_generate_report*, size_t* count) {
-  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_generate_report, distance_field_layers)}};
+  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_generate_report, tubes)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
 }

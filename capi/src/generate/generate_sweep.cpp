@@ -129,6 +129,7 @@ void sweep(const double* coordinates, hxs_id num_vertices, const hxs_id* triangl
     for (int d = 0; d < 3; ++d) full.resolution[d] = r.resolution[d];
     full.padded = r.padded ? 1 : 0;
     full.medial_axis_slices = r.medial_axis_slices, full.distance_field_layers = r.distance_field_layers;
+    full.junctions = r.junctions, full.tubes = r.tubes;
     const size_t size = report->struct_size;
     std::memcpy(static_cast<void*>(report), &full, size);
     report->struct_size = size;

@@ -5,11 +5,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <string>
 
 #include "core/error.hpp"
 #include "core/validate_mesh.hpp"
+#include "core/io/mesh_io.hpp"
 #include "fixtures/surface_fixtures.hpp"
+#include "impl/generate/branching_surfaces.hpp"
 
 namespace hxs {
 namespace {
@@ -19,6 +22,23 @@ SweepExtremum cap_at(double x, double y, double z, double radius) {
   e.points.push_back({{x, y, z}});
   e.radius = radius;
   return e;
+}
+
+void print_report(const SweepReport& rep, const char* name) {
+  std::printf("%s: hexes %lld components %lld junctions %lld padded %d SJ min %.3f avg %.3f hausdorff %.4f total %.1fs\n",
+              name, (long long)rep.hexes, (long long)rep.components, (long long)rep.junctions, int(rep.padded),
+              rep.min_scaled_jacobian, rep.avg_scaled_jacobian, rep.hausdorff_relative, rep.seconds_total);
+}
+
+// Valid, one closed boundary close to the input, and the quality goal of issue 12.
+void expect_valid_close_mesh(const SweepResult& r) {
+  const ValidationReport v = validate_mesh(r.mesh);
+  EXPECT_TRUE(v.valid());
+  EXPECT_EQ(v.boundary_components, 1);
+  EXPECT_EQ(r.report.hexes, r.mesh.num_hexes());
+  EXPECT_GT(r.report.min_scaled_jacobian, 0.2);
+  EXPECT_GT(r.report.avg_scaled_jacobian, 0.85);
+  EXPECT_LT(r.report.hausdorff_relative, 0.01);
 }
 
 void expect_good_sweep(const SweepResult& r, const char* name) {
@@ -64,6 +84,80 @@ TEST(GenerateSweep, OpenTorusGivesFiveComponents) {
   o.maximum = cap_at(2.0 * std::cos(end), 2.0 * std::sin(end), 0, 0.605);
   const SweepResult r = generate_sweep(fixtures::open_torus(), o);
   expect_good_sweep(r, "open_torus");
+}
+
+TEST(GenerateSweep, YTubeSplitsOnceAtItsSaddle) {
+  // A stem from z = -2.5 forking into two arms: one split (§4.3.1), three tubes, the wall
+  // between the arms; the rounded ends are padded.
+  SweepOptions o;
+  o.edge_fraction = 0.02;
+  o.minimum = cap_at(0, 0, -2.5, 0.3);
+  const double tip = 1 + 0.45 / std::hypot(1.5, 1.8);
+  o.maximum = cap_at(-1.5 * tip, 0, 1.8 * tip, 0.3);
+  o.maximum.points.push_back({{1.5 * tip, 0, 1.8 * tip}});
+  const SweepResult r = generate_sweep(fixtures::y_tube(), o);
+  print_report(r.report, "y_tube");
+  expect_valid_close_mesh(r);
+  EXPECT_EQ(r.report.junctions, 1);
+  EXPECT_TRUE(r.report.padded);
+  EXPECT_EQ(validate_mesh(r.mesh).genus, 0);
+  // More than a single sweep's 5 components, far fewer than hexes.
+  EXPECT_GT(r.report.components, 5);
+  EXPECT_LT(r.report.components, 80);
+}
+
+TEST(GenerateSweep, YTubeWithResolutionIsRefused) {
+  SweepOptions o;
+  o.edge_fraction = 0.04;
+  o.resolution = {{4, 4, 8}};
+  o.minimum = cap_at(0, 0, -2.5, 0.3);
+  const double tip = 1 + 0.45 / std::hypot(1.5, 1.8);
+  o.maximum = cap_at(-1.5 * tip, 0, 1.8 * tip, 0.3);
+  o.maximum.points.push_back({{1.5 * tip, 0, 1.8 * tip}});
+  try {
+    generate_sweep(fixtures::y_tube(0.1), o);
+    FAIL() << "an explicit resolution was accepted for a branching sweep";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidArgument);
+    EXPECT_NE(std::string(e.what()).find("junctions"), std::string::npos) << e.what();
+  }
+}
+
+// The closed surfaces of ../shared/data: skipped when the data is absent.
+bool shared_surface(const char* name, TriangleSurface& out) {
+  const std::string path = std::string(HXS_SHARED_DATA_DIR) + "/surf/" + name;
+  if (!std::ifstream(path).good()) return false;
+  out = read_triangle_surface(path);
+  return true;
+}
+
+TEST(GenerateSweep, SharedSphereIsPaddedAndMeetsTheQualityGoal) {
+  // Stage 1 left min SJ 0.039 here: the end regions' rims lie on the smooth sphere.
+  TriangleSurface sphere;
+  if (!shared_surface("cinolib_sphere_coarse.obj", sphere)) GTEST_SKIP() << "shared data absent";
+  SweepOptions o;
+  o.edge_fraction = 0.02;
+  const SweepResult r = generate_sweep(sphere, o);
+  print_report(r.report, "sphere");
+  expect_valid_close_mesh(r);
+  EXPECT_TRUE(r.report.padded);
+  EXPECT_EQ(r.report.junctions, 0);
+  // Five sweep components and one padding component per base-complex patch of the boundary.
+  EXPECT_EQ(r.report.components, 19);
+}
+
+TEST(GenerateSweep, SharedTorusSplitsAndMerges) {
+  // Default extrema on the flat torus: the ends of its principal axis; the level sets split at
+  // one inner saddle and merge at the other.
+  TriangleSurface torus;
+  if (!shared_surface("cinolib_torus.obj", torus)) GTEST_SKIP() << "shared data absent";
+  SweepOptions o;
+  o.edge_fraction = 0.02;
+  const SweepResult r = generate_sweep(torus, o);
+  print_report(r.report, "torus");
+  expect_valid_close_mesh(r);
+  EXPECT_EQ(r.report.junctions, 2);
+  EXPECT_EQ(validate_mesh(r.mesh).genus, 1);
 }
 
 TEST(GenerateSweep, ResolutionIsHonoured) {
