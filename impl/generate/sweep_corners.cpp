@@ -104,26 +104,44 @@ SweepCorners sweep_corners(const std::vector<std::vector<Slice>>& levels,
       const Slice &w = slice(wr), &a = slice(ar), &b = slice(br);
       JunctionFrame& f = out.frames[id];
       f.part = j.parts;
+      const int64_t m = static_cast<int64_t>(w.boundary().size());
+      // The whole's corners and split points for given part rotations, if they come out in
+      // order around the whole (cost: how far they are from the parts' points they copy).
+      auto derive = [&](int ra, int rb, std::array<int64_t, 4>& wc, double& cost) {
+        auto std_corner = [&](int p, int k) {
+          const SliceRef& r = p == 0 ? ar : br;
+          return loop_point(slice(r), corners_of(r)[mod4(k + (p == 0 ? ra : rb))]);
+        };
+        const Eigen::Vector3d src[6] = {std_corner(0, 0), 0.5 * (std_corner(0, 1) + std_corner(1, 0)), std_corner(1, 1),
+                                        std_corner(1, 2), 0.5 * (std_corner(0, 2) + std_corner(1, 3)), std_corner(0, 3)};
+        std::array<int64_t, 6> ring{};
+        cost = 0;
+        for (int k = 0; k < 6; ++k) ring[k] = nearest_on_loop(w, src[k]), cost += (loop_point(w, ring[k]) - src[k]).norm();
+        int64_t previous = 0;
+        for (int k = 1; k < 6; ++k) {
+          const int64_t step = ((ring[k] - ring[0]) % m + m) % m;
+          if (step <= previous) return false;
+          previous = step;
+        }
+        wc = {{ring[0], ring[2], ring[3], ring[5]}};
+        return true;
+      };
+      // The parts' sides facing each other first; failing that, the cheapest rotations that work.
+      std::array<int64_t, 4> wc{};
+      double cost = 0;
       f.part_rotation[0] = mod4(facing_side(a, corners_of(ar), b) - 1);
       f.part_rotation[1] = mod4(facing_side(b, corners_of(br), a) - 3);
-      auto std_corner = [&](int p, int k) {
-        const SliceRef& r = p == 0 ? ar : br;
-        return loop_point(slice(r), corners_of(r)[mod4(k + f.part_rotation[p])]);
-      };
-      const std::array<int64_t, 4> wc{{nearest_on_loop(w, std_corner(0, 0)), nearest_on_loop(w, std_corner(1, 1)),
-                                       nearest_on_loop(w, std_corner(1, 2)), nearest_on_loop(w, std_corner(0, 3))}};
-      const int64_t r0 = nearest_on_loop(w, 0.5 * (std_corner(0, 1) + std_corner(1, 0)));
-      const int64_t r1 = nearest_on_loop(w, 0.5 * (std_corner(0, 2) + std_corner(1, 3)));
-      const int64_t m = static_cast<int64_t>(w.boundary().size());
-      const std::array<int64_t, 6> ring{{wc[0], r0, wc[1], wc[2], r1, wc[3]}};
-      int64_t previous = 0;
-      bool ordered = true;
-      for (int k = 1; k < 6; ++k) {
-        const int64_t step = ((ring[k] - ring[0]) % m + m) % m;
-        ordered = ordered && step > previous;
-        previous = step;
+      bool found = derive(f.part_rotation[0], f.part_rotation[1], wc, cost);
+      if (!found) {
+        double best = std::numeric_limits<double>::infinity();
+        for (int ra = 0; ra < 4; ++ra)
+          for (int rb = 0; rb < 4; ++rb) {
+            std::array<int64_t, 4> trial{};
+            if (derive(ra, rb, trial, cost) && cost < best)
+              best = cost, wc = trial, f.part_rotation = {{ra, rb}}, found = true;
+          }
       }
-      if (!ordered)
+      if (!found)
         throw Error(ErrorCode::Unsupported,
                     std::string("at the ") + (j.split ? "split" : "merge") + " between levels " + std::to_string(j.level) +
                         " and " + std::to_string(j.level + 1) +

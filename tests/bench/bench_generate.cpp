@@ -4,9 +4,10 @@
 // checks), or the refusal message. Analytic tubes, then the closed surfaces of
 // ../shared/data/surf with the sweep designs listed below.
 // Usage: bench_generate [--edge F] [--interior F] [--padding -1|0|1] [--optimize S]
-//                       [--elements N] [--out DIR] [--no-distance-limit] [--analytic-only | --surfaces-only]
+//                       [--elements N] [--out DIR] [--no-distance-limit] [--verbose] [--analytic-only | --surfaces-only]
 //                       [name...]
 // (names filter the shapes by substring).
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -36,6 +37,8 @@ struct Shape {
   std::function<void(hxs::SweepOptions&)> design;  // extrema; none = the principal-axis default
 };
 
+bool verbose = false;  // --verbose: each stage's start on stderr
+
 void run(const Shape& shape, hxs::SweepOptions options, const std::string& out_dir) {
   try {
     shape.design(options);
@@ -52,7 +55,15 @@ void run(const Shape& shape, hxs::SweepOptions options, const std::string& out_d
         std::fclose(f);
       }
     }
-    const hxs::SweepResult r = hxs::generate_sweep(surface, options);
+    const auto start = std::chrono::steady_clock::now();
+    std::string last;
+    const hxs::Progress progress([&](double, const char* stage) {
+      if (verbose && last != stage)
+        std::fprintf(stderr, "  %6.1f s %s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), stage);
+      last = stage;
+      return false;
+    });
+    const hxs::SweepResult r = hxs::generate_sweep(surface, options, progress);
     const hxs::SweepReport& p = r.report;
     std::printf("| %s | %lld | %lld | %.3f / %.3f | %.4f | %.1f (%.1f / %.1f / %.1f / %.1f / %.1f / %.1f / %.1f) | %lld tets, %lld slices, "
                 "%lld saddles, %lld junctions%s |\n",
@@ -91,6 +102,7 @@ int main(int argc, char** argv) {
     else if (a == "--elements") o.target_hexes = std::atoll(value().c_str());
     else if (a == "--out") out_dir = value();
     else if (a == "--no-distance-limit") o.max_hausdorff_relative = 0;
+    else if (a == "--verbose") verbose = true;
     else if (a == "--analytic-only") surfaces = false;
     else if (a == "--surfaces-only") analytic = false;
     else filters.push_back(a);
