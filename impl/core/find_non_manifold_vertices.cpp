@@ -6,6 +6,7 @@
 
 #include "core/hex_reference.hpp"
 #include "core/hex_topology.hpp"
+#include "core/parallel_chunks.hpp"
 
 namespace hxs {
 namespace {
@@ -40,33 +41,43 @@ bool hexes_face_connected(const HexMesh& mesh, const HexTopology& t, int64_t v, 
 
 }  // namespace
 
-std::vector<VertexId> find_non_manifold_vertices(const HexMesh& mesh, const VertexEdges& vertex_edges) {
-  const HexTopology& t = mesh.topology();
+std::vector<VertexId> find_non_manifold_vertices(const HexMesh& mesh, const VertexEdges& vertex_edges, int threads) {
+  const HexTopology& t = mesh.topology(threads);
   const size_t nv = static_cast<size_t>(t.num_vertices());
-  std::vector<int64_t> boundary_quads_at(nv, 0), boundary_edges_at(nv, 0);
+  std::vector<int32_t> boundary_quads_at(nv, 0), boundary_edges_at(nv, 0);
   for (QuadId q : t.boundary_quads())
     for (VertexId v : t.quad_vertices(q)) ++boundary_quads_at[static_cast<size_t>(v.value())];
   for (EdgeId e : t.boundary_edges())
     for (VertexId v : t.edge_vertices(e)) ++boundary_edges_at[static_cast<size_t>(v.value())];
-  std::vector<VertexId> out;
-  std::vector<int64_t> local, stack;
-  std::vector<uint8_t> seen;
-  for (int64_t v = 0; v < t.num_vertices(); ++v) {
-    const VertexId id(v);
-    const auto hexes = t.vertex_hexes(id);
-    if (hexes.empty()) continue;
-    local.clear();
-    for (HexId h : hexes) local.push_back(h.value());
-    const bool boundary = t.is_boundary_vertex(id);
-    const size_t k = static_cast<size_t>(v);
-    const int64_t n = static_cast<int64_t>(local.size());
-    const int64_t quads2 = 3 * n + boundary_quads_at[k];  // twice the number of quads at v
-    const int64_t chi2 = 2 * vertex_edges.degree(id) - quads2 + 2 * n;
-    const bool manifold = (!boundary || boundary_quads_at[k] == boundary_edges_at[k]) &&
-                          chi2 == (boundary ? 2 : 4) && hexes_face_connected(mesh, t, v, local, seen, stack);
-    if (!manifold) out.push_back(id);
-  }
-  return out;
+  // Pieces of consecutive vertices; each piece lists its failures.
+  constexpr int64_t kGrain = 4096;
+  const int64_t n_all = t.num_vertices();
+  std::vector<std::vector<VertexId>> failed(static_cast<size_t>((n_all + kGrain - 1) / kGrain));
+  parallel_ranges(n_all, kGrain, threads, Progress(), "vertex neighbourhoods", [&](int64_t begin, int64_t end) {
+    std::vector<VertexId>& out = failed[static_cast<size_t>(begin / kGrain)];
+    std::vector<int64_t> local, stack;
+    std::vector<uint8_t> seen;
+    for (int64_t i = begin; i < end; ++i) {
+      const int64_t v = i;
+      const VertexId id(v);
+      const auto hexes = t.vertex_hexes(id);
+      if (hexes.empty()) continue;
+      local.clear();
+      for (HexId h : hexes) local.push_back(h.value());
+      const bool boundary = t.is_boundary_vertex(id);
+      const size_t k = static_cast<size_t>(v);
+      const int64_t n = static_cast<int64_t>(local.size());
+      const int64_t quads2 = 3 * n + boundary_quads_at[k];  // twice the number of quads at v
+      const int64_t chi2 = 2 * vertex_edges.degree(id) - quads2 + 2 * n;
+      const bool manifold = (!boundary || boundary_quads_at[k] == boundary_edges_at[k]) &&
+                            chi2 == (boundary ? 2 : 4) && hexes_face_connected(mesh, t, v, local, seen, stack);
+      if (!manifold) out.push_back(id);
+    }
+  });
+  std::vector<VertexId> all;
+  for (const auto& piece : failed) all.insert(all.end(), piece.begin(), piece.end());
+  std::sort(all.begin(), all.end());
+  return all;
 }
 
 }  // namespace hxs

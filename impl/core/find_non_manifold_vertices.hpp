@@ -19,7 +19,9 @@ namespace hxs {
 ///     characteristic 2 inside (a sphere) and 1 on the boundary (a disc); with every quad in one
 ///     or two hexes a vertex has (3·hexes + boundary quads) / 2 quads.
 /// Unreferenced vertices pass (validation reports them separately). Precondition: no hex repeats
-/// a vertex (the topology exists). Linear in the mesh size.
-std::vector<VertexId> find_non_manifold_vertices(const HexMesh& mesh, const VertexEdges& vertex_edges);
+/// a vertex (the topology exists). Linear in the mesh size; runs on `threads` threads (0 = all),
+/// with the same result for any number.
+std::vector<VertexId> find_non_manifold_vertices(const HexMesh& mesh, const VertexEdges& vertex_edges,
+                                                 int threads = 0);
 
 }  // namespace hxs

@@ -52,8 +52,9 @@ HexMesh::HexMesh(HexMesh&&) noexcept = default;
 HexMesh& HexMesh::operator=(HexMesh&&) noexcept = default;
 HexMesh::~HexMesh() = default;
 
-const HexTopology& HexMesh::topology() const {
-  std::call_once(cache_->once, [this] { cache_->topology = std::make_unique<HexTopology>(*this); });
+const HexTopology& HexMesh::topology(int threads, const Progress& progress) const {
+  std::call_once(cache_->once,
+                 [&] { cache_->topology = std::make_unique<HexTopology>(*this, threads, progress); });
   return *cache_->topology;
 }
 

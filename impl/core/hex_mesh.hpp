@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/ids.hpp"
+#include "core/progress.hpp"
 
 namespace hxs {
 
@@ -44,9 +45,12 @@ class HexMesh {
   }
   VertexId hex_vertex(HexId h, int corner) const { return VertexId(hexes_[8 * h.value() + corner]); }
 
-  /// Edges, quads, incidences, fans, boundary; built once on first call (linear time).
-  /// Throws Error(InvalidMesh) if a hex uses one vertex twice (topology is undefined there).
-  const HexTopology& topology() const;
+  /// Edges, quads, incidences, fans, boundary; built once on first call (linear time) on
+  /// `threads` threads (0 = all hardware threads; the result does not depend on it), reporting
+  /// to `progress`. Throws Error(InvalidMesh) if a hex uses one vertex twice (topology is
+  /// undefined there) and Error(Cancelled) if the progress callback cancels (a later call
+  /// builds it again).
+  const HexTopology& topology(int threads = 0, const Progress& progress = {}) const;
 
  private:
   struct TopologyCache;

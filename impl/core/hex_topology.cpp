@@ -1,18 +1,32 @@
 // SPDX-License-Identifier: BSD-3-Clause
+// The topology is built per vertex: a vertex owns the edges and quads of which it is the
+// smallest vertex, and numbers them by first use in its (ascending) hexes. Each parallel pass
+// takes pieces of consecutive vertices; a piece's edges and quads therefore have consecutive
+// ids, known once the pieces before it are counted. So every piece builds its part with local
+// ids into its own buffers, a prefix sum over the pieces gives each piece's first id, and a
+// streaming pass adds that base to the hexes' slots (the owner of a slot is the smallest
+// vertex of its edge or face, so its piece is known). No two threads write the same memory,
+// no atomics are needed, and the ids are those a single thread would give.
 #include "core/hex_topology.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include "core/error.hpp"
 #include "core/hex_mesh.hpp"
 #include "core/hex_reference.hpp"
+#include "core/parallel_chunks.hpp"
 
 namespace hxs {
 namespace {
 
 constexpr int64_t kMaxEntities = std::numeric_limits<int32_t>::max();
+constexpr int64_t kVertexGrain = 4096;  // vertices per piece of a parallel pass
+constexpr int64_t kHexGrain = 16384;
+constexpr const char* kStage = "building topology";
 
 void require_compact(int64_t count, const char* what) {
   if (count > kMaxEntities)
@@ -20,27 +34,67 @@ void require_compact(int64_t count, const char* what) {
                                             "; topology supports at most 2^31-1");
 }
 
+// Which corner of hex h is vertex v (v is known to be a corner).
+inline int corner_of(const int64_t* hex, int64_t v) {
+  for (int c = 0; c < 8; ++c)
+    if (hex[c] == v) return c;
+  return -1;
+}
+
+// The quad key seen from its smallest vertex v at hex corner c, face f: the corner opposite v,
+// then v's two face neighbours in ascending order (the same from either hex, no sort needed);
+// false if v is not the quad's smallest vertex.
+inline bool owned_quad_key(const int64_t* hex, int c, int f, int64_t v, std::array<int64_t, 3>& key) {
+  const auto& fc = hex_ref::kFaceCorners[f];
+  int k = 0;
+  while (fc[k] != c) ++k;
+  const int64_t a = hex[fc[(k + 1) % 4]], opposite = hex[fc[(k + 2) % 4]], b = hex[fc[(k + 3) % 4]];
+  if (a < v || b < v || opposite < v) return false;
+  key = {opposite, std::min(a, b), std::max(a, b)};
+  return true;
+}
+
 }  // namespace
 
-HexTopology::HexTopology(const HexMesh& mesh) : num_vertices_(mesh.num_vertices()) {
+HexTopology::HexTopology(const HexMesh& mesh, int threads, const Progress& progress)
+    : num_vertices_(mesh.num_vertices()) {
   require_compact(mesh.num_vertices(), "vertices");
   require_compact(mesh.num_hexes(), "hexes");
   hex_vertices_ = mesh.hexes().data();
-  const int64_t nh = mesh.num_hexes();
-  for (int64_t h = 0; h < nh; ++h) {
-    const int64_t* c = hex_vertices_ + 8 * h;
-    for (int i = 0; i < 8; ++i)
-      for (int j = i + 1; j < 8; ++j)
-        if (c[i] == c[j])
-          throw Error(ErrorCode::InvalidMesh, "hex " + std::to_string(h) + " uses vertex " + std::to_string(c[i]) +
-                                                  " twice (corners " + std::to_string(i) + " and " +
-                                                  std::to_string(j) + "); topology is undefined for it");
-  }
+  progress.report(0.0, kStage);
+  check_corners(mesh.num_hexes(), threads);
   build_vertex_hexes(mesh);
-  build_edges(mesh);
-  build_quads(mesh);
-  build_fans();
-  build_boundary();
+  progress.report(0.15, kStage);
+  build_edges(threads, progress.slice(0.15, 0.4));
+  build_quads(threads, progress.slice(0.4, 0.65));
+  build_fans(threads, progress.slice(0.65, 0.95));
+  build_boundary(threads, progress.slice(0.95, 1.0));
+}
+
+void HexTopology::check_corners(int64_t num_hexes, int threads) const {
+  // Each piece stops at its first bad hex; the smallest of those is the first in the mesh.
+  std::atomic<int64_t> first_bad{num_hexes};
+  parallel_ranges(num_hexes, kHexGrain, threads, Progress(), kStage, [&](int64_t begin, int64_t end) {
+    for (int64_t h = begin; h < end && h < first_bad.load(std::memory_order_relaxed); ++h) {
+      const int64_t* c = hex_vertices_ + 8 * h;
+      bool bad = false;
+      for (int i = 0; i < 8 && !bad; ++i)
+        for (int j = i + 1; j < 8 && !bad; ++j) bad = c[i] == c[j];
+      if (!bad) continue;
+      int64_t seen = first_bad.load();
+      while (h < seen && !first_bad.compare_exchange_weak(seen, h)) {}
+      return;
+    }
+  });
+  const int64_t h = first_bad.load();
+  if (h == num_hexes) return;
+  const int64_t* c = hex_vertices_ + 8 * h;
+  for (int i = 0; i < 8; ++i)
+    for (int j = i + 1; j < 8; ++j)
+      if (c[i] == c[j])
+        throw Error(ErrorCode::InvalidMesh, "hex " + std::to_string(h) + " uses vertex " + std::to_string(c[i]) +
+                                                " twice (corners " + std::to_string(i) + " and " + std::to_string(j) +
+                                                "); topology is undefined for it");
 }
 
 void HexTopology::build_vertex_hexes(const HexMesh& mesh) {
@@ -49,173 +103,298 @@ void HexTopology::build_vertex_hexes(const HexMesh& mesh) {
   vertex_hex_offsets_.assign(nv + 1, 0);
   for (int64_t i = 0; i < 8 * nh; ++i) ++vertex_hex_offsets_[hex_vertices_[i] + 1];
   for (int64_t v = 0; v < nv; ++v) vertex_hex_offsets_[v + 1] += vertex_hex_offsets_[v];
+  // Filling backwards from each range's end leaves every vertex's hexes ascending and moves
+  // offsets[v + 1] to the start of v's range; shifting by one then gives the offsets.
   vertex_hexes_.resize(8 * nh);
-  LargeVector<int64_t> fill(vertex_hex_offsets_.begin(), vertex_hex_offsets_.end() - 1);
-  for (int64_t h = 0; h < nh; ++h)
-    for (int c = 0; c < 8; ++c) vertex_hexes_[fill[hex_vertices_[8 * h + c]]++] = static_cast<int32_t>(h);
+  for (int64_t h = nh - 1; h >= 0; --h)
+    for (int c = 7; c >= 0; --c)
+      vertex_hexes_[--vertex_hex_offsets_[hex_vertices_[8 * h + c] + 1]] = static_cast<int32_t>(h);
+  for (int64_t v = 0; v < nv; ++v) vertex_hex_offsets_[v] = vertex_hex_offsets_[v + 1];
+  vertex_hex_offsets_[nv] = 8 * nh;
 }
 
 namespace {
-// Which corner of hex h is vertex v (v is known to be a corner).
-inline int corner_of(const int64_t* hex, int64_t v) {
-  for (int c = 0; c < 8; ++c)
-    if (hex[c] == v) return c;
-  return -1;
+
+// Per piece of vertices: the piece's part of some per-entity arrays, with local ids.
+template <class T>
+struct PieceBuffers {
+  std::vector<LargeVector<T>> parts;
+  // `per_hex` values per hex expected in all: each part reserves its share and a tenth more,
+  // so parts rarely grow (a copy) and their pages are huge ones.
+  PieceBuffers(int64_t pieces, int64_t num_hexes, double per_hex) : parts(static_cast<size_t>(pieces)) {
+    const double share = 1.1 * per_hex * static_cast<double>(num_hexes) / static_cast<double>(std::max<int64_t>(pieces, 1));
+    for (auto& part : parts) part.reserve(static_cast<size_t>(share) + 64);
+  }
+  // First global index of every piece (in units of `per` values per entity), and the total.
+  std::vector<int64_t> bases(int64_t per, const char* what, int64_t* total) const {
+    std::vector<int64_t> out(parts.size());
+    int64_t sum = 0;
+    for (size_t p = 0; p < parts.size(); ++p) {
+      out[p] = sum;
+      sum += static_cast<int64_t>(parts[p].size()) / per;
+    }
+    require_compact(sum, what);
+    *total = sum;
+    return out;
+  }
+  // Moves the parts into `into` (already sized), piece p at bases[p] * per; frees them.
+  template <class Vector>
+  void gather(Vector& into, const std::vector<int64_t>& bases, int64_t per, int threads) {
+    parallel_chunks(static_cast<int64_t>(parts.size()), threads, Progress(), kStage, [&](int64_t p) {
+      LargeVector<T>& part = parts[static_cast<size_t>(p)];
+      std::copy(part.begin(), part.end(), into.begin() + bases[static_cast<size_t>(p)] * per);
+      LargeVector<T>().swap(part);
+    });
+  }
+};
+
+// Vertices per piece: a few pieces per thread (ids do not depend on it), at least a grain.
+int64_t piece_size(int64_t nv, int threads) {
+  const int64_t wanted = 4 * static_cast<int64_t>(resolve_thread_count(threads, nv));
+  return std::max<int64_t>(kVertexGrain, (nv + wanted - 1) / std::max<int64_t>(wanted, 1));
 }
+int64_t pieces_of(int64_t nv, int64_t size) { return (nv + size - 1) / size; }
+
 }  // namespace
 
-void HexTopology::build_edges(const HexMesh& mesh) {
-  const int64_t nv = mesh.num_vertices();
-  const int64_t nh = mesh.num_hexes();
-  hex_edges_.assign(12 * nh, -1);
-  edge_vertices_.clear();
-  edge_vertices_.reserve(static_cast<size_t>(2 * 3.6 * static_cast<double>(nh)) + 64);  // #edges ≈ 3H + boundary
-  // Edges are found from their smaller vertex v: the neighbours w > v among v's hexes,
-  // deduplicated in a small list (a vertex has few neighbours), so the pass is linear.
-  std::vector<std::pair<int64_t, int32_t>> local;
-  for (int64_t v = 0; v < nv; ++v) {
-    local.clear();
-    for (int64_t k = vertex_hex_offsets_[v]; k < vertex_hex_offsets_[v + 1]; ++k) {
-      const int64_t h = vertex_hexes_[k];
-      const int64_t* hex = hex_vertices_ + 8 * h;
-      const int c = corner_of(hex, v);
-      for (int n = 0; n < 3; ++n) {
-        const int64_t w = hex[hex_ref::kCornerNeighbors[c][n]];
-        if (w < v) continue;
-        int32_t id = -1;
-        for (const auto& [u, e] : local)
-          if (u == w) { id = e; break; }
-        if (id < 0) {
-          require_compact(num_edges() + 1, "edges");
-          id = static_cast<int32_t>(num_edges());
-          edge_vertices_.push_back(static_cast<int32_t>(v));
-          edge_vertices_.push_back(static_cast<int32_t>(w));
-          local.emplace_back(w, id);
+void HexTopology::build_edges(int threads, const Progress& progress) {
+  const int64_t nv = num_vertices_;
+  const int64_t nh = static_cast<int64_t>(vertex_hexes_.size() / 8);
+  const int64_t grain = piece_size(nv, threads), pieces = pieces_of(nv, grain);
+  hex_edges_.resize(12 * nh);  // every slot is written by its edge's smaller vertex
+  PieceBuffers<int32_t> ends(pieces, nh, 2 * 3.3), valence(pieces, nh, 3.3);  // ~3 edges per hex
+  // v's edges are those to neighbours w > v, numbered by first use in v's hexes; a vertex
+  // has few neighbours, so a small list deduplicates them.
+  parallel_ranges(nv, grain, threads, progress.slice(0.0, 0.7), kStage, [&](int64_t begin, int64_t end) {
+    const size_t p = static_cast<size_t>(begin / grain);
+    LargeVector<int32_t>& my_ends = ends.parts[p];
+    LargeVector<int32_t>& my_valence = valence.parts[p];
+    for (int64_t v = begin; v < end; ++v) {
+      const size_t first = my_valence.size();
+      for (int64_t k = vertex_hex_offsets_[v]; k < vertex_hex_offsets_[v + 1]; ++k) {
+        const int64_t h = vertex_hexes_[k];
+        const int64_t* hex = hex_vertices_ + 8 * h;
+        const int c = corner_of(hex, v);
+        for (int n = 0; n < 3; ++n) {
+          const int64_t w = hex[hex_ref::kCornerNeighbors[c][n]];
+          if (w < v) continue;
+          size_t id = first;
+          while (id < my_valence.size() && my_ends[2 * id + 1] != w) ++id;
+          if (id == my_valence.size()) {
+            my_ends.push_back(static_cast<int32_t>(v));
+            my_ends.push_back(static_cast<int32_t>(w));
+            my_valence.push_back(0);
+          }
+          ++my_valence[id];
+          hex_edges_[12 * h + hex_ref::kCornerEdges[c][n]] = static_cast<int32_t>(id);
         }
-        hex_edges_[12 * h + hex_ref::kCornerEdges[c][n]] = id;
       }
     }
-  }
-  edge_valence_.assign(num_edges(), 0);
-  for (int32_t e : hex_edges_) ++edge_valence_[e];
+  });
+  int64_t ne = 0;
+  const std::vector<int64_t> base = valence.bases(1, "edges", &ne);
+  edge_vertices_.resize(2 * ne);
+  edge_valence_.resize(ne);
+  ends.gather(edge_vertices_, base, 2, threads);
+  valence.gather(edge_valence_, base, 1, threads);
+  parallel_ranges(nh, kHexGrain, threads, progress.slice(0.7, 1.0), kStage, [&](int64_t begin, int64_t end) {
+    for (int64_t h = begin; h < end; ++h) {
+      const int64_t* hex = hex_vertices_ + 8 * h;
+      for (int le = 0; le < 12; ++le) {
+        const int64_t owner = std::min(hex[hex_ref::kEdgeCorners[le][0]], hex[hex_ref::kEdgeCorners[le][1]]);
+        hex_edges_[12 * h + le] += static_cast<int32_t>(base[static_cast<size_t>(owner / grain)]);
+      }
+    }
+  });
 }
 
-void HexTopology::build_quads(const HexMesh& mesh) {
-  const int64_t nv = mesh.num_vertices();
-  const int64_t nh = mesh.num_hexes();
-  hex_quads_.assign(6 * nh, -1);
-  quad_hexes_.clear();
-  quad_faces_.clear();
-  quad_hexes_.reserve(static_cast<size_t>(2 * 3.4 * static_cast<double>(nh)) + 64);  // #quads ≈ 3H + boundary/2
-  quad_faces_.reserve(quad_hexes_.capacity());
-  struct LocalQuad {
+void HexTopology::build_quads(int threads, const Progress& progress) {
+  const int64_t nv = num_vertices_;
+  const int64_t nh = static_cast<int64_t>(vertex_hexes_.size() / 8);
+  const int64_t grain = piece_size(nv, threads), pieces = pieces_of(nv, grain);
+  hex_quads_.resize(6 * nh);
+  PieceBuffers<int32_t> hexes(pieces, nh, 2 * 3.2);  // ~3 quads per hex
+  PieceBuffers<int8_t> faces(pieces, nh, 2 * 3.2);
+  std::vector<std::vector<int32_t>> extra(static_cast<size_t>(pieces));  // local ids met a third time
+  // v's quads are those whose smallest vertex it is, numbered by first use; the first hex
+  // (ascending) is side 0, the second side 1, any further one makes the quad non-manifold.
+  parallel_ranges(nv, grain, threads, progress.slice(0.0, 0.7), kStage, [&](int64_t begin, int64_t end) {
+    const size_t p = static_cast<size_t>(begin / grain);
+    LargeVector<int32_t>& my_hexes = hexes.parts[p];
+    LargeVector<int8_t>& my_faces = faces.parts[p];
+    std::vector<std::array<int64_t, 3>> keys;
     std::array<int64_t, 3> key;
-    int32_t id;
-  };
-  std::vector<LocalQuad> local;
-  std::vector<int32_t> extra_hexes;  // quads met a third time
-  for (int64_t v = 0; v < nv; ++v) {
-    local.clear();
-    for (int64_t k = vertex_hex_offsets_[v]; k < vertex_hex_offsets_[v + 1]; ++k) {
-      const int64_t h = vertex_hexes_[k];
-      const int64_t* hex = hex_vertices_ + 8 * h;
-      const int c = corner_of(hex, v);
-      for (int f : hex_ref::kCornerFaces[c]) {
-        // The quad belongs to its smallest vertex v. Its key — the corner opposite v, then
-        // v's two face neighbours in ascending order — is the same from either hex and needs
-        // no sort.
-        const auto& fc = hex_ref::kFaceCorners[f];
-        int k = 0;
-        while (fc[k] != c) ++k;
-        const int64_t a = hex[fc[(k + 1) % 4]], opposite = hex[fc[(k + 2) % 4]], b = hex[fc[(k + 3) % 4]];
-        if (a < v || b < v || opposite < v) continue;
-        const std::array<int64_t, 3> key = {opposite, std::min(a, b), std::max(a, b)};
-        int32_t id = -1;
-        for (const auto& lq : local)
-          if (lq.key[0] == key[0] && lq.key[1] == key[1] && lq.key[2] == key[2]) {
-            id = lq.id;
-            break;
+    for (int64_t v = begin; v < end; ++v) {
+      keys.clear();
+      const size_t first = my_hexes.size() / 2;
+      for (int64_t k = vertex_hex_offsets_[v]; k < vertex_hex_offsets_[v + 1]; ++k) {
+        const int64_t h = vertex_hexes_[k];
+        const int64_t* hex = hex_vertices_ + 8 * h;
+        const int c = corner_of(hex, v);
+        for (int f : hex_ref::kCornerFaces[c]) {
+          if (!owned_quad_key(hex, c, f, v, key)) continue;
+          size_t rank = 0;
+          while (rank < keys.size() && keys[rank] != key) ++rank;
+          const size_t id = first + rank;
+          if (rank == keys.size()) {
+            keys.push_back(key);
+            my_hexes.push_back(static_cast<int32_t>(h));
+            my_hexes.push_back(-1);
+            my_faces.push_back(static_cast<int8_t>(f));
+            my_faces.push_back(-1);
+          } else if (my_hexes[2 * id + 1] < 0) {
+            my_hexes[2 * id + 1] = static_cast<int32_t>(h);
+            my_faces[2 * id + 1] = static_cast<int8_t>(f);
+          } else {
+            extra[p].push_back(static_cast<int32_t>(id));
           }
-        if (id < 0) {
-          require_compact(num_quads() + 1, "quads");
-          id = static_cast<int32_t>(num_quads());
-          quad_hexes_.push_back(static_cast<int32_t>(h));
-          quad_hexes_.push_back(-1);
-          quad_faces_.push_back(static_cast<int8_t>(f));
-          quad_faces_.push_back(-1);
-          local.push_back({key, id});
-        } else if (quad_hexes_[2 * id + 1] < 0) {
-          quad_hexes_[2 * id + 1] = static_cast<int32_t>(h);
-          quad_faces_[2 * id + 1] = static_cast<int8_t>(f);
-        } else {
-          non_manifold_quads_.push_back(QuadId(id));
+          hex_quads_[6 * h + f] = static_cast<int32_t>(id);
         }
-        hex_quads_[6 * h + f] = id;
       }
     }
-  }
+  });
+  int64_t nq = 0;
+  const std::vector<int64_t> base = hexes.bases(2, "quads", &nq);
+  quad_hexes_.resize(2 * nq);
+  quad_faces_.resize(2 * nq);
+  hexes.gather(quad_hexes_, base, 2, threads);
+  faces.gather(quad_faces_, base, 2, threads);
+  for (size_t p = 0; p < extra.size(); ++p)
+    for (int32_t id : extra[p]) non_manifold_quads_.push_back(QuadId(id + base[p]));
   std::sort(non_manifold_quads_.begin(), non_manifold_quads_.end());
   non_manifold_quads_.erase(std::unique(non_manifold_quads_.begin(), non_manifold_quads_.end()),
                             non_manifold_quads_.end());
-}
-
-void HexTopology::build_fans() {
-  const int64_t ne = num_edges();
-  const int64_t nq = num_quads();
-  edge_flags_.assign(ne, 0);
-  edge_quad_offsets_.assign(ne + 1, 0);
-  for (int64_t q = 0; q < nq; ++q)
-    for (int k = 0; k < 4; ++k) ++edge_quad_offsets_[quad_edge(QuadId(q), k).value() + 1];
-  for (int64_t e = 0; e < ne; ++e) edge_quad_offsets_[e + 1] += edge_quad_offsets_[e];
-  edge_quads_.resize(edge_quad_offsets_[ne]);
-  {
-    LargeVector<int64_t> fill(edge_quad_offsets_.begin(), edge_quad_offsets_.end() - 1);
-    for (int64_t q = 0; q < nq; ++q)
-      for (int k = 0; k < 4; ++k) edge_quads_[fill[quad_edge(QuadId(q), k).value()]++] = static_cast<int32_t>(q);
-  }
-  // Order each fan by walking hex to hex across the quads that contain the edge. The walk
-  // starts at a boundary quad if there is one, so boundary fans run boundary to boundary.
-  std::vector<int32_t> ordered;
-  for (int64_t e = 0; e < ne; ++e) {
-    int32_t* first = edge_quads_.data() + edge_quad_offsets_[e];
-    const int64_t n = edge_quad_offsets_[e + 1] - edge_quad_offsets_[e];
-    int64_t boundary_count = 0;
-    int32_t start = first[0];
-    for (int64_t i = n - 1; i >= 0; --i)
-      if (quad_hexes_[2 * first[i] + 1] < 0) {
-        ++boundary_count;
-        start = first[i];
+  parallel_ranges(nh, kHexGrain, threads, progress.slice(0.7, 1.0), kStage, [&](int64_t begin, int64_t end) {
+    for (int64_t h = begin; h < end; ++h) {
+      const int64_t* hex = hex_vertices_ + 8 * h;
+      for (int f = 0; f < 6; ++f) {
+        const auto& fc = hex_ref::kFaceCorners[f];
+        const int64_t owner = std::min(std::min(hex[fc[0]], hex[fc[1]]), std::min(hex[fc[2]], hex[fc[3]]));
+        hex_quads_[6 * h + f] += static_cast<int32_t>(base[static_cast<size_t>(owner / grain)]);
       }
-    if (boundary_count > 0) edge_flags_[e] |= kBoundary;
-    bool manifold = (boundary_count == 0 || boundary_count == 2) &&
-                    n == edge_valence_[e] + (boundary_count > 0 ? 1 : 0);
-    ordered.clear();
-    ordered.push_back(start);
-    int32_t q = start;
-    int32_t prev_hex = -1;
-    while (manifold) {
-      const int32_t h = quad_hexes_[2 * q] != prev_hex ? quad_hexes_[2 * q] : quad_hexes_[2 * q + 1];
-      if (h < 0) break;  // reached the boundary
-      const int le = local_edge_of(HexId(h), EdgeId(e));
-      const int32_t qa = hex_quads_[6 * h + hex_ref::kEdgeFaces[le][0]];
-      const int32_t qb = hex_quads_[6 * h + hex_ref::kEdgeFaces[le][1]];
-      const int32_t next = qa == q ? qb : qa;
-      if (next == start) break;  // closed the cycle
-      if (static_cast<int64_t>(ordered.size()) >= n) { manifold = false; break; }
-      ordered.push_back(next);
-      prev_hex = h;
-      q = next;
     }
-    if (manifold && static_cast<int64_t>(ordered.size()) == n) {
-      std::copy(ordered.begin(), ordered.end(), first);
-    } else {
-      edge_flags_[e] |= kNonManifold;
-      non_manifold_edges_.push_back(EdgeId(e));
-    }
-  }
+  });
 }
 
-void HexTopology::build_boundary() {
+void HexTopology::build_fans(int threads, const Progress& progress) {
+  const int64_t nv = num_vertices_;
+  const int64_t ne = num_edges();
+  const int64_t nh = static_cast<int64_t>(vertex_hexes_.size() / 8);
+  const int64_t grain = piece_size(nv, threads), pieces = pieces_of(nv, grain);
+  edge_flags_.resize(ne);
+  PieceBuffers<int32_t> fans(pieces, nh, 4 * 3.2);  // 4 edges per quad
+  std::vector<std::vector<int64_t>> sizes(static_cast<size_t>(pieces));  // per edge of the piece
+  // The edges a piece owns have consecutive ids, so its fans, in id order, are one run of
+  // the final array. Each fan is ordered by walking hex to hex across the quads that contain
+  // the edge, from the edge's smallest boundary quad if it has one (so boundary fans run
+  // boundary to boundary), else from its smallest quad, leaving through side 0's hex.
+  parallel_ranges(nv, grain, threads, progress.slice(0.0, 0.9), kStage, [&](int64_t begin, int64_t end) {
+    const size_t p = static_cast<size_t>(begin / grain);
+    LargeVector<int32_t>& out = fans.parts[p];
+    std::vector<int64_t>& my_sizes = sizes[p];
+    std::vector<std::vector<int32_t>> around;  // quads at each edge of v, by rank
+    std::vector<int32_t> ordered;
+    for (int64_t v = begin; v < end; ++v) {
+      int32_t first_edge = -1;
+      size_t count = 0;
+      for (int64_t k = vertex_hex_offsets_[v]; k < vertex_hex_offsets_[v + 1]; ++k) {
+        const int64_t h = vertex_hexes_[k];
+        const int64_t* hex = hex_vertices_ + 8 * h;
+        const int c = corner_of(hex, v);
+        for (int n = 0; n < 3; ++n) {
+          if (hex[hex_ref::kCornerNeighbors[c][n]] < v) continue;
+          const int le = hex_ref::kCornerEdges[c][n];
+          const int32_t e = hex_edges_[12 * h + le];
+          if (first_edge < 0) first_edge = e;  // ranks follow first use, so rank 0 comes first
+          const size_t rank = static_cast<size_t>(e - first_edge);
+          if (rank >= around.size()) around.resize(rank + 1);
+          if (rank >= count) {
+            for (size_t r = count; r <= rank; ++r) around[r].clear();
+            count = rank + 1;
+          }
+          for (int side = 0; side < 2; ++side) {
+            const int32_t q = hex_quads_[6 * h + hex_ref::kEdgeFaces[le][side]];
+            if (std::find(around[rank].begin(), around[rank].end(), q) == around[rank].end()) around[rank].push_back(q);
+          }
+        }
+      }
+      for (size_t rank = 0; rank < count; ++rank) {
+        const int32_t e = first_edge + static_cast<int32_t>(rank);
+        std::vector<int32_t>& quads = around[rank];
+        const int64_t n = static_cast<int64_t>(quads.size());
+        int64_t boundary_count = 0;
+        int32_t start = -1, smallest = quads.empty() ? -1 : quads[0];
+        for (int32_t q : quads) {
+          smallest = std::min(smallest, q);
+          if (quad_hexes_[2 * q + 1] < 0) {
+            ++boundary_count;
+            if (start < 0 || q < start) start = q;
+          }
+        }
+        if (start < 0) start = smallest;
+        uint8_t flags = boundary_count > 0 ? kBoundary : 0;
+        bool manifold = n > 0 && (boundary_count == 0 || boundary_count == 2) &&
+                        n == edge_valence_[e] + (boundary_count > 0 ? 1 : 0);
+        ordered.assign(1, start);
+        int32_t q = start;
+        int32_t prev_hex = -1;
+        while (manifold) {
+          const int32_t h = quad_hexes_[2 * q] != prev_hex ? quad_hexes_[2 * q] : quad_hexes_[2 * q + 1];
+          if (h < 0) break;  // reached the boundary
+          const int le = local_edge_of(HexId(h), EdgeId(e));
+          const int32_t qa = hex_quads_[6 * h + hex_ref::kEdgeFaces[le][0]];
+          const int32_t qb = hex_quads_[6 * h + hex_ref::kEdgeFaces[le][1]];
+          const int32_t next = qa == q ? qb : qa;
+          if (next == start) break;  // closed the cycle
+          if (static_cast<int64_t>(ordered.size()) >= n) {
+            manifold = false;
+            break;
+          }
+          ordered.push_back(next);
+          prev_hex = h;
+          q = next;
+        }
+        if (manifold && static_cast<int64_t>(ordered.size()) == n) {
+          out.insert(out.end(), ordered.begin(), ordered.end());
+        } else {
+          flags |= kNonManifold;  // quads left in ascending order
+          std::sort(quads.begin(), quads.end());
+          out.insert(out.end(), quads.begin(), quads.end());
+        }
+        my_sizes.push_back(n);
+        edge_flags_[e] = flags;
+      }
+    }
+  });
+  // Offsets: each piece's run starts where the previous pieces' runs end.
+  std::vector<int64_t> run(static_cast<size_t>(pieces)), first_edge(static_cast<size_t>(pieces));
+  int64_t quads_total = 0, edges_total = 0;
+  for (size_t p = 0; p < run.size(); ++p) {
+    run[p] = quads_total;
+    first_edge[p] = edges_total;
+    quads_total += static_cast<int64_t>(fans.parts[p].size());
+    edges_total += static_cast<int64_t>(sizes[p].size());
+  }
+  edge_quad_offsets_.resize(ne + 1);
+  edge_quad_offsets_[ne] = quads_total;
+  edge_quads_.resize(quads_total);
+  parallel_chunks(pieces, threads, progress.slice(0.9, 1.0), kStage, [&](int64_t p) {
+    const size_t i = static_cast<size_t>(p);
+    int64_t at = run[i];
+    for (size_t k = 0; k < sizes[i].size(); ++k) {
+      edge_quad_offsets_[first_edge[i] + static_cast<int64_t>(k)] = at;
+      at += sizes[i][k];
+    }
+    std::copy(fans.parts[i].begin(), fans.parts[i].end(), edge_quads_.begin() + run[i]);
+    LargeVector<int32_t>().swap(fans.parts[i]);
+    std::vector<int64_t>().swap(sizes[i]);
+  });
+  for (int64_t e = 0; e < ne; ++e)
+    if (edge_flags_[e] & kNonManifold) non_manifold_edges_.push_back(EdgeId(e));
+}
+
+void HexTopology::build_boundary(int /*threads*/, const Progress& progress) {
+  // Streaming passes over quads, edges and vertices: cheap next to the passes above.
   const int64_t nq = num_quads();
   vertex_boundary_.assign(num_vertices_, 0);
   for (int64_t q = 0; q < nq; ++q) {
@@ -227,6 +406,7 @@ void HexTopology::build_boundary() {
     if (edge_flags_[e] & kBoundary) boundary_edges_.push_back(EdgeId(e));
   for (int64_t v = 0; v < num_vertices_; ++v)
     if (vertex_boundary_[v]) boundary_vertices_.push_back(VertexId(v));
+  progress.report(1.0, kStage);
 }
 
 int HexTopology::local_edge_of(HexId h, EdgeId e) const {

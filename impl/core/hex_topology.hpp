@@ -7,6 +7,7 @@
 #include "core/huge_page_allocator.hpp"
 #include "core/id_span.hpp"
 #include "core/ids.hpp"
+#include "core/progress.hpp"
 
 namespace hxs {
 
@@ -27,7 +28,9 @@ class HexTopology {
  public:
   /// Borrows the mesh's connectivity: the mesh must outlive this object (HexMesh::topology()
   /// guarantees that). Throws Error(InvalidMesh) if a hex uses one vertex twice.
-  explicit HexTopology(const HexMesh& mesh);
+  /// Built on `threads` threads (0 = all hardware threads); every array is identical for any
+  /// thread count. `progress` gets the stage "building topology" and may cancel.
+  explicit HexTopology(const HexMesh& mesh, int threads = 0, const Progress& progress = {});
 
   int64_t num_vertices() const { return num_vertices_; }
   int64_t num_edges() const { return static_cast<int64_t>(edge_vertices_.size() / 2); }
@@ -37,6 +40,8 @@ class HexTopology {
   // --- hexes
   /// The mesh edge at local edge `local_edge` (hex_reference.hpp) of hex h.
   EdgeId hex_edge(HexId h, int local_edge) const { return EdgeId(hex_edges_[12 * h.value() + local_edge]); }
+  /// Corner `corner` of hex h (the mesh's connectivity, which this object borrows).
+  VertexId hex_vertex(HexId h, int corner) const { return VertexId(hex_vertices_[8 * h.value() + corner]); }
   /// The mesh quad at local face `local_face` of hex h.
   QuadId hex_quad(HexId h, int local_face) const { return QuadId(hex_quads_[6 * h.value() + local_face]); }
   /// Local edge index of e in h, or -1.
@@ -102,11 +107,12 @@ class HexTopology {
   static constexpr uint8_t kBoundary = 1;
   static constexpr uint8_t kNonManifold = 2;
 
+  void check_corners(int64_t num_hexes, int threads) const;
   void build_vertex_hexes(const HexMesh& mesh);
-  void build_edges(const HexMesh& mesh);
-  void build_quads(const HexMesh& mesh);
-  void build_fans();
-  void build_boundary();
+  void build_edges(int threads, const Progress& progress);
+  void build_quads(int threads, const Progress& progress);
+  void build_fans(int threads, const Progress& progress);
+  void build_boundary(int threads, const Progress& progress);
 
   int64_t num_vertices_ = 0;
   LargeVector<int64_t> vertex_hex_offsets_;  // #vertices + 1

@@ -12,8 +12,8 @@ constexpr size_t kLargeBlock = size_t(4) << 20;
 void* allocate_large_block(size_t bytes) {
   if (bytes < kLargeBlock) return ::operator new(bytes);
   const size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-  void* p = std::aligned_alloc(kHugePage, rounded);
-  if (!p) throw std::bad_alloc();
+  // Aligned operator new (not aligned_alloc) so that programs that count allocations see it.
+  void* p = ::operator new(rounded, std::align_val_t(kHugePage));
   madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure just means small pages
   return p;
 }
@@ -21,7 +21,7 @@ void* allocate_large_block(size_t bytes) {
 void free_large_block(void* pointer, size_t bytes) noexcept {
   if (!pointer) return;
   if (bytes < kLargeBlock) ::operator delete(pointer);
-  else std::free(pointer);
+  else ::operator delete(pointer, std::align_val_t(kHugePage));
 }
 
 }  // namespace hxs

@@ -3,6 +3,8 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace hxs {
@@ -25,13 +27,23 @@ struct HugePageAllocator {
     return static_cast<T*>(allocate_large_block(n * sizeof(T)));
   }
   void deallocate(T* p, size_t n) noexcept { free_large_block(p, n * sizeof(T)); }
+  /// resize() leaves new elements default-initialised (ints uninitialised): the builders
+  /// write every element anyway, and zeroing first would touch every page twice.
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
   template <class U>
   bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
   template <class U>
   bool operator!=(const HugePageAllocator<U>&) const noexcept { return false; }
 };
 
-/// A std::vector whose large buffers use huge pages.
+/// A std::vector whose large buffers use huge pages; resize() does not zero new elements.
 template <class T>
 using LargeVector = std::vector<T, HugePageAllocator<T>>;
 

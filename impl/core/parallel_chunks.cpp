@@ -80,4 +80,12 @@ void parallel_chunks(int64_t num_chunks, int threads, const Progress& progress, 
   progress.report(1.0, stage);
 }
 
+void parallel_ranges(int64_t n, int64_t grain, int threads, const Progress& progress, const char* stage,
+                     const std::function<void(int64_t begin, int64_t end)>& work) {
+  grain = std::max<int64_t>(grain, 1);
+  const int64_t pieces = n > 0 ? (n + grain - 1) / grain : 0;
+  parallel_chunks(pieces, threads, progress, stage,
+                  [&](int64_t piece) { work(piece * grain, std::min(n, (piece + 1) * grain)); });
+}
+
 }  // namespace hxs

@@ -22,4 +22,9 @@ int resolve_thread_count(int requested, int64_t num_chunks);
 void parallel_chunks(int64_t num_chunks, int threads, const Progress& progress, const char* stage,
                      const std::function<void(int64_t chunk)>& work);
 
+/// parallel_chunks() over the index range [0, n) cut into pieces of `grain` indices:
+/// work(begin, end) once per piece.
+void parallel_ranges(int64_t n, int64_t grain, int threads, const Progress& progress, const char* stage,
+                     const std::function<void(int64_t begin, int64_t end)>& work);
+
 }  // namespace hxs

@@ -1,37 +1,56 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "core/vertex_edges.hpp"
 
+#include <algorithm>
 #include <utility>
 
-namespace hxs {
+#include "core/hex_reference.hpp"
+#include "core/parallel_chunks.hpp"
 
-VertexEdges::VertexEdges(const HexTopology& topology) : topology_(&topology) {
-  const int64_t nv = topology.num_vertices();
-  const int64_t ne = topology.num_edges();
-  // Counts, then running sums: offsets_[v] is the end of v's range; filling backwards moves it
-  // to the start, so no separate fill cursor is needed.
-  offsets_.assign(nv + 1, 0);
-  for (int64_t e = 0; e < ne; ++e)
-    for (VertexId v : topology.edge_vertices(EdgeId(e))) ++offsets_[v.value()];
-  for (int64_t v = 1; v <= nv; ++v) offsets_[v] += offsets_[v - 1];
-  edges_.resize(static_cast<size_t>(offsets_[nv]));
-  // The other end points sit beside the edges while sorting, so the sort touches only each
-  // vertex's own few entries (and filling in edge order leaves them nearly sorted already).
-  std::vector<int32_t> others(edges_.size());
-  for (int64_t e = ne - 1; e >= 0; --e) {
-    const auto ends = topology.edge_vertices(EdgeId(e));
-    for (int k = 0; k < 2; ++k) {
-      const int64_t at = --offsets_[ends[k].value()];
-      edges_[at] = static_cast<int32_t>(e);
-      others[at] = static_cast<int32_t>(ends[1 - k].value());
-    }
+namespace hxs {
+namespace {
+
+constexpr int64_t kVertexGrain = 4096;
+
+// (other end point, edge) of every edge at v, ascending by the other end point, once each.
+void edges_at(const HexTopology& t, int64_t v, std::vector<std::pair<int32_t, int32_t>>& out) {
+  out.clear();
+  for (HexId h : t.vertex_hexes(VertexId(v))) {
+    int c = 0;
+    while (c < 8 && t.hex_vertex(h, c).value() != v) ++c;
+    if (c == 8) continue;
+    for (int n = 0; n < 3; ++n)
+      out.emplace_back(static_cast<int32_t>(t.hex_vertex(h, hex_ref::kCornerNeighbors[c][n]).value()),
+                       static_cast<int32_t>(t.hex_edge(h, hex_ref::kCornerEdges[c][n]).value()));
   }
-  for (int64_t v = 0; v < nv; ++v)
-    for (int64_t i = offsets_[v] + 1; i < offsets_[v + 1]; ++i)
-      for (int64_t j = i; j > offsets_[v] && others[j - 1] > others[j]; --j) {
-        std::swap(others[j - 1], others[j]);
-        std::swap(edges_[j - 1], edges_[j]);
-      }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+}  // namespace
+
+VertexEdges::VertexEdges(const HexTopology& topology, int threads) : topology_(&topology) {
+  // Per vertex from its hexes, in pieces of consecutive vertices: counts, running sums, then
+  // each vertex writes its own range.
+  const int64_t nv = topology.num_vertices();
+  offsets_.assign(static_cast<size_t>(nv + 1), 0);
+  parallel_ranges(nv, kVertexGrain, threads, Progress(), "vertex edges", [&](int64_t begin, int64_t end) {
+    std::vector<std::pair<int32_t, int32_t>> local;
+    for (int64_t i = begin; i < end; ++i) {
+      edges_at(topology, i, local);
+      offsets_[i + 1] = static_cast<int64_t>(local.size());
+    }
+  });
+  for (int64_t v = 0; v < nv; ++v) offsets_[v + 1] += offsets_[v];
+  edges_.resize(static_cast<size_t>(offsets_[nv]));
+  parallel_ranges(nv, kVertexGrain, threads, Progress(), "vertex edges", [&](int64_t begin, int64_t end) {
+    std::vector<std::pair<int32_t, int32_t>> local;
+    for (int64_t i = begin; i < end; ++i) {
+      edges_at(topology, i, local);
+      int32_t* out = edges_.data() + offsets_[i];
+      for (const auto& [other, e] : local) *out++ = e;
+    }
+  });
 }
 
 EdgeId VertexEdges::edge_between(VertexId a, VertexId b) const {

@@ -17,8 +17,9 @@ namespace hxs {
 
 class VertexEdges {
  public:
-  /// Linear time (plus sorting the few edges of each vertex).
-  explicit VertexEdges(const HexTopology& topology);
+  /// Linear time (plus sorting the few edges of each vertex), on `threads` threads (0 = all);
+  /// the result does not depend on the thread count.
+  explicit VertexEdges(const HexTopology& topology, int threads = 0);
 
   IdSpan<EdgeId> edges(VertexId v) const {
     const int32_t* base = edges_.data();

@@ -2,10 +2,12 @@
 #include "structure/component_grid.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <string>
 #include <utility>
 
 #include "core/hex_reference.hpp"
+#include "core/parallel_chunks.hpp"
 
 namespace hxs {
 namespace {
@@ -83,37 +85,58 @@ class Parameteriser {
     std::sort(nodes_.begin(), nodes_.end());
   }
 
-  void run(const Progress& progress) {
+  void run(int threads, const Progress& progress) {
     const int64_t nc = bc_.num_components();
     bc_.hex_ijk.assign(static_cast<size_t>(t_.num_hexes()), kUnset);
     bc_.component_dims.assign(static_cast<size_t>(nc), {0, 0, 0});
     bc_.component_corners.assign(static_cast<size_t>(nc), {-1, -1, -1, -1, -1, -1, -1, -1});
     bc_.component_edges.assign(static_cast<size_t>(nc), {-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1});
     bc_.component_sides.assign(static_cast<size_t>(nc), {-1, -1, -1, -1, -1, -1});
-    int64_t done = 0;
-    for (int64_t c = 0; c < nc; ++c) {
-      const ComponentId id(c);
-      const auto hexes = bc_.component_hex_list(id);
-      done += static_cast<int64_t>(hexes.size());
-      if (c % 64 == 63) progress.report(static_cast<double>(done) / static_cast<double>(t_.num_hexes()), "parameterising components");
-      try {
-        parameterise(id);
-      } catch (const Failure& f) {
-        for (HexId h : hexes) {
-          bc_.hex_ijk[h.value()] = 0;
-          frame_[h.value()] = 0;
+    // Components are independent (a walk never leaves its component, and each writes only its
+    // own hexes and slots), so pieces of them run in parallel; each piece keeps its problems,
+    // appended afterwards in component order.
+    constexpr int64_t kGrain = 64;
+    const int64_t pieces = (nc + kGrain - 1) / kGrain;
+    std::vector<std::vector<std::string>> problems(static_cast<size_t>(pieces));
+    parallel_ranges(nc, kGrain, threads, progress, "parameterising components", [&](int64_t begin, int64_t end) {
+      for (int64_t c = begin; c < end; ++c) {
+        const ComponentId id(c);
+        try {
+          std::array<int32_t, 3> dims{};
+          if (known_ && (*known_)(id, bc_.component_hex_list(id), bc_.hex_ijk, frame_, dims)) {
+            // A block known from an earlier extraction: its hexes' positions are copied in, so
+            // only the checks and the read-off run; if they fail, it is parameterised afresh.
+            try {
+              read_off(id, {dims[0], dims[1], dims[2]});
+              continue;
+            } catch (const Failure&) {
+              for (HexId h : bc_.component_hex_list(id)) bc_.hex_ijk[h.value()] = kUnset;
+            }
+          }
+          parameterise(id);
+        } catch (const Failure& f) {
+          const auto hexes = bc_.component_hex_list(id);
+          for (HexId h : hexes) {
+            bc_.hex_ijk[h.value()] = 0;
+            frame_[h.value()] = 0;
+          }
+          bc_.component_degenerate[c] = 1;
+          bc_.component_dims[c] = {0, 0, 0};
+          bc_.component_corners[c].fill(-1);
+          bc_.component_edges[c].fill(-1);
+          bc_.component_sides[c].fill(-1);
+          problems[static_cast<size_t>(begin / kGrain)].push_back(
+              "component " + std::to_string(c) + " (" + std::to_string(hexes.size()) +
+              " hexes) is not a topological cube: " + f.reason);
         }
-        bc_.component_degenerate[c] = 1;
-        bc_.component_dims[c] = {0, 0, 0};
-        bc_.component_corners[c].fill(-1);
-        bc_.component_edges[c].fill(-1);
-        bc_.component_sides[c].fill(-1);
-        bc_.problems.push_back("component " + std::to_string(c) + " (" + std::to_string(hexes.size()) +
-                               " hexes) is not a topological cube: " + f.reason);
       }
-    }
+    });
+    for (auto& piece : problems)
+      for (std::string& p : piece) bc_.problems.push_back(std::move(p));
     bc_.hex_frame = std::move(frame_);
   }
+
+  const KnownBlocks* known_ = nullptr;
 
  private:
   static constexpr uint64_t kUnset = ~uint64_t(0);
@@ -224,7 +247,13 @@ class Parameteriser {
     if (count != n || dims[0] * dims[1] * dims[2] != n)
       throw Failure{"the block " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
                     std::to_string(dims[2]) + " does not cover its " + std::to_string(n) + " hexes"};
-    // 3. Check every face of every hex and read off sides, block edges and corners.
+    read_off(c, dims);
+  }
+
+  // 3. Checks every face of every hex of c, whose hex_ijk and frames are set, and reads off
+  // sides, block edges and corners.
+  void read_off(ComponentId c, const std::array<int64_t, 3>& dims) {
+    const auto hexes = bc_.component_hex_list(c);
     std::array<int32_t, 6> sides;
     sides.fill(-1);
     std::array<int32_t, 12> edges;
@@ -314,8 +343,11 @@ class Parameteriser {
 }  // namespace
 
 void parameterise_components(const HexMesh& mesh, const HexTopology& topology, const std::vector<int32_t>& quad_patch,
-                             const std::vector<int32_t>& edge_of_mesh_edge, BaseComplex& bc, const Progress& progress) {
-  Parameteriser(mesh, topology, quad_patch, edge_of_mesh_edge, bc).run(progress);
+                             const std::vector<int32_t>& edge_of_mesh_edge, BaseComplex& bc, const Progress& progress,
+                             int threads, const KnownBlocks* known) {
+  Parameteriser p(mesh, topology, quad_patch, edge_of_mesh_edge, bc);
+  p.known_ = known;
+  p.run(threads, progress);
 }
 
 }  // namespace hxs

@@ -34,7 +34,8 @@ void classify_edges(const HexTopology& t, const SingularityGraph& g, BaseComplex
 }  // namespace
 
 BaseComplex extract_base_complex(const HexMesh& mesh, const HexTopology& topology, const VertexEdges& vertex_edges,
-                                 const SingularityGraph& graph, const Progress& progress) {
+                                 const SingularityGraph& graph, const Progress& progress, int threads,
+                                 const KnownBlocks* known) {
   progress.report(0.0, "placing nodes on closed singular edges");
   const std::vector<VertexId> loop_nodes = place_loop_nodes(mesh, topology, vertex_edges, graph);
   progress.report(0.05, "tracing base-complex edges");
@@ -62,7 +63,8 @@ BaseComplex extract_base_complex(const HexMesh& mesh, const HexTopology& topolog
   progress.report(0.45, "flood-filling components");
   extract_components(topology, quad_patch, bc, progress.slice(0.45, 0.65));
   progress.report(0.65, "parameterising components");
-  parameterise_components(mesh, topology, quad_patch, edge_of_mesh_edge, bc, progress.slice(0.65, 1.0));
+  parameterise_components(mesh, topology, quad_patch, edge_of_mesh_edge, bc, progress.slice(0.65, 1.0), threads,
+                          known);
   bc.shrink_to_fit();
   progress.report(1.0, "base-complex done");
   return bc;

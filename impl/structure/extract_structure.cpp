@@ -14,7 +14,7 @@
 namespace hxs {
 namespace {
 
-void require_manifold(const HexMesh& mesh, const HexTopology& t, const VertexEdges& ve) {
+void require_manifold(const HexMesh& mesh, const HexTopology& t, const VertexEdges& ve, int threads) {
   if (!t.non_manifold_quads().empty()) {
     const QuadId q = t.non_manifold_quads().front();
     throw Error(ErrorCode::InvalidMesh, "the mesh is not manifold: quad " + std::to_string(q.value()) +
@@ -29,7 +29,7 @@ void require_manifold(const HexMesh& mesh, const HexTopology& t, const VertexEdg
                                             std::to_string(v[1].value()) + ") do not form a disc or half-disc (" +
                                             std::to_string(t.non_manifold_edges().size()) + " such edges)");
   }
-  const std::vector<VertexId> vertices = find_non_manifold_vertices(mesh, ve);
+  const std::vector<VertexId> vertices = find_non_manifold_vertices(mesh, ve, threads);
   if (!vertices.empty()) {
     const VertexId v = vertices.front();
     throw Error(ErrorCode::InvalidMesh, "the mesh is not manifold at vertex " + std::to_string(v.value()) +
@@ -50,17 +50,28 @@ size_t Structure::memory_bytes() const {
 }
 
 Structure extract_structure(const HexMesh& mesh, const Progress& progress) {
-  const Progress& stages = progress;
+  StructureOptions options;
+  options.progress = progress;
+  return extract_structure(mesh, options);
+}
+
+Structure extract_structure(const HexMesh& mesh, const StructureOptions& options) {
+  return extract_structure(mesh, options, nullptr);
+}
+
+Structure extract_structure(const HexMesh& mesh, const StructureOptions& options, const KnownBlocks* known) {
+  const Progress& stages = options.progress;
   stages.report(0.0, "building topology");
-  const HexTopology& topology = mesh.topology();
-  const VertexEdges vertex_edges(topology);
-  require_manifold(mesh, topology, vertex_edges);
+  const HexTopology& topology = mesh.topology(options.threads, stages.slice(0.0, 0.05));
+  const VertexEdges vertex_edges(topology, options.threads);
+  require_manifold(mesh, topology, vertex_edges, options.threads);
   Structure s;
   s.num_vertices = mesh.num_vertices();
   s.num_hexes = mesh.num_hexes();
   stages.report(0.05, "extracting the singularity graph");
   s.singularity = extract_singularity_graph(topology, vertex_edges);
-  s.base_complex = extract_base_complex(mesh, topology, vertex_edges, s.singularity, stages.slice(0.1, 0.9));
+  s.base_complex = extract_base_complex(mesh, topology, vertex_edges, s.singularity, stages.slice(0.1, 0.9),
+                                        options.threads, known);
   stages.report(0.9, "extracting sheets and chords");
   s.sheets = extract_base_complex_sheets(s.base_complex);
   s.chords = extract_base_complex_chords(s.base_complex);
