@@ -53,6 +53,15 @@ int32_t threads_option(const Args& args) {
   return static_cast<int32_t>(n);
 }
 
+double number_option(const Args& args, const std::string& name, double fallback) {
+  if (!args.has(name)) return fallback;
+  const std::string text = args.get(name);
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) throw UsageError{"--" + name + " needs a number, not '" + text + "'"};
+  return v;
+}
+
 int report_failure(hxs_status status, const std::string& context) {
   std::cerr << "hexstruct: " << context << ": " << hxs_last_error() << " (" << hxs_status_string(status) << ")\n";
   switch (status) {

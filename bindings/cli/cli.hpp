@@ -51,6 +51,9 @@ Args parse_args(const Command& command, int argc, char** argv, int first);
 /// cores, as hxs_quality_options.threads. Throws UsageError otherwise.
 int32_t threads_option(const Args& args);
 
+/// The value of --name as a number, `fallback` when absent; throws UsageError when it is not one.
+double number_option(const Args& args, const std::string& name, double fallback);
+
 /// Maps a failed status to an exit code (bad input → 3, else 1) and prints the message.
 int report_failure(hxs_status status, const std::string& context);
 /// Throws StatusFailure carrying the status if it is not HXS_OK.

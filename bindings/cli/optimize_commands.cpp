@@ -21,15 +21,6 @@ int64_t components_of(const hxs_mesh_t* mesh) {
   return n;
 }
 
-double number_option(const Args& args, const std::string& name, double fallback) {
-  if (!args.has(name)) return fallback;
-  const std::string text = args.get(name);
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') throw UsageError{"--" + name + " needs a number, not '" + text + "'"};
-  return v;
-}
-
 template <class Options>
 void common_options(const Args& args, Options& o, bool* quiet) {
   o.threads = threads_option(args);

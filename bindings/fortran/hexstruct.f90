@@ -408,6 +408,61 @@ module hexstruct
     integer(c_int32_t) :: stopped_by_limit = 0
   end type hxs_remesh_report
 
+  ! How many candidates a hxs_simplify_report lists at most, fixed forever.
+  integer(c_int32_t), parameter, public :: HXS_SIMPLIFY_CANDIDATE_CAPACITY = 64
+
+  !> Mirrors hxs_simplify_options.
+  type, public, bind(C) :: hxs_simplify_options
+    integer(c_size_t) :: struct_size = 0
+    real(c_double) :: min_scaled_jacobian = 0
+    real(c_double) :: max_boundary_distance = 0
+    integer(c_int64_t) :: target_components = 0
+    real(c_double) :: target_ratio = 0
+    integer(c_int32_t) :: max_valence = 0
+    integer(c_int64_t) :: target_hexes = 0
+    integer(c_int32_t) :: features = 0
+    real(c_double) :: feature_angle_degrees = 0
+    integer(c_int32_t) :: strict_features = 0
+    integer(c_int32_t) :: max_removals = 0
+    integer(c_int32_t) :: max_candidates_per_step = 0
+    integer(c_int32_t) :: optimize_iterations = 0
+    real(c_double) :: optimize_time_limit_seconds = 0
+    real(c_double) :: time_limit_seconds = 0
+    integer(c_int64_t) :: memory_budget_bytes = 0
+    integer(c_int64_t) :: seed = 0
+    integer(c_int32_t) :: threads = 0
+    type(c_funptr) :: progress = c_null_funptr
+    type(c_ptr) :: user_data = c_null_ptr
+  end type hxs_simplify_options
+
+  !> Mirrors hxs_simplify_report.
+  type, public, bind(C) :: hxs_simplify_report
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int64_t) :: components_before = 0
+    integer(c_int64_t) :: components_after = 0
+    integer(c_int64_t) :: hexes_before = 0
+    integer(c_int64_t) :: hexes = 0
+    integer(c_int64_t) :: removals = 0
+    integer(c_int64_t) :: sheet_removals = 0
+    integer(c_int64_t) :: chord_removals = 0
+    integer(c_int64_t) :: chosen_index = 0
+    integer(c_int64_t) :: rejected_removals = 0
+    real(c_double) :: min_scaled_jacobian_before = 0
+    real(c_double) :: avg_scaled_jacobian_before = 0
+    real(c_double) :: min_scaled_jacobian = 0
+    real(c_double) :: avg_scaled_jacobian = 0
+    real(c_double) :: hausdorff_relative = 0
+    real(c_double) :: seconds = 0
+    integer(c_int32_t) :: stopped_by_limit = 0
+    integer(c_int32_t) :: num_candidates = 0
+    integer(c_int64_t) :: candidate_index(64) = 0
+    integer(c_int64_t) :: candidate_components(64) = 0
+    real(c_double) :: candidate_min_scaled_jacobian(64) = 0
+    real(c_double) :: candidate_hausdorff_relative(64) = 0
+    integer(c_int64_t) :: candidate_inverted(64) = 0
+    integer(c_int32_t) :: candidate_passed(64) = 0
+  end type hxs_simplify_report
+
   public :: hxs_version, hxs_version_string
   public :: hxs_status_string, hxs_last_error
   public :: hxs_free, hxs_has_feature
@@ -474,7 +529,8 @@ module hexstruct
   public :: hxs_optimize_options_init, hxs_optimize_report_init
   public :: hxs_optimize, hxs_remesh_options_init
   public :: hxs_remesh_report_init, hxs_remesh
-  public :: hxs_c_string
+  public :: hxs_simplify_options_init, hxs_simplify_report_init
+  public :: hxs_simplify, hxs_c_string
 
   interface
     function c_hxs_version() bind(C, name="hxs_version") result(r)
@@ -1458,6 +1514,22 @@ module hexstruct
       type(c_ptr), value :: options
       type(c_ptr), intent(out) :: out_mesh
       type(hxs_remesh_report), intent(inout) :: report
+      integer(c_int32_t) :: r
+    end function
+    subroutine c_hxs_simplify_options_init(options) bind(C, name="hxs_simplify_options_init")
+      import
+      type(hxs_simplify_options), intent(inout) :: options
+    end subroutine
+    subroutine c_hxs_simplify_report_init(report) bind(C, name="hxs_simplify_report_init")
+      import
+      type(hxs_simplify_report), intent(inout) :: report
+    end subroutine
+    function c_hxs_simplify(mesh, options, out_mesh, report) bind(C, name="hxs_simplify") result(r)
+      import
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: options
+      type(c_ptr), intent(out) :: out_mesh
+      type(hxs_simplify_report), intent(inout) :: report
       integer(c_int32_t) :: r
     end function
     function c_strlen(s) bind(C, name="strlen") result(n)
@@ -3251,5 +3323,30 @@ contains
     if (present(options)) options_p = c_loc(options)
     stat = c_hxs_remesh(mesh%p, options_p, out_mesh%p, report)
   end subroutine hxs_remesh
+
+  !> Set struct_size and every default. NULL is a no-op.
+  subroutine hxs_simplify_options_init(options)
+    type(hxs_simplify_options), intent(out) :: options
+    call c_hxs_simplify_options_init(options)
+  end subroutine hxs_simplify_options_init
+
+  !> Set struct_size; zero the rest. NULL is a no-op.
+  subroutine hxs_simplify_report_init(report)
+    type(hxs_simplify_report), intent(out) :: report
+    call c_hxs_simplify_report_init(report)
+  end subroutine hxs_simplify_report_init
+
+  !> Simplify a hex mesh's base-complex by collapsing sheets and chords (dissertation ch. 6).
+  subroutine hxs_simplify(mesh, out_mesh, report, stat, options)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_simplify_options), intent(in), optional, target :: options
+    type(hxs_mesh), intent(out) :: out_mesh
+    type(hxs_simplify_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: options_p
+    options_p = c_null_ptr
+    if (present(options)) options_p = c_loc(options)
+    stat = c_hxs_simplify(mesh%p, options_p, out_mesh%p, report)
+  end subroutine hxs_simplify
 
 end module hexstruct

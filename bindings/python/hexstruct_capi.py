@@ -114,6 +114,7 @@ HXS_BOUNDARY_FIXED = 0
 HXS_BOUNDARY_SURFACE = 1
 HXS_BOUNDARY_SURFACE_FEATURES = 2
 ENUMS['hxs_boundary_mode'] = {'HXS_BOUNDARY_FIXED': 0, 'HXS_BOUNDARY_SURFACE': 1, 'HXS_BOUNDARY_SURFACE_FEATURES': 2}
+HXS_SIMPLIFY_CANDIDATE_CAPACITY = 64
 STATUS_NAMES = {v: k for k, v in ENUMS['hxs_status'].items()}
 
 hxs_progress_fn = ctypes.CFUNCTYPE(ctypes.c_int32, ctypes.c_double, ctypes.c_char_p, ctypes.c_void_p)
@@ -269,6 +270,37 @@ class hxs_remesh_report(ctypes.Structure):
                 ('inverted', ctypes.c_int64), ('hausdorff_relative', ctypes.c_double),
                 ('iterations', ctypes.c_int64), ('seconds', ctypes.c_double),
                 ('stopped_by_limit', ctypes.c_int32)]
+
+
+class hxs_simplify_options(ctypes.Structure):
+    """Mirrors the C struct hxs_simplify_options."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('min_scaled_jacobian', ctypes.c_double),
+                ('max_boundary_distance', ctypes.c_double), ('target_components', ctypes.c_int64),
+                ('target_ratio', ctypes.c_double), ('max_valence', ctypes.c_int32),
+                ('target_hexes', ctypes.c_int64), ('features', ctypes.c_int32),
+                ('feature_angle_degrees', ctypes.c_double), ('strict_features', ctypes.c_int32),
+                ('max_removals', ctypes.c_int32), ('max_candidates_per_step', ctypes.c_int32),
+                ('optimize_iterations', ctypes.c_int32), ('optimize_time_limit_seconds', ctypes.c_double),
+                ('time_limit_seconds', ctypes.c_double), ('memory_budget_bytes', ctypes.c_int64),
+                ('seed', ctypes.c_int64), ('threads', ctypes.c_int32), ('progress', hxs_progress_fn),
+                ('user_data', ctypes.c_void_p)]
+
+
+class hxs_simplify_report(ctypes.Structure):
+    """Mirrors the C struct hxs_simplify_report."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('components_before', ctypes.c_int64),
+                ('components_after', ctypes.c_int64), ('hexes_before', ctypes.c_int64),
+                ('hexes', ctypes.c_int64), ('removals', ctypes.c_int64), ('sheet_removals', ctypes.c_int64),
+                ('chord_removals', ctypes.c_int64), ('chosen_index', ctypes.c_int64),
+                ('rejected_removals', ctypes.c_int64), ('min_scaled_jacobian_before', ctypes.c_double),
+                ('avg_scaled_jacobian_before', ctypes.c_double), ('min_scaled_jacobian', ctypes.c_double),
+                ('avg_scaled_jacobian', ctypes.c_double), ('hausdorff_relative', ctypes.c_double),
+                ('seconds', ctypes.c_double), ('stopped_by_limit', ctypes.c_int32),
+                ('num_candidates', ctypes.c_int32), ('candidate_index', ctypes.c_int64 * 64),
+                ('candidate_components', ctypes.c_int64 * 64),
+                ('candidate_min_scaled_jacobian', ctypes.c_double * 64),
+                ('candidate_hausdorff_relative', ctypes.c_double * 64),
+                ('candidate_inverted', ctypes.c_int64 * 64), ('candidate_passed', ctypes.c_int32 * 64)]
 
 
 class hxs_generate_options(ctypes.Structure):
@@ -435,6 +467,9 @@ PROTOTYPES = {
     'hxs_remesh_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_remesh_options)]),
     'hxs_remesh_report_init': ('hexstruct', None, [ctypes.POINTER(hxs_remesh_report)]),
     'hxs_remesh': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(hxs_remesh_report)]),
+    'hxs_simplify_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_simplify_options)]),
+    'hxs_simplify_report_init': ('hexstruct', None, [ctypes.POINTER(hxs_simplify_report)]),
+    'hxs_simplify': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(hxs_simplify_report)]),
     'hxs_generate_options_init': ('hexstruct_generate', None, [ctypes.POINTER(hxs_generate_options)]),
     'hxs_generate_report_init': ('hexstruct_generate', None, [ctypes.POINTER(hxs_generate_report)]),
     'hxs_generate_sweep': ('hexstruct_generate', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(hxs_generate_report)]),
@@ -1414,6 +1449,25 @@ def remesh(mesh, options=None):
     report = hxs_remesh_report()
     remesh_report_init(report)
     check(library('hexstruct').hxs_remesh(mesh, _struct_arg(options, hxs_remesh_options), ctypes.byref(out_mesh), ctypes.byref(report)))
+    return (out_mesh.value, report)
+
+
+def simplify_options_init(options):
+    """Set struct_size and every default. NULL is a no-op."""
+    library('hexstruct').hxs_simplify_options_init(ctypes.byref(options))
+
+
+def simplify_report_init(report):
+    """Set struct_size; zero the rest. NULL is a no-op."""
+    library('hexstruct').hxs_simplify_report_init(ctypes.byref(report))
+
+
+def simplify(mesh, options=None):
+    """Simplify a hex mesh's base-complex by collapsing sheets and chords (dissertation ch. 6)."""
+    out_mesh = ctypes.c_void_p()
+    report = hxs_simplify_report()
+    simplify_report_init(report)
+    check(library('hexstruct').hxs_simplify(mesh, _struct_arg(options, hxs_simplify_options), ctypes.byref(out_mesh), ctypes.byref(report)))
     return (out_mesh.value, report)
 
 

@@ -122,4 +122,21 @@ void hxs_remesh_report_init(hxs_remesh_report* report) {
   report->struct_size = sizeof(*report);
 }
 
+void hxs_simplify_options_init(hxs_simplify_options* options) {
+  if (!options) return;
+  std::memset(options, 0, sizeof(*options));
+  options->struct_size = sizeof(*options);
+  options->max_boundary_distance = 0.01;
+  options->features = 1;
+  options->feature_angle_degrees = 35.0;
+  options->max_candidates_per_step = 256;
+  options->optimize_iterations = 2000;
+}
+
+void hxs_simplify_report_init(hxs_simplify_report* report) {
+  if (!report) return;
+  std::memset(report, 0, sizeof(*report));
+  report->struct_size = sizeof(*report);
+}
+
 }  // extern "C"

@@ -5,48 +5,13 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "param/carry_boundary_constraints.hpp"
 #include "param/resample_base_complex.hpp"
 #include "param/sheet_layer_counts.hpp"
 #include "core/parallel_chunks.hpp"
 #include "structure/extract_structure.hpp"
 
 namespace hxs {
-namespace {
-
-// How each re-sampled vertex is held during optimisation: by the entity it was laid on.
-BoundaryConstraints constraints_for(const ResampledMesh& r, const Structure& s, const SurfaceModel& model) {
-  const BaseComplex& bc = s.base_complex;
-  const size_t nv = r.vertex_entity.size();
-  BoundaryConstraints out{std::vector<SurfaceRole>(nv, SurfaceRole::Interior), std::vector<int32_t>(nv, -1)};
-  for (size_t v = 0; v < nv; ++v) {
-    const int64_t id = r.vertex_entity_id[v];
-    switch (r.vertex_entity[v]) {
-      case BaseComplexEntity::Component:
-        break;
-      case BaseComplexEntity::Patch:
-        if (bc.is_boundary_patch(PatchId(id))) out.roles[v] = SurfaceRole::Surface;
-        break;
-      case BaseComplexEntity::Edge: {
-        if (!bc.edge_boundary[static_cast<size_t>(id)]) break;
-        // On a feature curve when every mesh edge of the chain is a sharp edge of one curve.
-        const auto chain = bc.edge_vertices(BaseEdgeId(id));
-        int32_t curve = model.curve_of_edge(chain[0].value(), chain[1].value());
-        for (size_t k = 2; k < chain.size() && curve >= 0; ++k)
-          if (model.curve_of_edge(chain[k - 1].value(), chain[k].value()) != curve) curve = -1;
-        out.roles[v] = curve >= 0 ? SurfaceRole::Curve : SurfaceRole::Surface;
-        out.curves[v] = curve;
-        break;
-      }
-      case BaseComplexEntity::Node:
-        out.roles[v] = model.source_roles()[static_cast<size_t>(id)];
-        out.curves[v] = model.source_curves()[static_cast<size_t>(id)];
-        break;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 RemeshResult remesh(const HexMesh& mesh, const RemeshOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -71,7 +36,7 @@ RemeshResult remesh(const HexMesh& mesh, const RemeshOptions& options) {
     oo.time_limit_seconds = options.time_limit_seconds;
     oo.threads = options.threads;
     oo.progress = options.progress.slice(0.15, 0.9);
-    OptimizeResult optimised = optimize_mesh(resampled.mesh, model, constraints_for(resampled, structure, model), oo);
+    OptimizeResult optimised = optimize_mesh(resampled.mesh, model, carry_boundary_constraints(resampled, structure, source_constraints(model, mesh.num_vertices())), oo);
     result.mesh = std::move(optimised.mesh);
     result.report.quality = optimised.report;
   } else {

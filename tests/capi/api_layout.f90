@@ -22,6 +22,8 @@ program api_layout
   type(hxs_optimize_report), target :: v_hxs_optimize_report
   type(hxs_remesh_options), target :: v_hxs_remesh_options
   type(hxs_remesh_report), target :: v_hxs_remesh_report
+  type(hxs_simplify_options), target :: v_hxs_simplify_options
+  type(hxs_simplify_report), target :: v_hxs_simplify_report
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_read_options", "-", 0, c_sizeof(v_hxs_read_options)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_read_options", "struct_size", &
     transfer(c_loc(v_hxs_read_options%struct_size), 0_c_intptr_t) - &
@@ -719,4 +721,182 @@ program api_layout
     transfer(c_loc(v_hxs_remesh_report%stopped_by_limit), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
     c_sizeof(v_hxs_remesh_report%stopped_by_limit)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "-", 0, c_sizeof(v_hxs_simplify_options)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "struct_size", &
+    transfer(c_loc(v_hxs_simplify_options%struct_size), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%struct_size)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "min_scaled_jacobian", &
+    transfer(c_loc(v_hxs_simplify_options%min_scaled_jacobian), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%min_scaled_jacobian)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "max_boundary_distance", &
+    transfer(c_loc(v_hxs_simplify_options%max_boundary_distance), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%max_boundary_distance)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "target_components", &
+    transfer(c_loc(v_hxs_simplify_options%target_components), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%target_components)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "target_ratio", &
+    transfer(c_loc(v_hxs_simplify_options%target_ratio), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%target_ratio)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "max_valence", &
+    transfer(c_loc(v_hxs_simplify_options%max_valence), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%max_valence)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "target_hexes", &
+    transfer(c_loc(v_hxs_simplify_options%target_hexes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%target_hexes)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "features", &
+    transfer(c_loc(v_hxs_simplify_options%features), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%features)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "feature_angle_degrees", &
+    transfer(c_loc(v_hxs_simplify_options%feature_angle_degrees), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%feature_angle_degrees)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "strict_features", &
+    transfer(c_loc(v_hxs_simplify_options%strict_features), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%strict_features)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "max_removals", &
+    transfer(c_loc(v_hxs_simplify_options%max_removals), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%max_removals)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "max_candidates_per_step", &
+    transfer(c_loc(v_hxs_simplify_options%max_candidates_per_step), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%max_candidates_per_step)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "optimize_iterations", &
+    transfer(c_loc(v_hxs_simplify_options%optimize_iterations), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%optimize_iterations)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "optimize_time_limit_seconds", &
+    transfer(c_loc(v_hxs_simplify_options%optimize_time_limit_seconds), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%optimize_time_limit_seconds)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "time_limit_seconds", &
+    transfer(c_loc(v_hxs_simplify_options%time_limit_seconds), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%time_limit_seconds)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "memory_budget_bytes", &
+    transfer(c_loc(v_hxs_simplify_options%memory_budget_bytes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%memory_budget_bytes)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "seed", &
+    transfer(c_loc(v_hxs_simplify_options%seed), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%seed)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "threads", &
+    transfer(c_loc(v_hxs_simplify_options%threads), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%threads)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "progress", &
+    transfer(c_loc(v_hxs_simplify_options%progress), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%progress)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "user_data", &
+    transfer(c_loc(v_hxs_simplify_options%user_data), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%user_data)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "-", 0, c_sizeof(v_hxs_simplify_report)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "struct_size", &
+    transfer(c_loc(v_hxs_simplify_report%struct_size), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%struct_size)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "components_before", &
+    transfer(c_loc(v_hxs_simplify_report%components_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%components_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "components_after", &
+    transfer(c_loc(v_hxs_simplify_report%components_after), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%components_after)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "hexes_before", &
+    transfer(c_loc(v_hxs_simplify_report%hexes_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%hexes_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "hexes", &
+    transfer(c_loc(v_hxs_simplify_report%hexes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%hexes)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "removals", &
+    transfer(c_loc(v_hxs_simplify_report%removals), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%removals)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "sheet_removals", &
+    transfer(c_loc(v_hxs_simplify_report%sheet_removals), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%sheet_removals)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "chord_removals", &
+    transfer(c_loc(v_hxs_simplify_report%chord_removals), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%chord_removals)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "chosen_index", &
+    transfer(c_loc(v_hxs_simplify_report%chosen_index), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%chosen_index)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "rejected_removals", &
+    transfer(c_loc(v_hxs_simplify_report%rejected_removals), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%rejected_removals)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "min_scaled_jacobian_before", &
+    transfer(c_loc(v_hxs_simplify_report%min_scaled_jacobian_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%min_scaled_jacobian_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "avg_scaled_jacobian_before", &
+    transfer(c_loc(v_hxs_simplify_report%avg_scaled_jacobian_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%avg_scaled_jacobian_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "min_scaled_jacobian", &
+    transfer(c_loc(v_hxs_simplify_report%min_scaled_jacobian), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%min_scaled_jacobian)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "avg_scaled_jacobian", &
+    transfer(c_loc(v_hxs_simplify_report%avg_scaled_jacobian), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%avg_scaled_jacobian)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "hausdorff_relative", &
+    transfer(c_loc(v_hxs_simplify_report%hausdorff_relative), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%hausdorff_relative)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "seconds", &
+    transfer(c_loc(v_hxs_simplify_report%seconds), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%seconds)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "stopped_by_limit", &
+    transfer(c_loc(v_hxs_simplify_report%stopped_by_limit), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%stopped_by_limit)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "num_candidates", &
+    transfer(c_loc(v_hxs_simplify_report%num_candidates), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%num_candidates)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "candidate_index", &
+    transfer(c_loc(v_hxs_simplify_report%candidate_index(1)), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%candidate_index)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "candidate_components", &
+    transfer(c_loc(v_hxs_simplify_report%candidate_components(1)), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%candidate_components)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "candidate_min_scaled_jacobian", &
+    transfer(c_loc(v_hxs_simplify_report%candidate_min_scaled_jacobian(1)), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%candidate_min_scaled_jacobian)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "candidate_hausdorff_relative", &
+    transfer(c_loc(v_hxs_simplify_report%candidate_hausdorff_relative(1)), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%candidate_hausdorff_relative)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "candidate_inverted", &
+    transfer(c_loc(v_hxs_simplify_report%candidate_inverted(1)), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%candidate_inverted)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "candidate_passed", &
+    transfer(c_loc(v_hxs_simplify_report%candidate_passed(1)), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_report%candidate_passed)
 end program api_layout

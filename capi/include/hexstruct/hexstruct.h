@@ -2074,6 +2074,116 @@ HXS_API void hxs_remesh_report_init(hxs_remesh_report* report);
 HXS_API hxs_status hxs_remesh(const hxs_mesh_t* mesh, const hxs_remesh_options* options, hxs_mesh_t** out_mesh,
                               hxs_remesh_report* report);
 
+/* ======================================================================================
+ * Simplify
+ *
+ * hxs_simplify() returns a mesh with a far simpler base-complex and leaves the input untouched.
+ * It repeatedly ranks the base-complex sheets (Eq. 6.1-6.8: thin, small sheets whose removal
+ * keeps edge valences near ideal first), collapses the best regular one - for a tangled or
+ * tangent sheet a chord at that region first, chords when no sheet can go - and skips every
+ * removal that would change either Euler characteristic, break manifoldness, push an edge
+ * valence outside [3, max_valence] or leave a boundary vertex in fewer than 3 boundary quads.
+ * After each removal the mesh is re-parameterised over its new base-complex (target_hexes
+ * elements) with its boundary projected onto the input's surface. The whole sequence is kept
+ * (within memory_budget_bytes; other states are rebuilt by replaying their removals), then
+ * binary-searched: each candidate is optimised like hxs_optimize (boundary on the input's
+ * surface, sharp features kept) and passes when no hex is inverted, its minimum scaled
+ * Jacobian exceeds min_scaled_jacobian and its boundary distance is at most
+ * max_boundary_distance. The simplest passing candidate is returned. Deterministic: the same
+ * input and options give the same mesh for any thread count.
+ * ====================================================================================== */
+
+/** How many candidates a hxs_simplify_report lists at most, fixed forever. */
+enum { HXS_SIMPLIFY_CANDIDATE_CAPACITY = 64 };
+
+/** Options for hxs_simplify(). */
+typedef struct hxs_simplify_options {
+  size_t struct_size; /* set by hxs_simplify_options_init() */
+  double min_scaled_jacobian; /* the test: min scaled Jacobian above this, in [-1, 1); default 0 */
+  /* the test: boundary distance / bounding-box diagonal at most this, > 0;
+   * default 0.01 */
+  double max_boundary_distance;
+  hxs_id target_components; /* stop removing at this many components, >= 0; 0 (default) = as far as possible */
+  double target_ratio; /* or once this fraction of the components is gone, in [0, 1); 0 (default) = none */
+  /* largest edge valence a removal may create, >= 0; 0 (default) = 1 + the
+   * input's largest (a larger value relaxes the constraint, Fig. 6.17) */
+  int32_t max_valence;
+  hxs_id target_hexes; /* element count of every state, >= 0; 0 (default) = the input's */
+  int32_t features; /* 1 (default): keep sharp edges and corners; 0: the boundary is one smooth surface */
+  double feature_angle_degrees; /* sharp when boundary face normals differ by more, in (0, 180); default 35 */
+  int32_t strict_features; /* 1: never merge two feature corners or curves (fewer removals); default 0 */
+  int32_t max_removals; /* length limit of the sequence, >= 0; 0 (default) = none */
+  int32_t max_candidates_per_step; /* removals tried per step, >= 1; default 256 */
+  int32_t optimize_iterations; /* L-BFGS budget of each candidate's optimisation, >= 1; default 2000 */
+  double optimize_time_limit_seconds; /* per candidate, >= 0; 0 (default) = none */
+  double time_limit_seconds; /* the removal phase stops after this, >= 0; 0 (default) = none */
+  int64_t memory_budget_bytes; /* bytes the stored sequence may use, >= 0; 0 (default) = 1 GiB */
+  int64_t seed; /* breaks exact ranking ties; default 0 (by id) */
+  int32_t threads; /* worker threads, >= 0; 0 (default) = all hardware threads */
+  hxs_progress_fn progress; /* called on the calling thread; non-zero cancels; default NULL */
+  void* user_data; /* passed to progress; default NULL */
+} hxs_simplify_options;
+
+/** Set struct_size and every default. NULL is a no-op.
+ *  @param[out] options  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.2 */
+HXS_API void hxs_simplify_options_init(hxs_simplify_options* options);
+
+/** What hxs_simplify() did. Set struct_size (hxs_simplify_report_init) before the call; it is
+ *  filled also when the call returns HXS_ERROR_NOT_CONVERGED. */
+typedef struct hxs_simplify_report {
+  size_t struct_size; /* set by hxs_simplify_report_init() */
+  hxs_id components_before; /* base-complex components of the input */
+  hxs_id components_after; /* of the result (0 when no candidate passed) */
+  hxs_id hexes_before;
+  hxs_id hexes; /* of the result */
+  hxs_id removals; /* length of the removal sequence */
+  hxs_id sheet_removals;
+  hxs_id chord_removals;
+  hxs_id chosen_index; /* position of the result in the sequence (0 = the input), -1 when none passed */
+  hxs_id rejected_removals; /* removals skipped because a constraint would break */
+  double min_scaled_jacobian_before; /* of the input */
+  double avg_scaled_jacobian_before;
+  double min_scaled_jacobian; /* of the result */
+  double avg_scaled_jacobian;
+  double hausdorff_relative; /* symmetric boundary distance / input bounding-box diagonal */
+  double seconds; /* wall-clock time of the call */
+  int32_t stopped_by_limit; /* 1 when time_limit_seconds ended the removal phase */
+  int32_t num_candidates; /* candidates optimised by the search (the first listed below) */
+  hxs_id candidate_index[HXS_SIMPLIFY_CANDIDATE_CAPACITY]; /* sequence position of each candidate */
+  hxs_id candidate_components[HXS_SIMPLIFY_CANDIDATE_CAPACITY]; /* its component count */
+  double candidate_min_scaled_jacobian[HXS_SIMPLIFY_CANDIDATE_CAPACITY]; /* after optimisation */
+  double candidate_hausdorff_relative[HXS_SIMPLIFY_CANDIDATE_CAPACITY];
+  hxs_id candidate_inverted[HXS_SIMPLIFY_CANDIDATE_CAPACITY]; /* hexes left inverted */
+  int32_t candidate_passed[HXS_SIMPLIFY_CANDIDATE_CAPACITY]; /* 1 when it passed the test */
+} hxs_simplify_report;
+
+/** Set struct_size; zero the rest. NULL is a no-op.
+ *  @param[out] report  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.2 */
+HXS_API void hxs_simplify_report_init(hxs_simplify_report* report);
+
+/** Simplify a hex mesh's base-complex by collapsing sheets and chords (dissertation ch. 6).
+ *  @param[in] mesh  a manifold hex mesh with a closed boundary (inverted hexes are fine)
+ *  @param[in] options  NULL = defaults; else initialised by hxs_simplify_options_init()
+ *  @param[out] out_mesh  the new mesh, NULL on failure
+ *  @param[in,out] report  struct_size set by hxs_simplify_report_init(); filled by the call
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_mesh; NULL report; an option out of its
+ *          range), HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_OUT_OF_MEMORY,
+ *          HXS_ERROR_INVALID_MESH (empty, not manifold, open boundary, duplicate hexes, or a
+ *          hex repeats a vertex: the message names the first problem), HXS_ERROR_NOT_CONVERGED
+ *          (no candidate, not even the optimised input, passed the test: no mesh; the report
+ *          lists the candidates and why they failed), HXS_ERROR_VERSION_MISMATCH (a struct_size
+ *          no release has shipped), HXS_ERROR_CANCELLED (the progress callback returned
+ *          non-zero: no mesh)
+ *  Vertex and hex numbering of the result are new; data arrays of the input are not carried over.
+ *  Ownership: the caller destroys *out_mesh with hxs_mesh_destroy; the input is not modified.
+ *  Thread safety: per handle (the input may be used concurrently by const calls). Since: 0.2 */
+HXS_API hxs_status hxs_simplify(const hxs_mesh_t* mesh, const hxs_simplify_options* options, hxs_mesh_t** out_mesh,
+                                hxs_simplify_report* report);
+
 #ifdef __cplusplus
 }
 #endif
