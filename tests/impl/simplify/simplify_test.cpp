@@ -164,21 +164,31 @@ TEST(SimplifyMesh, SquareTorusKeepsItsGenus) {
   expect_valid_like(mesh, r.mesh, "square torus");
 }
 
-TEST(SimplifyMesh, ReplayingFromATinyMemoryBudgetGivesTheSameMesh) {
-  const HexMesh mesh = fixtures::star_prism(5, 2, 2);
+TEST(SimplifyMesh, ReplayingFromATinyMemoryBudgetGivesTheSameCandidates) {
+  // A hexagonal star prism: 6 -> 5 -> 3 -> 1 blocks; at min SJ 0.3 the search goes back through
+  // the middle of the sequence, which a 1-byte budget does not keep: it is rebuilt by replay.
+  const HexMesh mesh = fixtures::star_prism(6, 2, 2);
   SimplifyOptions o = fast_options();
+  o.min_scaled_jacobian = 0.3;
   const SimplifyResult a = simplify_mesh(mesh, o);
-  ASSERT_GE(a.report.removals, 2);
-  ASSERT_GT(a.report.chosen_index, 0);
-  ASSERT_LT(a.report.chosen_index, a.report.removals);  // a middle state: rebuilt by replay below
-  o.memory_budget_bytes = 1;  // keeps only the first and last states; the search replays the rest
+  ASSERT_GE(a.report.removals, 3);
+  bool middle = false;
+  for (const SimplifyCandidate& c : a.report.candidates) middle = middle || (c.index > 0 && c.index < a.report.removals);
+  ASSERT_TRUE(middle);
+  o.memory_budget_bytes = 1;
   const SimplifyResult b = simplify_mesh(mesh, o);
-  ASSERT_TRUE(a.report.passed && b.report.passed);
-  EXPECT_EQ(a.mesh.hexes(), b.mesh.hexes());
-  EXPECT_EQ(a.mesh.coordinates(), b.mesh.coordinates());
   o.threads = 1;
   const SimplifyResult c = simplify_mesh(mesh, o);
-  EXPECT_EQ(a.mesh.coordinates(), c.mesh.coordinates());
+  for (const SimplifyResult* r : {&b, &c}) {
+    ASSERT_EQ(r->report.candidates.size(), a.report.candidates.size());
+    for (size_t k = 0; k < a.report.candidates.size(); ++k) {
+      EXPECT_EQ(r->report.candidates[k].index, a.report.candidates[k].index);
+      EXPECT_EQ(r->report.candidates[k].min_scaled_jacobian, a.report.candidates[k].min_scaled_jacobian);
+      EXPECT_EQ(r->report.candidates[k].hausdorff_relative, a.report.candidates[k].hausdorff_relative);
+    }
+    EXPECT_EQ(r->mesh.coordinates(), a.mesh.coordinates());
+    EXPECT_EQ(r->report.sequence_components, a.report.sequence_components);
+  }
 }
 
 TEST(SimplifyMesh, TargetComponentsStopsEarly) {
