@@ -98,8 +98,8 @@ static void test_simplify_not_converged_cancel_and_bad_options(void** state) {
 }
 
 static void test_simplify_not_converged(void** state) {
-  /* One cube turned inside out (top and bottom faces swapped): its 8 vertices are feature
-   * corners, which stay fixed, so no candidate can untangle it. */
+  /* One cube turned inside out (top and bottom faces swapped): no mesh of it both untangled and
+   * on its own surface exists. */
   const double xyz[24] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1};
   const hxs_id hex[8] = {4, 5, 6, 7, 0, 1, 2, 3};
   hxs_mesh_t* mesh = NULL;
@@ -113,7 +113,8 @@ static void test_simplify_not_converged(void** state) {
   assert_int_equal(r.chosen_index, -1);
   assert_int_equal(r.num_candidates, 1);
   assert_int_equal(r.candidate_passed[0], 0);
-  assert_true(r.candidate_inverted[0] > 0 || r.candidate_min_scaled_jacobian[0] <= 0.0);
+  /* Untangling it at all moves its corners off the input surface. */
+  assert_true(r.candidate_inverted[0] > 0 || r.candidate_hausdorff_relative[0] > 0.01);
   hxs_mesh_destroy(mesh);
 }
 
