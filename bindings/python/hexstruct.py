@@ -238,6 +238,22 @@ class Mesh(_Handle):
         handle, report = capi.remesh(self._handle, _progress_options(capi.hxs_remesh_options, progress, options))
         return Mesh(handle), _struct_dict(report)
 
+    def simplify(self, progress=None, **options):
+        """Simplify the base-complex by collapsing sheets and chords (hxs_simplify): a new Mesh and
+        the report as a dict, its optimised candidates as a list under "candidates". Keyword
+        options are hxs_simplify_options fields (min_scaled_jacobian, max_boundary_distance,
+        target_components, target_ratio, max_valence, target_hexes, features, ...). Raises
+        HexstructError (NOT_CONVERGED) when no candidate passes the test."""
+        handle, report = capi.simplify(self._handle, _progress_options(capi.hxs_simplify_options, progress, options))
+        out = {k: v for k, v in _struct_dict(report).items() if not k.startswith("candidate_")}
+        n = report.num_candidates
+        out["candidates"] = [{"index": report.candidate_index[k], "components": report.candidate_components[k],
+                              "min_scaled_jacobian": report.candidate_min_scaled_jacobian[k],
+                              "hausdorff_relative": report.candidate_hausdorff_relative[k],
+                              "inverted": report.candidate_inverted[k], "passed": bool(report.candidate_passed[k])}
+                             for k in range(n)]
+        return Mesh(handle), out
+
     def structure(self, progress=None):
         """Extract the structure (Structure); progress(fraction, stage) returning True cancels."""
         return Structure.extract(self, progress)

@@ -207,5 +207,21 @@ class OptimizeTest(unittest.TestCase):
                 mesh.optimize(max_iterations=0)
 
 
+class SimplifyTest(unittest.TestCase):
+    def test_ellipsoid_becomes_one_block(self):
+        path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "examples", "ellipsoid.mesh")
+        with hexstruct.Mesh.read(path) as mesh:
+            out, report = mesh.simplify(target_hexes=2000, optimize_iterations=400)
+            with out:
+                self.assertEqual(report["components_before"], 7)
+                self.assertEqual(report["components_after"], 1)
+                self.assertEqual(out.structure().summary()["components"], 1)
+                self.assertGreater(out.quality()["min_scaled_jacobian"], 0)
+                self.assertTrue(report["candidates"][0]["passed"])
+                self.assertEqual(len(report["candidates"]), report["num_candidates"])
+            with self.assertRaises(hexstruct.HexstructError):
+                mesh.simplify(min_scaled_jacobian=2.0)
+
+
 if __name__ == "__main__":
     unittest.main()
