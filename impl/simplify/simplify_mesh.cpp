@@ -388,13 +388,17 @@ SimplifyResult simplify_mesh(const HexMesh& mesh, const SimplifyOptions& options
     oo.progress = progress.slice(std::min(f0, 0.97), std::min(f0 + 0.38 / expected_tests, 0.98));
     oo.progress.report(0.0, "optimising a candidate");
     const MeshState state = sequence.get(static_cast<size_t>(index), context);
-    // A state that passes as it is (the input often does) is taken unchanged: optimising it
-    // could only move its boundary.
+    // The input is taken as it is when it passes; other states are optimised, but kept as laid
+    // when only that passes (the optimiser may move a coarse boundary).
+    auto passes = [&](const OptimizeResult& r) {
+      return r.report.inverted == 0 && r.report.min_scaled_jacobian > options.min_scaled_jacobian &&
+             r.report.hausdorff_relative <= options.max_boundary_distance && validate_mesh(r.mesh).valid();
+    };
     OptimizeResult optimised{state.mesh, measure_mesh(state.mesh, model, options.threads)};
-    const OptimizeReport& m = optimised.report;
-    if (!(m.inverted == 0 && m.min_scaled_jacobian > options.min_scaled_jacobian &&
-          m.hausdorff_relative <= options.max_boundary_distance && validate_mesh(state.mesh).valid()))
-      optimised = optimize_mesh(state.mesh, model, state.constraints, oo);
+    if (index > 0 || !passes(optimised)) {
+      OptimizeResult improved = optimize_mesh(state.mesh, model, state.constraints, oo);
+      if (passes(improved) || !passes(optimised)) optimised = std::move(improved);
+    }
     SimplifyCandidate c;
     c.index = index;
     c.components = index == 0 ? report.components_before : report.sequence_components[static_cast<size_t>(index - 1)];
