@@ -395,6 +395,7 @@ SimplifyResult simplify_mesh(const HexMesh& mesh, const SimplifyOptions& options
              r.report.hausdorff_relative <= options.max_boundary_distance && validate_mesh(r.mesh).valid();
     };
     OptimizeResult optimised{state.mesh, measure_mesh(state.mesh, model, options.threads)};
+    const OptimizeReport laid = optimised.report;
     if (index > 0 || !passes(optimised)) {
       OptimizeResult improved = optimize_mesh(state.mesh, model, state.constraints, oo);
       if (passes(improved) || !passes(optimised)) optimised = std::move(improved);
@@ -406,6 +407,8 @@ SimplifyResult simplify_mesh(const HexMesh& mesh, const SimplifyOptions& options
     c.avg_scaled_jacobian = optimised.report.avg_scaled_jacobian;
     c.hausdorff_relative = optimised.report.hausdorff_relative;
     c.inverted = optimised.report.inverted;
+    c.laid_min_scaled_jacobian = laid.min_scaled_jacobian;
+    c.laid_hausdorff_relative = laid.hausdorff_relative;
     if (c.inverted > 0) c.reason = std::to_string(c.inverted) + " hexes stay inverted";
     else if (!(c.min_scaled_jacobian > options.min_scaled_jacobian)) c.reason = "min scaled Jacobian " + std::to_string(c.min_scaled_jacobian) + " is not above the threshold";
     else if (!(c.hausdorff_relative <= options.max_boundary_distance)) c.reason = "boundary distance " + std::to_string(c.hausdorff_relative) + " exceeds the maximum";

@@ -49,6 +49,7 @@ struct SimplifyCandidate {
   int64_t components = 0;
   double min_scaled_jacobian = 0, avg_scaled_jacobian = 0, hausdorff_relative = 0;
   int64_t inverted = 0;
+  double laid_min_scaled_jacobian = 0, laid_hausdorff_relative = 0;  ///< the state before optimisation
   bool passed = false;
   std::string reason;  ///< why it failed the test
 };
