@@ -52,6 +52,7 @@ std::vector<VertexId> find_non_manifold_vertices(const HexMesh& mesh, const Vert
   // Pieces of consecutive vertices; each piece lists its failures.
   constexpr int64_t kGrain = 4096;
   const int64_t n_all = t.num_vertices();
+  if (n_all < 16 * kGrain) threads = 1;  // threads would cost more than they save
   std::vector<std::vector<VertexId>> failed(static_cast<size_t>((n_all + kGrain - 1) / kGrain));
   parallel_ranges(n_all, kGrain, threads, Progress(), "vertex neighbourhoods", [&](int64_t begin, int64_t end) {
     std::vector<VertexId>& out = failed[static_cast<size_t>(begin / kGrain)];

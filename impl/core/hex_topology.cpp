@@ -26,6 +26,9 @@ namespace {
 constexpr int64_t kMaxEntities = std::numeric_limits<int32_t>::max();
 constexpr int64_t kVertexGrain = 4096;  // vertices per piece of a parallel pass
 constexpr int64_t kHexGrain = 16384;
+// Below this many hexes the passes run on the calling thread: starting and joining threads
+// for each pass costs more than the work (and much more on a busy machine).
+constexpr int64_t kSerialBelow = 50000;
 constexpr const char* kStage = "building topology";
 
 void require_compact(int64_t count, const char* what) {
@@ -61,6 +64,7 @@ HexTopology::HexTopology(const HexMesh& mesh, int threads, const Progress& progr
   require_compact(mesh.num_vertices(), "vertices");
   require_compact(mesh.num_hexes(), "hexes");
   hex_vertices_ = mesh.hexes().data();
+  if (mesh.num_hexes() < kSerialBelow) threads = 1;
   progress.report(0.0, kStage);
   check_corners(mesh.num_hexes(), threads);
   build_vertex_hexes(mesh);

@@ -33,6 +33,7 @@ VertexEdges::VertexEdges(const HexTopology& topology, int threads) : topology_(&
   // Per vertex from its hexes, in pieces of consecutive vertices: counts, running sums, then
   // each vertex writes its own range.
   const int64_t nv = topology.num_vertices();
+  if (nv < 16 * kVertexGrain) threads = 1;  // threads would cost more than they save
   offsets_.assign(static_cast<size_t>(nv + 1), 0);
   parallel_ranges(nv, kVertexGrain, threads, Progress(), "vertex edges", [&](int64_t begin, int64_t end) {
     std::vector<std::pair<int32_t, int32_t>> local;

@@ -96,6 +96,7 @@ class Parameteriser {
     // own hexes and slots), so pieces of them run in parallel; each piece keeps its problems,
     // appended afterwards in component order.
     constexpr int64_t kGrain = 64;
+    if (t_.num_hexes() < 50000) threads = 1;  // threads would cost more than they save
     const int64_t pieces = (nc + kGrain - 1) / kGrain;
     std::vector<std::vector<std::string>> problems(static_cast<size_t>(pieces));
     parallel_ranges(nc, kGrain, threads, progress, "parameterising components", [&](int64_t begin, int64_t end) {

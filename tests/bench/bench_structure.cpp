@@ -6,6 +6,10 @@
 //     (reading excluded; median of R runs, default 5, each on a fresh copy of the mesh),
 //     peak_bytes (the mesh plus the allocation peak while building topology and structure)
 //     and the structure's counts.
+//   bench_structure --pipeline FILE [--threads N]
+//     the whole pipeline once: read, validate, structure, quality; per stage one JSON object
+//     with wall and CPU seconds, the allocation peak and the process's peak RSS so far, and
+//     progress lines on stderr.
 //   bench_structure [--threads N] [max_hexes]   (default 10000000)
 //     growing inputs as a table: pillowed block grids (few singularities, large components)
 //     from ~1.7k hexes, and real meshes (octree-like bird, polycube rod, octree swivel) refined
@@ -20,8 +24,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <memory>
 #include <cstring>
 #include <ctime>
+#include <sys/resource.h>
 #include <new>
 #include <string>
 #include <vector>
@@ -29,6 +36,8 @@
 #include "core/hex_mesh.hpp"
 #include "core/hex_topology.hpp"
 #include "core/io/mesh_io.hpp"
+#include "core/validate_mesh.hpp"
+#include "quality/evaluate_mesh_quality.hpp"
 #include "fixtures/structure_fixtures.hpp"
 #include "structure/extract_structure.hpp"
 
@@ -182,6 +191,70 @@ int run_json(const std::vector<std::string>& files, int threads, int runs) {
   return failures == 0 ? 0 : 1;
 }
 
+size_t peak_rss_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<size_t>(usage.ru_maxrss) * 1024;
+}
+
+// Prints "stage: NN%" on stderr when the percentage or the stage changes.
+hxs::Progress printing_progress() {
+  auto last = std::make_shared<std::pair<std::string, int>>("", -1);
+  return hxs::Progress([last](double fraction, const char* stage) {
+    const int percent = static_cast<int>(100 * fraction);
+    if (last->first != stage || percent / 10 != last->second / 10) {
+      std::fprintf(stderr, "  %s: %d%%\n", stage, percent);
+      *last = {stage, percent};
+    }
+    return false;
+  });
+}
+
+int run_pipeline(const std::string& file, int threads) {
+  const auto t_all = std::chrono::steady_clock::now();
+  auto stage = [&](const char* name, const std::function<std::string()>& work) {
+    std::fprintf(stderr, "%s\n", name);
+    g_peak.store(g_in_use.load());
+    const double c0 = cpu_seconds();
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string result = work();
+    std::printf("{\"stage\": \"%s\", \"wall_s\": %.3f, \"cpu_s\": %.3f, \"alloc_peak_bytes\": %zu, "
+                "\"peak_rss_bytes\": %zu%s}\n",
+                name, seconds_since(t0), cpu_seconds() - c0, g_peak.load(), peak_rss_bytes(), result.c_str());
+    std::fflush(stdout);
+  };
+  hxs::HexMesh mesh;
+  stage("read", [&] {
+    hxs::ReadOptions options;
+    options.accept_hex_as_cell_type_10 = true;
+    mesh = hxs::read_hex_mesh(file, options).mesh;
+    return ", \"hexes\": " + std::to_string(mesh.num_hexes()) + ", \"vertices\": " + std::to_string(mesh.num_vertices());
+  });
+  stage("validate", [&] {
+    const hxs::ValidationReport r = hxs::validate_mesh(mesh);
+    return std::string(", \"valid\": ") + (r.valid() ? "true" : "false");
+  });
+  stage("structure", [&] {
+    hxs::StructureOptions options;
+    options.threads = threads;
+    options.progress = printing_progress();
+    const hxs::Structure s = hxs::extract_structure(mesh, options);
+    return ", \"components\": " + std::to_string(s.base_complex.num_components()) +
+           ", \"singular_edges\": " + std::to_string(s.singularity.num_edges());
+  });
+  stage("quality", [&] {
+    hxs::QualityOptions options;
+    options.threads = threads;
+    options.progress = printing_progress();
+    const hxs::QualityReport q = hxs::evaluate_mesh_quality(mesh, options);
+    (void)q;
+    return std::string();
+  });
+  std::printf("{\"stage\": \"total\", \"wall_s\": %.3f, \"peak_rss_bytes\": %zu}\n", seconds_since(t_all),
+              peak_rss_bytes());
+  return 0;
+}
+
 struct Row {
   double hexes = 0, seconds = 0;
 };
@@ -235,6 +308,7 @@ int run_table(double max_hexes, int threads) {
 
 int main(int argc, char** argv) {
   bool json = false;
+  std::string pipeline;
   int threads = 0, runs = 5;
   double max_hexes = 1e7;
   std::vector<std::string> files;
@@ -242,6 +316,8 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--json") {
       json = true;
+    } else if (a == "--pipeline" && i + 1 < argc) {
+      pipeline = argv[++i];
     } else if ((a == "--threads" || a == "--runs") && i + 1 < argc) {
       (a == "--threads" ? threads : runs) = std::atoi(argv[++i]);
     } else if (!json && std::atof(a.c_str()) > 0) {
@@ -250,11 +326,13 @@ int main(int argc, char** argv) {
       files.push_back(a);
     } else {
       std::fprintf(stderr, "usage: bench_structure --json FILE... [--threads N] [--runs R]\n"
+                           "       bench_structure --pipeline FILE [--threads N]\n"
                            "       bench_structure [--threads N] [max_hexes]\n");
       return 2;
     }
   }
   if (runs < 1) runs = 1;
+  if (!pipeline.empty()) return run_pipeline(pipeline, threads);
   if (json) return run_json(files, threads, runs);
   return run_table(max_hexes, threads);
 }

@@ -2,7 +2,8 @@
 // The topology is built in parallel; its ids must not depend on the number of threads, and
 // must follow the documented numbering (edges and quads by their smallest vertex, then by
 // first use in hex order), also when the vertex numbering is random and pieces of vertices
-// own each other's neighbours.
+// own each other's neighbours. The meshes have more than 50,000 hexes: smaller ones are built
+// on one thread whatever is asked.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "core/hex_topology.hpp"
 #include "core/io/mesh_io.hpp"
 #include "fixtures/mesh_fixtures.hpp"
+#include "fixtures/structure_fixtures.hpp"
 
 namespace hxs {
 namespace {
@@ -94,18 +96,18 @@ void expect_same_for_1_2_4_threads(const HexMesh& mesh) {
 }
 
 TEST(HexTopologyThreads, GridIsTheSameForAnyThreadCount) {
-  expect_same_for_1_2_4_threads(fixtures::grid(30, 25, 20, 0.1));
+  expect_same_for_1_2_4_threads(fixtures::grid(40, 40, 35, 0.1));
 }
 
 TEST(HexTopologyThreads, RandomVertexNumberingIsTheSameForAnyThreadCount) {
-  expect_same_for_1_2_4_threads(shuffled(fixtures::grid(28, 30, 22), 5));
+  expect_same_for_1_2_4_threads(shuffled(fixtures::grid(38, 38, 36), 5));
 }
 
 TEST(HexTopologyThreads, RealMeshIsTheSameForAnyThreadCount) {
   const std::string file = std::string(HXS_SHARED_DATA_DIR) + "/hex/huang2014_l1polycube/rod.vtk";
   if (FILE* f = std::fopen(file.c_str(), "rb")) std::fclose(f);
   else GTEST_SKIP() << file << " not available";
-  const HexMesh mesh = read_hex_mesh(file).mesh;
+  const HexMesh mesh = fixtures::refine(read_hex_mesh(file).mesh);  // 88,736 hexes
   expect_same_for_1_2_4_threads(mesh);
   expect_same_for_1_2_4_threads(shuffled(mesh, 11));
 }

@@ -122,11 +122,11 @@ TEST(ReextractStructure, RefusesMismatchedInput) {
 }
 
 TEST(ExtractStructureThreads, SameArraysOn1To4Threads) {
+  // Above 50,000 hexes, where the parallel passes use threads.
   std::vector<HexMesh> meshes;
-  meshes.push_back(fixtures::refine(fixtures::pillowed_grid(2)));
-  meshes.push_back(fixtures::square_torus(2, 12, true));
+  meshes.push_back(fixtures::pillowed_grid(13));
   for (const char* file : {"huang2014_l1polycube/rod.vtk", "gao2019_octree/swivel2_7494.mesh"})
-    if (have(data(file))) meshes.push_back(read_hex_mesh(data(file)).mesh);
+    if (have(data(file))) meshes.push_back(fixtures::refine(read_hex_mesh(data(file)).mesh));
   for (const HexMesh& mesh : meshes) {
     StructureOptions one;
     one.threads = 1;
