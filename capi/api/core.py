@@ -52,8 +52,8 @@ function("hxs_free",
          [Pointer("pointer", "what the library allocated, or NULL")], returns="void", threads="any")
 
 enum("hxs_feature", "Optional parts of the library, compiled in or out at build time.", [
-    ("HXS_FEATURE_VTU", 1, ".vtu reading and writing (the VTK part)"),
-    ("HXS_FEATURE_SURFACES", 2, "OFF/OBJ/STL/PLY triangle surfaces (the OpenMesh part)"),
+    ("HXS_FEATURE_VTU", 1, ".vtu writing (the VTK part); .vtu reading is always built"),
+    ("HXS_FEATURE_SURFACES", 2, "OFF/OBJ/STL/PLY triangle surfaces (always built since 0.2: our own readers)"),
     ("HXS_FEATURE_EXODUS", 3, "Exodus II reading and writing (libexodusii)"),
     ("HXS_FEATURE_CGNS", 4, "CGNS reading and writing (libcgns)"),
     ("HXS_FEATURE_STUDY_EIGENVALUES", 5, "FEM eigenvalues of the metric study (the Spectra and CHOLMOD part)"),

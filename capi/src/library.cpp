@@ -53,9 +53,7 @@ int32_t hxs_has_feature(hxs_feature feature) {
 #ifdef HXS_HAVE_VTK
     case HXS_FEATURE_VTU: return 1;
 #endif
-#ifdef HXS_HAVE_OPENMESH
-    case HXS_FEATURE_SURFACES: return 1;
-#endif
+    case HXS_FEATURE_SURFACES: return 1;  // our own readers, always built
 #ifdef HXS_HAVE_EXODUS
     case HXS_FEATURE_EXODUS: return 1;
 #endif

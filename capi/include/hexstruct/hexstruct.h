@@ -109,8 +109,8 @@ HXS_API void hxs_free(void* pointer);
 /** Optional parts of the library, compiled in or out at build time. */
 typedef int32_t hxs_feature;
 enum {
-  HXS_FEATURE_VTU = 1, /* .vtu reading and writing (the VTK part) */
-  HXS_FEATURE_SURFACES = 2, /* OFF/OBJ/STL/PLY triangle surfaces (the OpenMesh part) */
+  HXS_FEATURE_VTU = 1, /* .vtu writing (the VTK part); .vtu reading is always built */
+  HXS_FEATURE_SURFACES = 2, /* OFF/OBJ/STL/PLY triangle surfaces (always built since 0.2: our own readers) */
   HXS_FEATURE_EXODUS = 3, /* Exodus II reading and writing (libexodusii) */
   HXS_FEATURE_CGNS = 4, /* CGNS reading and writing (libcgns) */
   HXS_FEATURE_STUDY_EIGENVALUES = 5 /* FEM eigenvalues of the metric study (the Spectra and CHOLMOD part) */

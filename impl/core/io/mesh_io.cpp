@@ -17,6 +17,8 @@
 #include "core/io/read_legacy_vtk.hpp"
 #include "core/io/read_medit.hpp"
 #include "core/io/read_ovm.hpp"
+#include "core/io/read_vtu.hpp"
+#include "core/io/surface_readers.hpp"
 #include "core/io/text_scanner.hpp"
 #include "core/io/validate_data_arrays.hpp"
 #include "core/io/write_legacy_vtk.hpp"
@@ -24,9 +26,6 @@
 #include "core/io/write_ovm.hpp"
 #if HXS_HAVE_VTK
 #include "core/io/vtk_unstructured_grid_io.hpp"
-#endif
-#if HXS_HAVE_OPENMESH
-#include "core/io/openmesh_triangle_surface_io.hpp"
 #endif
 #if HXS_HAVE_EXODUS
 #include "core/io/exodus_mesh_io.hpp"
@@ -241,11 +240,7 @@ ReadResult read_by_format(const std::string& path, const std::string& bytes, Mes
     case MeshFormat::Gmsh:
       return read_gmsh(path, bytes);
     case MeshFormat::Vtu:
-#if HXS_HAVE_VTK
       return read_vtu(path, bytes, options);
-#else
-      no_vtk(path);
-#endif
     case MeshFormat::Exodus:
 #if HXS_HAVE_EXODUS
       return read_exodus(path, bytes);
@@ -331,12 +326,14 @@ void write_hex_mesh(const std::string& path, const HexMesh& mesh, const WriteOpt
 }
 
 TriangleSurface read_triangle_surface(const std::string& path) {
-#if HXS_HAVE_OPENMESH
-  return read_triangle_surface_openmesh(path);
-#else
-  throw Error(ErrorCode::Unsupported, path + ": reading triangle surfaces needs the OpenMesh part, which this build "
-                                             "does not have");
-#endif
+  const std::string ext = lower_extension(path);
+  if (ext != "off" && ext != "obj" && ext != "stl" && ext != "ply")
+    throw Error(ErrorCode::InvalidArgument, path + ": unknown surface extension '" + ext + "'; use .off, .obj, .stl or .ply");
+  const std::string bytes = read_file_bytes(path);
+  if (ext == "off") return read_off(path, bytes);
+  if (ext == "obj") return read_obj(path, bytes);
+  if (ext == "stl") return read_stl(path, bytes);
+  return read_ply(path, bytes);
 }
 
 }  // namespace hxs

@@ -3,8 +3,8 @@
 // malformed file (truncated, wrong counts, ids out of range, NaN/Inf coordinates, unknown
 // cell types, sizes larger than the file could hold, garbage tokens) throws Error(Format,
 // "file:line: problem") — legacy VTK, MEDIT and OVM are read by hand-written parsers over the
-// whole file in memory, VTU through VTK, surfaces through OpenMesh (their messages name the
-// file, and the line where our own checks find the problem). A file that cannot be opened
+// whole file in memory, and so are VTU (XML through expat, zlib for compressed data) and the
+// triangle surfaces (OFF, OBJ, STL, PLY); binary data are located by byte offset. A file that cannot be opened
 // or read throws Error(Io, "path: cannot open: <errno text>"). Declared counts are checked
 // against the bytes left in the file before anything is allocated. Writers write atomically
 // (a uniquely named temporary file in the target's folder, flushed, synced and closed with
@@ -12,12 +12,12 @@
 // file untouched; doubles are written as %.17g (or as raw binary), so they read back exactly.
 //
 // Formats (details in the per-format headers read_legacy_vtk.hpp, read_medit.hpp,
-// read_ovm.hpp, vtk_unstructured_grid_io.hpp, openmesh_triangle_surface_io.hpp):
+// read_ovm.hpp, read_vtu.hpp, vtk_unstructured_grid_io.hpp, surface_readers.hpp):
 //   .vtk  legacy VTK unstructured grid, versions 2.0-5.1, ASCII or BINARY; point and cell
 //         data are read (SCALARS, VECTORS, FIELD, ...) and written (doubles: one-component
 //         arrays as SCALARS, others as FIELD arrays).
-//   .vtu  VTK XML unstructured grid (needs the VTK part; Error(Unsupported) without it);
-//         point and cell data are read and written.
+//   .vtu  VTK XML unstructured grid (read_vtu.hpp; writing needs the VTK part,
+//         Error(Unsupported) without it); point and cell data are read and written.
 //   .mesh MEDIT ASCII (Vertices, Hexahedra, End; other sections skipped with a note). No data
 //         arrays are written; vertex/hex references are read as "ref" arrays when non-zero.
 //   .ovm  OpenVolumeMesh ASCII. No data arrays are read or written.
@@ -42,7 +42,7 @@ namespace hxs {
 enum class MeshFormat {
   Auto = 0,       ///< by content, then by extension
   VtkLegacy = 1,  ///< legacy .vtk unstructured grid, ASCII or binary
-  Vtu = 2,        ///< VTK XML unstructured grid (needs VTK)
+  Vtu = 2,        ///< VTK XML unstructured grid (writing needs VTK)
   Medit = 3,      ///< MEDIT .mesh (Vertices / Hexahedra, 1-based)
   Ovm = 4,        ///< OpenVolumeMesh .ovm text
   Gmsh = 5,       ///< Gmsh .msh ASCII, versions 2.2 and 4.1 (written as 4.1 unless gmsh_version = 2)
@@ -128,11 +128,12 @@ ReadResult read_hex_mesh(const std::string& path, const ReadOptions& options = {
 /// of a hex that repeats a vertex.
 void write_hex_mesh(const std::string& path, const HexMesh& mesh, const WriteOptions& options = {});
 
-/// OFF, OBJ, STL (ASCII/binary), PLY through OpenMesh; throws Error(Unsupported) when built
-/// without OpenMesh, Error(Format) for a malformed or non-triangle file (NaN/Inf, polygons,
-/// counts that disagree with the header, ids out of range or repeated in a triangle, no
-/// triangles), Error(Io) if it cannot be read, Error(InvalidArgument) for another extension.
-/// OpenMesh's readers parse coordinates as float, so values keep about 7 significant digits.
+/// OFF, OBJ, STL (ASCII/binary), PLY (ASCII/binary) by our own readers (surface_readers.hpp),
+/// chosen by the extension (case-insensitive): Error(Format) for a malformed or non-triangle
+/// file (NaN/Inf, polygons, counts that disagree with the header or cannot fit in the file,
+/// ids out of range or repeated in a triangle, no triangles), Error(Unsupported) for binary
+/// OFF, Error(Io) if it cannot be read, Error(InvalidArgument) for another extension.
+/// Coordinates keep full double precision (float where the file stores floats).
 /// Closedness is not checked here.
 TriangleSurface read_triangle_surface(const std::string& path);
 

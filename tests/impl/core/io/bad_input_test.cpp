@@ -3,8 +3,8 @@
 // error code and a message naming the file (and, for the hand-written readers, the line).
 // File names carry the expectation: "_L<n>" before the extension is the line the message
 // must name; an "unsupported_" prefix expects Error(Unsupported) instead of Error(Format).
-// Surfaces (.off .obj .stl .ply) go through read_triangle_surface, whose OpenMesh readers
-// give no line numbers; .vtu goes through VTK.
+// Surfaces (.off .obj .stl .ply) go through read_triangle_surface. Binary data and the
+// checks made after reading (STL, VTU cell checks) may name a byte or element, not a line.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -57,12 +57,6 @@ TEST(BadInputCorpus, EveryFileIsRefusedNamingFileAndLine) {
     const bool surface = ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".ply";
     const bool vtu = ext == ".vtu";
     ErrorCode want = stem.rfind("unsupported_", 0) == 0 ? ErrorCode::Unsupported : ErrorCode::Format;
-#if !HXS_HAVE_OPENMESH
-    if (surface) want = ErrorCode::Unsupported;
-#endif
-#if !HXS_HAVE_VTK
-    if (vtu) want = ErrorCode::Unsupported;
-#endif
     const Outcome o = surface ? run([&] { read_triangle_surface(path); }) : run([&] { read_hex_mesh(path); });
     ASSERT_TRUE(o.threw) << path << " was accepted";
     EXPECT_EQ(static_cast<int>(o.code), static_cast<int>(want)) << path << ": " << o.message;
@@ -72,7 +66,7 @@ TEST(BadInputCorpus, EveryFileIsRefusedNamingFileAndLine) {
       const std::string where = path + ":" + m[1].str() + ": ";
       EXPECT_EQ(o.message.rfind(where, 0), 0u) << "expected '" << where << "...', got: " << o.message;
     } else {
-      // Only the third-party readers may lack a line.
+      // Only the formats with binary bodies may lack a line.
       EXPECT_TRUE(surface || vtu) << path << " needs an _L<line> tag";
     }
   }

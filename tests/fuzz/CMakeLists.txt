@@ -1,0 +1,28 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# libFuzzer targets (configure with clang and -DHXS_BUILD_FUZZ=ON; scripts/fuzz does it):
+# fuzz_<reader> for every file reader, from one source with the reader's name as a macro,
+# and fuzz_mesh_create for the C ABI on arbitrary arrays. Seed corpora: corpus/<name>/.
+set(HXS_FUZZ_READERS vtk vtu medit ovm gmsh off obj stl ply)
+if(HXS_HAVE_EXODUS)
+  list(APPEND HXS_FUZZ_READERS exodus)
+endif()
+if(HXS_HAVE_CGNS)
+  list(APPEND HXS_FUZZ_READERS cgns)
+endif()
+add_library(hxs_fuzz_mesh_ops STATIC fuzz_mesh_ops.cpp)
+target_link_libraries(hxs_fuzz_mesh_ops PUBLIC hxs_io hxs_quality hxs_structure)
+foreach(reader ${HXS_FUZZ_READERS})
+  add_executable(fuzz_${reader} fuzz_readers.cpp)
+  target_compile_definitions(fuzz_${reader} PRIVATE HXS_FUZZ_READER=${reader})
+  target_link_libraries(fuzz_${reader} PRIVATE hxs_fuzz_mesh_ops)
+  target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(fuzz_${reader} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endforeach()
+add_executable(fuzz_mesh_create fuzz_mesh_create.cpp)
+target_link_libraries(fuzz_mesh_create PRIVATE hexstruct)
+target_link_options(fuzz_mesh_create PRIVATE -fsanitize=fuzzer)
+add_custom_target(fuzz_all DEPENDS fuzz_mesh_create)
+set_target_properties(fuzz_mesh_create PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+foreach(reader ${HXS_FUZZ_READERS})
+  add_dependencies(fuzz_all fuzz_${reader})
+endforeach()
