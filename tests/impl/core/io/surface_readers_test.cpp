@@ -221,6 +221,52 @@ TEST(SurfaceReaders, BadInputIsRefusedWithAPosition) {
          "x:13: unexpected '5'", ErrorCode::Format);
 }
 
+uint64_t next_random(uint64_t& state) {
+  uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+// Mutated cubes in every format: each reads or throws Format/Unsupported naming the file.
+TEST(SurfaceReaders, MutatedFilesReadOrThrowFormat) {
+  uint64_t state = 77;
+  int rejected = 0;
+  for (const char* name : {"cube.off", "cube.obj", "cube_ascii.ply", "cube_binary.ply", "cube_ascii.stl", "cube_binary.stl"}) {
+    const std::string original = io_test::slurp(test_data(name));
+    const std::string ext = std::string(name).substr(std::string(name).find_last_of('.') + 1);
+    for (int i = 0; i < 300; ++i) {
+      std::string b = original;
+      for (int e = 0; e < 1 + static_cast<int>(next_random(state) % 3) && !b.empty(); ++e) {
+        const size_t at = next_random(state) % b.size();
+        switch (next_random(state) % 4) {
+          case 0:
+            b.resize(at);
+            break;
+          case 1:
+            b.insert(at, 1, "0123456789-.e \n#/"[next_random(state) % 17]);
+            break;
+          default:
+            b[at] = static_cast<char>(b[at] ^ (1 << (next_random(state) % 8)));
+        }
+      }
+      try {
+        if (ext == "off") read_off("m", b);
+        if (ext == "obj") read_obj("m", b);
+        if (ext == "ply") read_ply("m", b);
+        if (ext == "stl") read_stl("m", b);
+      } catch (const Error& e) {
+        ++rejected;
+        ASSERT_TRUE(e.code() == ErrorCode::Format || e.code() == ErrorCode::Unsupported) << e.what();
+        ASSERT_EQ(std::string(e.what()).rfind("m:", 0), 0u) << e.what();
+      } catch (const std::exception& e) {
+        FAIL() << name << " mutation " << i << ": escaped " << e.what();
+      }
+    }
+  }
+  EXPECT_GT(rejected, 600);
+}
+
 #if HXS_HAVE_OPENMESH
 // OpenMesh's readers (float coordinates) as the oracle on the published surfaces: same
 // vertices in the same order within float rounding, same triangles up to a rotation.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// VTU through VTK, and VTK itself as the oracle for the hand-written legacy reader and
+// VTU (our reader, VTK's writer), and VTK itself as the oracle for the hand-written legacy reader and
 // writer: files we write are read by vtkUnstructuredGridReader, files VTK writes (4.2 and
 // 5.1 layouts, ASCII and binary) are read by us, and nothing may differ.
 #include "core/io/vtk_unstructured_grid_io.hpp"
@@ -18,6 +18,7 @@
 #include <vtkUnstructuredGrid.h>
 #include <vtkUnstructuredGridReader.h>
 #include <vtkUnstructuredGridWriter.h>
+#include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <filesystem>
@@ -213,6 +214,65 @@ TEST(Vtu, RoundTripIsExactWithArrays) {
     }
   }
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"c.vtu"});
+}
+
+// VTK's XML reader as the oracle of ours: a real mesh with mixed cells and arrays of several
+// types, written by VTK in every data mode, encoding, compressor and header type, and
+// Float32 points; we must read exactly what vtkXMLUnstructuredGridReader reads.
+TEST(Vtu, OurReaderAgreesWithVtkInEveryEncoding) {
+  ScratchDir dir;
+  const ReadResult real = read_hex_mesh(shared("hex/pz_hexalab_copies/bunny.vtk"));
+  const auto grid = vtk_grid(real.mesh);
+  int files = 0;
+  for (const int mode : {0, 1, 2})  // ascii, binary, appended
+    for (const bool base64 : {false, true})
+      for (const bool zlib : {false, true})
+        for (const bool uint64 : {false, true})
+          for (const bool float32 : {false, true}) {
+            if ((mode == 0 && (zlib || uint64 || !base64)) || (mode == 1 && !base64)) continue;
+            const std::string path = dir.file("e" + std::to_string(files++) + ".vtu");
+            vtkNew<vtkXMLUnstructuredGridWriter> writer;
+            writer->SetFileName(path.c_str());
+            if (float32) {
+              auto copy = vtkSmartPointer<vtkUnstructuredGrid>::New();
+              copy->DeepCopy(grid);
+              vtkNew<vtkPoints> single;
+              single->SetDataTypeToFloat();
+              for (vtkIdType v = 0; v < grid->GetNumberOfPoints(); ++v) single->InsertNextPoint(grid->GetPoint(v));
+              copy->SetPoints(single);
+              writer->SetInputData(copy);
+            } else {
+              writer->SetInputData(grid);
+            }
+            if (mode == 0) writer->SetDataModeToAscii();
+            if (mode == 1) writer->SetDataModeToBinary();
+            if (mode == 2) writer->SetDataModeToAppended();
+            writer->SetEncodeAppendedData(base64);
+            if (zlib)
+              writer->SetCompressorTypeToZLib();
+            else
+              writer->SetCompressorTypeToNone();
+            if (uint64)
+              writer->SetHeaderTypeToUInt64();
+            else
+              writer->SetHeaderTypeToUInt32();
+            ASSERT_EQ(writer->Write(), 1) << path;
+            vtkNew<vtkXMLUnstructuredGridReader> reader;
+            reader->SetFileName(path.c_str());
+            reader->Update();
+            vtkUnstructuredGrid* reference = reader->GetOutput();
+            const ReadResult r = read_hex_mesh(path);
+            ASSERT_EQ(r.mesh.num_vertices(), reference->GetNumberOfPoints()) << path;
+            for (vtkIdType v = 0; v < reference->GetNumberOfPoints(); ++v) {
+              double p[3];
+              reference->GetPoint(v, p);
+              for (int k = 0; k < 3; ++k) ASSERT_EQ(r.mesh.point(VertexId(v))[static_cast<size_t>(k)], p[k]) << path;
+            }
+            EXPECT_EQ(r.mesh.hexes(), real.mesh.hexes()) << path;
+            EXPECT_TRUE(has_note(r, "skipped 1 cells of type 9 (quad)")) << path;
+            expect_vtk_arrays_kept(r, reference, path);
+          }
+  EXPECT_EQ(files, 2 + 8 + 16);  // ascii; inline base64 x zlib x header; appended x encoding x zlib x header
 }
 
 TEST(Vtu, RealMeshesConvertBothWays) {
