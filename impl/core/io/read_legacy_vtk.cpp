@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/io/binary_scalar.hpp"
 #include "core/io/keep_hex_cell_entries.hpp"
 #include "core/io/text_scanner.hpp"
 #include "core/io/unstructured_cell_types.hpp"
@@ -15,82 +16,16 @@
 namespace hxs {
 namespace {
 
-enum class Kind { Int, UInt, Float };
+using Kind = ScalarKind;
+using ValueType = ScalarType;
 
-struct ValueType {
-  Kind kind = Kind::Float;
-  int bytes = 8;  // size of one value in a binary body
-};
+bool parse_value_type(std::string_view t, ValueType& out) { return scalar_type_from_name(ScalarNames::LegacyVtk, t, out); }
 
-// Legacy VTK data type names (vtkDataReader's list), case-insensitive.
-bool parse_value_type(std::string_view t, ValueType& out) {
-  struct Entry {
-    const char* name;
-    Kind kind;
-    int bytes;
-  };
-  static constexpr Entry kEntries[] = {
-      {"char", Kind::Int, 1},           {"signed_char", Kind::Int, 1},      {"unsigned_char", Kind::UInt, 1},
-      {"short", Kind::Int, 2},          {"unsigned_short", Kind::UInt, 2},  {"int", Kind::Int, 4},
-      {"unsigned_int", Kind::UInt, 4},  {"long", Kind::Int, 8},             {"unsigned_long", Kind::UInt, 8},
-      {"long_long", Kind::Int, 8},      {"unsigned_long_long", Kind::UInt, 8}, {"vtkidtype", Kind::Int, 8},
-      {"vtktypeint8", Kind::Int, 1},    {"vtktypeuint8", Kind::UInt, 1},    {"vtktypeint16", Kind::Int, 2},
-      {"vtktypeuint16", Kind::UInt, 2}, {"vtktypeint32", Kind::Int, 4},     {"vtktypeuint32", Kind::UInt, 4},
-      {"vtktypeint64", Kind::Int, 8},   {"vtktypeuint64", Kind::UInt, 8},   {"float", Kind::Float, 4},
-      {"double", Kind::Float, 8},       {"vtktypefloat32", Kind::Float, 4}, {"vtktypefloat64", Kind::Float, 8},
-  };
-  for (const Entry& e : kEntries)
-    if (iequals(t, e.name)) {
-      out.kind = e.kind;
-      out.bytes = e.bytes;
-      return true;
-    }
-  return false;
-}
+uint64_t load_big_endian(const char* p, int bytes) { return load_scalar_bits(p, bytes, true); }
 
-// How an array of this file type is kept: integer types as Int32 when every value fits.
-DataType data_type_of(const ValueType& t) {
-  if (t.kind == Kind::Float) return DataType::Float64;
-  if ((t.kind == Kind::Int && t.bytes <= 4) || (t.kind == Kind::UInt && t.bytes <= 2)) return DataType::Int32;
-  return DataType::Int64;
-}
+double decode_real(const ValueType& t, const char* p) { return decode_scalar(t, p, true); }
 
-uint64_t load_big_endian(const char* p, int bytes) {
-  uint64_t v = 0;
-  for (int i = 0; i < bytes; ++i) v = (v << 8) | static_cast<unsigned char>(p[i]);
-  return v;
-}
-
-double decode_real(const ValueType& t, const char* p) {
-  const uint64_t u = load_big_endian(p, t.bytes);
-  switch (t.kind) {
-    case Kind::Float:
-      if (t.bytes == 4) {
-        const uint32_t b = static_cast<uint32_t>(u);
-        float f;
-        std::memcpy(&f, &b, 4);
-        return f;
-      } else {
-        double d;
-        std::memcpy(&d, &u, 8);
-        return d;
-      }
-    case Kind::Int: {
-      const int shift = 64 - 8 * t.bytes;
-      return static_cast<double>(static_cast<int64_t>(u << shift) >> shift);
-    }
-    case Kind::UInt:
-      return static_cast<double>(u);
-  }
-  return 0;
-}
-
-// True if an ASCII integer fits the declared type (an "unsigned_char" of -5 or 300 is wrong).
-bool fits(const ValueType& t, int64_t v) {
-  if (t.kind == Kind::Float || t.bytes >= 8) return t.kind != Kind::UInt || v >= 0;
-  const int64_t span = int64_t(1) << (8 * t.bytes);
-  return t.kind == Kind::UInt ? (v >= 0 && v < span) : (v >= -span / 2 && v < span / 2);
-}
+bool fits(const ValueType& t, int64_t v) { return scalar_fits(t, v); }
 
 // VTK's writer encodes blanks and other unsafe bytes in names as %XX.
 std::string decode_name(std::string_view token) {
@@ -649,16 +584,9 @@ ReadResult LegacyVtkParser::assemble() {
     if (num_hexes != num_cells) keep_hex_cell_entries(is_hex, a);
     out.arrays.push_back(std::move(a));
   }
-  for (const auto& [type, count] : skipped)
-    out.notes.push_back("skipped " + std::to_string(count) + " cells of " + vtk_cell::describe(type));
-  if (voxels > 0)
-    out.notes.push_back("read " + std::to_string(voxels) + " cells of type 11 (voxel) as hexahedra, corners reordered");
-  if (type10 > 0)
-    out.notes.push_back("read " + std::to_string(type10) +
-                        " cells of type 10 (tetra) with 8 ids as hexahedra (accept_hex_as_cell_type_10)");
   if (ignored_lookup_tables_ > 0)
     out.notes.push_back("ignored " + std::to_string(ignored_lookup_tables_) + " stand-alone lookup table(s)");
-  if (num_hexes == 0) out.notes.push_back("the file has no hexahedra: the mesh is empty");
+  vtk_cell::append_hex_cell_notes(skipped, voxels, type10, num_hexes, out.notes);
   out.mesh = HexMesh(std::move(points_), std::move(hexes));
   return out;
 }

@@ -1,41 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <cmath>
-#include <cstring>
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/io/binary_scalar.hpp"
 #include "core/io/surface_readers.hpp"
 #include "core/io/text_scanner.hpp"
 
 namespace hxs {
 namespace {
 
-enum class Kind { Int, UInt, Float };
+using Kind = ScalarKind;
+using Scalar = ScalarType;
 
-struct Scalar {
-  Kind kind = Kind::Float;
-  int bytes = 4;
-};
-
-bool parse_scalar(std::string_view t, Scalar& out) {
-  struct Entry {
-    const char* name;
-    Kind kind;
-    int bytes;
-  };
-  static constexpr Entry kEntries[] = {
-      {"char", Kind::Int, 1},   {"int8", Kind::Int, 1},     {"uchar", Kind::UInt, 1},   {"uint8", Kind::UInt, 1},
-      {"short", Kind::Int, 2},  {"int16", Kind::Int, 2},    {"ushort", Kind::UInt, 2},  {"uint16", Kind::UInt, 2},
-      {"int", Kind::Int, 4},    {"int32", Kind::Int, 4},    {"uint", Kind::UInt, 4},    {"uint32", Kind::UInt, 4},
-      {"float", Kind::Float, 4}, {"float32", Kind::Float, 4}, {"double", Kind::Float, 8}, {"float64", Kind::Float, 8},
-  };
-  for (const Entry& e : kEntries)
-    if (t == e.name) {
-      out = Scalar{e.kind, e.bytes};
-      return true;
-    }
-  return false;
-}
+bool parse_scalar(std::string_view t, Scalar& out) { return scalar_type_from_name(ScalarNames::Ply, t, out); }
 
 struct Property {
   std::string name;
@@ -158,31 +136,7 @@ double PlyParser::next_value(const Scalar& t, const char* what) {
     fail(std::string(what) + " needs " + std::to_string(t.bytes) + " bytes but only " + std::to_string(s_.remaining()) +
          " remain (truncated?)");
   const std::string_view b = s_.next_bytes(static_cast<size_t>(t.bytes), what);
-  uint64_t u = 0;
-  for (int i = 0; i < t.bytes; ++i) {
-    const int k = encoding_ == Encoding::BigEndian ? i : t.bytes - 1 - i;
-    u = (u << 8) | static_cast<unsigned char>(b[static_cast<size_t>(k)]);
-  }
-  switch (t.kind) {
-    case Kind::Float:
-      if (t.bytes == 4) {
-        const uint32_t bits = static_cast<uint32_t>(u);
-        float f;
-        std::memcpy(&f, &bits, 4);
-        return f;
-      } else {
-        double d;
-        std::memcpy(&d, &u, 8);
-        return d;
-      }
-    case Kind::Int: {
-      const int shift = 64 - 8 * t.bytes;
-      return static_cast<double>(static_cast<int64_t>(u << shift) >> shift);
-    }
-    case Kind::UInt:
-      return static_cast<double>(u);
-  }
-  return 0;
+  return decode_scalar(t, b.data(), encoding_ == Encoding::BigEndian);
 }
 
 void PlyParser::read_element(const Element& e, TriangleSurface& out) {

@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/io/base64_reader.hpp"
+#include "core/io/binary_scalar.hpp"
 #include "core/io/keep_hex_cell_entries.hpp"
 #include "core/io/text_scanner.hpp"
 #include "core/io/unstructured_cell_types.hpp"
@@ -20,51 +21,9 @@
 namespace hxs {
 namespace {
 
-enum class Kind { Int, UInt, Float };
+using Kind = ScalarKind;
 
-struct Scalar {
-  Kind kind = Kind::Float;
-  int bytes = 8;
-  DataType kept = DataType::Float64;
-};
-
-// VTK XML type names; integer types are kept as Int32 when every value fits.
-bool parse_scalar(const std::string& t, Scalar& out) {
-  struct Entry {
-    const char* name;
-    Kind kind;
-    int bytes;
-    DataType kept;
-  };
-  static constexpr Entry kEntries[] = {
-      {"Int8", Kind::Int, 1, DataType::Int32},       {"UInt8", Kind::UInt, 1, DataType::Int32},
-      {"Int16", Kind::Int, 2, DataType::Int32},      {"UInt16", Kind::UInt, 2, DataType::Int32},
-      {"Int32", Kind::Int, 4, DataType::Int32},      {"UInt32", Kind::UInt, 4, DataType::Int64},
-      {"Int64", Kind::Int, 8, DataType::Int64},      {"UInt64", Kind::UInt, 8, DataType::Int64},
-      {"Float32", Kind::Float, 4, DataType::Float64}, {"Float64", Kind::Float, 8, DataType::Float64},
-  };
-  for (const Entry& e : kEntries)
-    if (t == e.name) {
-      out = Scalar{e.kind, e.bytes, e.kept};
-      return true;
-    }
-  return false;
-}
-
-bool fits(const Scalar& t, int64_t v) {
-  if (t.kind == Kind::Float || t.bytes >= 8) return t.kind != Kind::UInt || v >= 0;
-  const int64_t span = int64_t(1) << (8 * t.bytes);
-  return t.kind == Kind::UInt ? (v >= 0 && v < span) : (v >= -span / 2 && v < span / 2);
-}
-
-uint64_t load(const char* p, int bytes, bool big_endian) {
-  uint64_t v = 0;
-  for (int i = 0; i < bytes; ++i) {
-    const int k = big_endian ? i : bytes - 1 - i;
-    v = (v << 8) | static_cast<unsigned char>(p[k]);
-  }
-  return v;
-}
+bool parse_scalar(const std::string& t, ScalarType& out) { return scalar_type_from_name(ScalarNames::VtkXml, t, out); }
 
 // The bytes of one block: raw appended data, or base64 (inline or appended).
 class Source {
@@ -109,8 +68,8 @@ class ArrayDecoder {
                           (a_.name.empty() ? std::string() : " '" + a_.name + "'") + ": " + problem);
   }
 
-  Scalar scalar() const {
-    Scalar s;
+  ScalarType scalar() const {
+    ScalarType s;
     if (!parse_scalar(a_.type, s)) fail("unknown type " + quote_token(a_.type));
     return s;
   }
@@ -118,7 +77,7 @@ class ArrayDecoder {
   /// `expected` values (or any number when -1) as T: double, or int64_t for integer types.
   template <class T>
   std::vector<T> values(int64_t expected) const {
-    const Scalar s = scalar();
+    const ScalarType s = scalar();
     if (std::is_integral<T>::value && s.kind == Kind::Float) fail("must have an integer type, not " + a_.type);
     if (a_.format == "ascii") return ascii<T>(s, expected);
     const std::string raw = payload(s, expected);
@@ -130,8 +89,8 @@ class ArrayDecoder {
 
  private:
   template <class T>
-  T convert(const Scalar& s, const char* p) const {
-    const uint64_t u = load(p, s.bytes, c_.doc.big_endian);
+  T convert(const ScalarType& s, const char* p) const {
+    const uint64_t u = load_scalar_bits(p, s.bytes, c_.doc.big_endian);
     if (s.kind == Kind::Float) {
       if (s.bytes == 4) {
         const uint32_t b = static_cast<uint32_t>(u);
@@ -152,7 +111,7 @@ class ArrayDecoder {
   }
 
   template <class T>
-  std::vector<T> ascii(const Scalar& s, int64_t expected) const {
+  std::vector<T> ascii(const ScalarType& s, int64_t expected) const {
     std::vector<T> out;
     TextScanner t("", a_.text);
     try {
@@ -166,7 +125,7 @@ class ArrayDecoder {
           out.push_back(static_cast<T>(t.next_double("a value")));
         } else {
           const int64_t v = t.next_int("a value");
-          if (!fits(s, v)) t.fail(std::to_string(v) + " does not fit type " + a_.type);
+          if (!scalar_fits(s, v)) t.fail(std::to_string(v) + " does not fit type " + a_.type);
           out.push_back(static_cast<T>(v));
         }
       }
@@ -191,7 +150,7 @@ class ArrayDecoder {
 
   uint64_t word(const std::string& bytes, size_t i) const {
     const int hs = c_.doc.header_bytes;
-    return load(bytes.data() + i * static_cast<size_t>(hs), hs, c_.doc.big_endian);
+    return load_scalar_bits(bytes.data() + i * static_cast<size_t>(hs), hs, c_.doc.big_endian);
   }
 
   void need(Source& src, size_t n, std::string& out, const std::string& what) const {
@@ -202,7 +161,7 @@ class ArrayDecoder {
 
   // The decoded bytes of a binary or appended array: exactly `expected` values of `s` when
   // expected >= 0, else any whole number of them.
-  std::string payload(const Scalar& s, int64_t expected) const {
+  std::string payload(const ScalarType& s, int64_t expected) const {
     const VtuDocument& d = c_.doc;
     const bool appended = a_.format == "appended";
     if (appended && !d.has_appended) fail("format is appended but the file has no AppendedData section");
@@ -405,7 +364,7 @@ void VtuAssembler::add_arrays(size_t piece, const std::vector<VtuArray>& arrays,
         notes_.push_back(std::string("skipped non-numeric ") + (on_cells ? "cell" : "point") + " array '" + a.name + "'");
       continue;
     }
-    const Scalar s = dec.scalar();
+    const ScalarType s = dec.scalar();
     if (a.tuples >= 0 && a.tuples != entries)
       dec.fail("NumberOfTuples is " + std::to_string(a.tuples) + " but the piece has " + std::to_string(entries) + " " +
                (on_cells ? "cells" : "points"));
@@ -419,7 +378,7 @@ void VtuAssembler::add_arrays(size_t piece, const std::vector<VtuArray>& arrays,
       d.name = name;
       d.on_cells = on_cells;
       d.components = static_cast<int>(a.components);
-      d.type = s.kept;
+      d.type = data_type_of(s);
       d.values = values;
       kept.push_back(std::move(d));
       continue;
@@ -454,14 +413,7 @@ ReadResult VtuAssembler::finish() {
     }
   if (c_.doc.field_arrays > 0)
     out.notes.push_back("ignored " + std::to_string(c_.doc.field_arrays) + " dataset field array(s)");
-  for (const auto& [type, count] : skipped_)
-    out.notes.push_back("skipped " + std::to_string(count) + " cells of " + vtk_cell::describe(type));
-  if (voxels_ > 0)
-    out.notes.push_back("read " + std::to_string(voxels_) + " cells of type 11 (voxel) as hexahedra, corners reordered");
-  if (type10_ > 0)
-    out.notes.push_back("read " + std::to_string(type10_) +
-                        " cells of type 10 (tetra) with 8 ids as hexahedra (accept_hex_as_cell_type_10)");
-  if (num_hexes == 0) out.notes.push_back("the file has no hexahedra: the mesh is empty");
+  vtk_cell::append_hex_cell_notes(skipped_, voxels_, type10_, num_hexes, out.notes);
   out.mesh = HexMesh(std::move(xyz_), std::move(hexes_));
   return out;
 }

@@ -4,7 +4,9 @@
 // those of VTK's vtkCellType.h (VTK 9.1).
 #pragma once
 #include <cstdint>
+#include <map>
 #include <string>
+#include <vector>
 
 namespace hxs::vtk_cell {
 
@@ -24,5 +26,10 @@ std::string describe(int64_t type);
 /// VTK_VOXEL numbers its corners like a pixel stack (0 1 3 2 / 4 5 7 6); voxel corner
 /// kVoxelToHex[k] is hexahedron corner k.
 inline constexpr int kVoxelToHex[8] = {0, 1, 3, 2, 4, 5, 7, 6};
+
+/// The notes the VTK readers give about cells: skipped ones per type ("skipped 3 cells of
+/// type 9 (quad)"), voxels and 8-id type-10 cells read as hexahedra, and an empty mesh.
+void append_hex_cell_notes(const std::map<int64_t, int64_t>& skipped, int64_t voxels, int64_t type10,
+                           int64_t num_hexes, std::vector<std::string>& notes);
 
 }  // namespace hxs::vtk_cell

@@ -21,13 +21,7 @@ namespace {
 
 using io_test::ScratchDir;
 using io_test::slurp;
-
-uint64_t next_random(uint64_t& state) {
-  uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
+using io_test::next_random;
 
 std::string mutate(const std::string& in, uint64_t& state) {
   std::string s = in;

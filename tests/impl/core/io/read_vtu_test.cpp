@@ -20,6 +20,7 @@ namespace hxs {
 namespace {
 
 using io_test::slurp;
+using io_test::next_random;
 using io_test::test_data;
 
 std::vector<std::string> seeds() {
@@ -119,13 +120,6 @@ TEST(ReadVtu, CorruptedBlocksAreRefusedNamingThePlace) {
   EXPECT_NE(message("vtu_too_many_values.vtu").find("more values than the 36 expected"), std::string::npos);
   EXPECT_NE(message("vtu_absurd_points.vtu").find("cannot fit"), std::string::npos);
   EXPECT_NE(message("unsupported_vtu_lz4.vtu").find("vtkLZ4DataCompressor"), std::string::npos);
-}
-
-uint64_t next_random(uint64_t& state) {
-  uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
 }
 
 TEST(ReadVtu, MutatedFilesReadOrThrowFormat) {

@@ -24,6 +24,7 @@ namespace {
 
 using io_test::shared;
 using io_test::test_data;
+using io_test::next_random;
 
 TEST(TriangleSurfaceIo, CountsOfEveryManifestSurfaceMatch) {
   int checked = 0;
@@ -219,13 +220,6 @@ TEST(SurfaceReaders, BadInputIsRefusedWithAPosition) {
   refuse(ply, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
               "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 5\n",
          "x:13: unexpected '5'", ErrorCode::Format);
-}
-
-uint64_t next_random(uint64_t& state) {
-  uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
 }
 
 // Mutated cubes in every format: each reads or throws Format/Unsupported naming the file.
