@@ -57,8 +57,8 @@ function("hxs_mesh_read",
                       ("FORMAT", "malformed, truncated, a hex using a missing vertex, a NaN/Inf coordinate, an\n"
                        "unknown cell type, 8-node cells under VTK type 10 without the option: the message\n"
                        "names file, line and problem"),
-                      ("UNSUPPORTED", ".vtu without the VTK part, Exodus or CGNS without theirs; MFEM\n"
-                       "files; binary Gmsh; Abaqus, which is written only"), ("OUT_OF_MEMORY", "")],
+                      ("UNSUPPORTED", "Exodus or CGNS without their parts; .vtu compressed with LZ4 or LZMA;\n"
+                       "MFEM files; binary Gmsh; Abaqus, which is written only"), ("OUT_OF_MEMORY", "")],
          ownership="the caller destroys *out_mesh", threads="any", since="0.2")
 
 struct("hxs_data_array", "A named data array to write beside a mesh.", [

@@ -13,7 +13,8 @@ handle("surface", "A triangle surface; destroy with hxs_surface_destroy.")
 function("hxs_surface_read", "Read a triangle surface (OFF, OBJ, STL, PLY; polygons are refused).", [
     Text("path", "UTF-8 file name", test="HXS_TEST_DATA_DIR \"/cube.off\""),
     HandleOut("surface"),
-], statuses=[("IO", ""), ("FORMAT", ""), ("UNSUPPORTED", "built without OpenMesh")],
+], statuses=[("IO", ""), ("FORMAT", "malformed, truncated, polygons, NaN/Inf, ids out of range: the\n"
+                       "message names file and line (or byte)"), ("UNSUPPORTED", "binary OFF")],
    ownership="the caller destroys *out_surface with hxs_surface_destroy", threads="any")
 function("hxs_surface_num_vertices", "Number of vertices.", [Handle("surface"), Count()])
 function("hxs_surface_num_triangles", "Number of triangles.", [Handle("surface"), Count()])

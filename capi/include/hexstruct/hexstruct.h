@@ -203,9 +203,9 @@ HXS_API void hxs_read_options_init(hxs_read_options* options);
  *          HXS_ERROR_FORMAT (malformed, truncated, a hex using a missing vertex, a NaN/Inf
  *          coordinate, an unknown cell type, 8-node cells under VTK type 10 without the option:
  *          the message names file, line and problem), HXS_ERROR_IO (cannot open or read),
- *          HXS_ERROR_UNSUPPORTED (.vtu without the VTK part, Exodus or CGNS without theirs;
- *          MFEM files; binary Gmsh; Abaqus, which is written only), HXS_ERROR_VERSION_MISMATCH
- *          (a struct_size no release has shipped)
+ *          HXS_ERROR_UNSUPPORTED (Exodus or CGNS without their parts; .vtu compressed with LZ4
+ *          or LZMA; MFEM files; binary Gmsh; Abaqus, which is written only),
+ *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped)
  *  Ownership: the caller destroys *out_mesh. Thread safety: any. Since: 0.2 */
 HXS_API hxs_status hxs_mesh_read(const char* path, const hxs_read_options* options, hxs_mesh_t** out_mesh);
 
@@ -483,8 +483,9 @@ typedef struct hxs_surface_s hxs_surface_t;
 /** Read a triangle surface (OFF, OBJ, STL, PLY; polygons are refused).
  *  @param[in] path  UTF-8 file name
  *  @param[out] out_surface  the new surface, NULL on failure
- *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL path; NULL out_surface), HXS_ERROR_FORMAT,
- *          HXS_ERROR_IO, HXS_ERROR_UNSUPPORTED (built without OpenMesh)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL path; NULL out_surface), HXS_ERROR_FORMAT
+ *          (malformed, truncated, polygons, NaN/Inf, ids out of range: the message names file
+ *          and line (or byte)), HXS_ERROR_IO, HXS_ERROR_UNSUPPORTED (binary OFF)
  *  Ownership: the caller destroys *out_surface with hxs_surface_destroy. Thread safety: any.
  *  Since: 0.1 */
 HXS_API hxs_status hxs_surface_read(const char* path, hxs_surface_t** out_surface);
