@@ -21,8 +21,11 @@ set_target_properties(hexstruct PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/hexstruct.map)
-target_link_options(hexstruct PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/hexstruct.map"
-  "-Wl,--no-undefined")
+target_link_options(hexstruct PRIVATE "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/hexstruct.map")
+# clang leaves its sanitizer runtimes to the executable, so the fuzz build's library has them undefined.
+if(NOT HXS_BUILD_FUZZ)
+  target_link_options(hexstruct PRIVATE "-Wl,--no-undefined")
+endif()
 
 install(TARGETS hexstruct EXPORT hexstructTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
