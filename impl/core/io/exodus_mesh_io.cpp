@@ -9,6 +9,7 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "core/io/check_netcdf_classic_header.hpp"
 #include "core/io/atomic_file_writer.hpp"
 
 namespace hxs {
@@ -84,6 +85,8 @@ ReadResult read_exodus(const std::string& file, std::string_view bytes) {
   };
   if (bytes.size() < 4) fail("not an Exodus II file (too short)");
   const bool classic = bytes.substr(0, 3) == "CDF";
+  // libnetcdf trusts the header's sizes: check them first (fuzzing found hangs otherwise).
+  if (classic) check_netcdf_classic_header(file, bytes);
   // Classic NetCDF stores every value in the file; NetCDF-4 (HDF5) may compress, so allow a
   // generous ratio there. Either way a lying header cannot make us allocate without bound.
   const double budget = static_cast<double>(bytes.size()) * (classic ? 1.0 : 1000.0) + 4096.0;

@@ -56,7 +56,14 @@ TEST(BadInputCorpus, EveryFileIsRefusedNamingFileAndLine) {
     ++per_extension[ext];
     const bool surface = ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".ply";
     const bool vtu = ext == ".vtu";
+    const bool solver = ext == ".exo" || ext == ".cgns";  // binary containers: no lines
     ErrorCode want = stem.rfind("unsupported_", 0) == 0 ? ErrorCode::Unsupported : ErrorCode::Format;
+#if !HXS_HAVE_EXODUS
+    if (ext == ".exo") want = ErrorCode::Unsupported;
+#endif
+#if !HXS_HAVE_CGNS
+    if (ext == ".cgns") want = ErrorCode::Unsupported;
+#endif
     const Outcome o = surface ? run([&] { read_triangle_surface(path); }) : run([&] { read_hex_mesh(path); });
     ASSERT_TRUE(o.threw) << path << " was accepted";
     EXPECT_EQ(static_cast<int>(o.code), static_cast<int>(want)) << path << ": " << o.message;
@@ -67,7 +74,7 @@ TEST(BadInputCorpus, EveryFileIsRefusedNamingFileAndLine) {
       EXPECT_EQ(o.message.rfind(where, 0), 0u) << "expected '" << where << "...', got: " << o.message;
     } else {
       // Only the formats with binary bodies may lack a line.
-      EXPECT_TRUE(surface || vtu) << path << " needs an _L<line> tag";
+      EXPECT_TRUE(surface || vtu || solver) << path << " needs an _L<line> tag";
     }
   }
   // The corpus covers every hand-written format and the surfaces.
