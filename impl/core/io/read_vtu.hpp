@@ -2,7 +2,10 @@
 // Strict, bounded reader of VTK XML unstructured grids (.vtu) of our own: the XML through
 // expat (vtu_document.hpp), the data decoded here. No byte reaches VTK's reader, whose
 // parser trusts offsets and header words (corrupted files made it crash, divide by zero or
-// ask for 2^63 bytes).
+// ask for 2^63 bytes). A reader of our own rather than a validator in front of VTK: a
+// validator would have to mirror every path of VTK's parser (and follow it as VTK changes)
+// before anyone could say that what it lets through cannot crash VTK; here the code that
+// checks a size is the code that uses it.
 //
 // Read: VTKFile type UnstructuredGrid, any version; byte_order LittleEndian/BigEndian;
 // header_type UInt32/UInt64; DataArray formats ascii, binary (inline base64) and appended
