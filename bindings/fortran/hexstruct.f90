@@ -408,6 +408,46 @@ module hexstruct
     integer(c_int32_t) :: stopped_by_limit = 0
   end type hxs_remesh_report
 
+  !> Mirrors hxs_align_options.
+  type, public, bind(C) :: hxs_align_options
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int64_t) :: max_corrections = 0
+    integer(c_int64_t) :: target_hexes = 0
+    integer(c_int64_t) :: seed = 0
+    integer(c_int32_t) :: optimize = 0
+    integer(c_int32_t) :: boundary = 0
+    real(c_double) :: feature_angle_degrees = 0
+    integer(c_int32_t) :: max_iterations = 0
+    real(c_double) :: time_limit_seconds = 0
+    integer(c_int32_t) :: threads = 0
+    integer(c_int32_t) :: accept_inverted = 0
+    type(c_funptr) :: progress = c_null_funptr
+    type(c_ptr) :: user_data = c_null_ptr
+  end type hxs_align_options
+
+  !> Mirrors hxs_align_report.
+  type, public, bind(C) :: hxs_align_report
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int64_t) :: candidates = 0
+    integer(c_int64_t) :: corrections = 0
+    integer(c_int64_t) :: components_before = 0
+    integer(c_int64_t) :: components_after = 0
+    integer(c_int64_t) :: singular_edges_before = 0
+    integer(c_int64_t) :: singular_edges_after = 0
+    integer(c_int32_t) :: singularity_graph_unchanged = 0
+    integer(c_int64_t) :: hexes = 0
+    real(c_double) :: min_scaled_jacobian_before = 0
+    real(c_double) :: avg_scaled_jacobian_before = 0
+    integer(c_int64_t) :: inverted_before = 0
+    real(c_double) :: min_scaled_jacobian = 0
+    real(c_double) :: avg_scaled_jacobian = 0
+    integer(c_int64_t) :: inverted = 0
+    real(c_double) :: hausdorff_relative = 0
+    integer(c_int64_t) :: iterations = 0
+    real(c_double) :: seconds = 0
+    integer(c_int32_t) :: stopped_by_limit = 0
+  end type hxs_align_report
+
   public :: hxs_version, hxs_version_string
   public :: hxs_status_string, hxs_last_error
   public :: hxs_free, hxs_has_feature
@@ -474,7 +514,8 @@ module hexstruct
   public :: hxs_optimize_options_init, hxs_optimize_report_init
   public :: hxs_optimize, hxs_remesh_options_init
   public :: hxs_remesh_report_init, hxs_remesh
-  public :: hxs_c_string
+  public :: hxs_align_options_init, hxs_align_report_init
+  public :: hxs_align, hxs_c_string
 
   interface
     function c_hxs_version() bind(C, name="hxs_version") result(r)
@@ -1458,6 +1499,22 @@ module hexstruct
       type(c_ptr), value :: options
       type(c_ptr), intent(out) :: out_mesh
       type(hxs_remesh_report), intent(inout) :: report
+      integer(c_int32_t) :: r
+    end function
+    subroutine c_hxs_align_options_init(options) bind(C, name="hxs_align_options_init")
+      import
+      type(hxs_align_options), intent(inout) :: options
+    end subroutine
+    subroutine c_hxs_align_report_init(report) bind(C, name="hxs_align_report_init")
+      import
+      type(hxs_align_report), intent(inout) :: report
+    end subroutine
+    function c_hxs_align(mesh, options, out_mesh, report) bind(C, name="hxs_align") result(r)
+      import
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: options
+      type(c_ptr), intent(out) :: out_mesh
+      type(hxs_align_report), intent(inout) :: report
       integer(c_int32_t) :: r
     end function
     function c_strlen(s) bind(C, name="strlen") result(n)
@@ -3251,5 +3308,30 @@ contains
     if (present(options)) options_p = c_loc(options)
     stat = c_hxs_remesh(mesh%p, options_p, out_mesh%p, report)
   end subroutine hxs_remesh
+
+  !> Set struct_size and every default. NULL is a no-op.
+  subroutine hxs_align_options_init(options)
+    type(hxs_align_options), intent(out) :: options
+    call c_hxs_align_options_init(options)
+  end subroutine hxs_align_options_init
+
+  !> Set struct_size; zero the rest. NULL is a no-op.
+  subroutine hxs_align_report_init(report)
+    type(hxs_align_report), intent(out) :: report
+    call c_hxs_align_report_init(report)
+  end subroutine hxs_align_report_init
+
+  !> Align a hex mesh's singularities: fewer base-complex components, the same singularity graph
+  subroutine hxs_align(mesh, out_mesh, report, stat, options)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_align_options), intent(in), optional, target :: options
+    type(hxs_mesh), intent(out) :: out_mesh
+    type(hxs_align_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: options_p
+    options_p = c_null_ptr
+    if (present(options)) options_p = c_loc(options)
+    stat = c_hxs_align(mesh%p, options_p, out_mesh%p, report)
+  end subroutine hxs_align
 
 end module hexstruct

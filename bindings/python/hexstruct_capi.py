@@ -271,6 +271,30 @@ class hxs_remesh_report(ctypes.Structure):
                 ('stopped_by_limit', ctypes.c_int32)]
 
 
+class hxs_align_options(ctypes.Structure):
+    """Mirrors the C struct hxs_align_options."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('max_corrections', ctypes.c_int64),
+                ('target_hexes', ctypes.c_int64), ('seed', ctypes.c_int64), ('optimize', ctypes.c_int32),
+                ('boundary', ctypes.c_int32), ('feature_angle_degrees', ctypes.c_double),
+                ('max_iterations', ctypes.c_int32), ('time_limit_seconds', ctypes.c_double),
+                ('threads', ctypes.c_int32), ('accept_inverted', ctypes.c_int32),
+                ('progress', hxs_progress_fn), ('user_data', ctypes.c_void_p)]
+
+
+class hxs_align_report(ctypes.Structure):
+    """Mirrors the C struct hxs_align_report."""
+    _fields_ = [('struct_size', ctypes.c_size_t), ('candidates', ctypes.c_int64),
+                ('corrections', ctypes.c_int64), ('components_before', ctypes.c_int64),
+                ('components_after', ctypes.c_int64), ('singular_edges_before', ctypes.c_int64),
+                ('singular_edges_after', ctypes.c_int64), ('singularity_graph_unchanged', ctypes.c_int32),
+                ('hexes', ctypes.c_int64), ('min_scaled_jacobian_before', ctypes.c_double),
+                ('avg_scaled_jacobian_before', ctypes.c_double), ('inverted_before', ctypes.c_int64),
+                ('min_scaled_jacobian', ctypes.c_double), ('avg_scaled_jacobian', ctypes.c_double),
+                ('inverted', ctypes.c_int64), ('hausdorff_relative', ctypes.c_double),
+                ('iterations', ctypes.c_int64), ('seconds', ctypes.c_double),
+                ('stopped_by_limit', ctypes.c_int32)]
+
+
 class hxs_generate_options(ctypes.Structure):
     """Mirrors the C struct hxs_generate_options."""
     _fields_ = [('struct_size', ctypes.c_size_t), ('min_points', ctypes.c_void_p),
@@ -435,6 +459,9 @@ PROTOTYPES = {
     'hxs_remesh_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_remesh_options)]),
     'hxs_remesh_report_init': ('hexstruct', None, [ctypes.POINTER(hxs_remesh_report)]),
     'hxs_remesh': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(hxs_remesh_report)]),
+    'hxs_align_options_init': ('hexstruct', None, [ctypes.POINTER(hxs_align_options)]),
+    'hxs_align_report_init': ('hexstruct', None, [ctypes.POINTER(hxs_align_report)]),
+    'hxs_align': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(hxs_align_report)]),
     'hxs_generate_options_init': ('hexstruct_generate', None, [ctypes.POINTER(hxs_generate_options)]),
     'hxs_generate_report_init': ('hexstruct_generate', None, [ctypes.POINTER(hxs_generate_report)]),
     'hxs_generate_sweep': ('hexstruct_generate', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_void_p, ctypes.POINTER(ctypes.c_void_p), ctypes.POINTER(hxs_generate_report)]),
@@ -1414,6 +1441,25 @@ def remesh(mesh, options=None):
     report = hxs_remesh_report()
     remesh_report_init(report)
     check(library('hexstruct').hxs_remesh(mesh, _struct_arg(options, hxs_remesh_options), ctypes.byref(out_mesh), ctypes.byref(report)))
+    return (out_mesh.value, report)
+
+
+def align_options_init(options):
+    """Set struct_size and every default. NULL is a no-op."""
+    library('hexstruct').hxs_align_options_init(ctypes.byref(options))
+
+
+def align_report_init(report):
+    """Set struct_size; zero the rest. NULL is a no-op."""
+    library('hexstruct').hxs_align_report_init(ctypes.byref(report))
+
+
+def align(mesh, options=None):
+    """Align a hex mesh's singularities: fewer base-complex components, the same singularity graph"""
+    out_mesh = ctypes.c_void_p()
+    report = hxs_align_report()
+    align_report_init(report)
+    check(library('hexstruct').hxs_align(mesh, _struct_arg(options, hxs_align_options), ctypes.byref(out_mesh), ctypes.byref(report)))
     return (out_mesh.value, report)
 
 

@@ -115,5 +115,17 @@ inline const ShippedSize* shipped_sizes(const hxs_remesh_report*, size_t* count)
   return sizes;
 }
 
+inline const ShippedSize* shipped_sizes(const hxs_align_options*, size_t* count) {
+  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_align_options, user_data)}};
+  *count = sizeof sizes / sizeof sizes[0];
+  return sizes;
+}
+
+inline const ShippedSize* shipped_sizes(const hxs_align_report*, size_t* count) {
+  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_align_report, stopped_by_limit)}};
+  *count = sizeof sizes / sizeof sizes[0];
+  return sizes;
+}
+
 }  // namespace hxs::capi
 

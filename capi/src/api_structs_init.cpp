@@ -122,4 +122,22 @@ void hxs_remesh_report_init(hxs_remesh_report* report) {
   report->struct_size = sizeof(*report);
 }
 
+void hxs_align_options_init(hxs_align_options* options) {
+  if (!options) return;
+  std::memset(options, 0, sizeof(*options));
+  options->struct_size = sizeof(*options);
+  options->max_corrections = -1;
+  options->seed = 1;
+  options->optimize = 1;
+  options->boundary = HXS_BOUNDARY_SURFACE_FEATURES;
+  options->feature_angle_degrees = 35.0;
+  options->max_iterations = 4000;
+}
+
+void hxs_align_report_init(hxs_align_report* report) {
+  if (!report) return;
+  std::memset(report, 0, sizeof(*report));
+  report->struct_size = sizeof(*report);
+}
+
 }  // extern "C"

@@ -13,8 +13,37 @@
 namespace hxs {
 namespace {
 
+// The role and curve of each vertex of the input: the caller's, else the surface model's own.
+struct InputRoles {
+  const std::vector<SurfaceRole>& roles;
+  const std::vector<int32_t>& curves;
+  bool own;  // the model was built from the input, so its edge keys are the input's vertex ids
+};
+
+// The feature curve a base-complex edge on the boundary lies on, or -1.
+int32_t edge_curve(const BaseComplex& bc, int64_t edge, const SurfaceModel& model, const InputRoles& in) {
+  const auto chain = bc.edge_vertices(BaseEdgeId(edge));
+  if (in.own) {
+    // On a feature curve when every mesh edge of the chain is a sharp edge of one curve.
+    int32_t curve = model.curve_of_edge(chain[0].value(), chain[1].value());
+    for (size_t k = 2; k < chain.size() && curve >= 0; ++k)
+      if (model.curve_of_edge(chain[k - 1].value(), chain[k].value()) != curve) curve = -1;
+    return curve;
+  }
+  // Else from the vertices' roles: every vertex on one curve, the ends possibly corners.
+  int32_t curve = -1;
+  for (size_t k = 0; k < chain.size(); ++k) {
+    const size_t v = static_cast<size_t>(chain[k].value());
+    if ((k == 0 || k + 1 == chain.size()) && in.roles[v] == SurfaceRole::Corner) continue;
+    if (in.roles[v] != SurfaceRole::Curve || (curve >= 0 && in.curves[v] != curve)) return -1;
+    curve = in.curves[v];
+  }
+  return curve;
+}
+
 // How each re-sampled vertex is held during optimisation: by the entity it was laid on.
-BoundaryConstraints constraints_for(const ResampledMesh& r, const Structure& s, const SurfaceModel& model) {
+BoundaryConstraints constraints_for(const ResampledMesh& r, const Structure& s, const SurfaceModel& model,
+                                    const InputRoles& in) {
   const BaseComplex& bc = s.base_complex;
   const size_t nv = r.vertex_entity.size();
   BoundaryConstraints out{std::vector<SurfaceRole>(nv, SurfaceRole::Interior), std::vector<int32_t>(nv, -1)};
@@ -28,18 +57,14 @@ BoundaryConstraints constraints_for(const ResampledMesh& r, const Structure& s, 
         break;
       case BaseComplexEntity::Edge: {
         if (!bc.edge_boundary[static_cast<size_t>(id)]) break;
-        // On a feature curve when every mesh edge of the chain is a sharp edge of one curve.
-        const auto chain = bc.edge_vertices(BaseEdgeId(id));
-        int32_t curve = model.curve_of_edge(chain[0].value(), chain[1].value());
-        for (size_t k = 2; k < chain.size() && curve >= 0; ++k)
-          if (model.curve_of_edge(chain[k - 1].value(), chain[k].value()) != curve) curve = -1;
+        const int32_t curve = edge_curve(bc, id, model, in);
         out.roles[v] = curve >= 0 ? SurfaceRole::Curve : SurfaceRole::Surface;
         out.curves[v] = curve;
         break;
       }
       case BaseComplexEntity::Node:
-        out.roles[v] = model.source_roles()[static_cast<size_t>(id)];
-        out.curves[v] = model.source_curves()[static_cast<size_t>(id)];
+        out.roles[v] = in.roles[static_cast<size_t>(id)];
+        out.curves[v] = in.curves[static_cast<size_t>(id)];
         break;
     }
   }
@@ -61,7 +86,15 @@ RemeshResult remesh(const HexMesh& mesh, const RemeshOptions& options) {
   SurfaceModelOptions so;
   so.feature_angle_degrees = options.feature_angle_degrees;
   so.detect_features = options.boundary == BoundaryMode::SurfaceFeatures;
-  const SurfaceModel model = SurfaceModel::from_hex_boundary(mesh, so);
+  const bool external = options.surface != nullptr;
+  if (external != (options.vertex_roles != nullptr) || external != (options.vertex_curves != nullptr) ||
+      (external && (options.vertex_roles->size() != static_cast<size_t>(mesh.num_vertices()) ||
+                    options.vertex_curves->size() != static_cast<size_t>(mesh.num_vertices()))))
+    throw Error(ErrorCode::InvalidArgument, "an external surface needs a role and a curve for every input vertex");
+  const SurfaceModel own = external ? SurfaceModel() : SurfaceModel::from_hex_boundary(mesh, so);
+  const SurfaceModel& model = external ? *options.surface : own;
+  const InputRoles in{external ? *options.vertex_roles : model.source_roles(),
+                      external ? *options.vertex_curves : model.source_curves(), !external};
   RemeshResult result;
   if (options.optimize) {
     OptimizeOptions oo;
@@ -71,7 +104,7 @@ RemeshResult remesh(const HexMesh& mesh, const RemeshOptions& options) {
     oo.time_limit_seconds = options.time_limit_seconds;
     oo.threads = options.threads;
     oo.progress = options.progress.slice(0.15, 0.9);
-    OptimizeResult optimised = optimize_mesh(resampled.mesh, model, constraints_for(resampled, structure, model), oo);
+    OptimizeResult optimised = optimize_mesh(resampled.mesh, model, constraints_for(resampled, structure, model, in), oo);
     result.mesh = std::move(optimised.mesh);
     result.report.quality = optimised.report;
   } else {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "core/hex_mesh.hpp"
 #include "core/progress.hpp"
@@ -17,6 +18,12 @@ struct RemeshOptions {
   double time_limit_seconds = 0;
   int threads = 0;
   Progress progress;
+  /// Optional: the surface to hold the boundary on and measure it against instead of the
+  /// input's own boundary (align passes the surface of the mesh it started from), with every
+  /// input vertex's role and curve on it (#vertices each). All three or none.
+  const SurfaceModel* surface = nullptr;
+  const std::vector<SurfaceRole>* vertex_roles = nullptr;
+  const std::vector<int32_t>* vertex_curves = nullptr;
 };
 
 struct RemeshReport {

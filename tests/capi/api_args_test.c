@@ -6011,6 +6011,157 @@ static void hxs_remesh__sizebig_report(void** state) {
   if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
 }
 
+static void hxs_align__null_mesh(void** state) {
+  hxs_status status;
+  hxs_align_options options;
+  hxs_align_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_align_report report;
+  hxs_align_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_align(NULL, NULL, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_align__stale_mesh(void** state) {
+  hxs_status status;
+  hxs_align_options options;
+  hxs_align_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_align_report report;
+  hxs_align_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_align((const hxs_mesh_t*)(void*)stale_bytes, NULL, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_INVALID_HANDLE);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_align__size0_options(void** state) {
+  hxs_status status;
+  hxs_align_options options;
+  hxs_align_options_init(&options);
+  options.struct_size = 0;
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_align_report report;
+  hxs_align_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_align(fx.mesh, &options, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_align__sizebig_options(void** state) {
+  hxs_status status;
+  hxs_align_options options;
+  hxs_align_options_init(&options);
+  options.struct_size = sizeof(hxs_align_options) + 64;
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_align_report report;
+  hxs_align_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)options.struct_size;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_align(fx.mesh, &options, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_align__null_out_mesh(void** state) {
+  hxs_status status;
+  hxs_align_options options;
+  hxs_align_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_align_report report;
+  hxs_align_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_align(fx.mesh, NULL, NULL, &report);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+}
+
+static void hxs_align__null_report(void** state) {
+  hxs_status status;
+  hxs_align_options options;
+  hxs_align_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_align_report report;
+  hxs_align_report_init(&report);
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  if (!fx.mesh) skip();
+  status = hxs_align(fx.mesh, NULL, &out_mesh, NULL);
+  assert_int_equal(status, HXS_ERROR_INVALID_ARGUMENT);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_align__size0_report(void** state) {
+  hxs_status status;
+  hxs_align_options options;
+  hxs_align_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_align_report report;
+  hxs_align_report_init(&report);
+  report.struct_size = 0;
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  (void)report.struct_size;
+  if (!fx.mesh) skip();
+  status = hxs_align(fx.mesh, NULL, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
+static void hxs_align__sizebig_report(void** state) {
+  hxs_status status;
+  hxs_align_options options;
+  hxs_align_options_init(&options);
+  hxs_mesh_t* out_mesh = (hxs_mesh_t*)(void*)stale_bytes;
+  hxs_align_report report;
+  hxs_align_report_init(&report);
+  report.struct_size = sizeof(hxs_align_report) + 64;
+  (void)state;
+  (void)options;
+  (void)out_mesh;
+  (void)report;
+  (void)report.struct_size;
+  if (!fx.mesh) skip();
+  status = hxs_align(fx.mesh, NULL, &out_mesh, &report);
+  assert_int_equal(status, HXS_ERROR_VERSION_MISMATCH);
+  assert_true(hxs_last_error()[0] != '\0');
+  if (status == HXS_OK) hxs_mesh_destroy(out_mesh); else assert_null(out_mesh);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(hxs_mesh_create__null_out_mesh),
@@ -6405,6 +6556,14 @@ int main(void) {
     cmocka_unit_test(hxs_remesh__null_report),
     cmocka_unit_test(hxs_remesh__size0_report),
     cmocka_unit_test(hxs_remesh__sizebig_report),
+    cmocka_unit_test(hxs_align__null_mesh),
+    cmocka_unit_test(hxs_align__stale_mesh),
+    cmocka_unit_test(hxs_align__size0_options),
+    cmocka_unit_test(hxs_align__sizebig_options),
+    cmocka_unit_test(hxs_align__null_out_mesh),
+    cmocka_unit_test(hxs_align__null_report),
+    cmocka_unit_test(hxs_align__size0_report),
+    cmocka_unit_test(hxs_align__sizebig_report),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

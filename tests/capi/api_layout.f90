@@ -22,6 +22,8 @@ program api_layout
   type(hxs_optimize_report), target :: v_hxs_optimize_report
   type(hxs_remesh_options), target :: v_hxs_remesh_options
   type(hxs_remesh_report), target :: v_hxs_remesh_report
+  type(hxs_align_options), target :: v_hxs_align_options
+  type(hxs_align_report), target :: v_hxs_align_report
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_read_options", "-", 0, c_sizeof(v_hxs_read_options)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_read_options", "struct_size", &
     transfer(c_loc(v_hxs_read_options%struct_size), 0_c_intptr_t) - &
@@ -719,4 +721,134 @@ program api_layout
     transfer(c_loc(v_hxs_remesh_report%stopped_by_limit), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_remesh_report), 0_c_intptr_t), &
     c_sizeof(v_hxs_remesh_report%stopped_by_limit)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "-", 0, c_sizeof(v_hxs_align_options)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "struct_size", &
+    transfer(c_loc(v_hxs_align_options%struct_size), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_options%struct_size)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "max_corrections", &
+    transfer(c_loc(v_hxs_align_options%max_corrections), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_options%max_corrections)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "target_hexes", &
+    transfer(c_loc(v_hxs_align_options%target_hexes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_options%target_hexes)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "seed", &
+    transfer(c_loc(v_hxs_align_options%seed), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_options%seed)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "optimize", &
+    transfer(c_loc(v_hxs_align_options%optimize), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_options%optimize)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "boundary", &
+    transfer(c_loc(v_hxs_align_options%boundary), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_options%boundary)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "feature_angle_degrees", &
+    transfer(c_loc(v_hxs_align_options%feature_angle_degrees), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_options%feature_angle_degrees)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "max_iterations", &
+    transfer(c_loc(v_hxs_align_options%max_iterations), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_options%max_iterations)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "time_limit_seconds", &
+    transfer(c_loc(v_hxs_align_options%time_limit_seconds), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_options%time_limit_seconds)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "threads", &
+    transfer(c_loc(v_hxs_align_options%threads), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_options%threads)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "accept_inverted", &
+    transfer(c_loc(v_hxs_align_options%accept_inverted), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_options%accept_inverted)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "progress", &
+    transfer(c_loc(v_hxs_align_options%progress), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_options%progress)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "user_data", &
+    transfer(c_loc(v_hxs_align_options%user_data), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_options%user_data)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "-", 0, c_sizeof(v_hxs_align_report)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "struct_size", &
+    transfer(c_loc(v_hxs_align_report%struct_size), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%struct_size)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "candidates", &
+    transfer(c_loc(v_hxs_align_report%candidates), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%candidates)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "corrections", &
+    transfer(c_loc(v_hxs_align_report%corrections), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%corrections)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "components_before", &
+    transfer(c_loc(v_hxs_align_report%components_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%components_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "components_after", &
+    transfer(c_loc(v_hxs_align_report%components_after), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%components_after)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "singular_edges_before", &
+    transfer(c_loc(v_hxs_align_report%singular_edges_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%singular_edges_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "singular_edges_after", &
+    transfer(c_loc(v_hxs_align_report%singular_edges_after), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%singular_edges_after)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "singularity_graph_unchanged", &
+    transfer(c_loc(v_hxs_align_report%singularity_graph_unchanged), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%singularity_graph_unchanged)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "hexes", &
+    transfer(c_loc(v_hxs_align_report%hexes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%hexes)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "min_scaled_jacobian_before", &
+    transfer(c_loc(v_hxs_align_report%min_scaled_jacobian_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%min_scaled_jacobian_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "avg_scaled_jacobian_before", &
+    transfer(c_loc(v_hxs_align_report%avg_scaled_jacobian_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%avg_scaled_jacobian_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "inverted_before", &
+    transfer(c_loc(v_hxs_align_report%inverted_before), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%inverted_before)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "min_scaled_jacobian", &
+    transfer(c_loc(v_hxs_align_report%min_scaled_jacobian), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%min_scaled_jacobian)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "avg_scaled_jacobian", &
+    transfer(c_loc(v_hxs_align_report%avg_scaled_jacobian), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%avg_scaled_jacobian)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "inverted", &
+    transfer(c_loc(v_hxs_align_report%inverted), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%inverted)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "hausdorff_relative", &
+    transfer(c_loc(v_hxs_align_report%hausdorff_relative), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%hausdorff_relative)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "iterations", &
+    transfer(c_loc(v_hxs_align_report%iterations), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%iterations)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "seconds", &
+    transfer(c_loc(v_hxs_align_report%seconds), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%seconds)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_report", "stopped_by_limit", &
+    transfer(c_loc(v_hxs_align_report%stopped_by_limit), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_report%stopped_by_limit)
 end program api_layout

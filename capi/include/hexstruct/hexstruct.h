@@ -2074,6 +2074,98 @@ HXS_API void hxs_remesh_report_init(hxs_remesh_report* report);
 HXS_API hxs_status hxs_remesh(const hxs_mesh_t* mesh, const hxs_remesh_options* options, hxs_mesh_t** out_mesh,
                               hxs_remesh_report* report);
 
+/* ======================================================================================
+ * Align
+ *
+ * Alignment keeps the singularity graph and removes the components that misaligned
+ * singularities create. A misalignment candidate is a base-complex sheet between two face
+ * sheets whose singular edges are not aligned with each other; correcting it replaces the
+ * two face sheets by one zig-zag face sheet through the candidate's components, whose corners
+ * keep every singular edge in place, so the neighbouring components grow into the sheet's
+ * space and the singular edges of both sides end up on one separation surface. Candidates
+ * are ranked by W = G + N_B' (G = A + 6 T^2: A the quads of a face sheet, T its thickness;
+ * N_B' the component count the correction leaves, learnt on a coarse copy of the
+ * base-complex), corrected one by one, each result checked (singularity graph equal to the
+ * input's, every component a cuboid) until none is left or max_corrections are done. The
+ * corrected mesh is then re-parameterised to target_hexes hexes over its base-complex and
+ * optimised as hxs_remesh() does. Results are the same for any thread count.
+ * ====================================================================================== */
+
+/** Options for hxs_align(). */
+typedef struct hxs_align_options {
+  size_t struct_size; /* set by hxs_align_options_init() */
+  hxs_id max_corrections; /* p: corrections at most, >= -1; -1 (default) = until no candidate is left */
+  hxs_id target_hexes; /* N_H, the element count to aim at, >= 0; 0 (default) = the input's */
+  int64_t seed; /* for configuration choices the constraints leave open; any value; default 1 */
+  int32_t optimize; /* 1 (default): optimise the re-parameterised mesh; 0: return it as laid */
+  int32_t boundary; /* an hxs_boundary_mode; default HXS_BOUNDARY_SURFACE_FEATURES */
+  double feature_angle_degrees; /* sharp when boundary face normals differ by more, in (0, 180); default 35 */
+  int32_t max_iterations; /* L-BFGS iterations in all, >= 1; default 4000 */
+  double time_limit_seconds; /* >= 0; 0 (default) = none; else the best mesh reached is kept */
+  int32_t threads; /* worker threads, >= 0; 0 (default) = all hardware threads */
+  int32_t accept_inverted; /* 1: return the mesh even with inverted hexes left; default 0 */
+  hxs_progress_fn progress; /* called on the calling thread; non-zero cancels; default NULL */
+  void* user_data; /* passed to progress; default NULL */
+} hxs_align_options;
+
+/** Set struct_size and every default. NULL is a no-op.
+ *  @param[out] options  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.2 */
+HXS_API void hxs_align_options_init(hxs_align_options* options);
+
+/** What hxs_align() did. Set struct_size (hxs_align_report_init) before the call; it is filled
+ *  also when the call returns HXS_ERROR_NOT_CONVERGED. "before" is the re-parameterised mesh
+ *  before optimisation; hausdorff_relative is measured against the input's boundary. */
+typedef struct hxs_align_report {
+  size_t struct_size; /* set by hxs_align_report_init() */
+  hxs_id candidates; /* misalignment candidates detected in the input */
+  hxs_id corrections; /* candidates corrected */
+  hxs_id components_before; /* base-complex components of the input */
+  hxs_id components_after; /* of the result, extracted anew */
+  hxs_id singular_edges_before; /* singular edges of the input */
+  hxs_id singular_edges_after; /* of the result */
+  int32_t singularity_graph_unchanged; /* 1 when the result's singularity graph equals the input's */
+  hxs_id hexes; /* of the result */
+  double min_scaled_jacobian_before;
+  double avg_scaled_jacobian_before;
+  hxs_id inverted_before; /* hexes with scaled Jacobian <= 0 */
+  double min_scaled_jacobian; /* of the result */
+  double avg_scaled_jacobian;
+  hxs_id inverted;
+  double hausdorff_relative; /* symmetric boundary distance / input bounding-box diagonal */
+  hxs_id iterations; /* L-BFGS iterations done */
+  double seconds; /* wall-clock time of the call */
+  int32_t stopped_by_limit; /* 1 when the iteration or time limit ended the optimisation */
+} hxs_align_report;
+
+/** Set struct_size; zero the rest. NULL is a no-op.
+ *  @param[out] report  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.2 */
+HXS_API void hxs_align_report_init(hxs_align_report* report);
+
+/** Align a hex mesh's singularities: fewer base-complex components, the same singularity graph
+ *  (dissertation ch. 5), re-parameterised to about target_hexes hexes and optimised.
+ *  @param[in] mesh  a manifold mesh whose base-complex components are all topological cubes
+ *  @param[in] options  NULL = defaults; else initialised by hxs_align_options_init()
+ *  @param[out] out_mesh  the new mesh, NULL on failure
+ *  @param[in,out] report  struct_size set by hxs_align_report_init(); filled by the call
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_mesh; NULL report; an option out of its
+ *          range), HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_OUT_OF_MEMORY,
+ *          HXS_ERROR_INVALID_MESH (empty, not manifold, not consistently oriented, duplicate
+ *          hexes, or a hex repeats a vertex: the message names the first problem; a
+ *          base-complex component is not a topological cube), HXS_ERROR_NOT_CONVERGED (inverted
+ *          hexes remain (report->inverted) and accept_inverted is 0: no mesh),
+ *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped),
+ *          HXS_ERROR_CANCELLED (the progress callback returned non-zero: no mesh)
+ *  A mesh without misalignment candidates is re-parameterised and optimised only
+ *  (corrections = 0).
+ *  Ownership: the caller destroys *out_mesh with hxs_mesh_destroy; the input is not modified.
+ *  Thread safety: per handle (the input may be used concurrently by const calls). Since: 0.2 */
+HXS_API hxs_status hxs_align(const hxs_mesh_t* mesh, const hxs_align_options* options, hxs_mesh_t** out_mesh,
+                             hxs_align_report* report);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "align/align_mesh.hpp"
+
+#include <chrono>
+
+#include "align/correct_misalignments.hpp"
+#include "core/error.hpp"
+#include "param/remesh.hpp"
+#include "structure/compare_singularity_graphs.hpp"
+#include "structure/extract_structure.hpp"
+
+namespace hxs {
+
+AlignResult align_mesh(const HexMesh& mesh, const AlignOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (options.target_hexes < 0) throw Error(ErrorCode::InvalidArgument, "the target element count must not be negative");
+  if (options.threads < 0) throw Error(ErrorCode::InvalidArgument, "threads must not be negative");
+  CorrectionOptions co;
+  co.max_corrections = options.max_corrections;
+  co.seed = options.seed;
+  co.feature_angle_degrees = options.feature_angle_degrees;
+  co.detect_features = options.boundary == BoundaryMode::SurfaceFeatures;
+  co.progress = options.progress.slice(0.0, 0.4);
+  const CorrectionResult corrected = correct_misalignments(mesh, co);
+
+  RemeshOptions ro;
+  ro.target_hexes = options.target_hexes > 0 ? options.target_hexes : mesh.num_hexes();
+  ro.boundary = options.boundary;
+  ro.feature_angle_degrees = options.feature_angle_degrees;
+  ro.optimize = options.optimize;
+  ro.max_iterations = options.max_iterations;
+  ro.time_limit_seconds = options.time_limit_seconds;
+  ro.threads = options.threads;
+  ro.progress = options.progress.slice(0.4, 0.95);
+  // Held on, and measured against, the input's surface: the corrected mesh's own boundary is
+  // coarser where sheets were removed.
+  ro.surface = &corrected.surface;
+  ro.vertex_roles = &corrected.vertex_roles;
+  ro.vertex_curves = &corrected.vertex_curves;
+  RemeshResult remeshed = remesh(corrected.mesh, ro);
+
+  options.progress.report(0.95, "measuring against the input");
+  AlignResult out;
+  out.mesh = std::move(remeshed.mesh);
+  AlignReport& r = out.report;
+  r.candidates = corrected.candidates;
+  r.corrections = static_cast<int64_t>(corrected.corrections.size());
+  r.hexes = out.mesh.num_hexes();
+  r.quality = remeshed.report.quality;  // its boundary distance is to the input's surface
+  const Structure before = extract_structure(mesh);
+  const Structure after = extract_structure(out.mesh);
+  r.components_before = before.base_complex.num_components();
+  r.components_after = after.base_complex.num_components();
+  r.singular_edges_before = before.singularity.num_edges();
+  r.singular_edges_after = after.singularity.num_edges();
+  r.singularity_graph_unchanged = compare_singularity_graphs(before.singularity, after.singularity).empty();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  options.progress.report(1.0, "aligning");
+  return out;
+}
+
+}  // namespace hxs

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+#include <cstdint>
+
+#include "core/hex_mesh.hpp"
+#include "core/progress.hpp"
+#include "optimize/optimize_mesh.hpp"
+
+namespace hxs {
+
+struct AlignOptions {
+  int64_t max_corrections = -1;  ///< p; -1 = until no misalignment candidate is left
+  int64_t target_hexes = 0;      ///< N_H; 0 = the input's hex count
+  uint64_t seed = 1;             ///< configuration choices left open by the constraints
+  bool optimize = true;          ///< optimise the re-parameterised mesh
+  BoundaryMode boundary = BoundaryMode::SurfaceFeatures;
+  double feature_angle_degrees = 35.0;
+  int max_iterations = 4000;
+  double time_limit_seconds = 0;
+  int threads = 0;
+  Progress progress;
+};
+
+struct AlignReport {
+  int64_t candidates = 0;   ///< misalignment candidates detected in the input
+  int64_t corrections = 0;  ///< corrected
+  int64_t components_before = 0, components_after = 0;      ///< |BC| of the input and of the result
+  int64_t singular_edges_before = 0, singular_edges_after = 0;
+  bool singularity_graph_unchanged = false;  ///< the result's graph equals the input's
+  int64_t hexes = 0;
+  /// before = the re-parameterised mesh, after = the result; hausdorff_relative against the
+  /// input's boundary.
+  OptimizeReport quality;
+  double seconds = 0;
+};
+
+struct AlignResult {
+  HexMesh mesh;
+  AlignReport report;
+};
+
+/// Aligns the singularities of a hex mesh (dissertation ch. 5): corrects misalignment
+/// candidates at the input's resolution (correct_misalignments), then re-parameterises the
+/// corrected mesh over its base-complex to about N_H hexes and optimises it with its boundary
+/// on the surface (param's remesh, §5.3), and measures the result against the input: its
+/// base-complex and singularity graph extracted anew, scaled Jacobian, and the boundary
+/// distance to the input's surface. Errors: Error(InvalidMesh) for an empty or non-manifold
+/// mesh or one whose components are not all topological cubes (it cannot be re-parameterised),
+/// Error(InvalidArgument) for options out of range, Error(Cancelled).
+AlignResult align_mesh(const HexMesh& mesh, const AlignOptions& options = {});
+
+}  // namespace hxs

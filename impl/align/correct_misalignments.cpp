@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "align/correct_misalignments.hpp"
+
+#include <algorithm>
+
+#include "align/collapse_sheet.hpp"
+#include "align/misalignment_candidates.hpp"
+#include "align/rank_misalignment_candidates.hpp"
+#include "core/error.hpp"
+#include "optimize/surface_model.hpp"
+#include "structure/extract_structure.hpp"
+
+namespace hxs {
+namespace {
+
+// How each vertex of the current mesh is held against the input's surface.
+struct Roles {
+  std::vector<SurfaceRole> role;
+  std::vector<int32_t> curve;
+};
+
+// The roles after a correction: a merged vertex takes the strongest of its members' (corner
+// over curve over surface over interior), so a boundary column end keeps the vertex on the
+// boundary.
+Roles carry_roles(const Roles& old, const CollapsedMesh& c) {
+  const size_t n = static_cast<size_t>(c.mesh.num_vertices());
+  Roles out{std::vector<SurfaceRole>(n, SurfaceRole::Interior), std::vector<int32_t>(n, -1)};
+  for (size_t v = 0; v < c.new_vertex.size(); ++v) {
+    const int64_t w = c.new_vertex[v];
+    if (w < 0 || old.role[v] <= out.role[static_cast<size_t>(w)]) continue;
+    out.role[static_cast<size_t>(w)] = old.role[v];
+    out.curve[static_cast<size_t>(w)] = old.curve[v];
+  }
+  return out;
+}
+
+HexMesh project_boundary(const HexMesh& mesh, const Roles& roles, const SurfaceModel& model) {
+  std::vector<double> xyz = mesh.coordinates();
+  for (size_t v = 0; v < roles.role.size(); ++v) {
+    const Point3 p = {xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]};
+    Point3 q = p;
+    if (roles.role[v] == SurfaceRole::Surface) q = model.project_to_surface(p);
+    else if (roles.role[v] == SurfaceRole::Curve && roles.curve[v] >= 0) q = model.project_to_curve(roles.curve[v], p);
+    for (int a = 0; a < 3; ++a) xyz[3 * v + a] = q[a];
+  }
+  return HexMesh(std::move(xyz), mesh.hexes());
+}
+
+}  // namespace
+
+CorrectionResult correct_misalignments(const HexMesh& mesh, const CorrectionOptions& options) {
+  if (mesh.num_hexes() == 0) throw Error(ErrorCode::InvalidMesh, "the mesh has no hexes");
+  if (options.max_corrections < -1) throw Error(ErrorCode::InvalidArgument, "max_corrections must be -1 (no limit) or >= 0");
+  CorrectionResult out;
+  out.structure = extract_structure(mesh, options.progress.slice(0.0, 0.1));
+  out.mesh = mesh;
+  const SingularityGraph reference = out.structure.singularity;
+  SurfaceModel& model = out.surface;
+  Roles roles;
+  if (options.project_boundary) {
+    SurfaceModelOptions so;
+    so.feature_angle_degrees = options.feature_angle_degrees;
+    so.detect_features = options.detect_features;
+    model = SurfaceModel::from_hex_boundary(mesh, so);
+    roles = {model.source_roles(), model.source_curves()};
+  }
+  std::vector<MisalignmentCandidate> candidates = find_misalignment_candidates(out.structure);
+  out.candidates = static_cast<int64_t>(candidates.size());
+  RankingOptions ro;
+  ro.alpha = options.alpha;
+  ro.beta = options.beta;
+  ro.seed = options.seed;
+  const int64_t rounds = out.structure.base_complex.num_components();
+  for (int64_t round = 0; round < rounds && !candidates.empty(); ++round) {
+    if (options.max_corrections >= 0 && static_cast<int64_t>(out.corrections.size()) >= options.max_corrections) break;
+    // Progress: the share of this round among the rounds the candidates left suggest.
+    const double done = static_cast<double>(round) / static_cast<double>(round + static_cast<int64_t>(candidates.size()));
+    const double next = static_cast<double>(round + 1) / static_cast<double>(round + 1 + static_cast<int64_t>(candidates.size()) - 1);
+    const Progress step = options.progress.slice(0.1 + 0.9 * done, 0.1 + 0.9 * std::max(done, std::min(1.0, next)));
+    const auto ranked = rank_misalignment_candidates(out.mesh, out.structure, reference, candidates, ro, step);
+    bool applied = false;
+    for (const RankedCandidate& r : ranked) {
+      try {
+        CollapsedMesh collapsed = collapse_sheet(out.mesh, out.structure, r.configuration);
+        Structure after = extract_structure(collapsed.mesh);
+        if (!keeps_structure(after, reference) ||
+            after.base_complex.num_components() >= out.structure.base_complex.num_components())
+          continue;
+        AppliedCorrection a;
+        a.sheet = r.candidate.sheet;
+        a.components_before = out.structure.base_complex.num_components();
+        a.components_after = after.base_complex.num_components();
+        a.face_quads = r.candidate.face_quads;
+        a.thickness = r.candidate.thickness;
+        a.entangled = r.candidate.entangled;
+        out.corrections.push_back(a);
+        if (options.project_boundary) {
+          roles = carry_roles(roles, collapsed);
+          out.mesh = project_boundary(collapsed.mesh, roles, model);
+        } else {
+          out.mesh = std::move(collapsed.mesh);
+        }
+        out.structure = std::move(after);
+        applied = true;
+        break;
+      } catch (const Error& e) {
+        if (e.code() == ErrorCode::Cancelled) throw;
+      }
+    }
+    if (!applied) break;
+    candidates = find_misalignment_candidates(out.structure);
+  }
+  out.vertex_roles = std::move(roles.role);
+  out.vertex_curves = std::move(roles.curve);
+  options.progress.report(1.0, "correcting misalignments");
+  return out;
+}
+
+}  // namespace hxs
