@@ -16,6 +16,7 @@ extern const Command kBlocksCommand;
 extern const Command kStudyCommand;
 extern const Command kOptimizeCommand;
 extern const Command kRemeshCommand;
+extern const Command kAlignCommand;
 extern const Command kGenerateCommand;
 }  // namespace cli
 
@@ -30,6 +31,7 @@ const cli::Command* const kCommands[] = {
     &cli::kStudyCommand,
     &cli::kOptimizeCommand,
     &cli::kRemeshCommand,
+    &cli::kAlignCommand,
     &cli::kGenerateCommand,
 };
 

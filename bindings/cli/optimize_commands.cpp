@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `hexstruct optimize IN OUT` and `hexstruct remesh IN OUT --elements N`: a new mesh written
-// with its report; a mesh that keeps inverted hexes is written only with --force.
+// `hexstruct optimize IN OUT`, `hexstruct remesh IN OUT --elements N` and `hexstruct align IN
+// OUT`: a new mesh written with its report; a mesh that keeps inverted hexes is written only
+// with --force.
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -145,6 +146,57 @@ int run_remesh(const Args& args) {
   return kOk;
 }
 
+int run_align(const Args& args) {
+  if (args.positional.size() != 2) throw UsageError{"align takes IN and OUT"};
+  const std::string &in = args.positional[0], &out = args.positional[1];
+  MeshHandle mesh(read_mesh_or_throw(in, args));
+  bool quiet = args.quiet || args.json;
+  hxs_align_options o;
+  hxs_align_options_init(&o);
+  common_options(args, o, &quiet);
+  const double elements = number_option(args, "elements", 0);
+  if (elements < 0 || elements > 1e12) throw UsageError{"--elements must be in [0, 1e12]"};
+  o.target_hexes = static_cast<hxs_id>(elements);
+  const double p = number_option(args, "max-corrections", -1);
+  if (p < -1 || p > 1e12 || p != static_cast<double>(static_cast<int64_t>(p)))
+    throw UsageError{"--max-corrections must be a whole number >= -1 (-1: no limit)"};
+  o.max_corrections = static_cast<hxs_id>(p);
+  o.seed = static_cast<int64_t>(number_option(args, "seed", 1));
+  o.optimize = args.has("no-optimize") ? 0 : 1;
+  hxs_align_report r;
+  hxs_align_report_init(&r);
+  hxs_mesh_t* result = nullptr;
+  const hxs_status status = hxs_align(mesh.get(), &o, &result, &r);
+  MeshHandle owned(result);
+  if (const int code = finish(status, "aligning " + in, r.inverted)) return code;
+  check(hxs_mesh_write(owned.get(), out.c_str(), nullptr), "writing " + out);
+  const double ratio = r.components_before > 0 ? static_cast<double>(r.components_before - r.components_after) /
+                                                      static_cast<double>(r.components_before)
+                                               : 0.0;
+  if (args.json) {
+    Json j;
+    j.add("input", in).add("output", out).add("target_hexes", static_cast<int64_t>(o.target_hexes))
+        .add("hexes", static_cast<int64_t>(r.hexes)).add("candidates", static_cast<int64_t>(r.candidates))
+        .add("corrections", static_cast<int64_t>(r.corrections))
+        .add("components_before", static_cast<int64_t>(r.components_before))
+        .add("components_after", static_cast<int64_t>(r.components_after)).add("alignment_ratio", ratio)
+        .add("singular_edges_before", static_cast<int64_t>(r.singular_edges_before))
+        .add("singular_edges_after", static_cast<int64_t>(r.singular_edges_after))
+        .add("singularity_graph_unchanged", r.singularity_graph_unchanged != 0);
+    add_quality(j, r);
+    std::cout << j.str() << "\n";
+  } else if (!args.quiet) {
+    std::cout << "wrote " << out << " (" << r.hexes << " hexes)\n"
+              << "misalignments     " << r.corrections << " corrected of " << r.candidates << " candidates\n"
+              << "components        " << r.components_before << " -> " << r.components_after << " (alignment ratio "
+              << ratio << ")\n"
+              << "singular edges    " << r.singular_edges_before << " -> " << r.singular_edges_after
+              << (r.singularity_graph_unchanged ? " (same singularity graph)" : " (the singularity graph CHANGED)") << "\n";
+    print_quality(r);
+  }
+  return kOk;
+}
+
 const std::string kBoundaryHelp =
     "  Boundary vertices slide on the input surface; feature-curve vertices (sharp edges,\n"
     "  dihedral angle above --feature-angle DEG, default 35) along their curve; corners stay.\n"
@@ -166,7 +218,24 @@ const std::string kRemeshUsage =
     "  --no-optimize returns the re-sampled mesh as laid.\n" +
     kBoundaryHelp;
 
+const std::string kAlignUsage =
+    "usage: hexstruct align IN OUT [--max-corrections P] [--elements N] [--seed S] [--no-optimize]\n"
+    "                       [--fix-boundary | --no-features] [--feature-angle DEG] [--max-iterations N]\n"
+    "                       [--time-limit S] [--threads N] [--force] [--json]\n"
+    "  Removes misalignment candidates (sheets of components between misaligned singular edges) by\n"
+    "  zig-zag face sheets, keeping the singularity graph, then re-parameterises to about N hexes\n"
+    "  (--elements, default: as many as IN) and optimises. --max-corrections P stops after P\n"
+    "  corrections (default -1: until none is left); --seed picks among equally good configurations.\n" +
+    kBoundaryHelp;
+
 }  // namespace
+
+extern const Command kAlignCommand = {
+    "align", "fewer components by aligning misaligned singularities (same singularity graph)",
+    kAlignUsage.c_str(),
+    {"max-corrections", "elements", "seed", "feature-angle", "max-iterations", "time-limit", "threads"},
+    {"no-optimize", "fix-boundary", "no-features", "force"},
+    run_align};
 
 extern const Command kOptimizeCommand = {
     "optimize", "untangle and improve a hex mesh, its boundary kept on its surface",
