@@ -238,6 +238,15 @@ class Mesh(_Handle):
         handle, report = capi.remesh(self._handle, _progress_options(capi.hxs_remesh_options, progress, options))
         return Mesh(handle), _struct_dict(report)
 
+    def align(self, max_corrections=-1, target_hexes=0, progress=None, **options):
+        """Align misaligned singularities (hxs_align): fewer base-complex components, the same
+        singularity graph, re-parameterised to about target_hexes hexes (0: the input's count)
+        and optimised. A new Mesh and the report as a dict; other keyword options are
+        hxs_align_options fields (seed, optimize, boundary, max_iterations, threads, ...)."""
+        options.update(max_corrections=max_corrections, target_hexes=target_hexes)
+        handle, report = capi.align(self._handle, _progress_options(capi.hxs_align_options, progress, options))
+        return Mesh(handle), _struct_dict(report)
+
     def structure(self, progress=None):
         """Extract the structure (Structure); progress(fraction, stage) returning True cancels."""
         return Structure.extract(self, progress)

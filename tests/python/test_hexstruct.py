@@ -207,5 +207,28 @@ class OptimizeTest(unittest.TestCase):
                 mesh.optimize(max_iterations=0)
 
 
+class AlignTest(unittest.TestCase):
+    def test_misaligned_lens_is_aligned(self):
+        # The shipped lens: two valence-3 singular edges one sheet apart, 7 components; its
+        # aligned twin has 4.
+        with hexstruct.Mesh.read(os.path.join(DATA, "misaligned_lens.vtk")) as mesh:
+            before = mesh.structure()
+            out, report = mesh.align(threads=2)
+            with out:
+                after = out.structure()
+                self.assertEqual(before.num_components, 7)
+                self.assertEqual(after.num_components, 4)
+                self.assertEqual(report["components_after"], 4)
+                self.assertEqual(report["singularity_graph_unchanged"], 1)
+                self.assertGreater(out.quality()["min_scaled_jacobian"], 0.0)
+                after.close()
+            before.close()
+            same, report = mesh.align(max_corrections=0, optimize=0)
+            same.close()
+            self.assertEqual(report["corrections"], 0)
+            with self.assertRaises(hexstruct.HexstructError):
+                mesh.align(max_corrections=-2)
+
+
 if __name__ == "__main__":
     unittest.main()
