@@ -162,6 +162,8 @@ int run_align(const Args& args) {
     throw UsageError{"--max-corrections must be a whole number >= -1 (-1: no limit)"};
   o.max_corrections = static_cast<hxs_id>(p);
   o.seed = static_cast<int64_t>(number_option(args, "seed", 1));
+  o.max_boundary_distance = number_option(args, "max-distance", o.max_boundary_distance);
+  if (!(o.max_boundary_distance >= 0)) throw UsageError{"--max-distance must be >= 0"};
   o.optimize = args.has("no-optimize") ? 0 : 1;
   hxs_align_report r;
   hxs_align_report_init(&r);
@@ -219,13 +221,16 @@ const std::string kRemeshUsage =
     kBoundaryHelp;
 
 const std::string kAlignUsage =
-    "usage: hexstruct align IN OUT [--max-corrections P] [--elements N] [--seed S] [--no-optimize]\n"
+    "usage: hexstruct align IN OUT [--max-corrections P] [--elements N] [--max-distance D] [--seed S]\n"
+    "                       [--no-optimize]\n"
     "                       [--fix-boundary | --no-features] [--feature-angle DEG] [--max-iterations N]\n"
     "                       [--time-limit S] [--threads N] [--force] [--json]\n"
     "  Removes misalignment candidates (sheets of components between misaligned singular edges) by\n"
     "  zig-zag face sheets, keeping the singularity graph, then re-parameterises to about N hexes\n"
     "  (--elements, default: as many as IN) and optimises. --max-corrections P stops after P\n"
-    "  corrections (default -1: until none is left); --seed picks among equally good configurations.\n" +
+    "  corrections (default -1: until none is left); a correction that takes the boundary more than\n"
+    "  D (default 0.01; 0: no limit) times the diagonal from the input surface is not made; --seed\n"
+    "  picks among equally good configurations.\n" +
     kBoundaryHelp;
 
 }  // namespace
@@ -233,7 +238,7 @@ const std::string kAlignUsage =
 extern const Command kAlignCommand = {
     "align", "fewer components by aligning misaligned singularities (same singularity graph)",
     kAlignUsage.c_str(),
-    {"max-corrections", "elements", "seed", "feature-angle", "max-iterations", "time-limit", "threads"},
+    {"max-corrections", "elements", "max-distance", "seed", "feature-angle", "max-iterations", "time-limit", "threads"},
     {"no-optimize", "fix-boundary", "no-features", "force"},
     run_align};
 

@@ -414,6 +414,7 @@ module hexstruct
     integer(c_int64_t) :: max_corrections = 0
     integer(c_int64_t) :: target_hexes = 0
     integer(c_int64_t) :: seed = 0
+    real(c_double) :: max_boundary_distance = 0
     integer(c_int32_t) :: optimize = 0
     integer(c_int32_t) :: boundary = 0
     real(c_double) :: feature_angle_degrees = 0

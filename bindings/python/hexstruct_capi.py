@@ -274,7 +274,8 @@ class hxs_remesh_report(ctypes.Structure):
 class hxs_align_options(ctypes.Structure):
     """Mirrors the C struct hxs_align_options."""
     _fields_ = [('struct_size', ctypes.c_size_t), ('max_corrections', ctypes.c_int64),
-                ('target_hexes', ctypes.c_int64), ('seed', ctypes.c_int64), ('optimize', ctypes.c_int32),
+                ('target_hexes', ctypes.c_int64), ('seed', ctypes.c_int64),
+                ('max_boundary_distance', ctypes.c_double), ('optimize', ctypes.c_int32),
                 ('boundary', ctypes.c_int32), ('feature_angle_degrees', ctypes.c_double),
                 ('max_iterations', ctypes.c_int32), ('time_limit_seconds', ctypes.c_double),
                 ('threads', ctypes.c_int32), ('accept_inverted', ctypes.c_int32),

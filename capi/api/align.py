@@ -38,7 +38,8 @@ section("Align",
         "are ranked by W = G + N_B' (G = A + 6 T^2: A the quads of a face sheet, T its thickness;\n"
         "N_B' the component count the correction leaves, learnt on a coarse copy of the\n"
         "base-complex), corrected one by one, each result checked (singularity graph equal to the\n"
-        "input's, every component a cuboid) until none is left or max_corrections are done. The\n"
+        "input's, every component a cuboid, boundary within max_boundary_distance of the input's\n"
+        "surface; else the next candidate is tried) until none is left or max_corrections are done. The\n"
         "corrected mesh is then re-parameterised to target_hexes hexes over its base-complex and\n"
         "optimised as hxs_remesh() does. Results are the same for any thread count.")
 
@@ -47,6 +48,9 @@ struct("hxs_align_options", "Options for hxs_align().", [
           default="-1"),
     field("hxs_id", "target_hexes", "N_H, the element count to aim at, >= 0; 0 (default) = the input's", default="0"),
     field("int64_t", "seed", "for configuration choices the constraints leave open; any value; default 1", default="1"),
+    field("double", "max_boundary_distance",
+          "a correction is taken only if the corrected mesh's boundary stays this close to the input\n"
+          "surface, relative to its bounding-box diagonal, >= 0; 0 = no limit; default 0.01", default="0.01"),
     field("int32_t", "optimize", "1 (default): optimise the re-parameterised mesh; 0: return it as laid", default="1"),
 ] + OPTIMIZE_FIELDS, since="0.2")
 

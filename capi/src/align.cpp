@@ -28,6 +28,8 @@ hxs_status hxs_align(const hxs_mesh_t* mesh, const hxs_align_options* options, h
     ao.max_corrections = o.max_corrections;
     ao.target_hexes = o.target_hexes;
     ao.seed = static_cast<uint64_t>(o.seed);
+    if (!(o.max_boundary_distance >= 0)) fail(hxs::ErrorCode::InvalidArgument, "max_boundary_distance must be >= 0");
+    ao.max_boundary_distance = o.max_boundary_distance;
     ao.optimize = o.optimize != 0;
     ao.boundary = shared.boundary;
     ao.feature_angle_degrees = shared.feature_angle_degrees;

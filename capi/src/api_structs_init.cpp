@@ -128,6 +128,7 @@ void hxs_align_options_init(hxs_align_options* options) {
   options->struct_size = sizeof(*options);
   options->max_corrections = -1;
   options->seed = 1;
+  options->max_boundary_distance = 0.01;
   options->optimize = 1;
   options->boundary = HXS_BOUNDARY_SURFACE_FEATURES;
   options->feature_angle_degrees = 35.0;

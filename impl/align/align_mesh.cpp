@@ -15,9 +15,12 @@ AlignResult align_mesh(const HexMesh& mesh, const AlignOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (options.target_hexes < 0) throw Error(ErrorCode::InvalidArgument, "the target element count must not be negative");
   if (options.threads < 0) throw Error(ErrorCode::InvalidArgument, "threads must not be negative");
+  if (!(options.max_boundary_distance >= 0))
+    throw Error(ErrorCode::InvalidArgument, "max_boundary_distance must be >= 0");
   CorrectionOptions co;
   co.max_corrections = options.max_corrections;
   co.seed = options.seed;
+  co.max_boundary_distance = options.max_boundary_distance;
   co.feature_angle_degrees = options.feature_angle_degrees;
   co.detect_features = options.boundary == BoundaryMode::SurfaceFeatures;
   co.progress = options.progress.slice(0.0, 0.4);

@@ -12,6 +12,9 @@ struct AlignOptions {
   int64_t max_corrections = -1;  ///< p; -1 = until no misalignment candidate is left
   int64_t target_hexes = 0;      ///< N_H; 0 = the input's hex count
   uint64_t seed = 1;             ///< configuration choices left open by the constraints
+  /// Corrections that take the boundary further than this from the input's surface (relative
+  /// to its diagonal; 0 = no limit) are not made (CorrectionOptions::max_boundary_distance).
+  double max_boundary_distance = 0.01;
   bool optimize = true;          ///< optimise the re-parameterised mesh
   BoundaryMode boundary = BoundaryMode::SurfaceFeatures;
   double feature_angle_degrees = 35.0;

@@ -7,6 +7,7 @@
 #include "align/misalignment_candidates.hpp"
 #include "align/rank_misalignment_candidates.hpp"
 #include "core/error.hpp"
+#include "optimize/optimize_mesh.hpp"
 #include "optimize/surface_model.hpp"
 #include "structure/extract_structure.hpp"
 
@@ -66,6 +67,9 @@ CorrectionResult correct_misalignments(const HexMesh& mesh, const CorrectionOpti
   }
   std::vector<MisalignmentCandidate> candidates = find_misalignment_candidates(out.structure);
   out.candidates = static_cast<int64_t>(candidates.size());
+  // The geometric acceptance needs the input's surface (built above when projecting).
+  const bool geometry_checked = options.project_boundary && (options.keep_untangled || options.max_boundary_distance > 0);
+  const int64_t inverted = geometry_checked ? measure_mesh(mesh, model, 1).inverted : 0;
   RankingOptions ro;
   ro.alpha = options.alpha;
   ro.beta = options.beta;
@@ -86,6 +90,18 @@ CorrectionResult correct_misalignments(const HexMesh& mesh, const CorrectionOpti
         if (!keeps_structure(after, reference) ||
             after.base_complex.num_components() >= out.structure.base_complex.num_components())
           continue;
+        Roles next_roles;
+        HexMesh next = collapsed.mesh;
+        if (options.project_boundary) {
+          next_roles = carry_roles(roles, collapsed);
+          next = project_boundary(collapsed.mesh, next_roles, model);
+        }
+        if (geometry_checked) {
+          const OptimizeReport q = measure_mesh(next, model, 1);
+          if ((options.keep_untangled && q.inverted > inverted) ||
+              (options.max_boundary_distance > 0 && q.hausdorff_relative > options.max_boundary_distance))
+            continue;
+        }
         AppliedCorrection a;
         a.sheet = r.candidate.sheet;
         a.components_before = out.structure.base_complex.num_components();
@@ -94,12 +110,8 @@ CorrectionResult correct_misalignments(const HexMesh& mesh, const CorrectionOpti
         a.thickness = r.candidate.thickness;
         a.entangled = r.candidate.entangled;
         out.corrections.push_back(a);
-        if (options.project_boundary) {
-          roles = carry_roles(roles, collapsed);
-          out.mesh = project_boundary(collapsed.mesh, roles, model);
-        } else {
-          out.mesh = std::move(collapsed.mesh);
-        }
+        out.mesh = std::move(next);
+        roles = std::move(next_roles);
         out.structure = std::move(after);
         applied = true;
         break;

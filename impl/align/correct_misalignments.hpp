@@ -20,6 +20,11 @@ struct CorrectionOptions {
   bool project_boundary = true;
   double feature_angle_degrees = 35.0;
   bool detect_features = true;
+  /// Geometric acceptance, checked on each corrected mesh before it is taken (else the next
+  /// candidate is tried): at most this boundary distance to the input's surface, relative to its
+  /// bounding-box diagonal (0 = no limit), and no more inverted hexes than before.
+  double max_boundary_distance = 0.01;
+  bool keep_untangled = false;
   Progress progress;
 };
 

@@ -202,6 +202,7 @@ int main(void) {
   FIELD(hxs_align_options, max_corrections);
   FIELD(hxs_align_options, target_hexes);
   FIELD(hxs_align_options, seed);
+  FIELD(hxs_align_options, max_boundary_distance);
   FIELD(hxs_align_options, optimize);
   FIELD(hxs_align_options, boundary);
   FIELD(hxs_align_options, feature_angle_degrees);

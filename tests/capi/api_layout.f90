@@ -738,6 +738,10 @@ program api_layout
     transfer(c_loc(v_hxs_align_options%seed), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
     c_sizeof(v_hxs_align_options%seed)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "max_boundary_distance", &
+    transfer(c_loc(v_hxs_align_options%max_boundary_distance), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_align_options%max_boundary_distance)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_align_options", "optimize", &
     transfer(c_loc(v_hxs_align_options%optimize), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_align_options), 0_c_intptr_t), &

@@ -83,15 +83,15 @@ class AlignCommand(unittest.TestCase):
             self.assertEqual(rep["components_after"], 1)
 
     def test_real_mesh(self):
-        # LoopyCuts' pig (Livesu et al. 2020, via HexaLab): 154 components, misaligned.
-        src = os.path.join(SHARED, "hex", "pz_hexalab_copies", "pig.mesh")
+        # LoopyCuts' knob (Livesu et al. 2020, via HexaLab): 163 components, misaligned.
+        src = os.path.join(SHARED, "hex", "pz_hexalab_copies", "knob.mesh")
         if not os.path.exists(src):
             self.skipTest("shared data not present")
         with tempfile.TemporaryDirectory() as d:
-            out = os.path.join(d, "pig.vtk")
+            out = os.path.join(d, "knob.vtk")
             rep = report("align", src, out, "--json", "--threads", "2")
-            self.assertEqual(rep["components_before"], 154)
-            self.assertLess(rep["components_after"], 154)
+            self.assertEqual(rep["components_before"], 163)
+            self.assertLess(rep["components_after"], 163)
             self.assertTrue(rep["singularity_graph_unchanged"])
             self.assertEqual(report("structure", "--json", out)["components"], rep["components_after"])
             self.assertGreater(report("quality", "--json", out)["min_scaled_jacobian"], 0.0)
@@ -106,7 +106,7 @@ class AlignCommand(unittest.TestCase):
             self.assertFalse(os.path.exists(os.path.join(d, "o.vtk")))
             self.assertEqual(run("align", LENS).returncode, 2)
             for bad_value in (["--max-corrections", "x"], ["--max-corrections", "-2"], ["--max-corrections", "1.5"],
-                              ["--elements", "-1"]):
+                              ["--elements", "-1"], ["--max-distance", "-0.5"]):
                 r = run("align", LENS, os.path.join(d, "o.vtk"), *bad_value)
                 self.assertEqual(r.returncode, 2, bad_value)
             r = run("align", "--help")

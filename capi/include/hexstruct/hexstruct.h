@@ -2086,7 +2086,8 @@ HXS_API hxs_status hxs_remesh(const hxs_mesh_t* mesh, const hxs_remesh_options* 
  * are ranked by W = G + N_B' (G = A + 6 T^2: A the quads of a face sheet, T its thickness;
  * N_B' the component count the correction leaves, learnt on a coarse copy of the
  * base-complex), corrected one by one, each result checked (singularity graph equal to the
- * input's, every component a cuboid) until none is left or max_corrections are done. The
+ * input's, every component a cuboid, boundary within max_boundary_distance of the input's
+ * surface; else the next candidate is tried) until none is left or max_corrections are done. The
  * corrected mesh is then re-parameterised to target_hexes hexes over its base-complex and
  * optimised as hxs_remesh() does. Results are the same for any thread count.
  * ====================================================================================== */
@@ -2097,6 +2098,9 @@ typedef struct hxs_align_options {
   hxs_id max_corrections; /* p: corrections at most, >= -1; -1 (default) = until no candidate is left */
   hxs_id target_hexes; /* N_H, the element count to aim at, >= 0; 0 (default) = the input's */
   int64_t seed; /* for configuration choices the constraints leave open; any value; default 1 */
+  /* a correction is taken only if the corrected mesh's boundary stays this close to the input
+   * surface, relative to its bounding-box diagonal, >= 0; 0 = no limit; default 0.01 */
+  double max_boundary_distance;
   int32_t optimize; /* 1 (default): optimise the re-parameterised mesh; 0: return it as laid */
   int32_t boundary; /* an hxs_boundary_mode; default HXS_BOUNDARY_SURFACE_FEATURES */
   double feature_angle_degrees; /* sharp when boundary face normals differ by more, in (0, 180); default 35 */
