@@ -17,6 +17,7 @@ extern const Command kStudyCommand;
 extern const Command kOptimizeCommand;
 extern const Command kRemeshCommand;
 extern const Command kAlignCommand;
+extern const Command kSimplifyCommand;
 extern const Command kGenerateCommand;
 }  // namespace cli
 
@@ -32,6 +33,7 @@ const cli::Command* const kCommands[] = {
     &cli::kOptimizeCommand,
     &cli::kRemeshCommand,
     &cli::kAlignCommand,
+    &cli::kSimplifyCommand,
     &cli::kGenerateCommand,
 };
 

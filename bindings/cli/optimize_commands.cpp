@@ -22,15 +22,6 @@ int64_t components_of(const hxs_mesh_t* mesh) {
   return n;
 }
 
-double number_option(const Args& args, const std::string& name, double fallback) {
-  if (!args.has(name)) return fallback;
-  const std::string text = args.get(name);
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0') throw UsageError{"--" + name + " needs a number, not '" + text + "'"};
-  return v;
-}
-
 template <class Options>
 void common_options(const Args& args, Options& o, bool* quiet) {
   o.threads = threads_option(args);
@@ -42,6 +33,16 @@ void common_options(const Args& args, Options& o, bool* quiet) {
   o.accept_inverted = args.has("force") ? 1 : 0;
   o.progress = progress_line;
   o.user_data = quiet;
+}
+
+// remesh and align: the optimisation options, --elements and --no-optimize.
+template <class Options>
+void remesh_options(const Args& args, Options& o, bool* quiet) {
+  common_options(args, o, quiet);
+  const double elements = number_option(args, "elements", 0);
+  if (elements < 0 || elements > 1e12) throw UsageError{"--elements must be in [0, 1e12]"};
+  o.target_hexes = static_cast<hxs_id>(elements);
+  o.optimize = args.has("no-optimize") ? 0 : 1;
 }
 
 template <class Report>
@@ -119,11 +120,7 @@ int run_remesh(const Args& args) {
   bool quiet = args.quiet || args.json;
   hxs_remesh_options o;
   hxs_remesh_options_init(&o);
-  common_options(args, o, &quiet);
-  const double elements = number_option(args, "elements", 0);
-  if (elements < 0 || elements > 1e12) throw UsageError{"--elements must be in [0, 1e12]"};
-  o.target_hexes = static_cast<hxs_id>(elements);
-  o.optimize = args.has("no-optimize") ? 0 : 1;
+  remesh_options(args, o, &quiet);
   hxs_remesh_report r;
   hxs_remesh_report_init(&r);
   hxs_mesh_t* result = nullptr;
@@ -153,10 +150,7 @@ int run_align(const Args& args) {
   bool quiet = args.quiet || args.json;
   hxs_align_options o;
   hxs_align_options_init(&o);
-  common_options(args, o, &quiet);
-  const double elements = number_option(args, "elements", 0);
-  if (elements < 0 || elements > 1e12) throw UsageError{"--elements must be in [0, 1e12]"};
-  o.target_hexes = static_cast<hxs_id>(elements);
+  remesh_options(args, o, &quiet);
   const double p = number_option(args, "max-corrections", -1);
   if (p < -1 || p > 1e12 || p != static_cast<double>(static_cast<int64_t>(p)))
     throw UsageError{"--max-corrections must be a whole number >= -1 (-1: no limit)"};
@@ -164,7 +158,6 @@ int run_align(const Args& args) {
   o.seed = static_cast<int64_t>(number_option(args, "seed", 1));
   o.max_boundary_distance = number_option(args, "max-distance", o.max_boundary_distance);
   if (!(o.max_boundary_distance >= 0)) throw UsageError{"--max-distance must be >= 0"};
-  o.optimize = args.has("no-optimize") ? 0 : 1;
   hxs_align_report r;
   hxs_align_report_init(&r);
   hxs_mesh_t* result = nullptr;

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// What hxs_optimize, hxs_remesh and hxs_align share at the boundary: their optimisation options
-// checked and converted, their quality report filled, and the refusal of inverted results.
+// What hxs_optimize, hxs_remesh and hxs_align share at the boundary: their optimisation and
+// re-parameterisation options checked and converted, their quality report filled, and the refusal of inverted results.
 #pragma once
 #include <cstdint>
 #include <string>
 
 #include "guard.hpp"
 #include "optimize/optimize_mesh.hpp"
+#include "param/remesh.hpp"
 
 namespace hxs::capi {
 
@@ -27,6 +28,25 @@ hxs::OptimizeOptions to_impl(const Options& o) {
   out.threads = o.threads;
   out.progress = hxs::capi::to_progress(o.progress, o.user_data);
   return out;
+}
+
+// The re-parameterisation options of hxs_remesh and hxs_align (target_hexes, optimize and the
+// optimisation fields), checked and converted.
+template <class Options>
+hxs::RemeshOptions to_remesh(const Options& o) {
+  if (o.target_hexes < 0) hxs::capi::fail(hxs::ErrorCode::InvalidArgument, "target_hexes must be >= 0");
+  if (o.optimize != 0 && o.optimize != 1) hxs::capi::fail(hxs::ErrorCode::InvalidArgument, "optimize must be 0 or 1");
+  const hxs::OptimizeOptions shared = to_impl(o);
+  hxs::RemeshOptions ro;
+  ro.target_hexes = o.target_hexes;
+  ro.optimize = o.optimize != 0;
+  ro.boundary = shared.boundary;
+  ro.feature_angle_degrees = shared.feature_angle_degrees;
+  ro.max_iterations = shared.max_iterations;
+  ro.time_limit_seconds = shared.time_limit_seconds;
+  ro.threads = shared.threads;
+  ro.progress = shared.progress;
+  return ro;
 }
 
 template <class Report>

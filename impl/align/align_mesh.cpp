@@ -13,33 +13,26 @@ namespace hxs {
 
 AlignResult align_mesh(const HexMesh& mesh, const AlignOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  if (options.target_hexes < 0) throw Error(ErrorCode::InvalidArgument, "the target element count must not be negative");
-  if (options.threads < 0) throw Error(ErrorCode::InvalidArgument, "threads must not be negative");
+  if (options.remesh.target_hexes < 0) throw Error(ErrorCode::InvalidArgument, "the target element count must not be negative");
+  if (options.remesh.threads < 0) throw Error(ErrorCode::InvalidArgument, "threads must not be negative");
   if (!(options.max_boundary_distance >= 0))
     throw Error(ErrorCode::InvalidArgument, "max_boundary_distance must be >= 0");
   CorrectionOptions co;
   co.max_corrections = options.max_corrections;
   co.seed = options.seed;
   co.max_boundary_distance = options.max_boundary_distance;
-  co.feature_angle_degrees = options.feature_angle_degrees;
-  co.detect_features = options.boundary == BoundaryMode::SurfaceFeatures;
+  co.feature_angle_degrees = options.remesh.feature_angle_degrees;
+  co.detect_features = options.remesh.boundary == BoundaryMode::SurfaceFeatures;
   co.progress = options.progress.slice(0.0, 0.4);
   const CorrectionResult corrected = correct_misalignments(mesh, co);
 
-  RemeshOptions ro;
-  ro.target_hexes = options.target_hexes > 0 ? options.target_hexes : mesh.num_hexes();
-  ro.boundary = options.boundary;
-  ro.feature_angle_degrees = options.feature_angle_degrees;
-  ro.optimize = options.optimize;
-  ro.max_iterations = options.max_iterations;
-  ro.time_limit_seconds = options.time_limit_seconds;
-  ro.threads = options.threads;
+  RemeshOptions ro = options.remesh;
+  ro.target_hexes = options.remesh.target_hexes > 0 ? options.remesh.target_hexes : mesh.num_hexes();
   ro.progress = options.progress.slice(0.4, 0.95);
   // Held on, and measured against, the input's surface: the corrected mesh's own boundary is
   // coarser where sheets were removed.
   ro.surface = &corrected.surface;
-  ro.vertex_roles = &corrected.vertex_roles;
-  ro.vertex_curves = &corrected.vertex_curves;
+  ro.surface_constraints = &corrected.constraints;
   RemeshResult remeshed = remesh(corrected.mesh, ro);
 
   options.progress.report(0.95, "measuring against the input");

@@ -5,22 +5,20 @@
 #include "core/hex_mesh.hpp"
 #include "core/progress.hpp"
 #include "optimize/optimize_mesh.hpp"
+#include "param/remesh.hpp"
 
 namespace hxs {
 
 struct AlignOptions {
   int64_t max_corrections = -1;  ///< p; -1 = until no misalignment candidate is left
-  int64_t target_hexes = 0;      ///< N_H; 0 = the input's hex count
   uint64_t seed = 1;             ///< configuration choices left open by the constraints
   /// Corrections that take the boundary further than this from the input's surface (relative
   /// to its diagonal; 0 = no limit) are not made (CorrectionOptions::max_boundary_distance).
   double max_boundary_distance = 0.01;
-  bool optimize = true;          ///< optimise the re-parameterised mesh
-  BoundaryMode boundary = BoundaryMode::SurfaceFeatures;
-  double feature_angle_degrees = 35.0;
-  int max_iterations = 4000;
-  double time_limit_seconds = 0;
-  int threads = 0;
+  /// The re-parameterisation and optimisation that follow (§5.3): target_hexes is N_H, 0 = the
+  /// input's hex count; its surface fields are set by align_mesh (the input's surface), and its
+  /// progress is not used (`progress` below covers the whole operation).
+  RemeshOptions remesh;
   Progress progress;
 };
 

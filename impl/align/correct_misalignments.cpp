@@ -9,42 +9,25 @@
 #include "core/error.hpp"
 #include "optimize/optimize_mesh.hpp"
 #include "optimize/surface_model.hpp"
+#include "param/carry_boundary_constraints.hpp"
 #include "structure/extract_structure.hpp"
 
 namespace hxs {
 namespace {
 
-// How each vertex of the current mesh is held against the input's surface.
-struct Roles {
-  std::vector<SurfaceRole> role;
-  std::vector<int32_t> curve;
-};
-
-// The roles after a correction: a merged vertex takes the strongest of its members' (corner
-// over curve over surface over interior), so a boundary column end keeps the vertex on the
-// boundary.
-Roles carry_roles(const Roles& old, const CollapsedMesh& c) {
+// The constraints after a correction: a merged vertex takes the strongest of its members'
+// (corner over curve over surface over interior), so a boundary column end keeps the vertex on
+// the boundary.
+BoundaryConstraints carry_constraints(const BoundaryConstraints& old, const CollapsedMesh& c) {
   const size_t n = static_cast<size_t>(c.mesh.num_vertices());
-  Roles out{std::vector<SurfaceRole>(n, SurfaceRole::Interior), std::vector<int32_t>(n, -1)};
+  BoundaryConstraints out{std::vector<SurfaceRole>(n, SurfaceRole::Interior), std::vector<int32_t>(n, -1)};
   for (size_t v = 0; v < c.new_vertex.size(); ++v) {
     const int64_t w = c.new_vertex[v];
-    if (w < 0 || old.role[v] <= out.role[static_cast<size_t>(w)]) continue;
-    out.role[static_cast<size_t>(w)] = old.role[v];
-    out.curve[static_cast<size_t>(w)] = old.curve[v];
+    if (w < 0 || old.roles[v] <= out.roles[static_cast<size_t>(w)]) continue;
+    out.roles[static_cast<size_t>(w)] = old.roles[v];
+    out.curves[static_cast<size_t>(w)] = old.curves[v];
   }
   return out;
-}
-
-HexMesh project_boundary(const HexMesh& mesh, const Roles& roles, const SurfaceModel& model) {
-  std::vector<double> xyz = mesh.coordinates();
-  for (size_t v = 0; v < roles.role.size(); ++v) {
-    const Point3 p = {xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]};
-    Point3 q = p;
-    if (roles.role[v] == SurfaceRole::Surface) q = model.project_to_surface(p);
-    else if (roles.role[v] == SurfaceRole::Curve && roles.curve[v] >= 0) q = model.project_to_curve(roles.curve[v], p);
-    for (int a = 0; a < 3; ++a) xyz[3 * v + a] = q[a];
-  }
-  return HexMesh(std::move(xyz), mesh.hexes());
 }
 
 }  // namespace
@@ -57,13 +40,13 @@ CorrectionResult correct_misalignments(const HexMesh& mesh, const CorrectionOpti
   out.mesh = mesh;
   const SingularityGraph reference = out.structure.singularity;
   SurfaceModel& model = out.surface;
-  Roles roles;
+  BoundaryConstraints roles;
   if (options.project_boundary) {
     SurfaceModelOptions so;
     so.feature_angle_degrees = options.feature_angle_degrees;
     so.detect_features = options.detect_features;
     model = SurfaceModel::from_hex_boundary(mesh, so);
-    roles = {model.source_roles(), model.source_curves()};
+    roles = source_constraints(model, mesh.num_vertices());
   }
   std::vector<MisalignmentCandidate> candidates = find_misalignment_candidates(out.structure);
   out.candidates = static_cast<int64_t>(candidates.size());
@@ -90,11 +73,11 @@ CorrectionResult correct_misalignments(const HexMesh& mesh, const CorrectionOpti
         if (!keeps_structure(after, reference) ||
             after.base_complex.num_components() >= out.structure.base_complex.num_components())
           continue;
-        Roles next_roles;
+        BoundaryConstraints next_roles;
         HexMesh next = collapsed.mesh;
         if (options.project_boundary) {
-          next_roles = carry_roles(roles, collapsed);
-          next = project_boundary(collapsed.mesh, next_roles, model);
+          next_roles = carry_constraints(roles, collapsed);
+          next = HexMesh(project_onto_surface(collapsed.mesh, next_roles, model), collapsed.mesh.hexes());
         }
         if (geometry_checked) {
           const OptimizeReport q = measure_mesh(next, model, 1);
@@ -122,8 +105,7 @@ CorrectionResult correct_misalignments(const HexMesh& mesh, const CorrectionOpti
     if (!applied) break;
     candidates = find_misalignment_candidates(out.structure);
   }
-  out.vertex_roles = std::move(roles.role);
-  out.vertex_curves = std::move(roles.curve);
+  out.constraints = std::move(roles);
   options.progress.report(1.0, "correcting misalignments");
   return out;
 }

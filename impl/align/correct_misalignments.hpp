@@ -5,6 +5,7 @@
 
 #include "core/hex_mesh.hpp"
 #include "core/progress.hpp"
+#include "optimize/optimize_mesh.hpp"
 #include "optimize/surface_model.hpp"
 #include "structure/structure.hpp"
 
@@ -41,10 +42,9 @@ struct CorrectionResult {
   Structure structure;   ///< its structure
   int64_t candidates = 0;  ///< misalignment candidates of the input
   std::vector<AppliedCorrection> corrections;
-  /// With project_boundary: the input's surface, and per vertex of `mesh` its role and curve on it.
+  /// With project_boundary: the input's surface, and how each vertex of `mesh` is held on it.
   SurfaceModel surface;
-  std::vector<SurfaceRole> vertex_roles;
-  std::vector<int32_t> vertex_curves;
+  BoundaryConstraints constraints;
 };
 
 /// The alignment loop of dissertation §5.2.1 at the mesh's own resolution: detect the

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 #include <cstdint>
-#include <vector>
 
 #include "core/hex_mesh.hpp"
 #include "core/progress.hpp"
@@ -19,11 +18,10 @@ struct RemeshOptions {
   int threads = 0;
   Progress progress;
   /// Optional: the surface to hold the boundary on and measure it against instead of the
-  /// input's own boundary (align passes the surface of the mesh it started from), with every
-  /// input vertex's role and curve on it (#vertices each). All three or none.
+  /// input's own boundary (align passes the surface of the mesh it started from), with how each
+  /// input vertex is held on it (one role and curve per input vertex). Both or neither.
   const SurfaceModel* surface = nullptr;
-  const std::vector<SurfaceRole>* vertex_roles = nullptr;
-  const std::vector<int32_t>* vertex_curves = nullptr;
+  const BoundaryConstraints* surface_constraints = nullptr;
 };
 
 struct RemeshReport {

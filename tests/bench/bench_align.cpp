@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
         continue;
       }
       hxs::AlignOptions o;
-      o.threads = threads;
+      o.remesh.threads = threads;
       o.max_corrections = max_corrections;
       const hxs::AlignResult r = hxs::align_mesh(mesh, o);
       const auto& q = r.report.quality;

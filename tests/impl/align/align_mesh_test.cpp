@@ -47,7 +47,7 @@ TEST(AlignMesh, LensReachesItsAlignedTwin) {
   const HexMesh lens = fixtures::misaligned_diamond(4, 2, 3, 2);
   const Structure twin = extract_structure(fixtures::misaligned_diamond(4, 4, 3, 2));
   AlignOptions o;
-  o.threads = 2;
+  o.remesh.threads = 2;
   const AlignResult r = align_mesh(lens, o);
   EXPECT_EQ(r.report.components_before, 7);
   EXPECT_EQ(r.report.components_after, twin.base_complex.num_components());
@@ -75,16 +75,16 @@ TEST(AlignMesh, OptionsAreHonoured) {
   const HexMesh lens = fixtures::misaligned_diamond(4, 2, 3, 2);
   AlignOptions o;
   o.max_corrections = 0;
-  o.optimize = false;
-  o.target_hexes = 400;
+  o.remesh.optimize = false;
+  o.remesh.target_hexes = 400;
   const AlignResult none = align_mesh(lens, o);
   EXPECT_EQ(none.report.corrections, 0);
   EXPECT_EQ(none.report.components_after, 7);
   EXPECT_NEAR(static_cast<double>(none.report.hexes), 400.0, 60.0);
   // The same result for any thread count and every run.
   AlignOptions one, two;
-  one.threads = 1;
-  two.threads = 2;
+  one.remesh.threads = 1;
+  two.remesh.threads = 2;
   EXPECT_EQ(align_mesh(lens, one).mesh.coordinates(), align_mesh(lens, two).mesh.coordinates());
   // Progress reaches 1 and cancels.
   double last = -1;
@@ -113,7 +113,7 @@ TEST(AlignMesh, AdversarialInputsGetASpecificError) {
   bad.max_corrections = -2;
   EXPECT_EQ(code_of(fixtures::unit_cube(), bad), ErrorCode::InvalidArgument);
   bad = {};
-  bad.target_hexes = -1;
+  bad.remesh.target_hexes = -1;
   EXPECT_EQ(code_of(fixtures::unit_cube(), bad), ErrorCode::InvalidArgument);
   // One hex: no candidate, nothing to correct.
   const AlignResult one = align_mesh(fixtures::unit_cube());
@@ -123,7 +123,7 @@ TEST(AlignMesh, AdversarialInputsGetASpecificError) {
   // Candidates whose correction would change the singularity graph are left alone.
   const HexMesh pillowed = fixtures::pillowed_grid(1);
   AlignOptions quick;
-  quick.optimize = false;
+  quick.remesh.optimize = false;
   const AlignResult p = align_mesh(pillowed, quick);
   EXPECT_GT(p.report.candidates, 0);
   EXPECT_EQ(p.report.corrections, 0);
@@ -172,7 +172,7 @@ TEST(AlignMesh, RealMeshEndToEnd) {
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "shared data not present";
   const HexMesh mesh = read_hex_mesh(file).mesh;
   AlignOptions o;
-  o.threads = 2;
+  o.remesh.threads = 2;
   const AlignResult r = align_mesh(mesh, o);
   EXPECT_EQ(r.report.components_before, 163);
   EXPECT_LT(r.report.components_after, 163);
