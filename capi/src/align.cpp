@@ -27,6 +27,7 @@ hxs_status hxs_align(const hxs_mesh_t* mesh, const hxs_align_options* options, h
     ao.seed = static_cast<uint64_t>(o.seed);
     ao.max_boundary_distance = o.max_boundary_distance;
     ao.remesh = hxs::capi::to_remesh(o);
+    ao.progress = ao.remesh.progress;  // the whole operation's
     hxs::AlignResult r = hxs::align_mesh(m.mesh, ao);
     hxs_align_report out{};
     out.struct_size = sizeof(out);
