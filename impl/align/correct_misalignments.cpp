@@ -52,7 +52,7 @@ CorrectionResult correct_misalignments(const HexMesh& mesh, const CorrectionOpti
   out.candidates = static_cast<int64_t>(candidates.size());
   // The geometric acceptance needs the input's surface (built above when projecting).
   const bool geometry_checked = options.project_boundary && (options.keep_untangled || options.max_boundary_distance > 0);
-  const int64_t inverted = geometry_checked ? measure_mesh(mesh, model, 1).inverted : 0;
+  const int64_t inverted = geometry_checked && options.keep_untangled ? measure_mesh(mesh, model, 1).inverted : 0;
   RankingOptions ro;
   ro.alpha = options.alpha;
   ro.beta = options.beta;
@@ -68,11 +68,8 @@ CorrectionResult correct_misalignments(const HexMesh& mesh, const CorrectionOpti
     bool applied = false;
     for (const RankedCandidate& r : ranked) {
       try {
+        // Geometry first (one distance query per boundary sample), then the structure.
         CollapsedMesh collapsed = collapse_sheet(out.mesh, out.structure, r.configuration);
-        Structure after = extract_structure(collapsed.mesh);
-        if (!keeps_structure(after, reference) ||
-            after.base_complex.num_components() >= out.structure.base_complex.num_components())
-          continue;
         BoundaryConstraints next_roles;
         HexMesh next = collapsed.mesh;
         if (options.project_boundary) {
@@ -80,11 +77,15 @@ CorrectionResult correct_misalignments(const HexMesh& mesh, const CorrectionOpti
           next = HexMesh(project_onto_surface(collapsed.mesh, next_roles, model), collapsed.mesh.hexes());
         }
         if (geometry_checked) {
-          const OptimizeReport q = measure_mesh(next, model, 1);
-          if ((options.keep_untangled && q.inverted > inverted) ||
-              (options.max_boundary_distance > 0 && q.hausdorff_relative > options.max_boundary_distance))
+          if (options.max_boundary_distance > 0 &&
+              relative_boundary_distance(next, model, 1) > options.max_boundary_distance)
             continue;
+          if (options.keep_untangled && measure_mesh(next, model, 1).inverted > inverted) continue;
         }
+        Structure after = extract_structure(next);
+        if (!keeps_structure(after, reference) ||
+            after.base_complex.num_components() >= out.structure.base_complex.num_components())
+          continue;
         AppliedCorrection a;
         a.sheet = r.candidate.sheet;
         a.components_before = out.structure.base_complex.num_components();

@@ -2,7 +2,8 @@
 // Alignment (dissertation ch. 5) on the shared meshes: |BC| before/after, the alignment ratio
 // AR = (|BC| - |B'C|) / |BC|, candidates and corrections, the singularity graph kept, min/avg
 // scaled Jacobian, inverted hexes, relative boundary distance and seconds (correction alone and
-// in all). Usage: bench_align [--threads N] [--max-corrections P] [--correct-only] [MESH...]
+// in all). Usage: bench_align [--threads N] [--max-corrections P] [--max-distance D]
+// [--max-iterations N] [--correct-only] [MESH...]
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -18,10 +19,14 @@ int main(int argc, char** argv) {
   int threads = 0;
   int64_t max_corrections = -1;
   bool correct_only = false;
+  double max_distance = 0.01;
+  int max_iterations = 4000;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--max-corrections") && i + 1 < argc) max_corrections = std::atoll(argv[++i]);
+    else if (!std::strcmp(argv[i], "--max-distance") && i + 1 < argc) max_distance = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--max-iterations") && i + 1 < argc) max_iterations = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--correct-only")) correct_only = true;
     else files.push_back(argv[i]);
   }
@@ -41,6 +46,7 @@ int main(int argc, char** argv) {
       const hxs::HexMesh mesh = hxs::read_hex_mesh(f, ro).mesh;
       hxs::CorrectionOptions co;
       co.max_corrections = max_corrections;
+      co.max_boundary_distance = max_distance;
       const auto t0 = std::chrono::steady_clock::now();
       const hxs::CorrectionResult c = hxs::correct_misalignments(mesh, co);
       const double correct_sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -57,6 +63,8 @@ int main(int argc, char** argv) {
       hxs::AlignOptions o;
       o.remesh.threads = threads;
       o.max_corrections = max_corrections;
+      o.max_boundary_distance = max_distance;
+      o.remesh.max_iterations = max_iterations;
       const hxs::AlignResult r = hxs::align_mesh(mesh, o);
       const auto& q = r.report.quality;
       const auto& p = r.report;
