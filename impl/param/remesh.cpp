@@ -26,7 +26,12 @@ RemeshResult remesh(const HexMesh& mesh, const RemeshOptions& options) {
   SurfaceModelOptions so;
   so.feature_angle_degrees = options.feature_angle_degrees;
   so.detect_features = options.boundary == BoundaryMode::SurfaceFeatures;
-  const SurfaceModel model = SurfaceModel::from_hex_boundary(mesh, so);
+  const bool external = options.surface != nullptr;
+  if (external != (options.surface_constraints != nullptr))
+    throw Error(ErrorCode::InvalidArgument, "an external surface needs the input's constraints on it, and only then");
+  const SurfaceModel own = external ? SurfaceModel() : SurfaceModel::from_hex_boundary(mesh, so);
+  const SurfaceModel& model = external ? *options.surface : own;
+  const BoundaryConstraints input = external ? *options.surface_constraints : source_constraints(model, mesh.num_vertices());
   RemeshResult result;
   if (options.optimize) {
     OptimizeOptions oo;
@@ -36,7 +41,7 @@ RemeshResult remesh(const HexMesh& mesh, const RemeshOptions& options) {
     oo.time_limit_seconds = options.time_limit_seconds;
     oo.threads = options.threads;
     oo.progress = options.progress.slice(0.15, 0.9);
-    OptimizeResult optimised = optimize_mesh(resampled.mesh, model, carry_boundary_constraints(resampled, structure, source_constraints(model, mesh.num_vertices())), oo);
+    OptimizeResult optimised = optimize_mesh(resampled.mesh, model, carry_boundary_constraints(resampled, structure, input), oo);
     result.mesh = std::move(optimised.mesh);
     result.report.quality = optimised.report;
   } else {

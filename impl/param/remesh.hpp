@@ -17,6 +17,11 @@ struct RemeshOptions {
   double time_limit_seconds = 0;
   int threads = 0;
   Progress progress;
+  /// Optional: the surface to hold the boundary on and measure it against instead of the
+  /// input's own boundary (align passes the surface of the mesh it started from), with how each
+  /// input vertex is held on it (one role and curve per input vertex). Both or neither.
+  const SurfaceModel* surface = nullptr;
+  const BoundaryConstraints* surface_constraints = nullptr;
 };
 
 struct RemeshReport {

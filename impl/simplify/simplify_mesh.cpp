@@ -43,19 +43,6 @@ bool has_degenerate_component(const Structure& s) {
   return false;
 }
 
-// Boundary vertices back onto the input's surface model: on their curve, or the surface.
-std::vector<double> project_boundary(const HexMesh& mesh, const BoundaryConstraints& c, const SurfaceModel& model) {
-  std::vector<double> xyz = mesh.coordinates();
-  for (size_t v = 0; v < c.roles.size(); ++v) {
-    Point3 p{xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]};
-    if (c.roles[v] == SurfaceRole::Surface) p = model.project_to_surface(p);
-    else if (c.roles[v] == SurfaceRole::Curve && c.curves[v] >= 0) p = model.project_to_curve(c.curves[v], p);
-    else continue;
-    for (int d = 0; d < 3; ++d) xyz[3 * v + static_cast<size_t>(d)] = p[static_cast<size_t>(d)];
-  }
-  return xyz;
-}
-
 // The layer count of every sheet as the mesh has it now.
 std::vector<int64_t> current_layers(const Structure& s) {
   const BaseComplex& bc = s.base_complex;
@@ -74,7 +61,7 @@ MeshState resample(const MeshState& state, const Structure& s, const std::vector
   ResampledMesh r = resample_base_complex(state.mesh, s, layers);
   BoundaryConstraints c = carry_boundary_constraints(r, s, state.constraints);
   if (!project_on) return {std::move(r.mesh), std::move(c)};
-  std::vector<double> xyz = project_boundary(r.mesh, c, *project_on);
+  std::vector<double> xyz = project_onto_surface(r.mesh, c, *project_on);
   return {HexMesh(std::move(xyz), r.mesh.hexes()), std::move(c)};
 }
 
