@@ -3,8 +3,8 @@
 // error code and a message naming the file (and, for the hand-written readers, the line).
 // File names carry the expectation: "_L<n>" before the extension is the line the message
 // must name; an "unsupported_" prefix expects Error(Unsupported) instead of Error(Format).
-// Surfaces (.off .obj .stl .ply) go through read_triangle_surface, whose OpenMesh readers
-// give no line numbers; .vtu goes through VTK.
+// Surfaces (.off .obj .stl .ply) go through read_triangle_surface. Binary data and the
+// checks made after reading (STL, VTU cell checks) may name a byte or element, not a line.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -56,12 +56,13 @@ TEST(BadInputCorpus, EveryFileIsRefusedNamingFileAndLine) {
     ++per_extension[ext];
     const bool surface = ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".ply";
     const bool vtu = ext == ".vtu";
+    const bool solver = ext == ".exo" || ext == ".cgns";  // binary containers: no lines
     ErrorCode want = stem.rfind("unsupported_", 0) == 0 ? ErrorCode::Unsupported : ErrorCode::Format;
-#if !HXS_HAVE_OPENMESH
-    if (surface) want = ErrorCode::Unsupported;
+#if !HXS_HAVE_EXODUS
+    if (ext == ".exo") want = ErrorCode::Unsupported;
 #endif
-#if !HXS_HAVE_VTK
-    if (vtu) want = ErrorCode::Unsupported;
+#if !HXS_HAVE_CGNS
+    if (ext == ".cgns") want = ErrorCode::Unsupported;
 #endif
     const Outcome o = surface ? run([&] { read_triangle_surface(path); }) : run([&] { read_hex_mesh(path); });
     ASSERT_TRUE(o.threw) << path << " was accepted";
@@ -72,8 +73,8 @@ TEST(BadInputCorpus, EveryFileIsRefusedNamingFileAndLine) {
       const std::string where = path + ":" + m[1].str() + ": ";
       EXPECT_EQ(o.message.rfind(where, 0), 0u) << "expected '" << where << "...', got: " << o.message;
     } else {
-      // Only the third-party readers may lack a line.
-      EXPECT_TRUE(surface || vtu) << path << " needs an _L<line> tag";
+      // Only the formats with binary bodies may lack a line.
+      EXPECT_TRUE(surface || vtu || solver) << path << " needs an _L<line> tag";
     }
   }
   // The corpus covers every hand-written format and the surfaces.
