@@ -26,10 +26,15 @@ option(HXS_WITH_MPI "Let 'hexstruct study' split its samples over MPI ranks (Ope
 option(HXS_BUILD_TESTS "Build the test suite" ON)
 option(HXS_BUILD_BENCH "Build the benchmarks (not tests)" ON)
 option(HXS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HXS_TSAN "Build with ThreadSanitizer (scripts/test builds only the thread-safety tests so)" OFF)
 
 if(HXS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(HXS_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

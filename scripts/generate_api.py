@@ -319,6 +319,25 @@ HEADER_PREAMBLE = """/**
  * - Options and report structs start with struct_size; call the matching _init() first.
  * - Thread safety: "per handle" unless stated: calls on different handles may run
  *   concurrently, and const queries on one handle too; never destroy a handle in use.
+ * - Handle lifetime: a handle is valid from the call that creates it until its destroy
+ *   call. Using a handle after destroying it, destroying it twice, or passing a pointer the
+ *   library did not return (or a handle of another type) is undefined behaviour, as with
+ *   free() and SQLite's sqlite3_close(): the memory may already belong to something else.
+ *   Every handle starts with a magic tag that its destroy clears, so such a pointer is often
+ *   refused with HXS_ERROR_INVALID_HANDLE (and a destroy of it ignored) — a best-effort
+ *   diagnostic, never a guarantee. Set your pointer to NULL after destroying it: destroy
+ *   functions accept NULL.
+ * - Limits: a mesh holds at most 2^31-1 vertices, hexes, edges and quads (topology stores
+ *   32-bit indices); larger counts are refused with HXS_ERROR_UNSUPPORTED where they are
+ *   first known (array counts before anything is copied, a file's declared counts), edges
+ *   and quads when the topology is built.
+ * - Files are written atomically (a temporary file in the target's folder, renamed over
+ *   it). Symbolic links are followed as cp follows them: the link stays and its final
+ *   target is replaced. A target that exists but is not a regular file (a directory, a
+ *   device node such as /dev/null, a FIFO) is refused with HXS_ERROR_IO.
+ * - Long operations take a progress callback that can cancel (HXS_ERROR_CANCELLED, no
+ *   output) and, in their options, memory_limit_bytes: a request whose estimated working
+ *   memory exceeds it fails with HXS_ERROR_OUT_OF_MEMORY before the large allocations.
  */"""
 
 

@@ -50,6 +50,7 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/capi/CMakeLists.txt)
   add_subdirectory(capi)
 endif()
+add_subdirectory(robustness)
 # The Python binding needs NumPy (Debian python3-numpy) and its tests pytest (python3-pytest):
 # when the first python3 found lacks them (a pyenv shim, say), the system interpreter they are
 # packaged for is used. HXS_PYTHON is empty when there is none.

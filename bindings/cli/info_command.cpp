@@ -62,7 +62,8 @@ int run_info(const Args& args) {
     j.add("boundary_edges", static_cast<int64_t>(r.num_boundary_edges));
     j.add("boundary_quads", static_cast<int64_t>(r.num_boundary_quads));
     j.add_array("bounding_box", std::vector<double>(box, box + 6));
-    j.add("valid", r.valid != 0).add("topology_checked", r.topology_checked != 0);
+    j.add("valid", r.valid != 0).add("valid_for_structure", r.valid_for_structure != 0);
+    j.add("topology_checked", r.topology_checked != 0);
     j.add("euler_volume", static_cast<int64_t>(r.euler_volume));
     j.add("euler_boundary", static_cast<int64_t>(r.euler_boundary));
     j.add("boundary_components", static_cast<int64_t>(r.boundary_components));
@@ -83,7 +84,9 @@ int run_info(const Args& args) {
             << box[2] << ", " << box[5] << "]\n"
             << "  Euler χ         volume " << r.euler_volume << ", boundary " << r.euler_boundary << "\n"
             << "  genus           " << r.genus << "\n"
-            << "  valid           " << (r.valid ? "yes" : "no") << "\n";
+            << "  valid           " << (r.valid ? "yes" : "no") << "\n"
+            << "  structure       " << (r.valid_for_structure ? "valid for structure" : "not valid for structure")
+            << "\n";
   for (const std::string& line : problem_lines) std::cout << "    " << line << "\n";
   if (!notes.empty()) std::cout << "  notes\n    " << notes.substr(0, notes.size() - 1) << "\n";
   return kOk;
@@ -96,8 +99,10 @@ extern const Command kInfoCommand = {
     "usage: hexstruct info FILE [--json] [--quiet]\n"
     "  Reads a hex mesh (.vtk, .vtu, .mesh, .ovm) and prints its counts, bounding box,\n"
     "  validation summary (problem kinds with their first ids), Euler characteristics and\n"
-    "  boundary genus. --json prints one JSON object with keys vertices, hexes,\n"
-    "  boundary_quads, genus, valid, problems, ...\n",
+    "  boundary genus. 'valid for structure' is what `hexstruct structure` (and remesh,\n"
+    "  optimize) accept; 'valid' adds no inverted or degenerate hex. --json prints one JSON\n"
+    "  object with keys vertices, hexes, boundary_quads, genus, valid, valid_for_structure,\n"
+    "  problems, ...\n",
     {}, {}, run_info};
 
 }  // namespace cli

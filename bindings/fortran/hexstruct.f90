@@ -124,6 +124,7 @@ module hexstruct
     integer(c_int64_t) :: euler_boundary = 0
     integer(c_int64_t) :: boundary_components = 0
     integer(c_int64_t) :: genus = 0
+    integer(c_int32_t) :: valid_for_structure = 0
   end type hxs_validation_report
 
   !> A triangle surface; destroy with hxs_surface_destroy.
@@ -207,6 +208,7 @@ module hexstruct
     type(c_ptr) :: user_data = c_null_ptr
     integer(c_int32_t) :: use_reference_volume = 0
     real(c_double) :: reference_volume = 0
+    integer(c_size_t) :: memory_limit_bytes = 0
   end type hxs_quality_options
 
   !> Mirrors hxs_quality_report. Id fields are 1-based after the call that fills it.
@@ -234,6 +236,7 @@ module hexstruct
     integer(c_size_t) :: struct_size = 0
     type(c_funptr) :: progress = c_null_funptr
     type(c_ptr) :: user_data = c_null_ptr
+    integer(c_size_t) :: memory_limit_bytes = 0
   end type hxs_structure_options
 
   !> Mirrors hxs_structure_summary.
@@ -327,6 +330,7 @@ module hexstruct
     integer(c_int32_t) :: threads = 0
     type(c_funptr) :: progress = c_null_funptr
     type(c_ptr) :: user_data = c_null_ptr
+    integer(c_size_t) :: memory_limit_bytes = 0
   end type hxs_dataset_options
 
   !> Mirrors hxs_study_options.
@@ -340,6 +344,7 @@ module hexstruct
     integer(c_int32_t) :: threads = 0
     type(c_funptr) :: progress = c_null_funptr
     type(c_ptr) :: user_data = c_null_ptr
+    integer(c_size_t) :: memory_limit_bytes = 0
   end type hxs_study_options
 
   ! What may happen to boundary vertices.
@@ -358,6 +363,7 @@ module hexstruct
     integer(c_int32_t) :: accept_inverted = 0
     type(c_funptr) :: progress = c_null_funptr
     type(c_ptr) :: user_data = c_null_ptr
+    integer(c_size_t) :: memory_limit_bytes = 0
   end type hxs_optimize_options
 
   !> Mirrors hxs_optimize_report.
@@ -388,6 +394,7 @@ module hexstruct
     integer(c_int32_t) :: accept_inverted = 0
     type(c_funptr) :: progress = c_null_funptr
     type(c_ptr) :: user_data = c_null_ptr
+    integer(c_size_t) :: memory_limit_bytes = 0
   end type hxs_remesh_options
 
   !> Mirrors hxs_remesh_report.
@@ -1611,7 +1618,7 @@ contains
     call c_hxs_write_options_init(options)
   end subroutine hxs_write_options_init
 
-  !> Write a mesh atomically (temporary file beside the target, then rename).
+  !> Write a mesh atomically (temporary file beside the target, then rename). Links are followed
   subroutine hxs_mesh_write(mesh, path, stat, options)
     type(hxs_mesh), intent(in) :: mesh
     character(len=*), intent(in) :: path

@@ -51,6 +51,7 @@ module hexstruct_generate
     type(c_ptr) :: user_data = c_null_ptr
     real(c_double) :: max_hausdorff_relative = 0
     real(c_double) :: optimize_seconds = 0
+    integer(c_size_t) :: memory_limit_bytes = 0
   end type hxs_generate_options
 
   !> Mirrors hxs_generate_report.

@@ -147,7 +147,7 @@ class hxs_validation_report(ctypes.Structure):
                 ('num_boundary_vertices', ctypes.c_int64), ('num_boundary_edges', ctypes.c_int64),
                 ('num_boundary_quads', ctypes.c_int64), ('euler_volume', ctypes.c_int64),
                 ('euler_boundary', ctypes.c_int64), ('boundary_components', ctypes.c_int64),
-                ('genus', ctypes.c_int64)]
+                ('genus', ctypes.c_int64), ('valid_for_structure', ctypes.c_int32)]
 
 
 class hxs_metric_info(ctypes.Structure):
@@ -173,7 +173,7 @@ class hxs_quality_options(ctypes.Structure):
     """Mirrors the C struct hxs_quality_options."""
     _fields_ = [('struct_size', ctypes.c_size_t), ('threads', ctypes.c_int32), ('progress', hxs_progress_fn),
                 ('user_data', ctypes.c_void_p), ('use_reference_volume', ctypes.c_int32),
-                ('reference_volume', ctypes.c_double)]
+                ('reference_volume', ctypes.c_double), ('memory_limit_bytes', ctypes.c_size_t)]
 
 
 class hxs_quality_report(ctypes.Structure):
@@ -189,7 +189,7 @@ class hxs_quality_report(ctypes.Structure):
 class hxs_structure_options(ctypes.Structure):
     """Mirrors the C struct hxs_structure_options."""
     _fields_ = [('struct_size', ctypes.c_size_t), ('progress', hxs_progress_fn),
-                ('user_data', ctypes.c_void_p)]
+                ('user_data', ctypes.c_void_p), ('memory_limit_bytes', ctypes.c_size_t)]
 
 
 class hxs_structure_summary(ctypes.Structure):
@@ -219,7 +219,8 @@ class hxs_dataset_options(ctypes.Structure):
     _fields_ = [('struct_size', ctypes.c_size_t), ('alpha', ctypes.c_int32), ('beta', ctypes.c_int32),
                 ('max_trials', ctypes.c_int32), ('noise', ctypes.c_double),
                 ('vertex_fraction', ctypes.c_double), ('seed', ctypes.c_int64), ('threads', ctypes.c_int32),
-                ('progress', hxs_progress_fn), ('user_data', ctypes.c_void_p)]
+                ('progress', hxs_progress_fn), ('user_data', ctypes.c_void_p),
+                ('memory_limit_bytes', ctypes.c_size_t)]
 
 
 class hxs_study_options(ctypes.Structure):
@@ -227,7 +228,8 @@ class hxs_study_options(ctypes.Structure):
     _fields_ = [('struct_size', ctypes.c_size_t), ('applications', ctypes.c_char_p),
                 ('lame_lambda', ctypes.c_double), ('lame_mu', ctypes.c_double),
                 ('tolerance', ctypes.c_double), ('max_iterations', ctypes.c_int32),
-                ('threads', ctypes.c_int32), ('progress', hxs_progress_fn), ('user_data', ctypes.c_void_p)]
+                ('threads', ctypes.c_int32), ('progress', hxs_progress_fn), ('user_data', ctypes.c_void_p),
+                ('memory_limit_bytes', ctypes.c_size_t)]
 
 
 class hxs_optimize_options(ctypes.Structure):
@@ -236,7 +238,7 @@ class hxs_optimize_options(ctypes.Structure):
                 ('feature_angle_degrees', ctypes.c_double), ('max_iterations', ctypes.c_int32),
                 ('time_limit_seconds', ctypes.c_double), ('threads', ctypes.c_int32),
                 ('accept_inverted', ctypes.c_int32), ('progress', hxs_progress_fn),
-                ('user_data', ctypes.c_void_p)]
+                ('user_data', ctypes.c_void_p), ('memory_limit_bytes', ctypes.c_size_t)]
 
 
 class hxs_optimize_report(ctypes.Structure):
@@ -256,7 +258,7 @@ class hxs_remesh_options(ctypes.Structure):
                 ('feature_angle_degrees', ctypes.c_double), ('max_iterations', ctypes.c_int32),
                 ('time_limit_seconds', ctypes.c_double), ('threads', ctypes.c_int32),
                 ('accept_inverted', ctypes.c_int32), ('progress', hxs_progress_fn),
-                ('user_data', ctypes.c_void_p)]
+                ('user_data', ctypes.c_void_p), ('memory_limit_bytes', ctypes.c_size_t)]
 
 
 class hxs_remesh_report(ctypes.Structure):
@@ -286,7 +288,8 @@ class hxs_generate_options(ctypes.Structure):
                 ('target_hexes', ctypes.c_int64), ('corner_ratio_epsilon', ctypes.c_double),
                 ('svdsa_iterations', ctypes.c_int64), ('smoothing_iterations', ctypes.c_int64),
                 ('threads', ctypes.c_int32), ('progress', hxs_progress_fn), ('user_data', ctypes.c_void_p),
-                ('max_hausdorff_relative', ctypes.c_double), ('optimize_seconds', ctypes.c_double)]
+                ('max_hausdorff_relative', ctypes.c_double), ('optimize_seconds', ctypes.c_double),
+                ('memory_limit_bytes', ctypes.c_size_t)]
 
 
 class hxs_generate_report(ctypes.Structure):
@@ -593,7 +596,7 @@ def write_options_init(options):
 
 
 def mesh_write(mesh, path, options=None):
-    """Write a mesh atomically (temporary file beside the target, then rename)."""
+    """Write a mesh atomically (temporary file beside the target, then rename). Links are followed"""
     check(library('hexstruct').hxs_mesh_write(mesh, os.fsencode(path), _struct_arg(options, hxs_write_options)))
 
 

@@ -66,6 +66,9 @@ struct("hxs_generate_options",
                  "exceeds this; 0 = no limit; default 0.05", default="0.05"),
            field("double", "optimize_seconds", "time limit of the final optimiser pass (run when a corner\n"
                  "scaled Jacobian is below 0.5), [0, 1e6]; 0 = skip; default 10", default="10"),
+           field("size_t", "memory_limit_bytes", "working memory allowed, bytes; 0 (default) = no limit: a request\n"
+          "whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY\n"
+          "before its large allocations", default="0", since="0.2"),
        ], since="0.2")
 
 struct("hxs_generate_report",

@@ -32,6 +32,7 @@ function("hxs_mesh_create", "Create a mesh from caller arrays, which are copied.
     Value("hxs_id", "num_hexes", ">= 0", test="1"),
     HandleOut("mesh"),
 ], statuses=[("INVALID_ARGUMENT", "negative count"),
+             ("UNSUPPORTED", "more than 2^31-1 vertices or hexes (refused before copying)"),
              ("OUT_OF_RANGE", "a vertex id outside [0, num_vertices)"),
              ("INVALID_MESH", "NaN or infinite coordinate"), ("OUT_OF_MEMORY", "")],
    ownership="the caller destroys *out_mesh with hxs_mesh_destroy", threads="any")
@@ -82,13 +83,17 @@ struct("hxs_write_options", "Options for hxs_mesh_write().", [
           since="0.2"),
 ])
 
-function("hxs_mesh_write", "Write a mesh atomically (temporary file beside the target, then rename).", [
+function("hxs_mesh_write",
+         "Write a mesh atomically (temporary file beside the target, then rename). Links are followed\n"
+         "(the link's final target is replaced); a target that is not a regular file is refused.", [
     Handle("mesh"),
     Text("path", "UTF-8 file name; the extension picks the format with HXS_FORMAT_AUTO",
          test="HXS_TEST_OUTPUT_DIR \"/api_args.vtk\""),
     Options("hxs_write_options"),
 ], statuses=[("INVALID_ARGUMENT", "NULL path, unknown extension, an array whose num_entries is not\n"
-              "the mesh's number of hexes or vertices"), ("OUT_OF_RANGE", "unknown options->format"), ("IO", ""),
+              "the mesh's number of hexes or vertices"), ("OUT_OF_RANGE", "unknown options->format"),
+             ("IO", "the folder is missing or not writable; the target is a directory, device node, FIFO\n"
+              "or socket; a link loop"),
              ("UNSUPPORTED", "")])
 
 function("hxs_mesh_destroy", "Destroy a mesh. NULL is a no-op.", [Handle("mesh", mutable=True)],

@@ -35,6 +35,9 @@ OPTIMIZE_FIELDS = [
     field("int32_t", "accept_inverted", "1: return the mesh even with inverted hexes left; default 0", default="0"),
     field("hxs_progress_fn", "progress", "called on the calling thread; non-zero cancels; default NULL", default="NULL"),
     field("void*", "user_data", "passed to progress; default NULL", default="NULL"),
+    field("size_t", "memory_limit_bytes", "working memory allowed, bytes; 0 (default) = no limit: a request\n"
+          "whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY\n"
+          "before its large allocations", default="0", since="0.2"),
 ]
 struct("hxs_optimize_options", "Options for hxs_optimize().", OPTIMIZE_FIELDS, since="0.2")
 

@@ -112,6 +112,9 @@ struct("hxs_quality_options", "Options of the mesh evaluations.", [
     field("int32_t", "use_reference_volume", "0 (default): the size metrics' reference volume is the\n"
           "mean signed hex volume; 1: reference_volume below", default="0"),
     field("double", "reference_volume", "used when use_reference_volume is 1; default 0", default="0"),
+    field("size_t", "memory_limit_bytes", "working memory allowed, bytes; 0 (default) = no limit: a request\n"
+          "whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY\n"
+          "before its large allocations", default="0", since="0.2"),
 ])
 
 struct("hxs_quality_report",

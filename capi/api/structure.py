@@ -29,11 +29,15 @@ struct("hxs_structure_options", "Options for hxs_structure_extract().", [
     field("hxs_progress_fn", "progress", "called with fractions 0..1; non-zero return cancels; default NULL",
           default="NULL"),
     field("void*", "user_data", "passed to progress; default NULL", default="NULL"),
+    field("size_t", "memory_limit_bytes", "working memory allowed, bytes; 0 (default) = no limit: a request\n"
+          "whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY\n"
+          "before its large allocations", default="0", since="0.2"),
 ])
 
 EXTRACT_STATUSES = [
-    ("INVALID_MESH", "not manifold, or a hex repeats a vertex: the message names the first offending\n"
-     "quad, edge, vertex or hex"),
+    ("INVALID_MESH", "not valid for structure (hxs_validation_report.valid_for_structure: a hex\n"
+     "repeating a vertex, duplicate hexes, not manifold, an open boundary, inconsistent orientation):\n"
+     "the message names the first offending hex, quad, edge or vertex"),
     ("UNSUPPORTED", "more than 2^31-1 elements"), ("OUT_OF_MEMORY", "")]
 function("hxs_structure_extract", "Extract the singularity graph, base-complex, sheets and chords of a mesh.",
          [Handle("mesh", doc="a manifold hex mesh (inverted or poor elements are fine)"), Options("hxs_structure_options"),

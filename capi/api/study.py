@@ -45,6 +45,9 @@ struct("hxs_dataset_options", "Options of hxs_dataset_generate(); defaults as th
           default="0"),
     field("hxs_progress_fn", "progress", "may be NULL (default); non-zero cancels", default="NULL"),
     field("void*", "user_data", "passed to progress; default NULL", default="NULL"),
+    field("size_t", "memory_limit_bytes", "working memory allowed, bytes; 0 (default) = no limit: a request\n"
+          "whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY\n"
+          "before its large allocations", default="0", since="0.2"),
 ])
 
 function("hxs_dataset_generate", "Make the perturbed dataset of a mesh (Algorithm 4).",
@@ -87,6 +90,9 @@ struct("hxs_study_options", "Options of the FEM eigenvalues and the sample evalu
           default="0"),
     field("hxs_progress_fn", "progress", "may be NULL (default); non-zero cancels", default="NULL"),
     field("void*", "user_data", "passed to progress; default NULL", default="NULL"),
+    field("size_t", "memory_limit_bytes", "working memory allowed, bytes; 0 (default) = no limit: a request\n"
+          "whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY\n"
+          "before its large allocations", default="0", since="0.2"),
 ])
 
 APPS = [("INVALID_ARGUMENT", "an unknown or repeated application, an option out of range")]

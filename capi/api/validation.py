@@ -28,7 +28,7 @@ enum(None, "The capacity of hxs_validation_report.num_problems, fixed forever: k
      [("HXS_PROBLEM_CAPACITY", 16, "")])
 
 struct("hxs_validation_report", "The validation report. Set struct_size (hxs_validation_report_init) before the call.", [
-    field("int32_t", "valid", "1: manifold, oriented, no inverted/degenerate/duplicate hex"),
+    field("int32_t", "valid", "1: valid_for_structure and no inverted or degenerate hex"),
     field("int32_t", "topology_checked", "0 when a hex repeats a vertex: topological checks skipped"),
     field("hxs_id", "num_problems", "indexed by hxs_problem", count="HXS_PROBLEM_CAPACITY"),
     field("hxs_id", "num_vertices", ""),
@@ -42,6 +42,11 @@ struct("hxs_validation_report", "The validation report. Set struct_size (hxs_val
     field("hxs_id", "euler_boundary", "Vb - Eb + Fb"),
     field("hxs_id", "boundary_components", "connected boundary surfaces"),
     field("hxs_id", "genus", "total genus of the boundary: (2*components - euler_boundary)/2"),
+    field("int32_t", "valid_for_structure",
+          "1: hxs_structure_extract() (and remesh, optimise) accept the mesh: no hex repeats a vertex,\n"
+          "no duplicate hexes, no non-manifold quad, edge or vertex, no open boundary edge, no\n"
+          "inconsistently oriented quad. Inverted and degenerate hexes are fine. `valid` adds: no\n"
+          "inverted or degenerate hex", since="0.2"),
 ], role="report")
 
 function("hxs_mesh_validate", "Validate the mesh (computed once per handle, then cached).",

@@ -32,7 +32,7 @@ inline const ShippedSize* shipped_sizes(const hxs_write_options*, size_t* count)
 }
 
 inline const ShippedSize* shipped_sizes(const hxs_validation_report*, size_t* count) {
-  static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_validation_report, genus)}};
+  static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_validation_report, genus)}, {"0.2", HXS_SIZE_THROUGH(hxs_validation_report, valid_for_structure)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
 }
@@ -50,7 +50,7 @@ inline const ShippedSize* shipped_sizes(const hxs_statistic_info*, size_t* count
 }
 
 inline const ShippedSize* shipped_sizes(const hxs_quality_options*, size_t* count) {
-  static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_quality_options, reference_volume)}};
+  static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_quality_options, reference_volume)}, {"0.2", HXS_SIZE_THROUGH(hxs_quality_options, memory_limit_bytes)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
 }
@@ -62,7 +62,7 @@ inline const ShippedSize* shipped_sizes(const hxs_quality_report*, size_t* count
 }
 
 inline const ShippedSize* shipped_sizes(const hxs_structure_options*, size_t* count) {
-  static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_structure_options, user_data)}};
+  static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_structure_options, user_data)}, {"0.2", HXS_SIZE_THROUGH(hxs_structure_options, memory_limit_bytes)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
 }
@@ -80,19 +80,19 @@ inline const ShippedSize* shipped_sizes(const hxs_mesh_arrays*, size_t* count) {
 }
 
 inline const ShippedSize* shipped_sizes(const hxs_dataset_options*, size_t* count) {
-  static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_dataset_options, user_data)}};
+  static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_dataset_options, user_data)}, {"0.2", HXS_SIZE_THROUGH(hxs_dataset_options, memory_limit_bytes)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
 }
 
 inline const ShippedSize* shipped_sizes(const hxs_study_options*, size_t* count) {
-  static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_study_options, user_data)}};
+  static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_study_options, user_data)}, {"0.2", HXS_SIZE_THROUGH(hxs_study_options, memory_limit_bytes)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
 }
 
 inline const ShippedSize* shipped_sizes(const hxs_optimize_options*, size_t* count) {
-  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_optimize_options, user_data)}};
+  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_optimize_options, memory_limit_bytes)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
 }
@@ -104,7 +104,7 @@ inline const ShippedSize* shipped_sizes(const hxs_optimize_report*, size_t* coun
 }
 
 inline const ShippedSize* shipped_sizes(const hxs_remesh_options*, size_t* count) {
-  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_remesh_options, user_data)}};
+  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_remesh_options, memory_limit_bytes)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
 }

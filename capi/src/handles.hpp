@@ -3,10 +3,10 @@
 #pragma once
 #include <cstdint>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
+#include "core/build_once.hpp"
 #include "core/hex_mesh.hpp"
 #include "core/io/mesh_io.hpp"
 #include "core/triangle_surface.hpp"
@@ -25,13 +25,11 @@ struct hxs_mesh_s {
   explicit hxs_mesh_s(hxs::HexMesh m) : mesh(std::move(m)) {}
   /// Validation is computed once per handle.
   const hxs::ValidationReport& validation() const {
-    std::call_once(validation_once_, [this] { validation_ = std::make_unique<hxs::ValidationReport>(hxs::validate_mesh(mesh)); });
-    return *validation_;
+    return validation_.get([this] { return std::make_unique<hxs::ValidationReport>(hxs::validate_mesh(mesh)); });
   }
 
  private:
-  mutable std::once_flag validation_once_;
-  mutable std::unique_ptr<hxs::ValidationReport> validation_;
+  hxs::BuildOnce<hxs::ValidationReport> validation_;
 };
 
 struct hxs_surface_s {

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "core/hex_topology.hpp"
+#include "core/mesh_limits.hpp"
 #include "guard.hpp"
 #include "handles.hpp"
 
@@ -72,8 +73,8 @@ hxs_status hxs_mesh_create(const double* coordinates, hxs_id num_vertices, const
     require(out_mesh, "out_mesh");
     const size_t nv = hxs::capi::checked_count(num_vertices, "num_vertices");
     const size_t nh = hxs::capi::checked_count(num_hexes, "num_hexes");
-    if (nv > std::numeric_limits<size_t>::max() / 24 || nh > std::numeric_limits<size_t>::max() / 64)
-      fail(ErrorCode::InvalidArgument, "absurd mesh size");
+    hxs::require_mesh_limit(num_vertices, "vertices");  // before copying anything
+    hxs::require_mesh_limit(num_hexes, "hexes");
     if (nv > 0) require(coordinates, "coordinates");
     if (nh > 0) require(hexes, "hexes");
     std::vector<double> xyz(coordinates, coordinates + 3 * nv);

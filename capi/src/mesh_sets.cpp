@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "core/io/mesh_sets.hpp"
+#include "core/mesh_limits.hpp"
 #include "guard.hpp"
 #include "handles.hpp"
 
@@ -215,6 +216,8 @@ hxs_status hxs_mesh_create_from(const hxs_mesh_arrays* arrays, hxs_mesh_t** out_
     const hxs_mesh_arrays a = hxs::capi::read_options(arrays, hxs_mesh_arrays_init, "arrays");
     const size_t nv = hxs::capi::checked_count(a.num_vertices, "num_vertices");
     const size_t nh = hxs::capi::checked_count(a.num_hexes, "num_hexes");
+    hxs::require_mesh_limit(a.num_vertices, "vertices");  // before copying anything
+    hxs::require_mesh_limit(a.num_hexes, "hexes");
     if (nv > std::numeric_limits<size_t>::max() / 24 || nh > std::numeric_limits<size_t>::max() / 64)
       fail(ErrorCode::InvalidArgument, "absurd mesh size");
     if (a.id_base != 0 && a.id_base != 1) fail(ErrorCode::InvalidArgument, "id_base must be 0 or 1");

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "core/memory_budget.hpp"
 #include "guard.hpp"
 #include "handles.hpp"
 #include "optimize/optimize_mesh.hpp"
@@ -64,6 +65,8 @@ hxs_status hxs_optimize(const hxs_mesh_t* mesh, const hxs_optimize_options* opti
     hxs::capi::require(out_mesh, "out_mesh");
     hxs::capi::check_report(report, "report");
     const hxs_optimize_options o = hxs::capi::read_options(options, hxs_optimize_options_init, "options");
+    hxs::MemoryBudget(o.memory_limit_bytes)
+        .require(hxs::MemoryEstimate::optimize(m.mesh.num_vertices(), m.mesh.num_hexes()), "optimisation");
     hxs::OptimizeResult r = hxs::optimize_mesh(m.mesh, to_impl(o));
     hxs_optimize_report out{};
     out.struct_size = sizeof(out);
@@ -86,6 +89,8 @@ hxs_status hxs_remesh(const hxs_mesh_t* mesh, const hxs_remesh_options* options,
     const hxs_remesh_options o = hxs::capi::read_options(options, hxs_remesh_options_init, "options");
     if (o.target_hexes < 0) fail(hxs::ErrorCode::InvalidArgument, "target_hexes must be >= 0");
     if (o.optimize != 0 && o.optimize != 1) fail(hxs::ErrorCode::InvalidArgument, "optimize must be 0 or 1");
+    hxs::MemoryBudget(o.memory_limit_bytes)
+        .require(hxs::MemoryEstimate::remesh(m.mesh.num_vertices(), m.mesh.num_hexes(), o.target_hexes), "remeshing");
     const hxs::OptimizeOptions shared = to_impl(o);
     hxs::RemeshOptions ro;
     ro.target_hexes = o.target_hexes;

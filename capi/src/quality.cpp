@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/memory_budget.hpp"
 #include "guard.hpp"
 #include "handles.hpp"
 #include "quality/evaluate_hex_metrics.hpp"
@@ -21,8 +22,11 @@ using hxs::capi::require;
 
 namespace {
 
-hxs::QualityOptions to_impl(const hxs_quality_options* given) {
+// The options, checked, with the memory budget applied to a pass over `hexes` hexes returning
+// `per_hex_values` values.
+hxs::QualityOptions to_impl(const hxs_quality_options* given, int64_t hexes, int64_t per_hex_values) {
   const hxs_quality_options o = hxs::capi::read_options(given, hxs_quality_options_init, "options");
+  hxs::MemoryBudget(o.memory_limit_bytes).require(hxs::MemoryEstimate::quality(hexes, per_hex_values), "quality evaluation");
   if (o.threads < 0)
     fail(ErrorCode::InvalidArgument, "options.threads is negative (" + std::to_string(o.threads) + ")");
   hxs::QualityOptions q;
@@ -42,8 +46,8 @@ hxs::HexMetric to_metric(hxs_metric metric) {
 void per_hex(const hxs_mesh_t* mesh, const std::vector<hxs::HexMetric>& metrics, const hxs_quality_options* options,
              double* out_values, hxs_id capacity, hxs_id* out_required) {
   const hxs::HexMesh& m = hxs::capi::deref(mesh).mesh;
-  const hxs::QualityOptions q = to_impl(options);
   const size_t count = metrics.size() * static_cast<size_t>(m.num_hexes());
+  const hxs::QualityOptions q = to_impl(options, m.num_hexes(), static_cast<int64_t>(count));
   if (!out_values || capacity < 0 || static_cast<size_t>(capacity) < count) {
     const double* none = nullptr;
     hxs::capi::copy_out(none, count, out_values, capacity, out_required);
@@ -101,7 +105,7 @@ hxs_status hxs_quality_evaluate(const hxs_mesh_t* mesh, const hxs_quality_option
   return hxs::capi::guarded([&] {
     const hxs::HexMesh& m = hxs::capi::deref(mesh).mesh;
     hxs::capi::check_report(report, "report");
-    const hxs::QualityReport r = hxs::evaluate_mesh_quality(m, to_impl(options));
+    const hxs::QualityReport r = hxs::evaluate_mesh_quality(m, to_impl(options, m.num_hexes(), 0));
     hxs_quality_report out{};
     out.struct_size = sizeof(out);
     // Entries past the counts hold no hex (0 values, HXS_ID_INVALID ids).

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/progress.hpp"
+#include "core/memory_budget.hpp"
 #include "guard.hpp"
 #include "handles.hpp"
 #include "structure/extract_structure.hpp"
@@ -89,6 +90,8 @@ hxs_status hxs_structure_extract(const hxs_mesh_t* mesh, const hxs_structure_opt
     const auto& m = hxs::capi::deref(mesh);
     require(out_structure, "out_structure");
     const hxs_structure_options o = hxs::capi::read_options(options, hxs_structure_options_init, "options");
+    hxs::MemoryBudget(o.memory_limit_bytes)
+        .require(hxs::MemoryEstimate::structure(m.mesh.num_vertices(), m.mesh.num_hexes()), "structure extraction");
     auto handle = std::make_unique<hxs_structure_s>(
         hxs::extract_structure(m.mesh, hxs::capi::to_progress(o.progress, o.user_data)));
     *out_structure = handle.release();

@@ -2,12 +2,14 @@
 // hxs_dataset_*, hxs_study_*, hxs_correlation_matrix, hxs_ward_clustering,
 // hxs_mesh_fem_eigenvalues: the metric study of dissertation ch. 7. The two handles are
 // defined here, the only file that uses them.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/memory_budget.hpp"
 #include "guard.hpp"
 #include "handles.hpp"
 #include "quality/quality_statistic.hpp"
@@ -49,6 +51,7 @@ namespace {
 
 struct StudySettings {
   hxs::SampleEvaluationOptions evaluation;
+  hxs::MemoryBudget budget;
 };
 
 StudySettings study_settings(const hxs_study_options* given) {
@@ -67,7 +70,17 @@ StudySettings study_settings(const hxs_study_options* given) {
   s.evaluation.fem.solver.max_iterations = o.max_iterations;
   s.evaluation.threads = o.threads;
   s.evaluation.progress = hxs::capi::to_progress(o.progress, o.user_data);
+  s.budget = hxs::MemoryBudget(o.memory_limit_bytes);
   return s;
+}
+
+// The largest FEM system among the applications (elasticity and Stokes: 3 unknowns per
+// vertex, Poisson 1), evaluated one sample at a time per thread.
+double fem_estimate(int64_t vertices, int64_t hexes, const std::vector<hxs::FemApplication>& apps) {
+  double most = 0;
+  for (hxs::FemApplication a : apps)
+    most = std::max(most, hxs::MemoryEstimate::fem(vertices, hexes, a == hxs::FemApplication::Poisson ? 1 : 3));
+  return most;
 }
 
 // Static strings for the eigenvalue columns ("max_eigen_elasticity", ...).
@@ -104,6 +117,10 @@ hxs_status hxs_dataset_generate(const hxs_mesh_t* mesh, const hxs_dataset_option
     require(out_dataset, "out_dataset");
     const hxs_dataset_options o = hxs::capi::read_options(options, hxs_dataset_options_init, "options");
     if (o.threads < 0) fail(ErrorCode::InvalidArgument, "options.threads is negative (" + std::to_string(o.threads) + ")");
+    // At most 11 alpha Hmin samples, each with up to 10 beta Have children (Algorithm 4).
+    const int64_t samples = 11 * int64_t{std::max(o.alpha, 0)} * (1 + 10 * int64_t{std::max(o.beta, 0)});
+    hxs::MemoryBudget(o.memory_limit_bytes)
+        .require(hxs::MemoryEstimate::dataset(m.num_vertices(), m.num_hexes(), samples), "the perturbed dataset");
     hxs::DatasetOptions d;
     d.alpha = o.alpha, d.beta = o.beta, d.max_trials = o.max_trials, d.noise = o.noise;
     d.vertex_fraction = o.vertex_fraction, d.seed = static_cast<uint64_t>(o.seed), d.threads = o.threads;
@@ -208,6 +225,7 @@ hxs_status hxs_dataset_evaluate(const hxs_dataset_t* dataset, hxs_id first, hxs_
       hxs::capi::copy_out(none, size, out_values, capacity, out_required);
       return;
     }
+    s.budget.require(fem_estimate(d.dataset.num_vertices, d.dataset.num_hexes(), s.evaluation.apps), "the sample evaluation");
     std::vector<int64_t> ids(static_cast<size_t>(count));
     for (hxs_id i = 0; i < count; ++i) ids[static_cast<size_t>(i)] = first + i;
     const std::vector<double> values = hxs::evaluate_samples(d.dataset, ids, s.evaluation);
@@ -224,6 +242,8 @@ hxs_status hxs_mesh_fem_eigenvalues(const hxs_mesh_t* mesh, hxs_fem_application 
     const StudySettings s = study_settings(options);
     if (application < 0 || application >= HXS_FEM_COUNT)
       fail(ErrorCode::OutOfRange, "unknown FEM application " + std::to_string(application));
+    s.budget.require(fem_estimate(m.num_vertices(), m.num_hexes(), {static_cast<hxs::FemApplication>(application)}),
+                     "the FEM eigenvalues");
     const hxs::FemEigenvalues e = hxs::fem_eigenvalues(m, static_cast<hxs::FemApplication>(application), s.evaluation.fem);
     *out_smallest = e.smallest;
     *out_largest = e.largest;

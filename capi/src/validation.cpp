@@ -56,6 +56,7 @@ hxs_status hxs_mesh_validate(const hxs_mesh_t* mesh, hxs_validation_report* repo
     out.euler_boundary = r.euler_boundary;
     out.boundary_components = r.boundary_components;
     out.genus = r.genus;
+    out.valid_for_structure = r.valid_for_structure() ? 1 : 0;
     hxs::capi::write_report(report, out);
   });
 }

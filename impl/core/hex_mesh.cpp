@@ -4,14 +4,15 @@
 #include <cmath>
 #include <string>
 
+#include "core/build_once.hpp"
 #include "core/error.hpp"
 #include "core/hex_topology.hpp"
+#include "core/mesh_limits.hpp"
 
 namespace hxs {
 
 struct HexMesh::TopologyCache {
-  std::once_flag once;
-  std::unique_ptr<HexTopology> topology;
+  BuildOnce<HexTopology> topology;  // a failure (a repeated vertex) is kept, never thrown through call_once
 };
 
 HexMesh::HexMesh() : cache_(std::make_unique<TopologyCache>()) {}
@@ -24,6 +25,8 @@ HexMesh::HexMesh(std::vector<double> coordinates, std::vector<int64_t> hexes)
   if (hexes_.size() % 8 != 0)
     throw Error(ErrorCode::InvalidArgument,
                 "hex array has " + std::to_string(hexes_.size()) + " ids, not a multiple of 8");
+  require_mesh_limit(num_vertices(), "vertices");
+  require_mesh_limit(num_hexes(), "hexes");
   for (size_t i = 0; i < coordinates_.size(); ++i)
     if (!std::isfinite(coordinates_[i]))
       throw Error(ErrorCode::InvalidMesh, "vertex " + std::to_string(i / 3) + " has a non-finite coordinate " +
@@ -53,8 +56,7 @@ HexMesh& HexMesh::operator=(HexMesh&&) noexcept = default;
 HexMesh::~HexMesh() = default;
 
 const HexTopology& HexMesh::topology() const {
-  std::call_once(cache_->once, [this] { cache_->topology = std::make_unique<HexTopology>(*this); });
-  return *cache_->topology;
+  return cache_->topology.get([this] { return std::make_unique<HexTopology>(*this); });
 }
 
 }  // namespace hxs

@@ -8,11 +8,12 @@
 #include "core/error.hpp"
 #include "core/hex_mesh.hpp"
 #include "core/hex_reference.hpp"
+#include "core/mesh_limits.hpp"
 
 namespace hxs {
 namespace {
 
-constexpr int64_t kMaxEntities = std::numeric_limits<int32_t>::max();
+constexpr int64_t kMaxEntities = kMaxMeshEntities;
 
 void require_compact(int64_t count, const char* what) {
   if (count > kMaxEntities)

@@ -34,22 +34,46 @@ bool has_repeated_vertex(const HexMesh& mesh, int64_t h) {
   return false;
 }
 
+// The corners of hex h relative to corner 0, scaled by a power of two (exact) so that the
+// largest component is in [0.5, 1): the shape tests below then neither overflow (a mesh at
+// 1e300) nor underflow (at 1e-160), and their verdicts do not depend on the mesh's scale.
+// Halving before subtracting keeps coordinates near +-DBL_MAX finite. False if all corners
+// coincide.
+bool scaled_corners(const HexMesh& mesh, int64_t h, std::array<Vec3, 8>& out) {
+  const Vec3 p0 = mesh.point(mesh.hex_vertex(HexId(h), 0));
+  double extent = 0;
+  for (int c = 0; c < 8; ++c) {
+    const Vec3 p = mesh.point(mesh.hex_vertex(HexId(h), c));
+    for (int k = 0; k < 3; ++k) {
+      out[c][k] = 0.5 * p[k] - 0.5 * p0[k];
+      extent = std::max(extent, std::abs(out[c][k]));
+    }
+  }
+  if (!(extent > 0)) return false;
+  int exponent = 0;
+  std::frexp(extent, &exponent);
+  for (Vec3& q : out)
+    for (double& x : q) x = std::ldexp(x, -exponent);
+  return true;
+}
+
 void check_geometry(const HexMesh& mesh, ValidationReport& r) {
+  std::array<Vec3, 8> q;
   for (int64_t h = 0; h < mesh.num_hexes(); ++h) {
-    if (has_repeated_vertex(mesh, h)) {
+    if (has_repeated_vertex(mesh, h) || !scaled_corners(mesh, h, q)) {
       r.degenerate_hexes.push_back(HexId(h));
       continue;
     }
-    const auto jac = corner_jacobians(mesh, HexId(h));
     // Degenerate: a corner tet whose volume is negligible against its edge lengths (a scale-
     // free test; the threshold is far below any usable element's scaled Jacobian).
     bool degenerate = false, inverted = false;
     for (int c = 0; c < 8; ++c) {
-      const Vec3 p = mesh.point(mesh.hex_vertex(HexId(h), c));
-      double scale = 1.0;
-      for (int n : hex_ref::kCornerNeighbors[c]) scale *= norm(sub(mesh.point(mesh.hex_vertex(HexId(h), n)), p));
-      if (!(scale > 0) || std::abs(jac[c]) <= 1e-12 * scale) degenerate = true;
-      else if (jac[c] < 0) inverted = true;
+      const auto& t = hex_ref::kCornerTripod[c];
+      const Vec3 a = sub(q[t[0]], q[c]), b = sub(q[t[1]], q[c]), d = sub(q[t[2]], q[c]);
+      const double jac = det3(a, b, d);
+      const double scale = norm(a) * norm(b) * norm(d);
+      if (!(scale > 0) || std::abs(jac) <= 1e-12 * scale) degenerate = true;
+      else if (jac < 0) inverted = true;
     }
     if (degenerate) r.degenerate_hexes.push_back(HexId(h));
     else if (inverted) r.inverted_hexes.push_back(HexId(h));
@@ -57,8 +81,8 @@ void check_geometry(const HexMesh& mesh, ValidationReport& r) {
 }
 
 // Hash-based, so linear in the mesh size (expected).
-void check_duplicates(const HexMesh& mesh, ValidationReport& r) {
-  const int64_t nv = mesh.num_vertices(), nh = mesh.num_hexes();
+void check_duplicate_vertices(const HexMesh& mesh, ValidationReport& r) {
+  const int64_t nv = mesh.num_vertices();
   const double* x = mesh.coordinates().data();
   auto coordinate_bits = [x](int64_t v, int k) {
     const double c = x[3 * v + k] == 0.0 ? 0.0 : x[3 * v + k];  // -0.0 equals 0.0
@@ -76,7 +100,14 @@ void check_duplicates(const HexMesh& mesh, ValidationReport& r) {
            }))
     r.duplicate_vertices.push_back(VertexId(v));
 
-  // Hexes are equal when they use the same vertex set, in any order.
+  std::vector<uint8_t> used(nv, 0);
+  for (int64_t id : mesh.hexes()) used[id] = 1;
+  for (int64_t v = 0; v < nv; ++v)
+    if (!used[v]) r.unreferenced_vertices.push_back(VertexId(v));
+}
+
+// Hexes are equal when they use the same vertex set, in any order.
+void check_duplicate_hexes(const HexMesh& mesh, ValidationReport& r) {
   const int64_t* ids = mesh.hexes().data();
   auto sorted_corners = [ids](int64_t h) {
     std::array<int64_t, 8> c;
@@ -85,7 +116,7 @@ void check_duplicates(const HexMesh& mesh, ValidationReport& r) {
     return c;
   };
   for (int64_t h : find_duplicates(
-           nh,
+           mesh.num_hexes(),
            [&](int64_t h) {
              uint64_t acc = 0;
              for (int64_t id : sorted_corners(h)) acc = mix_hash(acc ^ static_cast<uint64_t>(id));
@@ -93,11 +124,6 @@ void check_duplicates(const HexMesh& mesh, ValidationReport& r) {
            },
            [&](int64_t a, int64_t b) { return sorted_corners(a) == sorted_corners(b); }))
     r.duplicate_hexes.push_back(HexId(h));
-
-  std::vector<uint8_t> used(nv, 0);
-  for (int64_t id : mesh.hexes()) used[id] = 1;
-  for (int64_t v = 0; v < nv; ++v)
-    if (!used[v]) r.unreferenced_vertices.push_back(VertexId(v));
 }
 
 // Interior quads must be wound oppositely by their two hexes (each lists it outward).
@@ -137,6 +163,44 @@ void check_boundary(const HexTopology& t, ValidationReport& r) {
   r.genus = (2 * r.boundary_components - r.euler_boundary) / 2;
 }
 
+// The checks that decide "valid for structure", in the order their problems are reported.
+// False when a hex repeats a vertex (r.repeated_vertex_hex): nothing topological is defined.
+bool check_structure(const HexMesh& mesh, const VertexEdges* vertex_edges, ValidationReport& r) {
+  for (int64_t h = 0; h < mesh.num_hexes(); ++h)
+    if (has_repeated_vertex(mesh, h)) {
+      r.repeated_vertex_hex = HexId(h);
+      return false;
+    }
+  check_duplicate_hexes(mesh, r);
+  const HexTopology& t = mesh.topology();
+  r.topology_checked = true;
+  r.num_edges = t.num_edges();
+  r.num_quads = t.num_quads();
+  r.non_manifold_quads = t.non_manifold_quads();
+  r.non_manifold_edges = t.non_manifold_edges();
+  r.non_manifold_vertices =
+      vertex_edges ? find_non_manifold_vertices(mesh, *vertex_edges) : find_non_manifold_vertices(mesh, VertexEdges(t));
+  check_orientation(mesh, t, r);
+  check_boundary(t, r);
+  return true;
+}
+
+// The kinds structure_problem() reports, first failing first; kNone if the mesh is fit.
+enum class StructureProblem { kNone, kRepeatedVertex, kDuplicateHex, kQuad, kEdge, kVertex, kOpenBoundary, kOrientation };
+
+StructureProblem first_structure_problem(const ValidationReport& r) {
+  if (!r.topology_checked) return StructureProblem::kRepeatedVertex;
+  if (!r.duplicate_hexes.empty()) return StructureProblem::kDuplicateHex;
+  if (!r.non_manifold_quads.empty()) return StructureProblem::kQuad;
+  if (!r.non_manifold_edges.empty()) return StructureProblem::kEdge;
+  if (!r.non_manifold_vertices.empty()) return StructureProblem::kVertex;
+  if (!r.open_boundary_edges.empty()) return StructureProblem::kOpenBoundary;
+  if (!r.inconsistent_quads.empty()) return StructureProblem::kOrientation;
+  return StructureProblem::kNone;
+}
+
+std::string count_of(size_t n, const char* what) { return " (" + std::to_string(n) + " " + what + ")"; }
+
 }  // namespace
 
 std::array<double, 8> corner_jacobians(const HexMesh& mesh, HexId h) {
@@ -150,10 +214,61 @@ std::array<double, 8> corner_jacobians(const HexMesh& mesh, HexId h) {
   return out;
 }
 
+bool ValidationReport::valid_for_structure() const { return first_structure_problem(*this) == StructureProblem::kNone; }
+
 bool ValidationReport::valid() const {
-  return topology_checked && degenerate_hexes.empty() && inverted_hexes.empty() && duplicate_hexes.empty() &&
-         non_manifold_quads.empty() && non_manifold_edges.empty() && non_manifold_vertices.empty() &&
-         open_boundary_edges.empty() && inconsistent_quads.empty();
+  return valid_for_structure() && degenerate_hexes.empty() && inverted_hexes.empty();
+}
+
+std::string structure_problem(const HexMesh& mesh, const ValidationReport& r) {
+  switch (first_structure_problem(r)) {
+    case StructureProblem::kNone:
+      return "";
+    case StructureProblem::kRepeatedVertex: {
+      const HexId h = r.repeated_vertex_hex.valid() ? r.repeated_vertex_hex : HexId(0);
+      return "hex " + std::to_string(h.value()) + " uses one vertex twice: topology is undefined for it";
+    }
+    case StructureProblem::kDuplicateHex:
+      return "hex " + std::to_string(r.duplicate_hexes.front().value()) +
+             " has the same vertices as an earlier hex: the volume is covered twice" +
+             count_of(r.duplicate_hexes.size(), "duplicate hexes");
+    case StructureProblem::kQuad:
+      return "the mesh is not manifold: quad " + std::to_string(r.non_manifold_quads.front().value()) +
+             " is shared by more than two hexes" + count_of(r.non_manifold_quads.size(), "such quads");
+    case StructureProblem::kEdge: {
+      const EdgeId e = r.non_manifold_edges.front();
+      const auto v = mesh.topology().edge_vertices(e);
+      return "the mesh is not manifold: the hexes around edge " + std::to_string(e.value()) + " (vertices " +
+             std::to_string(v[0].value()) + "-" + std::to_string(v[1].value()) + ") do not form a disc or half-disc" +
+             count_of(r.non_manifold_edges.size(), "such edges");
+    }
+    case StructureProblem::kVertex: {
+      const VertexId v = r.non_manifold_vertices.front();
+      return "the mesh is not manifold at vertex " + std::to_string(v.value()) + ": its hexes do not form a " +
+             (mesh.topology().is_boundary_vertex(v) ? "half-ball" : "ball") +
+             count_of(r.non_manifold_vertices.size(), "such vertices");
+    }
+    case StructureProblem::kOpenBoundary:
+      return "the boundary is not closed at edge " + std::to_string(r.open_boundary_edges.front().value()) +
+             count_of(r.open_boundary_edges.size(), "such edges");
+    case StructureProblem::kOrientation:
+      return "the hexes are not consistently oriented at quad " + std::to_string(r.inconsistent_quads.front().value()) +
+             ": both of its hexes wind it the same way" + count_of(r.inconsistent_quads.size(), "such quads");
+  }
+  return "";
+}
+
+ValidationReport validate_for_structure(const HexMesh& mesh, const VertexEdges& vertex_edges) {
+  ValidationReport r;
+  r.num_vertices = mesh.num_vertices();
+  r.num_hexes = mesh.num_hexes();
+  check_structure(mesh, &vertex_edges, r);
+  return r;
+}
+
+void require_valid_for_structure(const HexMesh& mesh, const VertexEdges& vertex_edges) {
+  const std::string problem = structure_problem(mesh, validate_for_structure(mesh, vertex_edges));
+  if (!problem.empty()) throw Error(ErrorCode::InvalidMesh, problem);
 }
 
 ValidationReport validate_mesh(const HexMesh& mesh) {
@@ -161,18 +276,11 @@ ValidationReport validate_mesh(const HexMesh& mesh) {
   r.num_vertices = mesh.num_vertices();
   r.num_hexes = mesh.num_hexes();
   check_geometry(mesh, r);
-  check_duplicates(mesh, r);
-  for (HexId h : r.degenerate_hexes)
-    if (has_repeated_vertex(mesh, h.value())) return r;  // topology undefined: stop here
-  const HexTopology& t = mesh.topology();
-  r.topology_checked = true;
-  r.num_edges = t.num_edges();
-  r.num_quads = t.num_quads();
-  r.non_manifold_quads = t.non_manifold_quads();
-  r.non_manifold_edges = t.non_manifold_edges();
-  check_orientation(mesh, t, r);
-  r.non_manifold_vertices = find_non_manifold_vertices(mesh, VertexEdges(t));
-  check_boundary(t, r);
+  check_duplicate_vertices(mesh, r);
+  if (!check_structure(mesh, nullptr, r)) {  // topology undefined: stop here
+    check_duplicate_hexes(mesh, r);
+    return r;
+  }
   const int64_t referenced = r.num_vertices - static_cast<int64_t>(r.unreferenced_vertices.size());
   r.euler_volume = referenced - r.num_edges + r.num_quads - r.num_hexes;
   return r;

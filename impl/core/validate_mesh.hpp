@@ -2,9 +2,11 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/hex_mesh.hpp"
+#include "core/vertex_edges.hpp"
 
 namespace hxs {
 
@@ -23,6 +25,7 @@ struct ValidationReport {
   /// False when a repeated vertex made topology undefined: the topological checks and the
   /// Euler characteristics below were skipped.
   bool topology_checked = false;
+  HexId repeated_vertex_hex;  ///< the first hex that repeats a vertex; invalid if none
   int64_t num_vertices = 0, num_edges = 0, num_quads = 0, num_hexes = 0;
   int64_t num_boundary_vertices = 0, num_boundary_edges = 0, num_boundary_quads = 0;
   int64_t euler_volume = 0;    ///< V - E + F - H over referenced vertices
@@ -30,13 +33,34 @@ struct ValidationReport {
   int64_t boundary_components = 0;
   int64_t genus = 0;  ///< total genus of the boundary surfaces: (2·components − χ_b) / 2
 
-  /// A valid hex mesh for the algorithms: manifold, consistently oriented, no inverted,
-  /// degenerate or duplicate hexes. Duplicate and unreferenced vertices are reported only.
+  /// Valid for every algorithm: valid_for_structure() and no inverted or degenerate hexes.
+  /// Duplicate and unreferenced vertices are reported only.
   bool valid() const;
+  /// Valid for structure: structure_problem() finds nothing.
+  bool valid_for_structure() const;
 };
 
 /// Validates a mesh. Linear time (plus a sort for duplicates).
 ValidationReport validate_mesh(const HexMesh& mesh);
+
+/// The one definition of "valid for structure", used by validation (valid_for_structure()),
+/// `hexstruct info`, structure extraction and every operation built on it (remesh, optimise,
+/// simplify, align): topology is defined (no hex repeats a vertex), no two hexes have the same
+/// vertices, every quad is in at most two hexes, the hexes around every edge form a disc or
+/// half-disc and around every vertex a ball or half-ball, the boundary is closed, and the
+/// hexes are consistently oriented (each interior quad wound oppositely by its two hexes).
+/// Inverted, degenerate or badly shaped hexes and duplicate or unreferenced vertices are fine.
+/// Returns "" when `r` (from validate_mesh() or validate_for_structure() on `mesh`) shows
+/// none of these problems, else a message naming the first one and how many there are.
+std::string structure_problem(const HexMesh& mesh, const ValidationReport& r);
+
+/// Only the checks structure_problem() reads (no geometry, no duplicate vertices, no Euler
+/// characteristics): linear time, for operations that need a mesh valid for structure.
+ValidationReport validate_for_structure(const HexMesh& mesh, const VertexEdges& vertex_edges);
+
+/// Throws Error(InvalidMesh) with structure_problem()'s message unless the mesh is valid for
+/// structure.
+void require_valid_for_structure(const HexMesh& mesh, const VertexEdges& vertex_edges);
 
 /// Corner Jacobian determinants (the 8 tets at the corners, in corner order), used for
 /// inversion checks: det[(p_a - p_c), (p_b - p_c), (p_d - p_c)] over the corner's

@@ -58,23 +58,10 @@ SjStats scaled_jacobian_stats(const HexMesh& mesh, int threads) {
 
 void require_optimisable(const HexMesh& mesh) {
   if (mesh.num_hexes() == 0) throw Error(ErrorCode::InvalidMesh, "the mesh has no hexes");
-  const ValidationReport r = validate_mesh(mesh);
-  if (!r.topology_checked) throw Error(ErrorCode::InvalidMesh, "a hex uses one vertex twice: topology is undefined");
-  if (!r.non_manifold_quads.empty())
-    throw Error(ErrorCode::InvalidMesh, "the mesh is not manifold: quad " + std::to_string(r.non_manifold_quads[0].value()) +
-                                            " is in more than two hexes");
-  if (!r.non_manifold_edges.empty())
-    throw Error(ErrorCode::InvalidMesh, "the mesh is not manifold at edge " + std::to_string(r.non_manifold_edges[0].value()));
-  if (!r.non_manifold_vertices.empty())
-    throw Error(ErrorCode::InvalidMesh,
-                "the mesh is not manifold at vertex " + std::to_string(r.non_manifold_vertices[0].value()));
-  if (!r.open_boundary_edges.empty())
-    throw Error(ErrorCode::InvalidMesh, "the boundary is not closed at edge " + std::to_string(r.open_boundary_edges[0].value()));
-  if (!r.inconsistent_quads.empty())
-    throw Error(ErrorCode::InvalidMesh, "hexes are not consistently oriented at quad " +
-                                            std::to_string(r.inconsistent_quads[0].value()));
-  if (!r.duplicate_hexes.empty())
-    throw Error(ErrorCode::InvalidMesh, "hex " + std::to_string(r.duplicate_hexes[0].value()) + " duplicates another hex");
+  // Valid for structure (the one definition, core/validate_mesh.hpp): the optimiser needs the
+  // same manifold, closed, consistently oriented mesh.
+  const std::string problem = structure_problem(mesh, validate_mesh(mesh));
+  if (!problem.empty()) throw Error(ErrorCode::InvalidMesh, problem);
 }
 
 // det[x_a − x_c, x_b − x_c, x_d − x_c] of corner c's right-handed tripod, for the hex whose 8

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "quality/hex_metric_kernel.hpp"
+#include "quality/metric_scale.hpp"
 
 namespace hxs {
 
@@ -15,8 +16,15 @@ HexMetricValues evaluate_hex_metrics(const HexCorners& corners, double reference
       block.y[c][l] = corners[c][1];
       block.z[c][l] = corners[c][2];
     }
+  // Scaled by the hex's own extent when that is outside Verdict's safe window.
+  double xyz[24];
+  for (int c = 0; c < 8; ++c)
+    for (int k = 0; k < 3; ++k) xyz[3 * c + k] = corners[c][k];
+  const int exponent = metric_scale_exponent(xyz, 8);
+  if (exponent != 0) scale_hex_block(block, exponent);
   HexValueBlock out;
-  evaluate_hex_block(block, verdict_reference_determinant(reference_volume), out);
+  evaluate_hex_block(block, verdict_reference_determinant(std::ldexp(reference_volume, 3 * exponent)), out);
+  unscale_hex_block(out, exponent);
   HexMetricValues result;
   for (int m = 0; m < kNumHexMetrics; ++m) result.value[static_cast<size_t>(m)] = out.value[m][0];
   result.frobenius_sentinel = out.frobenius_sentinel[0] != 0.0;

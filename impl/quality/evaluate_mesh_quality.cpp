@@ -11,6 +11,7 @@
 #include "core/huge_page_allocator.hpp"
 #include "quality/evaluate_hex_metrics.hpp"
 #include "quality/hex_metric_kernel.hpp"
+#include "quality/metric_scale.hpp"
 #include "core/parallel_chunks.hpp"
 #include "quality/quality_statistic.hpp"
 
@@ -149,6 +150,7 @@ QualityReport evaluate_mesh_quality(const HexMesh& mesh, const QualityOptions& o
   double* const shape = kept.get() + 2 * un;
   double* const shear = kept.get() + 3 * un;
   const int64_t chunks = (n + kQualityChunkHexes - 1) / kQualityChunkHexes;
+  const int exponent = metric_scale_exponent(mesh);  // 0 for ordinary meshes (metric_scale.hpp)
   std::vector<ChunkPartials> partials(static_cast<size_t>(chunks));
   const Progress pass1 = options.progress.slice(0.0, 0.95), pass2 = options.progress.slice(0.95, 1.0);
   parallel_chunks(chunks, options.threads, pass1, "hex metrics", [&](int64_t chunk) {
@@ -160,28 +162,33 @@ QualityReport evaluate_mesh_quality(const HexMesh& mesh, const QualityOptions& o
     for (int64_t first = chunk * kQualityChunkHexes; first < end; first += kHexBlockLanes) {
       const int count = static_cast<int>(std::min<int64_t>(kHexBlockLanes, end - first));
       gather_hex_block(mesh, first, count, block);
+      if (exponent != 0) scale_hex_block(block, exponent);
       evaluate_hex_block(block, 0.0, values);
-      add_values(values, first, count, sizeless, lanes, tail);
-      for (int l = 0; l < count; ++l) {
+      for (int l = 0; l < count; ++l) {  // (the volumes of the reference stay scaled)
         const size_t h = static_cast<size_t>(first + l);
         if (volume) volume[h] = values.value[static_cast<int>(HexMetric::Volume)][l];
         det_sum[h] = values.det_sum[l];
         shape[h] = values.value[static_cast<int>(HexMetric::Shape)][l];
         shear[h] = values.value[static_cast<int>(HexMetric::Shear)][l];
       }
+      unscale_hex_block(values, exponent);
+      add_values(values, first, count, sizeless, lanes, tail);
     }
     finish_chunk(lanes, tail, sizeless, partials[static_cast<size_t>(chunk)]);
   });
 
   // The reference: the mean volume summed in hex order, as vtkMeshQuality does.
+  double scaled_reference = 0;
   if (options.reference_volume) {
     report.reference_volume = *options.reference_volume;
+    scaled_reference = std::ldexp(*options.reference_volume, 3 * exponent);
   } else {
     double sum = 0;
     for (size_t h = 0; h < un; ++h) sum += volume[h];
-    report.reference_volume = sum / static_cast<double>(n);
+    scaled_reference = sum / static_cast<double>(n);
+    report.reference_volume = unscale_metric(scaled_reference, 3, exponent);
   }
-  const double detw = verdict_reference_determinant(report.reference_volume);
+  const double detw = verdict_reference_determinant(scaled_reference);
   parallel_chunks(chunks, options.threads, pass2, "size metrics", [&](int64_t chunk) {
     const int64_t end = std::min(n, (chunk + 1) * kQualityChunkHexes);
     HexValueBlock values;

@@ -2,11 +2,13 @@
 #include "quality/evaluate_per_hex_metrics.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <memory>
 
 #include "core/huge_page_allocator.hpp"
 #include "quality/hex_metric_kernel.hpp"
+#include "quality/metric_scale.hpp"
 #include "core/parallel_chunks.hpp"
 
 namespace hxs {
@@ -33,7 +35,9 @@ void evaluate_per_hex_metrics(const HexMesh& mesh, const std::vector<HexMetric>&
     kept = {static_cast<double*>(allocate_large_block(bytes)), [bytes](double* p) { free_large_block(p, bytes); }};
     volume = kept.get(), det_sum = volume + un, shape = volume + 2 * un, shear = volume + 3 * un;
   }
-  const double given_detw = verdict_reference_determinant(options.reference_volume.value_or(0.0));
+  const int exponent = metric_scale_exponent(mesh);  // 0 for ordinary meshes (metric_scale.hpp)
+  const double given_detw =
+      verdict_reference_determinant(std::ldexp(options.reference_volume.value_or(0.0), 3 * exponent));
   const Progress pass1 = options.progress.slice(0.0, need_mean ? 0.95 : 1.0);
   const Progress pass2 = options.progress.slice(0.95, 1.0);
   const int64_t chunks = (n + kQualityChunkHexes - 1) / kQualityChunkHexes;
@@ -44,7 +48,12 @@ void evaluate_per_hex_metrics(const HexMesh& mesh, const std::vector<HexMetric>&
     for (int64_t first = chunk * kQualityChunkHexes; first < end; first += kHexBlockLanes) {
       const int count = static_cast<int>(std::min<int64_t>(kHexBlockLanes, end - first));
       gather_hex_block(mesh, first, count, block);
+      if (exponent != 0) scale_hex_block(block, exponent);
       evaluate_hex_block(block, given_detw, result);
+      if (need_mean)  // the reference's volumes stay scaled
+        for (int l = 0; l < count; ++l)
+          volume[static_cast<size_t>(first + l)] = result.value[static_cast<int>(HexMetric::Volume)][l];
+      unscale_hex_block(result, exponent);
       for (size_t k = 0; k < metrics.size(); ++k) {
         if (need_mean && is_size(metrics[k])) continue;  // finished below
         const double* v = result.value[static_cast<int>(metrics[k])];
@@ -54,7 +63,6 @@ void evaluate_per_hex_metrics(const HexMesh& mesh, const std::vector<HexMetric>&
       if (!need_mean) continue;
       for (int l = 0; l < count; ++l) {
         const size_t h = static_cast<size_t>(first + l);
-        volume[h] = result.value[static_cast<int>(HexMetric::Volume)][l];
         det_sum[h] = result.det_sum[l];
         shape[h] = result.value[static_cast<int>(HexMetric::Shape)][l];
         shear[h] = result.value[static_cast<int>(HexMetric::Shear)][l];

@@ -4,42 +4,14 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "core/find_non_manifold_vertices.hpp"
 #include "core/hex_topology.hpp"
 #include "structure/extract_base_complex.hpp"
 #include "structure/extract_singularity_graph.hpp"
 #include "core/progress.hpp"
+#include "core/validate_mesh.hpp"
 #include "core/vertex_edges.hpp"
 
 namespace hxs {
-namespace {
-
-void require_manifold(const HexMesh& mesh, const HexTopology& t, const VertexEdges& ve) {
-  if (!t.non_manifold_quads().empty()) {
-    const QuadId q = t.non_manifold_quads().front();
-    throw Error(ErrorCode::InvalidMesh, "the mesh is not manifold: quad " + std::to_string(q.value()) +
-                                            " is shared by more than two hexes (" +
-                                            std::to_string(t.non_manifold_quads().size()) + " such quads)");
-  }
-  if (!t.non_manifold_edges().empty()) {
-    const EdgeId e = t.non_manifold_edges().front();
-    const auto v = t.edge_vertices(e);
-    throw Error(ErrorCode::InvalidMesh, "the mesh is not manifold: the hexes around edge " + std::to_string(e.value()) +
-                                            " (vertices " + std::to_string(v[0].value()) + "-" +
-                                            std::to_string(v[1].value()) + ") do not form a disc or half-disc (" +
-                                            std::to_string(t.non_manifold_edges().size()) + " such edges)");
-  }
-  const std::vector<VertexId> vertices = find_non_manifold_vertices(mesh, ve);
-  if (!vertices.empty()) {
-    const VertexId v = vertices.front();
-    throw Error(ErrorCode::InvalidMesh, "the mesh is not manifold at vertex " + std::to_string(v.value()) +
-                                            ": its hexes do not form a " +
-                                            (t.is_boundary_vertex(v) ? "half-ball" : "ball") + " (" +
-                                            std::to_string(vertices.size()) + " such vertices)");
-  }
-}
-
-}  // namespace
 
 size_t Structure::memory_bytes() const {
   size_t bytes = sizeof(*this) + singularity.memory_bytes() + base_complex.memory_bytes();
@@ -54,7 +26,7 @@ Structure extract_structure(const HexMesh& mesh, const Progress& progress) {
   stages.report(0.0, "building topology");
   const HexTopology& topology = mesh.topology();
   const VertexEdges vertex_edges(topology);
-  require_manifold(mesh, topology, vertex_edges);
+  require_valid_for_structure(mesh, vertex_edges);  // the one definition (core/validate_mesh.hpp)
   Structure s;
   s.num_vertices = mesh.num_vertices();
   s.num_hexes = mesh.num_hexes();

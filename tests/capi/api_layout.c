@@ -45,6 +45,7 @@ int main(void) {
   FIELD(hxs_validation_report, euler_boundary);
   FIELD(hxs_validation_report, boundary_components);
   FIELD(hxs_validation_report, genus);
+  FIELD(hxs_validation_report, valid_for_structure);
   printf("%s - 0 %zu\n", "hxs_metric_info", sizeof(hxs_metric_info));
   FIELD(hxs_metric_info, struct_size);
   FIELD(hxs_metric_info, name);
@@ -79,6 +80,7 @@ int main(void) {
   FIELD(hxs_quality_options, user_data);
   FIELD(hxs_quality_options, use_reference_volume);
   FIELD(hxs_quality_options, reference_volume);
+  FIELD(hxs_quality_options, memory_limit_bytes);
   printf("%s - 0 %zu\n", "hxs_quality_report", sizeof(hxs_quality_report));
   FIELD(hxs_quality_report, struct_size);
   FIELD(hxs_quality_report, num_hexes);
@@ -95,6 +97,7 @@ int main(void) {
   FIELD(hxs_structure_options, struct_size);
   FIELD(hxs_structure_options, progress);
   FIELD(hxs_structure_options, user_data);
+  FIELD(hxs_structure_options, memory_limit_bytes);
   printf("%s - 0 %zu\n", "hxs_structure_summary", sizeof(hxs_structure_summary));
   FIELD(hxs_structure_summary, struct_size);
   FIELD(hxs_structure_summary, num_hexes);
@@ -138,6 +141,7 @@ int main(void) {
   FIELD(hxs_dataset_options, threads);
   FIELD(hxs_dataset_options, progress);
   FIELD(hxs_dataset_options, user_data);
+  FIELD(hxs_dataset_options, memory_limit_bytes);
   printf("%s - 0 %zu\n", "hxs_study_options", sizeof(hxs_study_options));
   FIELD(hxs_study_options, struct_size);
   FIELD(hxs_study_options, applications);
@@ -148,6 +152,7 @@ int main(void) {
   FIELD(hxs_study_options, threads);
   FIELD(hxs_study_options, progress);
   FIELD(hxs_study_options, user_data);
+  FIELD(hxs_study_options, memory_limit_bytes);
   printf("%s - 0 %zu\n", "hxs_optimize_options", sizeof(hxs_optimize_options));
   FIELD(hxs_optimize_options, struct_size);
   FIELD(hxs_optimize_options, boundary);
@@ -158,6 +163,7 @@ int main(void) {
   FIELD(hxs_optimize_options, accept_inverted);
   FIELD(hxs_optimize_options, progress);
   FIELD(hxs_optimize_options, user_data);
+  FIELD(hxs_optimize_options, memory_limit_bytes);
   printf("%s - 0 %zu\n", "hxs_optimize_report", sizeof(hxs_optimize_report));
   FIELD(hxs_optimize_report, struct_size);
   FIELD(hxs_optimize_report, min_scaled_jacobian_before);
@@ -182,6 +188,7 @@ int main(void) {
   FIELD(hxs_remesh_options, accept_inverted);
   FIELD(hxs_remesh_options, progress);
   FIELD(hxs_remesh_options, user_data);
+  FIELD(hxs_remesh_options, memory_limit_bytes);
   printf("%s - 0 %zu\n", "hxs_remesh_report", sizeof(hxs_remesh_report));
   FIELD(hxs_remesh_report, struct_size);
   FIELD(hxs_remesh_report, hexes);

@@ -150,6 +150,10 @@ program api_layout
     transfer(c_loc(v_hxs_validation_report%genus), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_validation_report), 0_c_intptr_t), &
     c_sizeof(v_hxs_validation_report%genus)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_validation_report", "valid_for_structure", &
+    transfer(c_loc(v_hxs_validation_report%valid_for_structure), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_validation_report), 0_c_intptr_t), &
+    c_sizeof(v_hxs_validation_report%valid_for_structure)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_metric_info", "-", 0, c_sizeof(v_hxs_metric_info)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_metric_info", "struct_size", &
     transfer(c_loc(v_hxs_metric_info%struct_size), 0_c_intptr_t) - &
@@ -277,6 +281,10 @@ program api_layout
     transfer(c_loc(v_hxs_quality_options%reference_volume), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_quality_options), 0_c_intptr_t), &
     c_sizeof(v_hxs_quality_options%reference_volume)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_quality_options", "memory_limit_bytes", &
+    transfer(c_loc(v_hxs_quality_options%memory_limit_bytes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_quality_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_quality_options%memory_limit_bytes)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_quality_report", "-", 0, c_sizeof(v_hxs_quality_report)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_quality_report", "struct_size", &
     transfer(c_loc(v_hxs_quality_report%struct_size), 0_c_intptr_t) - &
@@ -335,6 +343,10 @@ program api_layout
     transfer(c_loc(v_hxs_structure_options%user_data), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_structure_options), 0_c_intptr_t), &
     c_sizeof(v_hxs_structure_options%user_data)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_options", "memory_limit_bytes", &
+    transfer(c_loc(v_hxs_structure_options%memory_limit_bytes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_structure_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_structure_options%memory_limit_bytes)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "-", 0, c_sizeof(v_hxs_structure_summary)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_structure_summary", "struct_size", &
     transfer(c_loc(v_hxs_structure_summary%struct_size), 0_c_intptr_t) - &
@@ -498,6 +510,10 @@ program api_layout
     transfer(c_loc(v_hxs_dataset_options%user_data), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_dataset_options), 0_c_intptr_t), &
     c_sizeof(v_hxs_dataset_options%user_data)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_dataset_options", "memory_limit_bytes", &
+    transfer(c_loc(v_hxs_dataset_options%memory_limit_bytes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_dataset_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_dataset_options%memory_limit_bytes)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_study_options", "-", 0, c_sizeof(v_hxs_study_options)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_study_options", "struct_size", &
     transfer(c_loc(v_hxs_study_options%struct_size), 0_c_intptr_t) - &
@@ -535,6 +551,10 @@ program api_layout
     transfer(c_loc(v_hxs_study_options%user_data), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_study_options), 0_c_intptr_t), &
     c_sizeof(v_hxs_study_options%user_data)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_study_options", "memory_limit_bytes", &
+    transfer(c_loc(v_hxs_study_options%memory_limit_bytes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_study_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_study_options%memory_limit_bytes)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "-", 0, c_sizeof(v_hxs_optimize_options)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "struct_size", &
     transfer(c_loc(v_hxs_optimize_options%struct_size), 0_c_intptr_t) - &
@@ -572,6 +592,10 @@ program api_layout
     transfer(c_loc(v_hxs_optimize_options%user_data), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_optimize_options), 0_c_intptr_t), &
     c_sizeof(v_hxs_optimize_options%user_data)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_options", "memory_limit_bytes", &
+    transfer(c_loc(v_hxs_optimize_options%memory_limit_bytes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_optimize_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_optimize_options%memory_limit_bytes)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_report", "-", 0, c_sizeof(v_hxs_optimize_report)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_optimize_report", "struct_size", &
     transfer(c_loc(v_hxs_optimize_report%struct_size), 0_c_intptr_t) - &
@@ -662,6 +686,10 @@ program api_layout
     transfer(c_loc(v_hxs_remesh_options%user_data), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_remesh_options), 0_c_intptr_t), &
     c_sizeof(v_hxs_remesh_options%user_data)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_options", "memory_limit_bytes", &
+    transfer(c_loc(v_hxs_remesh_options%memory_limit_bytes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_remesh_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_remesh_options%memory_limit_bytes)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "-", 0, c_sizeof(v_hxs_remesh_report)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_remesh_report", "struct_size", &
     transfer(c_loc(v_hxs_remesh_report%struct_size), 0_c_intptr_t) - &

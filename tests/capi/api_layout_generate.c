@@ -40,6 +40,7 @@ int main(void) {
   FIELD(hxs_generate_options, user_data);
   FIELD(hxs_generate_options, max_hausdorff_relative);
   FIELD(hxs_generate_options, optimize_seconds);
+  FIELD(hxs_generate_options, memory_limit_bytes);
   printf("%s - 0 %zu\n", "hxs_generate_report", sizeof(hxs_generate_report));
   FIELD(hxs_generate_report, struct_size);
   FIELD(hxs_generate_report, hexes);

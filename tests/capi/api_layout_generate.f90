@@ -124,6 +124,10 @@ program api_layout
     transfer(c_loc(v_hxs_generate_options%optimize_seconds), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_generate_options), 0_c_intptr_t), &
     c_sizeof(v_hxs_generate_options%optimize_seconds)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_generate_options", "memory_limit_bytes", &
+    transfer(c_loc(v_hxs_generate_options%memory_limit_bytes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_generate_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_generate_options%memory_limit_bytes)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_generate_report", "-", 0, c_sizeof(v_hxs_generate_report)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_generate_report", "struct_size", &
     transfer(c_loc(v_hxs_generate_report%struct_size), 0_c_intptr_t) - &

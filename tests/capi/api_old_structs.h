@@ -21,6 +21,24 @@ typedef struct hxs_write_options_0_1 {
   hxs_id num_arrays;
 } hxs_write_options_0_1;
 
+typedef struct hxs_validation_report_0_1 {
+  size_t struct_size;
+  int32_t valid;
+  int32_t topology_checked;
+  hxs_id num_problems[HXS_PROBLEM_CAPACITY];
+  hxs_id num_vertices;
+  hxs_id num_edges;
+  hxs_id num_quads;
+  hxs_id num_hexes;
+  hxs_id num_boundary_vertices;
+  hxs_id num_boundary_edges;
+  hxs_id num_boundary_quads;
+  hxs_id euler_volume;
+  hxs_id euler_boundary;
+  hxs_id boundary_components;
+  hxs_id genus;
+} hxs_validation_report_0_1;
+
 typedef struct hxs_metric_info_0_1 {
   size_t struct_size;
   const char* name;
@@ -40,5 +58,45 @@ typedef struct hxs_metric_info_0_1 {
   double full_max;
   double unit_cube_value;
 } hxs_metric_info_0_1;
+
+typedef struct hxs_quality_options_0_1 {
+  size_t struct_size;
+  int32_t threads;
+  hxs_progress_fn progress;
+  void* user_data;
+  int32_t use_reference_volume;
+  double reference_volume;
+} hxs_quality_options_0_1;
+
+typedef struct hxs_structure_options_0_1 {
+  size_t struct_size;
+  hxs_progress_fn progress;
+  void* user_data;
+} hxs_structure_options_0_1;
+
+typedef struct hxs_dataset_options_0_1 {
+  size_t struct_size;
+  int32_t alpha;
+  int32_t beta;
+  int32_t max_trials;
+  double noise;
+  double vertex_fraction;
+  int64_t seed;
+  int32_t threads;
+  hxs_progress_fn progress;
+  void* user_data;
+} hxs_dataset_options_0_1;
+
+typedef struct hxs_study_options_0_1 {
+  size_t struct_size;
+  const char* applications;
+  double lame_lambda;
+  double lame_mu;
+  double tolerance;
+  int32_t max_iterations;
+  int32_t threads;
+  hxs_progress_fn progress;
+  void* user_data;
+} hxs_study_options_0_1;
 
 #endif

@@ -72,6 +72,10 @@ typedef struct hxs_generate_options {
   /* time limit of the final optimiser pass (run when a corner
    * scaled Jacobian is below 0.5), [0, 1e6]; 0 = skip; default 10 */
   double optimize_seconds;
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
 } hxs_generate_options;
 
 /** Set struct_size and every default. NULL is a no-op.

@@ -27,6 +27,25 @@
  * - Options and report structs start with struct_size; call the matching _init() first.
  * - Thread safety: "per handle" unless stated: calls on different handles may run
  *   concurrently, and const queries on one handle too; never destroy a handle in use.
+ * - Handle lifetime: a handle is valid from the call that creates it until its destroy
+ *   call. Using a handle after destroying it, destroying it twice, or passing a pointer the
+ *   library did not return (or a handle of another type) is undefined behaviour, as with
+ *   free() and SQLite's sqlite3_close(): the memory may already belong to something else.
+ *   Every handle starts with a magic tag that its destroy clears, so such a pointer is often
+ *   refused with HXS_ERROR_INVALID_HANDLE (and a destroy of it ignored) — a best-effort
+ *   diagnostic, never a guarantee. Set your pointer to NULL after destroying it: destroy
+ *   functions accept NULL.
+ * - Limits: a mesh holds at most 2^31-1 vertices, hexes, edges and quads (topology stores
+ *   32-bit indices); larger counts are refused with HXS_ERROR_UNSUPPORTED where they are
+ *   first known (array counts before anything is copied, a file's declared counts), edges
+ *   and quads when the topology is built.
+ * - Files are written atomically (a temporary file in the target's folder, renamed over
+ *   it). Symbolic links are followed as cp follows them: the link stays and its final
+ *   target is replaced. A target that exists but is not a regular file (a directory, a
+ *   device node such as /dev/null, a FIFO) is refused with HXS_ERROR_IO.
+ * - Long operations take a progress callback that can cancel (HXS_ERROR_CANCELLED, no
+ *   output) and, in their options, memory_limit_bytes: a request whose estimated working
+ *   memory exceeds it fails with HXS_ERROR_OUT_OF_MEMORY before the large allocations.
  */
 #ifndef HEXSTRUCT_H
 #define HEXSTRUCT_H
@@ -167,7 +186,8 @@ enum {
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL coordinates with a non-zero num_vertices;
  *          NULL hexes with a non-zero num_hexes; NULL out_mesh; negative count),
  *          HXS_ERROR_OUT_OF_RANGE (a vertex id outside [0, num_vertices)),
- *          HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (NaN or infinite coordinate)
+ *          HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (NaN or infinite coordinate),
+ *          HXS_ERROR_UNSUPPORTED (more than 2^31-1 vertices or hexes (refused before copying))
  *  Ownership: the caller destroys *out_mesh with hxs_mesh_destroy. Thread safety: any.
  *  Since: 0.1 */
 HXS_API hxs_status hxs_mesh_create(const double* coordinates, hxs_id num_vertices, const hxs_id* hexes,
@@ -240,15 +260,17 @@ typedef struct hxs_write_options {
  *  Ownership: nothing is retained. Thread safety: any. Since: 0.1 */
 HXS_API void hxs_write_options_init(hxs_write_options* options);
 
-/** Write a mesh atomically (temporary file beside the target, then rename).
+/** Write a mesh atomically (temporary file beside the target, then rename). Links are followed
+ *  (the link's final target is replaced); a target that is not a regular file is refused.
  *  @param[in] mesh  a mesh handle
  *  @param[in] path  UTF-8 file name; the extension picks the format with HXS_FORMAT_AUTO
  *  @param[in] options  NULL = defaults; else initialised by hxs_write_options_init()
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL path; NULL path, unknown extension, an
  *          array whose num_entries is not the mesh's number of hexes or vertices),
  *          HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_OUT_OF_RANGE (unknown
- *          options->format), HXS_ERROR_IO, HXS_ERROR_UNSUPPORTED, HXS_ERROR_VERSION_MISMATCH (a
- *          struct_size no release has shipped)
+ *          options->format), HXS_ERROR_IO (the folder is missing or not writable; the target is
+ *          a directory, device node, FIFO or socket; a link loop), HXS_ERROR_UNSUPPORTED,
+ *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped)
  *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.1 */
 HXS_API hxs_status hxs_mesh_write(const hxs_mesh_t* mesh, const char* path, const hxs_write_options* options);
 
@@ -421,7 +443,7 @@ enum { HXS_PROBLEM_CAPACITY = 16 };
 /** The validation report. Set struct_size (hxs_validation_report_init) before the call. */
 typedef struct hxs_validation_report {
   size_t struct_size; /* set by hxs_validation_report_init() */
-  int32_t valid; /* 1: manifold, oriented, no inverted/degenerate/duplicate hex */
+  int32_t valid; /* 1: valid_for_structure and no inverted or degenerate hex */
   int32_t topology_checked; /* 0 when a hex repeats a vertex: topological checks skipped */
   hxs_id num_problems[HXS_PROBLEM_CAPACITY]; /* indexed by hxs_problem */
   hxs_id num_vertices;
@@ -435,6 +457,11 @@ typedef struct hxs_validation_report {
   hxs_id euler_boundary; /* Vb - Eb + Fb */
   hxs_id boundary_components; /* connected boundary surfaces */
   hxs_id genus; /* total genus of the boundary: (2*components - euler_boundary)/2 */
+  /* 1: hxs_structure_extract() (and remesh, optimise) accept the mesh: no hex repeats a vertex,
+   * no duplicate hexes, no non-manifold quad, edge or vertex, no open boundary edge, no
+   * inconsistently oriented quad. Inverted and degenerate hexes are fine. `valid` adds: no
+   * inverted or degenerate hex (since 0.2) */
+  int32_t valid_for_structure;
 } hxs_validation_report;
 
 /** Set struct_size; zero the rest. NULL is a no-op.
@@ -683,6 +710,10 @@ typedef struct hxs_quality_options {
    * mean signed hex volume; 1: reference_volume below */
   int32_t use_reference_volume;
   double reference_volume; /* used when use_reference_volume is 1; default 0 */
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
 } hxs_quality_options;
 
 /** Set struct_size and every default. NULL is a no-op.
@@ -803,6 +834,10 @@ typedef struct hxs_structure_options {
   size_t struct_size; /* set by hxs_structure_options_init() */
   hxs_progress_fn progress; /* called with fractions 0..1; non-zero return cancels; default NULL */
   void* user_data; /* passed to progress; default NULL */
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
 } hxs_structure_options;
 
 /** Set struct_size and every default. NULL is a no-op.
@@ -816,11 +851,13 @@ HXS_API void hxs_structure_options_init(hxs_structure_options* options);
  *  @param[in] options  NULL = defaults; else initialised by hxs_structure_options_init()
  *  @param[out] out_structure  the new structure, NULL on failure
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_structure), HXS_ERROR_INVALID_HANDLE
- *          (NULL or stale mesh), HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (not manifold,
- *          or a hex repeats a vertex: the message names the first offending quad, edge, vertex
- *          or hex), HXS_ERROR_UNSUPPORTED (more than 2^31-1 elements),
- *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped),
- *          HXS_ERROR_CANCELLED (the progress callback returned non-zero; no structure)
+ *          (NULL or stale mesh), HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (not valid for
+ *          structure (hxs_validation_report.valid_for_structure: a hex repeating a vertex,
+ *          duplicate hexes, not manifold, an open boundary, inconsistent orientation): the
+ *          message names the first offending hex, quad, edge or vertex), HXS_ERROR_UNSUPPORTED
+ *          (more than 2^31-1 elements), HXS_ERROR_VERSION_MISMATCH (a struct_size no release
+ *          has shipped), HXS_ERROR_CANCELLED (the progress callback returned non-zero; no
+ *          structure)
  *  Ownership: the caller destroys *out_structure with hxs_structure_destroy. Thread safety: per
  *  handle (the mesh may be used concurrently by const calls). Since: 0.2 */
 HXS_API hxs_status hxs_structure_extract(const hxs_mesh_t* mesh, const hxs_structure_options* options,
@@ -1650,6 +1687,10 @@ typedef struct hxs_dataset_options {
   int32_t threads; /* >= 0; 0 (default) = all hardware threads; the result does not depend on it */
   hxs_progress_fn progress; /* may be NULL (default); non-zero cancels */
   void* user_data; /* passed to progress; default NULL */
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
 } hxs_dataset_options;
 
 /** Set struct_size and every default. NULL is a no-op.
@@ -1747,6 +1788,10 @@ typedef struct hxs_study_options {
   int32_t threads; /* >= 0; 0 (default) = all hardware threads; values do not depend on it */
   hxs_progress_fn progress; /* may be NULL (default); non-zero cancels */
   void* user_data; /* passed to progress; default NULL */
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
 } hxs_study_options;
 
 /** Set struct_size and every default. NULL is a no-op.
@@ -1959,6 +2004,10 @@ typedef struct hxs_optimize_options {
   int32_t accept_inverted; /* 1: return the mesh even with inverted hexes left; default 0 */
   hxs_progress_fn progress; /* called on the calling thread; non-zero cancels; default NULL */
   void* user_data; /* passed to progress; default NULL */
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
 } hxs_optimize_options;
 
 /** Set struct_size and every default. NULL is a no-op.
@@ -2020,6 +2069,10 @@ typedef struct hxs_remesh_options {
   int32_t accept_inverted; /* 1: return the mesh even with inverted hexes left; default 0 */
   hxs_progress_fn progress; /* called on the calling thread; non-zero cancels; default NULL */
   void* user_data; /* passed to progress; default NULL */
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
 } hxs_remesh_options;
 
 /** Set struct_size and every default. NULL is a no-op.

@@ -12,7 +12,7 @@
 namespace hxs::capi {
 
 inline const ShippedSize* shipped_sizes(const hxs_generate_options*, size_t* count) {
-  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_generate_options, optimize_seconds)}};
+  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_generate_options, memory_limit_bytes)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
 }

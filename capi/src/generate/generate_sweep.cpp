@@ -2,6 +2,8 @@
 // The C boundary of libhexstruct_generate: options and reports converted, the input read and
 // the output built through hexstruct.h only (no libhexstruct internals cross); failures are
 // recorded with hxs_set_error(), so hxs_last_error() explains them as any other call's.
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <new>
 #include <string>
@@ -9,6 +11,7 @@
 
 #include "api_structs_generate.hpp"
 #include "core/error.hpp"
+#include "core/memory_budget.hpp"
 #include "generate/generate_sweep.hpp"
 #include "hexstruct/generate.h"
 #include "hexstruct/hexstruct.h"
@@ -60,6 +63,22 @@ hxs_generate_options read_options(const hxs_generate_options* in) {
   return o;
 }
 
+// The memory budget against the tet mesh (a target edge of edge_fraction times the bounding-box
+// diagonal fills at most the box: about 8.5 tets per edge^3) and the hex mesh asked for.
+// Out-of-range options are left to generate_sweep(), which names them.
+void check_budget(const hxs_generate_options& o, const double* xyz, hxs_id num_vertices) {
+  if (o.memory_limit_bytes == 0 || num_vertices <= 0 || !(o.edge_fraction >= 1e-4 && o.edge_fraction <= 0.2)) return;
+  double lo[3] = {xyz[0], xyz[1], xyz[2]}, hi[3] = {xyz[0], xyz[1], xyz[2]};
+  for (hxs_id i = 1; i < num_vertices; ++i)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], xyz[3 * i + k]), hi[k] = std::max(hi[k], xyz[3 * i + k]);
+  const double a = hi[0] - lo[0], b = hi[1] - lo[1], c = hi[2] - lo[2];
+  const double edge = o.edge_fraction * std::sqrt(a * a + b * b + c * c);
+  const double tets = edge > 0 ? 8.5 * a * b * c / (edge * edge * edge) : 0;
+  const double hexes = o.resolution[0] > 0 ? double(o.resolution[0]) * double(o.resolution[1]) * double(o.resolution[2])
+                                           : double(o.target_hexes);
+  hxs::MemoryBudget(o.memory_limit_bytes).require(hxs::MemoryEstimate::generate(tets, hexes), "sweep generation");
+}
+
 hxs::SweepExtremum extremum(const double* points, hxs_id num_points, double radius, const hxs_id* ids, hxs_id num_ids,
                             int32_t use_plane, const double* plane_point, const double* plane_normal, const char* which) {
   if (num_points < 0 || num_ids < 0 || (num_points > 0 && !points) || (num_ids > 0 && !ids))
@@ -82,6 +101,7 @@ void sweep(const double* coordinates, hxs_id num_vertices, const hxs_id* triangl
   if (num_vertices < 0 || num_triangles < 0 || (num_vertices > 0 && !coordinates) || (num_triangles > 0 && !triangles))
     fail(hxs::ErrorCode::InvalidArgument, "surface arrays: NULL pointer with a non-zero count, or a negative count");
   const hxs_generate_options o = read_options(options);
+  check_budget(o, coordinates, num_vertices);
   hxs::TriangleSurface surface;
   surface.coordinates.assign(coordinates, coordinates + 3 * num_vertices);
   surface.triangles.assign(triangles, triangles + 3 * num_triangles);

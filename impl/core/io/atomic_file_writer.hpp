@@ -5,6 +5,15 @@
 // is destroyed without commit(), the temporary file is removed. Output is buffered, and
 // numbers are formatted with std::to_chars (doubles as printf's %.17g, so they read back
 // exactly).
+//
+// Targets: symbolic links are followed as cp follows them (the link stays, its final target
+// gets the new content, a dangling link creates its target); the temporary file goes to that
+// final target's folder, so the rename stays within one file system. A target that exists and
+// is not a regular file (a directory, a device node such as /dev/null, a FIFO, a socket) is
+// refused with Error(Io) before anything is written: an atomic replacement has no meaning
+// there, and writing into a device in place could not be undone. A replaced regular file
+// keeps its permission bits; a hard-linked one is replaced by a new file (its other names
+// keep the old content).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -16,7 +25,8 @@ namespace hxs {
 class AtomicFileWriter {
  public:
   /// Creates the temporary file. Throws Error(Io, "target: cannot create ...: <errno text>")
-  /// if the folder does not exist or is not writable.
+  /// if the folder does not exist or is not writable, and Error(Io) naming the kind of file
+  /// for a target that is not a regular file (or a link loop).
   explicit AtomicFileWriter(std::string target);
   AtomicFileWriter(const AtomicFileWriter&) = delete;
   AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
@@ -47,7 +57,9 @@ class AtomicFileWriter {
   /// file and renames it over the target, with commit()'s guarantees.
   void commit_written_file();
 
+  /// The file name given; resolved_target() is the file that is replaced (links followed).
   const std::string& target() const { return target_; }
+  const std::string& resolved_target() const { return resolved_; }
   const std::string& temporary_path() const { return temp_; }
 
  private:
@@ -55,6 +67,7 @@ class AtomicFileWriter {
   void flush_buffer();
   [[noreturn]] void fail(const char* action, int err);
   std::string target_;
+  std::string resolved_;
   std::string temp_;
   int fd_ = -1;
   std::string buffer_;

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/hex_reference.hpp"
 #include "core/io/atomic_file_writer.hpp"
+#include "core/mesh_limits.hpp"
 #include "core/io/text_scanner.hpp"
 
 namespace hxs {
@@ -163,6 +164,7 @@ void GmshParser::parse_entities() {
 
 void GmshParser::parse_nodes_v2() {
   const int64_t n = s_.next_count("the node count");
+  require_mesh_limit(n, "nodes", s_.file() + ":" + std::to_string(s_.line()));
   s_.check_fits(n, 8, "node");
   xyz_.resize(static_cast<size_t>(3 * n));
   node_of_tag_.reserve(static_cast<size_t>(n));
@@ -182,6 +184,7 @@ void GmshParser::parse_nodes_v2() {
 void GmshParser::parse_nodes_v4() {
   const int64_t blocks = s_.next_count("the node block count");
   const int64_t n = s_.next_count("the node count");
+  require_mesh_limit(n, "nodes", s_.file() + ":" + std::to_string(s_.line()));
   s_.next_int("the minimum node tag");
   s_.next_int("the maximum node tag");
   s_.check_fits(n, 8, "node");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/mesh_limits.hpp"
 #include "core/io/keep_hex_cell_entries.hpp"
 #include "core/io/text_scanner.hpp"
 #include "core/io/unstructured_cell_types.hpp"
@@ -305,6 +306,7 @@ void LegacyVtkParser::parse_points() {
   points_section_.present = true;
   points_section_.header = s_.token_start();
   num_points_ = s_.next_count("the POINTS count");
+  require_mesh_limit(num_points_, "points", s_.file() + ":" + std::to_string(s_.line()));
   const ValueType t = next_type("POINTS");
   begin_data("the POINTS line");
   if (num_points_ > INT64_MAX / 3) s_.fail("POINTS count is absurd");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/mesh_limits.hpp"
 #include "core/io/text_scanner.hpp"
 
 namespace hxs {
@@ -91,6 +92,7 @@ ReadResult read_medit(const std::string& file, std::string_view bytes) {
       if (have_vertices) s.fail("a second Vertices section");
       have_vertices = true;
       const int64_t n = s.next_count("the vertex count");
+      require_mesh_limit(n, "vertices", s.file() + ":" + std::to_string(s.line()));
       s.check_fits(n, 8, "vertex");
       xyz.resize(static_cast<size_t>(3 * n));
       vertex_refs.resize(static_cast<size_t>(n));
@@ -109,6 +111,7 @@ ReadResult read_medit(const std::string& file, std::string_view bytes) {
       if (have_hexes) s.fail("a second Hexahedra section");
       have_hexes = true;
       const int64_t n = s.next_count("the hexahedron count");
+      require_mesh_limit(n, "hexahedra", s.file() + ":" + std::to_string(s.line()));
       s.check_fits(n, 18, "hexahedron");
       hexes.resize(static_cast<size_t>(8 * n));
       hex_refs.resize(static_cast<size_t>(n));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/mesh_limits.hpp"
 #include "core/hex_reference.hpp"
 #include "core/io/ovm_hex_numbering.hpp"
 #include "core/io/text_scanner.hpp"
@@ -154,6 +155,7 @@ ReadResult read_ovm(const std::string& file, std::string_view bytes) {
   ReadResult out;
   out.format = MeshFormat::Ovm;
   const int64_t nv = section_count(s, "Vertices", "the vertex count");
+  require_mesh_limit(nv, "vertices", s.file() + ":" + std::to_string(s.line()));
   s.check_fits(nv, 6, "vertex");
   std::vector<double> xyz(static_cast<size_t>(3 * nv));
   for (int64_t i = 0; i < nv; ++i) {
@@ -211,6 +213,7 @@ ReadResult read_ovm(const std::string& file, std::string_view bytes) {
   }
 
   const int64_t nc = section_count(s, "Polyhedra", "the polyhedron count");
+  require_mesh_limit(nc, "polyhedra", s.file() + ":" + std::to_string(s.line()));
   s.check_fits(nc, 8, "polyhedron");
   std::vector<int64_t> hexes;
   hexes.reserve(static_cast<size_t>(8 * nc));

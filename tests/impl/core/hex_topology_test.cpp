@@ -7,6 +7,9 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/hex_mesh.hpp"
@@ -216,6 +219,41 @@ TEST(HexMesh, CopyAndMoveKeepTopologyUsable) {
   EXPECT_EQ(b.topology().num_edges(), edges);
   HexMesh c = std::move(a);
   EXPECT_EQ(c.topology().num_edges(), edges);
+}
+
+}  // namespace
+}  // namespace hxs
+
+namespace hxs {
+namespace {
+
+// Issue 14, defect 8: the topology of a hex repeating a vertex used to throw through
+// std::call_once, which hangs the second caller under ThreadSanitizer. The failure is kept:
+// every call, from any thread, gets the same error.
+TEST(HexMesh, TopologyFailureIsKeptAndReportedToEveryCaller) {
+  const HexMesh mesh({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1}, {0, 1, 2, 3, 4, 5, 2, 7});
+  std::string first;
+  try {
+    mesh.topology();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::InvalidMesh);
+    first = e.what();
+  }
+  ASSERT_NE(first.find("twice"), std::string::npos) << first;
+  std::vector<std::thread> threads;
+  std::vector<std::string> seen(8);
+  for (size_t t = 0; t < seen.size(); ++t)
+    threads.emplace_back([&, t] {
+      for (int k = 0; k < 50; ++k) {
+        try {
+          mesh.topology();
+        } catch (const Error& e) {
+          if (e.code() == ErrorCode::InvalidMesh) seen[t] = e.what();
+        }
+      }
+    });
+  for (std::thread& t : threads) t.join();
+  for (const std::string& s : seen) EXPECT_EQ(s, first);
 }
 
 }  // namespace

@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
+#include "core/error.hpp"
+#include "core/vertex_edges.hpp"
+#include "fixtures/bad_mesh_fixtures.hpp"
 #include "fixtures/mesh_fixtures.hpp"
 
 namespace hxs {
@@ -114,6 +118,71 @@ TEST(ValidateMesh, EmptyMeshIsValidAndEmpty) {
   EXPECT_TRUE(r.valid());
   EXPECT_EQ(r.num_hexes, 0);
   EXPECT_EQ(r.genus, 0);
+}
+
+}  // namespace
+}  // namespace hxs
+
+// ---- scale-free degeneracy (issue 14, defect 3) and the one "valid for structure" (defect 4)
+
+namespace hxs {
+namespace {
+
+HexMesh mesh_of(const fixtures::BadMesh& m) { return HexMesh(m.xyz, m.hexes); }
+
+TEST(ValidateMesh, DegeneracyDoesNotDependOnScale) {
+  for (const char* name : {"huge_power_of_two", "huge_1e300", "tiny_1e-160"}) {
+    const ValidationReport r = validate_mesh(mesh_of(fixtures::bad_mesh(name)));
+    EXPECT_TRUE(r.degenerate_hexes.empty()) << name << ": " << r.degenerate_hexes.size() << " degenerate";
+    EXPECT_TRUE(r.inverted_hexes.empty()) << name;
+    EXPECT_TRUE(r.valid()) << name;
+  }
+  // Near the ends of the double range, still exact: a cube spanning -DBL_MAX/2 .. DBL_MAX/2.
+  const double big = 0.5 * std::numeric_limits<double>::max();
+  std::vector<double> xyz;
+  for (int c = 0; c < 8; ++c) {
+    const int x = c == 1 || c == 2 || c == 5 || c == 6, y = c == 2 || c == 3 || c == 6 || c == 7, z = c >= 4;
+    xyz.insert(xyz.end(), {x ? big : -big, y ? big : -big, z ? big : -big});
+  }
+  EXPECT_TRUE(validate_mesh(HexMesh(xyz, {0, 1, 2, 3, 4, 5, 6, 7})).valid());
+  // Denormal coordinates (1e-310) are exact multiples of the smallest step: still a cube.
+  for (double& v : xyz) v = v > 0 ? 1e-310 : 0.0;
+  EXPECT_TRUE(validate_mesh(HexMesh(xyz, {0, 1, 2, 3, 4, 5, 6, 7})).valid());
+}
+
+TEST(ValidateMesh, DegenerateAndInvertedFixturesAreStillFound) {
+  EXPECT_FALSE(validate_mesh(mesh_of(fixtures::bad_mesh("collapsed_hex"))).degenerate_hexes.empty());
+  EXPECT_FALSE(validate_mesh(mesh_of(fixtures::bad_mesh("zero_volume_hex"))).degenerate_hexes.empty());
+  EXPECT_FALSE(validate_mesh(mesh_of(fixtures::bad_mesh("inverted_hex"))).inverted_hexes.empty());
+}
+
+TEST(ValidateMesh, ValidForStructureIsTheOneDefinitionOfEveryBadMesh) {
+  for (const fixtures::BadMesh& m : fixtures::bad_meshes()) {
+    const HexMesh mesh = mesh_of(m);
+    const ValidationReport r = validate_mesh(mesh);
+    EXPECT_EQ(r.valid_for_structure(), m.valid_for_structure) << m.name << ": " << structure_problem(mesh, r);
+    const std::string problem = structure_problem(mesh, r);
+    EXPECT_EQ(problem.empty(), m.valid_for_structure) << m.name;
+    if (!m.valid_for_structure) EXPECT_NE(problem.find(m.problem), std::string::npos) << m.name << ": " << problem;
+    if (!r.valid_for_structure()) EXPECT_FALSE(r.valid()) << m.name;
+    // The cheaper structural validation decides the same.
+    if (r.topology_checked) {
+      const VertexEdges ve(mesh.topology());
+      EXPECT_EQ(structure_problem(mesh, validate_for_structure(mesh, ve)), problem) << m.name;
+      if (m.valid_for_structure) EXPECT_NO_THROW(require_valid_for_structure(mesh, ve)) << m.name;
+      else EXPECT_THROW(require_valid_for_structure(mesh, ve), Error) << m.name;
+    }
+  }
+}
+
+TEST(ValidateMesh, TwoIdenticalHexesAreNotValidForStructure) {
+  const HexMesh mesh = mesh_of(fixtures::bad_mesh("duplicate_hexes"));
+  const ValidationReport r = validate_mesh(mesh);
+  EXPECT_FALSE(r.valid());
+  EXPECT_FALSE(r.valid_for_structure());
+  EXPECT_EQ(r.duplicate_hexes, std::vector<HexId>{HexId(1)});
+  EXPECT_EQ(structure_problem(mesh, r),
+            "hex 1 has the same vertices as an earlier hex: the volume is covered twice (1 duplicate hexes)");
 }
 
 }  // namespace

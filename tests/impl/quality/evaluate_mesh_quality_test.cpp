@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "fixtures/bad_mesh_fixtures.hpp"
 #include "fixtures/mesh_fixtures.hpp"
 #include "quality/evaluate_hex_metrics.hpp"
 #include "quality/evaluate_per_hex_metrics.hpp"
@@ -167,6 +168,46 @@ TEST(EvaluateMeshQuality, ProgressCancels) {
 
 TEST(EvaluateMeshQuality, PerHexRejectsUnknownMetrics) {
   EXPECT_THROW(evaluate_per_hex_metrics(fixtures::unit_cube(), {static_cast<HexMetric>(40)}), Error);
+}
+
+}  // namespace
+}  // namespace hxs
+
+// ---- issue 14, defect 3: metrics finite and scale-free far outside Verdict's thresholds
+
+namespace hxs {
+namespace {
+
+TEST(EvaluateMeshQuality, HugeAndTinyGridsGiveTheUnitGridsScaleFreeMetrics) {
+  const HexMesh unit = fixtures::grid(3, 3, 3);
+  const QualityReport base = evaluate_mesh_quality(unit);
+  struct Case {
+    const char* name;
+    double scale;
+    bool exact;  // a power of two scales exactly
+  };
+  for (const Case c : {Case{"huge_power_of_two", std::ldexp(1.0, 1000), true}, Case{"huge_1e300", 1e300, false},
+                       Case{"tiny_1e-160", 1e-160, false}}) {
+    const fixtures::BadMesh& m = fixtures::bad_mesh(c.name);
+    const QualityReport r = evaluate_mesh_quality(HexMesh(m.xyz, m.hexes));
+    for (int k = 0; k < kNumHexMetrics; ++k) {
+      const HexMetric metric = static_cast<HexMetric>(k);
+      const MetricSummary& s = r.summary(metric);
+      const MetricSummary& b = base.summary(metric);
+      const char* name = hex_metric_info(metric).name;
+      EXPECT_TRUE(std::isfinite(s.min) && std::isfinite(s.max) && std::isfinite(s.mean)) << c.name << " " << name;
+      const int dim = hex_metric_info(metric).length_dimension;
+      if (dim != 3) EXPECT_EQ(s.num_degenerate, b.num_degenerate) << c.name << " " << name;
+      if (dim == 0) {
+        if (c.exact) EXPECT_EQ(s.mean, b.mean) << c.name << " " << name;
+        EXPECT_NEAR(s.mean, b.mean, 1e-12 * std::fabs(b.mean) + 1e-14) << c.name << " " << name;
+      } else if (dim == 1) {  // dimension: scales as a length
+        EXPECT_NEAR(s.mean / c.scale, b.mean, 1e-12 * b.mean) << c.name << " " << name;
+      } else if (c.scale > 1) {  // volume, Jacobian: length^3 overflows Verdict's clamp
+        EXPECT_EQ(s.mean, kVerdictHuge) << c.name << " " << name;
+      }
+    }
+  }
 }
 
 }  // namespace

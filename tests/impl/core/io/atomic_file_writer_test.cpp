@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 
 #include <csignal>
 #include <cstdio>
@@ -162,6 +163,107 @@ TEST(AtomicFileWriter, BigEndianBinaryValues) {
   const std::string b = slurp(dir.file("b.bin"));
   const std::string want("\x01\x02\x03\x04\xff\xff\xff\xfe\x3f\xf0\x00\x00\x00\x00\x00\x00", 16);
   EXPECT_EQ(b, want);
+}
+
+}  // namespace
+}  // namespace hxs
+
+namespace hxs {
+namespace {
+
+void write_text(const std::string& path, const std::string& text) {
+  AtomicFileWriter w(path);
+  w.write(text);
+  w.commit();
+}
+
+std::string io_error_of(const std::string& path) {
+  try {
+    write_text(path, "x");
+  } catch (const Error& e) {
+    EXPECT_EQ(e.code(), ErrorCode::Io) << e.what();
+    return e.what();
+  }
+  ADD_FAILURE() << "writing " << path << " did not fail";
+  return "";
+}
+
+TEST(AtomicFileWriter, SymlinkIsFollowedAndKeptAsCpDoes) {
+  ScratchDir dir, other;  // the link's target in another folder: the temporary goes there
+  const std::string target = other.file("real.txt"), link = dir.file("link.txt");
+  spit(target, "old");
+  std::filesystem::create_symlink(target, link);
+  write_text(link, "new");
+  EXPECT_TRUE(std::filesystem::is_symlink(link)) << "the link was replaced by a regular file";
+  EXPECT_EQ(std::filesystem::read_symlink(link).string(), target);
+  EXPECT_EQ(slurp(target), "new");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"link.txt"});
+  EXPECT_EQ(other.entries(), std::vector<std::string>{"real.txt"});
+}
+
+TEST(AtomicFileWriter, RelativeChainedAndDanglingLinksResolveFromTheLinksFolder) {
+  ScratchDir dir;
+  std::filesystem::create_directory(dir.path() / "sub");
+  spit(dir.file("sub/real.txt"), "old");
+  std::filesystem::create_symlink("real.txt", dir.path() / "sub" / "rel");      // relative to sub/
+  std::filesystem::create_symlink("sub/rel", dir.path() / "chain");             // a link to a link
+  std::filesystem::create_symlink("sub/not_yet.txt", dir.path() / "dangling");  // creates its target
+  write_text(dir.file("chain"), "via chain");
+  EXPECT_EQ(slurp(dir.file("sub/real.txt")), "via chain");
+  EXPECT_TRUE(std::filesystem::is_symlink(dir.path() / "chain"));
+  write_text(dir.file("dangling"), "created");
+  EXPECT_EQ(slurp(dir.file("sub/not_yet.txt")), "created");
+  EXPECT_TRUE(std::filesystem::is_symlink(dir.path() / "dangling"));
+}
+
+TEST(AtomicFileWriter, LinkLoopIsAnIoError) {
+  ScratchDir dir;
+  std::filesystem::create_symlink("b", dir.path() / "a");
+  std::filesystem::create_symlink("a", dir.path() / "b");
+  EXPECT_NE(io_error_of(dir.file("a")).find("too many levels of symbolic links"), std::string::npos);
+}
+
+TEST(AtomicFileWriter, NonRegularTargetsAreRefusedAndLeftAlone) {
+  ScratchDir dir;
+  // /dev/null directly and through a link; a directory; a FIFO.
+  EXPECT_NE(io_error_of("/dev/null").find("character device"), std::string::npos);
+  std::filesystem::create_symlink("/dev/null", dir.path() / "null_link");
+  const std::string via = io_error_of(dir.file("null_link"));
+  EXPECT_NE(via.find("character device"), std::string::npos) << via;
+  EXPECT_NE(via.find("/dev/null"), std::string::npos) << via;
+  EXPECT_TRUE(std::filesystem::is_symlink(dir.path() / "null_link"));
+  std::filesystem::create_directory(dir.path() / "folder");
+  EXPECT_NE(io_error_of(dir.file("folder")).find("directory"), std::string::npos);
+  ASSERT_EQ(::mkfifo(dir.file("fifo").c_str(), 0600), 0);
+  EXPECT_NE(io_error_of(dir.file("fifo")).find("FIFO"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::is_fifo(dir.path() / "fifo"));
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"fifo", "folder", "null_link"}));
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+}
+
+TEST(AtomicFileWriter, ReplacedFileKeepsItsPermissionBits) {
+  ScratchDir dir;
+  const std::string target = dir.file("mode.txt");
+  spit(target, "old");
+  std::filesystem::permissions(target, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write |
+                                           std::filesystem::perms::group_read);
+  write_text(target, "new");
+  EXPECT_EQ(std::filesystem::status(target).permissions(),
+            std::filesystem::perms::owner_read | std::filesystem::perms::owner_write | std::filesystem::perms::group_read);
+}
+
+TEST(AtomicFileWriter, EveryMeshFormatFollowsLinksAndRefusesDevices) {
+  ScratchDir dir;
+  for (const char* ext : {"vtk", "mesh", "ovm", "msh"}) {
+    const std::string real = dir.file(std::string("real.") + ext), link = dir.file(std::string("link.") + ext);
+    spit(real, "old");
+    std::filesystem::create_symlink(real, link);
+    write_hex_mesh(link, fixtures::unit_cube());
+    EXPECT_TRUE(std::filesystem::is_symlink(link)) << ext;
+    EXPECT_EQ(read_hex_mesh(real).mesh.num_hexes(), 1) << ext;
+    std::filesystem::create_symlink("/dev/null", dir.file(std::string("null.") + ext));
+    EXPECT_THROW(write_hex_mesh(dir.file(std::string("null.") + ext), fixtures::unit_cube()), Error) << ext;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "core/memory_budget.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace hxs {
+namespace {
+
+std::string mebibytes(double bytes) {
+  const double mib = bytes / (1024.0 * 1024.0);
+  return std::to_string(static_cast<long long>(std::ceil(mib))) + " MiB";
+}
+
+double d(int64_t n) { return n > 0 ? static_cast<double>(n) : 0.0; }
+
+}  // namespace
+
+void MemoryBudget::require(double bytes, const char* what) const {
+  if (limit_ == 0 || !(bytes > static_cast<double>(limit_))) return;
+  throw Error(ErrorCode::OutOfMemory, std::string(what) + " needs about " + mebibytes(bytes) +
+                                          ", more than the memory limit of " + mebibytes(static_cast<double>(limit_)) +
+                                          " (memory_limit_bytes = " + std::to_string(limit_) + ")");
+}
+
+// The per-element constants below are peak resident memory over the input's own, measured
+// with /usr/bin/time on `hexstruct` runs over grids of 10^5 to 10^6 hexes and on the shared
+// meshes, rounded up (see the README's "Resources" section).
+double MemoryEstimate::structure(int64_t vertices, int64_t hexes) { return 700.0 * d(hexes) + 64.0 * d(vertices); }
+
+double MemoryEstimate::quality(int64_t hexes, int64_t per_hex_values) { return 32.0 * d(hexes) + 8.0 * d(per_hex_values); }
+
+double MemoryEstimate::optimize(int64_t vertices, int64_t hexes) { return 900.0 * d(hexes) + 400.0 * d(vertices); }
+
+double MemoryEstimate::remesh(int64_t vertices, int64_t hexes, int64_t target_hexes) {
+  const double target = target_hexes > 0 ? d(target_hexes) : d(hexes);
+  return structure(vertices, hexes) + optimize(vertices, hexes) + 1600.0 * target;
+}
+
+double MemoryEstimate::dataset(int64_t vertices, int64_t hexes, int64_t samples) {
+  return 24.0 * d(vertices) * (d(samples) + 4.0) + 200.0 * d(hexes);
+}
+
+double MemoryEstimate::fem(int64_t vertices, int64_t hexes, int dofs_per_vertex) {
+  // A sparse matrix of 27 neighbours per vertex and dofs^2 entries each, a factor of a few
+  // times that, and a few dozen solver vectors.
+  const double dofs = d(vertices) * dofs_per_vertex;
+  return 27.0 * 12.0 * dofs * dofs_per_vertex * 6.0 + 400.0 * dofs + 100.0 * d(hexes);
+}
+
+double MemoryEstimate::generate(double tets, double hexes) {
+  return 600.0 * (tets > 0 ? tets : 0) + 2000.0 * (hexes > 0 ? hexes : 0);
+}
+
+}  // namespace hxs
