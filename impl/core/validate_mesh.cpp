@@ -34,33 +34,33 @@ bool has_repeated_vertex(const HexMesh& mesh, int64_t h) {
   return false;
 }
 
-// The corners of hex h relative to corner 0, scaled by a power of two (exact) so that the
-// largest component is in [0.5, 1): the shape tests below then neither overflow (a mesh at
-// 1e300) nor underflow (at 1e-160), and their verdicts do not depend on the mesh's scale.
-// Halving before subtracting keeps coordinates near +-DBL_MAX finite. False if all corners
-// coincide.
-bool scaled_corners(const HexMesh& mesh, int64_t h, std::array<Vec3, 8>& out) {
+// The power of two 2^-e (exact) that brings hex h's largest coordinate difference into
+// [0.5, 1): the shape tests below then neither overflow (a mesh at 1e300) nor underflow (at
+// 1e-160), and their verdicts do not depend on the mesh's scale. False if all corners
+// coincide. Differences are taken of halved coordinates, so that coordinates near +-DBL_MAX
+// stay finite; halving and power-of-two scaling are exact, so the vectors are exactly the
+// corner differences scaled.
+bool hex_scale(const HexMesh& mesh, int64_t h, int& exponent) {
   const Vec3 p0 = mesh.point(mesh.hex_vertex(HexId(h), 0));
   double extent = 0;
-  for (int c = 0; c < 8; ++c) {
+  for (int c = 1; c < 8; ++c) {
     const Vec3 p = mesh.point(mesh.hex_vertex(HexId(h), c));
-    for (int k = 0; k < 3; ++k) {
-      out[c][k] = 0.5 * p[k] - 0.5 * p0[k];
-      extent = std::max(extent, std::abs(out[c][k]));
-    }
+    for (int k = 0; k < 3; ++k) extent = std::max(extent, std::abs(0.5 * p[k] - 0.5 * p0[k]));
   }
   if (!(extent > 0)) return false;
-  int exponent = 0;
   std::frexp(extent, &exponent);
-  for (Vec3& q : out)
-    for (double& x : q) x = std::ldexp(x, -exponent);
   return true;
 }
 
+Vec3 scaled_difference(const Vec3& a, const Vec3& b, int exponent) {
+  return {std::ldexp(0.5 * a[0] - 0.5 * b[0], -exponent), std::ldexp(0.5 * a[1] - 0.5 * b[1], -exponent),
+          std::ldexp(0.5 * a[2] - 0.5 * b[2], -exponent)};
+}
+
 void check_geometry(const HexMesh& mesh, ValidationReport& r) {
-  std::array<Vec3, 8> q;
   for (int64_t h = 0; h < mesh.num_hexes(); ++h) {
-    if (has_repeated_vertex(mesh, h) || !scaled_corners(mesh, h, q)) {
+    int exponent = 0;
+    if (has_repeated_vertex(mesh, h) || !hex_scale(mesh, h, exponent)) {
       r.degenerate_hexes.push_back(HexId(h));
       continue;
     }
@@ -69,7 +69,10 @@ void check_geometry(const HexMesh& mesh, ValidationReport& r) {
     bool degenerate = false, inverted = false;
     for (int c = 0; c < 8; ++c) {
       const auto& t = hex_ref::kCornerTripod[c];
-      const Vec3 a = sub(q[t[0]], q[c]), b = sub(q[t[1]], q[c]), d = sub(q[t[2]], q[c]);
+      const Vec3 p = mesh.point(mesh.hex_vertex(HexId(h), c));
+      const Vec3 a = scaled_difference(mesh.point(mesh.hex_vertex(HexId(h), t[0])), p, exponent);
+      const Vec3 b = scaled_difference(mesh.point(mesh.hex_vertex(HexId(h), t[1])), p, exponent);
+      const Vec3 d = scaled_difference(mesh.point(mesh.hex_vertex(HexId(h), t[2])), p, exponent);
       const double jac = det3(a, b, d);
       const double scale = norm(a) * norm(b) * norm(d);
       if (!(scale > 0) || std::abs(jac) <= 1e-12 * scale) degenerate = true;

@@ -18,7 +18,7 @@ int metric_scale_exponent(const double* xyz, size_t count) {
   double half_extent = 0;
   for (int k = 0; k < 3; ++k) half_extent = std::max(half_extent, 0.5 * hi[k] - 0.5 * lo[k]);
   const double extent = 2 * half_extent;
-  if (!(half_extent > 0) || (extent >= std::ldexp(1.0, -24) && extent <= std::ldexp(1.0, 64))) return 0;
+  if (!(half_extent > 0) || (extent >= std::ldexp(1.0, -30) && extent <= std::ldexp(1.0, 64))) return 0;
   int exponent = 0;
   std::frexp(half_extent, &exponent);  // half_extent = m * 2^exponent, m in [0.5, 1)
   return -exponent - 1;

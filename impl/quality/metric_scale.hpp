@@ -3,7 +3,7 @@
 // denominators with absolute thresholds (1e-30, 1e30) and forms products up to length^6, so a
 // perfect grid scaled by 1e300 overflows (NaN dimension and distortion, every hex
 // "degenerate") and one scaled by 1e-160 underflows. A mesh whose extent lies outside
-// [2^-24, 2^64] is therefore evaluated in coordinates multiplied by a power of two that
+// [2^-30, 2^64] is therefore evaluated in coordinates multiplied by a power of two that
 // brings its extent into [0.5, 1): exact, so the scale-free metrics are Verdict's on the
 // scaled mesh, and the dimensional ones (volume, Jacobian: length^3; dimension: length) are
 // scaled back and clamped to Verdict's +-1e30. Inside the window nothing is scaled, so
@@ -17,7 +17,7 @@
 namespace hxs {
 
 /// The exponent e by which coordinates are scaled (x * 2^e) before the kernel: 0 when the
-/// largest axis extent of the points is in [2^-24, 2^64] or zero, else the power of two that
+/// largest axis extent of the points is in [2^-30, 2^64] or zero, else the power of two that
 /// brings it into [0.5, 1). `xyz`: count points, xyz interleaved.
 int metric_scale_exponent(const double* xyz, size_t count);
 inline int metric_scale_exponent(const HexMesh& mesh) {

@@ -33,11 +33,11 @@ int32_t count_and_cancel(double, const char*, void* data) {
 
 // An operation with its progress hooked to `c` and its memory limit; returns its status and
 // whether it produced an output (a handle or written values).
-struct Run {
+struct Outcome {
   hxs_status status;
   bool output;
 };
-using LongOperation = std::function<Run(Counter& c, size_t memory_limit)>;
+using LongOperation = std::function<Outcome(Counter& c, size_t memory_limit)>;
 
 struct Case {
   std::string name;
@@ -54,7 +54,7 @@ std::vector<Case> cases(const hxs_mesh_t* mesh) {
                    const hxs_status st = hxs_structure_extract(mesh, &o, &s);
                    const bool made = s != nullptr;
                    hxs_structure_destroy(s);
-                   return Run{st, made};
+                   return Outcome{st, made};
                  }});
   all.push_back({"quality", [mesh](Counter& c, size_t limit) {
                    hxs_quality_options o;
@@ -64,7 +64,7 @@ std::vector<Case> cases(const hxs_mesh_t* mesh) {
                    hxs_quality_report_init(&r);
                    r.num_hexes = -7;  // untouched unless the call succeeds
                    const hxs_status st = hxs_quality_evaluate(mesh, &o, &r);
-                   return Run{st, r.num_hexes != -7};
+                   return Outcome{st, r.num_hexes != -7};
                  }});
   all.push_back({"quality_per_hex", [mesh](Counter& c, size_t limit) {
                    hxs_quality_options o;
@@ -74,7 +74,7 @@ std::vector<Case> cases(const hxs_mesh_t* mesh) {
                    hxs_quality_copy_per_hex(mesh, HXS_METRIC_SCALED_JACOBIAN, nullptr, nullptr, 0, &n);
                    std::vector<double> v(static_cast<size_t>(n), -7.0);
                    const hxs_status st = hxs_quality_copy_per_hex(mesh, HXS_METRIC_SCALED_JACOBIAN, &o, v.data(), n, &n);
-                   return Run{st, v[0] != -7.0};
+                   return Outcome{st, v[0] != -7.0};
                  }});
   all.push_back({"optimize", [mesh](Counter& c, size_t limit) {
                    hxs_optimize_options o;
@@ -87,7 +87,7 @@ std::vector<Case> cases(const hxs_mesh_t* mesh) {
                    const hxs_status st = hxs_optimize(mesh, &o, &out, &r);
                    const bool made = out != nullptr;
                    hxs_mesh_destroy(out);
-                   return Run{st, made};
+                   return Outcome{st, made};
                  }});
   all.push_back({"remesh", [mesh](Counter& c, size_t limit) {
                    hxs_remesh_options o;
@@ -100,7 +100,7 @@ std::vector<Case> cases(const hxs_mesh_t* mesh) {
                    const hxs_status st = hxs_remesh(mesh, &o, &out, &r);
                    const bool made = out != nullptr;
                    hxs_mesh_destroy(out);
-                   return Run{st, made};
+                   return Outcome{st, made};
                  }});
   all.push_back({"dataset", [mesh](Counter& c, size_t limit) {
                    hxs_dataset_options o;
@@ -111,7 +111,7 @@ std::vector<Case> cases(const hxs_mesh_t* mesh) {
                    const hxs_status st = hxs_dataset_generate(mesh, &o, &d);
                    const bool made = d != nullptr;
                    hxs_dataset_destroy(d);
-                   return Run{st, made};
+                   return Outcome{st, made};
                  }});
   if (hxs_has_feature(HXS_FEATURE_STUDY_EIGENVALUES))
     all.push_back({"dataset_evaluate", [mesh](Counter& c, size_t limit) {
@@ -131,7 +131,7 @@ std::vector<Case> cases(const hxs_mesh_t* mesh) {
                      std::vector<double> v(static_cast<size_t>(n), -7.0);
                      const hxs_status st = hxs_dataset_evaluate(data, 0, rows, &o, v.data(), n, &n);
                      hxs_dataset_destroy(data);
-                     return Run{st, !v.empty() && v[0] != -7.0};
+                     return Outcome{st, !v.empty() && v[0] != -7.0};
                    }});
   return all;
 }
@@ -140,21 +140,21 @@ void check_cancel_and_budget(const std::string& name, const LongOperation& run, 
   SCOPED_TRACE(name);
   const uint64_t before = mesh ? mesh_hash(mesh) : 0;
   Counter full;
-  const Run done = run(full, 0);
+  const Outcome done = run(full, 0);
   ASSERT_EQ(done.status, HXS_OK) << hxs_last_error();
   ASSERT_TRUE(done.output);
   ASSERT_GE(full.calls, 2) << "no progress to cancel in the middle of";
 
   Counter middle;
   middle.cancel_at = full.calls / 2;
-  const Run cancelled = run(middle, 0);
+  const Outcome cancelled = run(middle, 0);
   EXPECT_EQ(cancelled.status, HXS_ERROR_CANCELLED) << "cancelled at call " << middle.cancel_at << " of " << full.calls;
   EXPECT_FALSE(cancelled.output);
   EXPECT_NE(std::string(hxs_last_error()).find("cancel"), std::string::npos) << hxs_last_error();
   EXPECT_EQ(middle.calls, middle.cancel_at + 1) << "the call went on reporting after it was cancelled";
 
   Counter small;
-  const Run refused = run(small, 1024);
+  const Outcome refused = run(small, 1024);
   EXPECT_EQ(refused.status, HXS_ERROR_OUT_OF_MEMORY);
   EXPECT_FALSE(refused.output);
   EXPECT_NE(std::string(hxs_last_error()).find("memory limit"), std::string::npos) << hxs_last_error();
@@ -203,7 +203,7 @@ TEST(Cancellation, GenerationStopsInTheMiddleAndHonoursItsMemoryLimit) {
                                                         tube.num_triangles(), &o, &out, &r);
         const bool made = out != nullptr;
         hxs_mesh_destroy(out);
-        return Run{st, made};
+        return Outcome{st, made};
       },
       nullptr);
 }

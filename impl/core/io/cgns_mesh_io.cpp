@@ -9,6 +9,7 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "core/mesh_limits.hpp"
 #include "core/io/atomic_file_writer.hpp"
 
 namespace hxs {
@@ -145,6 +146,7 @@ ReadResult read_cgns(const std::string& file, std::string_view bytes) {
   cgsize_t size[9] = {0};
   if (cg_zone_read(fn, B, Z, zone_name, size) != CG_OK) fail("cannot read the zone (" + cgns_error() + ")");
   const int64_t nv = size[0];
+  require_mesh_limit(nv, "vertices", file);
   if (nv < 0 || 24.0 * static_cast<double>(nv) > budget) fail("the zone declares " + std::to_string(nv) + " vertices");
   ReadResult out;
   out.format = MeshFormat::Cgns;

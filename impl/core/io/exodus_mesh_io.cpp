@@ -9,6 +9,7 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "core/mesh_limits.hpp"
 #include "core/io/atomic_file_writer.hpp"
 
 namespace hxs {
@@ -99,6 +100,7 @@ ReadResult read_exodus(const std::string& file, std::string_view bytes) {
   if (dim < 1 || dim > 3) fail("dimension " + std::to_string(dim));
   if (num_nodes < 0 || num_elem < 0 || num_blocks < 0 || num_node_sets < 0 || num_side_sets < 0)
     fail("negative counts in the header");
+  require_mesh_limit(num_nodes, "nodes", file);
   const double value_bytes = classic ? 4.0 : 1.0;
   if (value_bytes * static_cast<double>(num_nodes) * static_cast<double>(dim) > budget ||
       value_bytes * static_cast<double>(num_elem) > budget)

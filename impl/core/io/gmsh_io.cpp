@@ -164,8 +164,8 @@ void GmshParser::parse_entities() {
 
 void GmshParser::parse_nodes_v2() {
   const int64_t n = s_.next_count("the node count");
-  require_mesh_limit(n, "nodes", s_.file() + ":" + std::to_string(s_.line()));
   s_.check_fits(n, 8, "node");
+  require_mesh_limit(n, "nodes", s_.file() + ":" + std::to_string(s_.line()));
   xyz_.resize(static_cast<size_t>(3 * n));
   node_of_tag_.reserve(static_cast<size_t>(n));
   for (int64_t i = 0; i < n; ++i) {
@@ -184,10 +184,10 @@ void GmshParser::parse_nodes_v2() {
 void GmshParser::parse_nodes_v4() {
   const int64_t blocks = s_.next_count("the node block count");
   const int64_t n = s_.next_count("the node count");
-  require_mesh_limit(n, "nodes", s_.file() + ":" + std::to_string(s_.line()));
   s_.next_int("the minimum node tag");
   s_.next_int("the maximum node tag");
   s_.check_fits(n, 8, "node");
+  require_mesh_limit(n, "nodes", s_.file() + ":" + std::to_string(s_.line()));
   s_.check_fits(blocks, 8, "node block");
   xyz_.reserve(static_cast<size_t>(3 * n));
   node_of_tag_.reserve(static_cast<size_t>(n));

@@ -306,13 +306,14 @@ void LegacyVtkParser::parse_points() {
   points_section_.present = true;
   points_section_.header = s_.token_start();
   num_points_ = s_.next_count("the POINTS count");
-  require_mesh_limit(num_points_, "points", s_.file() + ":" + std::to_string(s_.line()));
+  const std::string where = s_.file() + ":" + std::to_string(s_.line());
   const ValueType t = next_type("POINTS");
   begin_data("the POINTS line");
   if (num_points_ > INT64_MAX / 3) s_.fail("POINTS count is absurd");
   points_section_.data = s_.offset();
   // Coordinates are checked here rather than in the assembly: the failing token is at hand.
   s_.check_fits(3 * num_points_, binary_ ? t.bytes : 2, "coordinate");
+  require_mesh_limit(num_points_, "points", where);  // a file that can hold them: the limit
   points_.resize(static_cast<size_t>(3 * num_points_));
   if (binary_) {
     const std::string_view block =

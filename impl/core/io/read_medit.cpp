@@ -92,8 +92,8 @@ ReadResult read_medit(const std::string& file, std::string_view bytes) {
       if (have_vertices) s.fail("a second Vertices section");
       have_vertices = true;
       const int64_t n = s.next_count("the vertex count");
-      require_mesh_limit(n, "vertices", s.file() + ":" + std::to_string(s.line()));
       s.check_fits(n, 8, "vertex");
+      require_mesh_limit(n, "vertices", s.file() + ":" + std::to_string(s.line()));  // after the file-size check
       xyz.resize(static_cast<size_t>(3 * n));
       vertex_refs.resize(static_cast<size_t>(n));
       for (int64_t i = 0; i < n; ++i) {
@@ -111,8 +111,8 @@ ReadResult read_medit(const std::string& file, std::string_view bytes) {
       if (have_hexes) s.fail("a second Hexahedra section");
       have_hexes = true;
       const int64_t n = s.next_count("the hexahedron count");
-      require_mesh_limit(n, "hexahedra", s.file() + ":" + std::to_string(s.line()));
       s.check_fits(n, 18, "hexahedron");
+      require_mesh_limit(n, "hexahedra", s.file() + ":" + std::to_string(s.line()));  // after the file-size check
       hexes.resize(static_cast<size_t>(8 * n));
       hex_refs.resize(static_cast<size_t>(n));
       hex_data = s.offset();

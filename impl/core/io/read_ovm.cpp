@@ -155,8 +155,8 @@ ReadResult read_ovm(const std::string& file, std::string_view bytes) {
   ReadResult out;
   out.format = MeshFormat::Ovm;
   const int64_t nv = section_count(s, "Vertices", "the vertex count");
-  require_mesh_limit(nv, "vertices", s.file() + ":" + std::to_string(s.line()));
   s.check_fits(nv, 6, "vertex");
+  require_mesh_limit(nv, "vertices", s.file() + ":" + std::to_string(s.line()));  // after the file-size check
   std::vector<double> xyz(static_cast<size_t>(3 * nv));
   for (int64_t i = 0; i < nv; ++i) {
     for (int k = 0; k < 3; ++k) {
@@ -213,8 +213,8 @@ ReadResult read_ovm(const std::string& file, std::string_view bytes) {
   }
 
   const int64_t nc = section_count(s, "Polyhedra", "the polyhedron count");
-  require_mesh_limit(nc, "polyhedra", s.file() + ":" + std::to_string(s.line()));
   s.check_fits(nc, 8, "polyhedron");
+  require_mesh_limit(nc, "polyhedra", s.file() + ":" + std::to_string(s.line()));  // after the file-size check
   std::vector<int64_t> hexes;
   hexes.reserve(static_cast<size_t>(8 * nc));
   int64_t skipped = 0;

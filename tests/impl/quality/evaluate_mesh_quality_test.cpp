@@ -197,14 +197,19 @@ TEST(EvaluateMeshQuality, HugeAndTinyGridsGiveTheUnitGridsScaleFreeMetrics) {
       const char* name = hex_metric_info(metric).name;
       EXPECT_TRUE(std::isfinite(s.min) && std::isfinite(s.max) && std::isfinite(s.mean)) << c.name << " " << name;
       const int dim = hex_metric_info(metric).length_dimension;
-      if (dim != 3) EXPECT_EQ(s.num_degenerate, b.num_degenerate) << c.name << " " << name;
+      // The size metrics carry Verdict's reference weight pow(v0, 0.33333333333)^3, which is
+      // not exactly v0: they drift by about 6e-11 |ln v0| with the (scaled) hex volume.
+      const bool sized = metric == HexMetric::RelativeSizeSquared || metric == HexMetric::ShapeAndSize ||
+                         metric == HexMetric::ShearAndSize;
       if (dim == 0) {
-        if (c.exact) EXPECT_EQ(s.mean, b.mean) << c.name << " " << name;
-        EXPECT_NEAR(s.mean, b.mean, 1e-12 * std::fabs(b.mean) + 1e-14) << c.name << " " << name;
+        EXPECT_EQ(s.num_degenerate, b.num_degenerate) << c.name << " " << name;
+        if (c.exact && !sized) EXPECT_EQ(s.mean, b.mean) << c.name << " " << name;
+        EXPECT_NEAR(s.mean, b.mean, (sized ? 1e-9 : 1e-12) * std::fabs(b.mean) + 1e-14) << c.name << " " << name;
       } else if (dim == 1) {  // dimension: scales as a length
         EXPECT_NEAR(s.mean / c.scale, b.mean, 1e-12 * b.mean) << c.name << " " << name;
-      } else if (c.scale > 1) {  // volume, Jacobian: length^3 overflows Verdict's clamp
-        EXPECT_EQ(s.mean, kVerdictHuge) << c.name << " " << name;
+      } else if (c.scale > 1) {  // volume, Jacobian: length^3 is past Verdict's clamp
+        EXPECT_EQ(s.min, kVerdictHuge) << c.name << " " << name;
+        EXPECT_EQ(s.max, kVerdictHuge) << c.name << " " << name;
       }
     }
   }

@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -66,9 +67,10 @@ TEST(AtomicFileWriter, MissingFolderIsAnIoErrorAndCreatesNothing) {
 
 TEST(AtomicFileWriter, RenameFailureRemovesTheTemporaryAndKeepsTheTarget) {
   ScratchDir dir;
-  // The target is a non-empty folder: rename() cannot replace it.
-  std::filesystem::create_directories(dir.path() / "busy" / "inside");
+  // The target becomes a non-empty folder after the writer checked it (a folder given as the
+  // target is refused up front): rename() cannot replace it.
   AtomicFileWriter w(dir.file("busy"));
+  std::filesystem::create_directories(dir.path() / "busy" / "inside");
   w.write("data");
   try {
     w.commit();
@@ -189,16 +191,23 @@ std::string io_error_of(const std::string& path) {
 }
 
 TEST(AtomicFileWriter, SymlinkIsFollowedAndKeptAsCpDoes) {
-  ScratchDir dir, other;  // the link's target in another folder: the temporary goes there
-  const std::string target = other.file("real.txt"), link = dir.file("link.txt");
+  ScratchDir scratch;  // the link's target in another folder: the temporary goes there
+  std::filesystem::create_directory(scratch.path() / "links");
+  std::filesystem::create_directory(scratch.path() / "files");
+  const std::string target = scratch.file("files/real.txt"), link = scratch.file("links/link.txt");
   spit(target, "old");
   std::filesystem::create_symlink(target, link);
   write_text(link, "new");
   EXPECT_TRUE(std::filesystem::is_symlink(link)) << "the link was replaced by a regular file";
   EXPECT_EQ(std::filesystem::read_symlink(link).string(), target);
   EXPECT_EQ(slurp(target), "new");
-  EXPECT_EQ(dir.entries(), std::vector<std::string>{"link.txt"});
-  EXPECT_EQ(other.entries(), std::vector<std::string>{"real.txt"});
+  auto names = [](const std::filesystem::path& folder) {
+    std::vector<std::string> out;
+    for (const auto& e : std::filesystem::directory_iterator(folder)) out.push_back(e.path().filename().string());
+    return out;
+  };
+  EXPECT_EQ(names(scratch.path() / "links"), std::vector<std::string>{"link.txt"});
+  EXPECT_EQ(names(scratch.path() / "files"), std::vector<std::string>{"real.txt"});
 }
 
 TEST(AtomicFileWriter, RelativeChainedAndDanglingLinksResolveFromTheLinksFolder) {
@@ -237,7 +246,9 @@ TEST(AtomicFileWriter, NonRegularTargetsAreRefusedAndLeftAlone) {
   ASSERT_EQ(::mkfifo(dir.file("fifo").c_str(), 0600), 0);
   EXPECT_NE(io_error_of(dir.file("fifo")).find("FIFO"), std::string::npos);
   EXPECT_TRUE(std::filesystem::is_fifo(dir.path() / "fifo"));
-  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"fifo", "folder", "null_link"}));
+  std::vector<std::string> left = dir.entries();
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"fifo", "folder", "null_link"}));
   EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
 }
 
