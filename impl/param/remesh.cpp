@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/unit_scale.hpp"
 #include "param/resample_base_complex.hpp"
 #include "param/sheet_layer_counts.hpp"
 #include "core/parallel_chunks.hpp"
@@ -49,6 +50,12 @@ BoundaryConstraints constraints_for(const ResampledMesh& r, const Structure& s, 
 }  // namespace
 
 RemeshResult remesh(const HexMesh& mesh, const RemeshOptions& options) {
+  // Far from unit size: in exactly rescaled coordinates (core/unit_scale.hpp), then back.
+  if (const int e = unit_scale_exponent(mesh); e != 0) {
+    RemeshResult r = remesh(scale_by_power_of_two(mesh, e), options);
+    r.mesh = scale_by_power_of_two(r.mesh, -e);
+    return r;
+  }
   const auto start = std::chrono::steady_clock::now();
   if (options.target_hexes < 0) throw Error(ErrorCode::InvalidArgument, "the target element count must not be negative");
   if (mesh.num_hexes() == 0) throw Error(ErrorCode::InvalidMesh, "the mesh has no hexes");

@@ -12,17 +12,15 @@
 #include <cstddef>
 
 #include "core/hex_mesh.hpp"
+#include "core/unit_scale.hpp"
 #include "quality/hex_metric_kernel.hpp"
 
 namespace hxs {
 
-/// The exponent e by which coordinates are scaled (x * 2^e) before the kernel: 0 when the
-/// largest axis extent of the points is in [2^-30, 2^64] or zero, else the power of two that
-/// brings it into [0.5, 1). `xyz`: count points, xyz interleaved.
-int metric_scale_exponent(const double* xyz, size_t count);
-inline int metric_scale_exponent(const HexMesh& mesh) {
-  return metric_scale_exponent(mesh.coordinates().data(), static_cast<size_t>(mesh.num_vertices()));
-}
+/// The exponent e by which coordinates are scaled (x * 2^e) before the kernel: the one of
+/// core/unit_scale.hpp (0 inside [2^-30, 2^64]).
+inline int metric_scale_exponent(const double* xyz, size_t count) { return unit_scale_exponent(xyz, count); }
+inline int metric_scale_exponent(const HexMesh& mesh) { return unit_scale_exponent(mesh); }
 
 /// Multiplies every corner of `block` by 2^exponent (exact).
 void scale_hex_block(HexCornerBlock& block, int exponent);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/unit_scale.hpp"
 #if HXS_HAVE_STUDY_SOLVERS
 #include "study/cholmod_sparse_factor.hpp"
 #include "study/lobpcg_smallest_eigenvalue.hpp"
@@ -37,6 +38,16 @@ double mean_diagonal(const FemMatrix& m) {
 FemEigenvalues fem_eigenvalues(const HexMesh& mesh, FemApplication app, const FemEigenOptions& options) {
   fem_application_name(app);  // range check
   if (mesh.num_hexes() == 0) throw Error(ErrorCode::InvalidMesh, "FEM eigenvalues of a mesh without hexes");
+  // The eigenvalues scale with a power of the length that depends on the mass option; far from
+  // unit size the assembly over- or underflows, so such meshes are refused, not misjudged.
+  if (unit_scale_exponent(mesh) != 0)
+    throw Error(ErrorCode::Unsupported, "FEM eigenvalues need a mesh whose extent is within [2^-30, 2^64]; scale it");
+  for (int64_t h = 0; h < mesh.num_hexes(); ++h)  // the topology's check, without building it
+    for (int i = 0; i < 8; ++i)
+      for (int j = i + 1; j < 8; ++j)
+        if (mesh.hex_vertex(HexId(h), i) == mesh.hex_vertex(HexId(h), j))
+          throw Error(ErrorCode::InvalidMesh, "hex " + std::to_string(h) + " uses vertex " +
+                                                  std::to_string(mesh.hex_vertex(HexId(h), i).value()) + " twice");
   if (app == FemApplication::Stokes && options.mass == FemMass::Consistent)
     throw Error(ErrorCode::Unsupported, "Stokes eigenvalues with a consistent mass matrix (only the identity)");
   FemMatrix a, m;

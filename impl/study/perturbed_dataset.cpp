@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/hex_topology.hpp"
+#include "core/unit_scale.hpp"
 #include "quality/evaluate_hex_metrics.hpp"
 #include "quality/evaluate_mesh_quality.hpp"
 #include "core/parallel_chunks.hpp"
@@ -288,6 +289,13 @@ std::vector<int64_t> PerturbedDataset::average_samples() const {
 }
 
 PerturbedDataset generate_perturbed_dataset(const HexMesh& mesh, const DatasetOptions& options) {
+  // Far from unit size: perturbed in exactly rescaled coordinates (core/unit_scale.hpp), the
+  // samples scaled back.
+  if (const int e = unit_scale_exponent(mesh); e != 0) {
+    PerturbedDataset d = generate_perturbed_dataset(scale_by_power_of_two(mesh, e), options);
+    d.coordinates = scale_by_power_of_two(std::move(d.coordinates), -e);
+    return d;
+  }
   check_options(mesh, options);
   const Perturber perturber(mesh, options);
   PerturbedDataset out;

@@ -194,7 +194,7 @@ TEST(Cancellation, GenerationStopsInTheMiddleAndHonoursItsMemoryLimit) {
         hxs_generate_options o;
         hxs_generate_options_init(&o);
         o.progress = count_and_cancel, o.user_data = &c, o.memory_limit_bytes = limit;
-        o.target_hexes = 400, o.slices = 24, o.optimize_seconds = 0;
+        o.edge_fraction = 0.05, o.target_hexes = 300, o.slices = 16, o.optimize_seconds = 0;
         hxs_generate_report r;
         hxs_generate_report_init(&r);
         hxs_mesh_t* out = nullptr;

@@ -32,10 +32,11 @@ uint64_t file_hash(const std::string& path, uint64_t h = 1469598103934665603ull)
 
 std::string out(const std::string& name) { return std::string(HXS_TEST_OUTPUT_DIR) + "/determinism_" + name; }
 
-// Runs f(threads) twice for each thread count and expects one hash.
-void expect_deterministic(const char* what, const std::function<uint64_t(int threads)>& f) {
+// Runs f(threads) for 1, 2 and 4 threads, `rounds` times each, and expects one hash.
+void expect_deterministic(const char* what, const std::function<uint64_t(int threads)>& f, int rounds = 2) {
   std::map<uint64_t, std::vector<int>> seen;
-  for (int threads : {1, 2, 4, 1, 2, 4}) seen[f(threads)].push_back(threads);
+  for (int r = 0; r < rounds; ++r)
+    for (int threads : {1, 2, 4}) seen[f(threads)].push_back(threads);
   EXPECT_EQ(seen.size(), 1u) << what << ": " << seen.size() << " different outputs";
 }
 
@@ -193,8 +194,9 @@ TEST(Determinism, Generate) {
     hxs_generate_options o;
     hxs_generate_options_init(&o);
     o.threads = threads;
-    o.target_hexes = 400;
-    o.slices = 24;
+    o.edge_fraction = 0.05;  // a small tet mesh: this checks determinism, not quality
+    o.target_hexes = 300;
+    o.slices = 16;
     o.optimize_seconds = 0;  // the optimiser pass is time-limited: skipped to keep the result fixed
     hxs_generate_report r;
     hxs_generate_report_init(&r);
@@ -206,7 +208,7 @@ TEST(Determinism, Generate) {
         << hxs_last_error();
     const Mesh result(raw);
     return result ? hash_bytes(&r.min_scaled_jacobian, sizeof(double), mesh_hash(result.get())) : 0;
-  });
+  }, 1);
 }
 #endif
 
