@@ -25,18 +25,19 @@ void MemoryBudget::require(double bytes, const char* what) const {
                                           " (memory_limit_bytes = " + std::to_string(limit_) + ")");
 }
 
-// The per-element constants below are peak resident memory over the input's own, measured
-// with /usr/bin/time on `hexstruct` runs over grids of 10^5 to 10^6 hexes and on the shared
-// meshes, rounded up (see the README's "Resources" section).
+// The per-element constants are upper bounds of the peak resident memory over the input's own,
+// measured with /usr/bin/time -f %M on `hexstruct` runs: structure of a 60^3 grid (216,000
+// hexes) +52 MB over reading it (240 B/hex; 700 allows for meshes with many components),
+// optimize of ellipsoid.mesh (6,816 hexes) +11 MB (1.6 kB/hex; the formula gives 14.6 MB).
 double MemoryEstimate::structure(int64_t vertices, int64_t hexes) { return 700.0 * d(hexes) + 64.0 * d(vertices); }
 
 double MemoryEstimate::quality(int64_t hexes, int64_t per_hex_values) { return 32.0 * d(hexes) + 8.0 * d(per_hex_values); }
 
-double MemoryEstimate::optimize(int64_t vertices, int64_t hexes) { return 900.0 * d(hexes) + 400.0 * d(vertices); }
+double MemoryEstimate::optimize(int64_t vertices, int64_t hexes) { return 1500.0 * d(hexes) + 600.0 * d(vertices); }
 
 double MemoryEstimate::remesh(int64_t vertices, int64_t hexes, int64_t target_hexes) {
   const double target = target_hexes > 0 ? d(target_hexes) : d(hexes);
-  return structure(vertices, hexes) + optimize(vertices, hexes) + 1600.0 * target;
+  return structure(vertices, hexes) + 2500.0 * target;  // the re-sampled mesh, optimised
 }
 
 double MemoryEstimate::dataset(int64_t vertices, int64_t hexes, int64_t samples) {

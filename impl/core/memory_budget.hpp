@@ -3,10 +3,9 @@
 // the operation estimates its peak working memory from the input's counts and its options
 // before the large allocations, and a request over the budget fails cleanly with
 // Error(OutOfMemory) saying how much it would need. The estimates are upper-bound formulas
-// calibrated by measuring peak resident memory on real meshes (tests/impl/core/
-// memory_budget_test.cpp checks the formulas grow with the counts; the constants and the
-// measurements they come from are given beside each). Memory the caller already holds (the
-// input mesh, a topology cached in it) is not counted.
+// calibrated by measuring peak resident memory (the measurements are in memory_budget.cpp;
+// tests/robustness/cancellation_test.cpp checks every long operation honours its limit).
+// Memory the caller already holds (the input mesh, a topology cached in it) is not counted.
 #pragma once
 #include <cstdint>
 

@@ -54,6 +54,23 @@ Expected structure_refusal(const BadMesh& b) {
   return ok();
 }
 
+// A mesh-to-mesh operation (optimise, remesh, simplify, ...): its options, bounded by
+// `bound`, and its report initialised; a mesh exactly when it succeeds.
+template <class Options, class Report, class Call>
+hxs_status run_mesh_operation(const hxs_mesh_t* m, void (*init_options)(Options*), void (*init_report)(Report*),
+                              void (*bound)(Options&), Call call) {
+  Options o;
+  init_options(&o);
+  bound(o);
+  Report r;
+  init_report(&r);
+  hxs_mesh_t* out = nullptr;
+  const hxs_status st = call(m, &o, &out, &r);
+  EXPECT_EQ(st == HXS_OK, out != nullptr);
+  hxs_mesh_destroy(out);
+  return st;
+}
+
 std::string output_dir() {
   const std::string dir = std::string(HXS_TEST_OUTPUT_DIR) + "/adversarial";
   std::filesystem::create_directories(dir);
@@ -100,18 +117,13 @@ std::vector<Operation> operations() {
                  [](const BadMesh&) { return ok(); }});
   ops.push_back({"optimize",
                  [](const hxs_mesh_t* m) {
-                   hxs_optimize_options o;
-                   hxs_optimize_options_init(&o);
-                   o.max_iterations = 300;
-                   o.time_limit_seconds = 10;
-                   o.threads = 2;
-                   hxs_optimize_report r;
-                   hxs_optimize_report_init(&r);
-                   hxs_mesh_t* out = nullptr;
-                   const hxs_status st = hxs_optimize(m, &o, &out, &r);
-                   EXPECT_EQ(st == HXS_OK, out != nullptr);
-                   hxs_mesh_destroy(out);
-                   return st;
+                   return run_mesh_operation(m, hxs_optimize_options_init, hxs_optimize_report_init,
+                                             +[](hxs_optimize_options& o) {
+                                               o.max_iterations = 300;
+                                               o.time_limit_seconds = 10;
+                                               o.threads = 2;
+                                             },
+                                             hxs_optimize);
                  },
                  [](const BadMesh& b) {
                    if (b.num_hexes() == 0) return fails(HXS_ERROR_INVALID_MESH, "no hexes");
@@ -122,18 +134,13 @@ std::vector<Operation> operations() {
                  }});
   ops.push_back({"remesh",
                  [](const hxs_mesh_t* m) {
-                   hxs_remesh_options o;
-                   hxs_remesh_options_init(&o);
-                   o.max_iterations = 300;
-                   o.time_limit_seconds = 10;
-                   o.threads = 2;
-                   hxs_remesh_report r;
-                   hxs_remesh_report_init(&r);
-                   hxs_mesh_t* out = nullptr;
-                   const hxs_status st = hxs_remesh(m, &o, &out, &r);
-                   EXPECT_EQ(st == HXS_OK, out != nullptr);
-                   hxs_mesh_destroy(out);
-                   return st;
+                   return run_mesh_operation(m, hxs_remesh_options_init, hxs_remesh_report_init,
+                                             +[](hxs_remesh_options& o) {
+                                               o.max_iterations = 300;
+                                               o.time_limit_seconds = 10;
+                                               o.threads = 2;
+                                             },
+                                             hxs_remesh);
                  },
                  [](const BadMesh& b) {
                    if (b.num_hexes() == 0) return fails(HXS_ERROR_INVALID_MESH, "no hexes");
@@ -141,6 +148,24 @@ std::vector<Operation> operations() {
                    if (b.inverted_or_degenerate)
                      return Expected{{HXS_OK, HXS_ERROR_NOT_CONVERGED, HXS_ERROR_INVALID_MESH}, ""};
                    return ok();
+                 }});
+  ops.push_back({"simplify",
+                 [](const hxs_mesh_t* m) {
+                   return run_mesh_operation(m, hxs_simplify_options_init, hxs_simplify_report_init,
+                                             +[](hxs_simplify_options& o) {
+                                               o.max_removals = 2;
+                                               o.optimize_iterations = 100;
+                                               o.time_limit_seconds = 10;
+                                               o.optimize_time_limit_seconds = 5;
+                                               o.threads = 2;
+                                             },
+                                             hxs_simplify);
+                 },
+                 [](const BadMesh& b) {
+                   if (b.num_hexes() == 0) return fails(HXS_ERROR_INVALID_MESH, "");
+                   if (!b.valid_for_structure) return fails(HXS_ERROR_INVALID_MESH, "");
+                   // No candidate may pass the quality test (inverted input, one flat hex).
+                   return Expected{{HXS_OK, HXS_ERROR_NOT_CONVERGED}, ""};
                  }});
   ops.push_back({"dataset",
                  [](const hxs_mesh_t* m) {

@@ -39,6 +39,24 @@ struct Outcome {
 };
 using LongOperation = std::function<Outcome(Counter& c, size_t memory_limit)>;
 
+// A mesh-to-mesh operation (optimise, remesh) with 300 iterations on 2 threads, `tune`d.
+template <class Options, class Report, class Call>
+Outcome mesh_operation(const hxs_mesh_t* mesh, Counter& c, size_t limit, void (*init)(Options*),
+                       void (*init_report)(Report*), void (*tune)(Options&), Call call) {
+  Options o;
+  init(&o);
+  o.progress = count_and_cancel, o.user_data = &c, o.memory_limit_bytes = limit;
+  o.max_iterations = 300, o.threads = 2;
+  tune(o);
+  Report r;
+  init_report(&r);
+  hxs_mesh_t* out = nullptr;
+  const hxs_status st = call(mesh, &o, &out, &r);
+  const bool made = out != nullptr;
+  hxs_mesh_destroy(out);
+  return Outcome{st, made};
+}
+
 struct Case {
   std::string name;
   LongOperation run;
@@ -77,30 +95,12 @@ std::vector<Case> cases(const hxs_mesh_t* mesh) {
                    return Outcome{st, v[0] != -7.0};
                  }});
   all.push_back({"optimize", [mesh](Counter& c, size_t limit) {
-                   hxs_optimize_options o;
-                   hxs_optimize_options_init(&o);
-                   o.progress = count_and_cancel, o.user_data = &c, o.memory_limit_bytes = limit;
-                   o.max_iterations = 300, o.threads = 2;
-                   hxs_optimize_report r;
-                   hxs_optimize_report_init(&r);
-                   hxs_mesh_t* out = nullptr;
-                   const hxs_status st = hxs_optimize(mesh, &o, &out, &r);
-                   const bool made = out != nullptr;
-                   hxs_mesh_destroy(out);
-                   return Outcome{st, made};
+                   return mesh_operation(mesh, c, limit, hxs_optimize_options_init, hxs_optimize_report_init,
+                                         +[](hxs_optimize_options&) {}, hxs_optimize);
                  }});
   all.push_back({"remesh", [mesh](Counter& c, size_t limit) {
-                   hxs_remesh_options o;
-                   hxs_remesh_options_init(&o);
-                   o.progress = count_and_cancel, o.user_data = &c, o.memory_limit_bytes = limit;
-                   o.max_iterations = 300, o.threads = 2, o.target_hexes = 2000;
-                   hxs_remesh_report r;
-                   hxs_remesh_report_init(&r);
-                   hxs_mesh_t* out = nullptr;
-                   const hxs_status st = hxs_remesh(mesh, &o, &out, &r);
-                   const bool made = out != nullptr;
-                   hxs_mesh_destroy(out);
-                   return Outcome{st, made};
+                   return mesh_operation(mesh, c, limit, hxs_remesh_options_init, hxs_remesh_report_init,
+                                         +[](hxs_remesh_options& o) { o.target_hexes = 2000; }, hxs_remesh);
                  }});
   all.push_back({"dataset", [mesh](Counter& c, size_t limit) {
                    hxs_dataset_options o;
