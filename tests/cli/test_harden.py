@@ -27,7 +27,7 @@ def sha256(path):
 
 class ValidForStructure(unittest.TestCase):
     def test_info_and_structure_agree_on_every_bad_mesh(self):
-        files = sorted(glob.glob(os.path.join(BAD, "mesh_*.vtk")))
+        files = sorted(glob.glob(os.path.join(BAD, "meshes", "*.vtk")))
         self.assertGreaterEqual(len(files), 10)
         for path in files:
             with self.subTest(mesh=os.path.basename(path)):
@@ -41,7 +41,7 @@ class ValidForStructure(unittest.TestCase):
                     self.assertIn("hexstruct", structure.stderr)
 
     def test_two_identical_hexes(self):
-        path = os.path.join(BAD, "mesh_duplicate_hexes.vtk")
+        path = os.path.join(BAD, "meshes", "duplicate_hexes.vtk")
         got = json.loads(run("info", "--json", path).stdout)
         self.assertFalse(got["valid"])
         self.assertFalse(got["valid_for_structure"])
@@ -68,15 +68,22 @@ class Writers(unittest.TestCase):
             self.assertEqual(sorted(os.listdir(d)), ["link.vtk", "real.vtk"])
 
     def test_device_nodes_and_folders_are_refused(self):
+        grid = os.path.join(EXAMPLES, "grid_2x2x2.vtk")
         with tempfile.TemporaryDirectory() as d:
             os.symlink("/dev/null", os.path.join(d, "null.vtk"))
-            for target in ["/dev/null", os.path.join(d, "null.vtk"), d]:
+            os.mkdir(os.path.join(d, "folder.vtk"))
+            for target, kind in [(os.path.join(d, "null.vtk"), "character device"),
+                                 (os.path.join(d, "folder.vtk"), "directory")]:
                 with self.subTest(target=target):
-                    r = run("convert", os.path.join(EXAMPLES, "grid_2x2x2.vtk"), target + ("/" if target == d else ""))
+                    r = run("convert", grid, target)
                     self.assertNotEqual(r.returncode, 0)
-                    self.assertTrue("not a regular file" in r.stderr or "not a file name" in r.stderr, r.stderr)
+                    self.assertIn("not a regular file", r.stderr)
+                    self.assertIn(kind, r.stderr)
+            # /dev/null itself has no extension to pick a format: refused before the check.
+            self.assertNotEqual(run("convert", grid, "/dev/null").returncode, 0)
             self.assertTrue(os.path.islink(os.path.join(d, "null.vtk")))
-            self.assertEqual(os.listdir(d), ["null.vtk"])
+            self.assertEqual(sorted(os.listdir(d)), ["folder.vtk", "null.vtk"])
+            self.assertEqual(os.listdir(os.path.join(d, "folder.vtk")), [])
 
 
 class Determinism(unittest.TestCase):

@@ -262,12 +262,13 @@ TEST(Adversarial, EveryOperationOnEveryBadMesh) {
   }
 }
 
-// The same meshes as files, for the CLI and for anyone replaying them: tests/data/bad/
-// mesh_<name>.vtk. HXS_WRITE_BAD_MESHES=1 (re)writes them from the fixtures first.
+// The same meshes as files, for the CLI and for anyone replaying them: tests/data/bad/meshes/
+// <name>.vtk (a subfolder: the files of bad/ itself are all refused by the readers).
+// HXS_WRITE_BAD_MESHES=1 (re)writes them from the fixtures first.
 TEST(Adversarial, BadMeshFilesHoldTheFixtures) {
   const bool write = std::getenv("HXS_WRITE_BAD_MESHES") != nullptr;
   for (const BadMesh& b : bad_meshes()) {
-    const std::string path = std::string(HXS_TEST_DATA_DIR) + "/bad/mesh_" + b.name + ".vtk";
+    const std::string path = std::string(HXS_TEST_DATA_DIR) + "/bad/meshes/" + b.name + ".vtk";
     if (write) {
       const Mesh m = create(b);
       ASSERT_EQ(hxs_mesh_write(m.get(), path.c_str(), nullptr), HXS_OK) << hxs_last_error();
