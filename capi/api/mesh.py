@@ -59,7 +59,8 @@ function("hxs_mesh_read",
                        "unknown cell type, 8-node cells under VTK type 10 without the option: the message\n"
                        "names file, line and problem"),
                       ("UNSUPPORTED", ".vtu without the VTK part, Exodus or CGNS without theirs; MFEM\n"
-                       "files; binary Gmsh; Abaqus, which is written only"), ("OUT_OF_MEMORY", "")],
+                       "files; binary Gmsh; Abaqus, which is written only; a file that holds more than\n"
+                       "2^31-1 vertices or hexes"), ("OUT_OF_MEMORY", "")],
          ownership="the caller destroys *out_mesh", threads="any", since="0.2")
 
 struct("hxs_data_array", "A named data array to write beside a mesh.", [

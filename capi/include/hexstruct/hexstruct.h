@@ -224,8 +224,9 @@ HXS_API void hxs_read_options_init(hxs_read_options* options);
  *          coordinate, an unknown cell type, 8-node cells under VTK type 10 without the option:
  *          the message names file, line and problem), HXS_ERROR_IO (cannot open or read),
  *          HXS_ERROR_UNSUPPORTED (.vtu without the VTK part, Exodus or CGNS without theirs;
- *          MFEM files; binary Gmsh; Abaqus, which is written only), HXS_ERROR_VERSION_MISMATCH
- *          (a struct_size no release has shipped)
+ *          MFEM files; binary Gmsh; Abaqus, which is written only; a file that holds more than
+ *          2^31-1 vertices or hexes), HXS_ERROR_VERSION_MISMATCH (a struct_size no release has
+ *          shipped)
  *  Ownership: the caller destroys *out_mesh. Thread safety: any. Since: 0.2 */
 HXS_API hxs_status hxs_mesh_read(const char* path, const hxs_read_options* options, hxs_mesh_t** out_mesh);
 
