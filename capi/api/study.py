@@ -118,8 +118,10 @@ function("hxs_mesh_fem_eigenvalues",
          [Handle("mesh"), Value("hxs_fem_application", "application", "HXS_FEM_*"), Options("hxs_study_options"),
           ScalarOut("double", "out_smallest", "Min.E."), ScalarOut("double", "out_largest", "Max.E.")],
          statuses=[("INVALID_ARGUMENT", "bad Lame parameters or tolerance"), ("OUT_OF_RANGE", "application"),
-                   ("INVALID_MESH", "no hexes, an inverted or degenerate hex"), ("NOT_CONVERGED", ""),
-                   ("UNSUPPORTED", "built without Spectra and CHOLMOD")])
+                   ("INVALID_MESH", "no hexes, an inverted or degenerate hex, a hex repeating a vertex"),
+                   ("NOT_CONVERGED", "e.g. pieces apart or joined at an edge or vertex: a multiple zero eigenvalue"),
+                   ("UNSUPPORTED", "built without Spectra and CHOLMOD; a mesh whose extent is outside\n"
+                    "[2^-30, 2^64] (scale it)")])
 function("hxs_correlation_matrix",
          "Pearson correlation matrix (Eq. 7.1-7.2) of the columns of a row-major matrix of num_values =\n"
          "num_samples * num_columns values: num_columns^2 doubles. A constant column has r = 0 with\n"

@@ -1854,9 +1854,11 @@ HXS_API hxs_status hxs_dataset_evaluate(const hxs_dataset_t* dataset, hxs_id fir
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_smallest; NULL out_largest; bad Lame
  *          parameters or tolerance), HXS_ERROR_INVALID_HANDLE (NULL or stale mesh),
  *          HXS_ERROR_OUT_OF_RANGE (unknown application; application), HXS_ERROR_INVALID_MESH
- *          (no hexes, an inverted or degenerate hex), HXS_ERROR_NOT_CONVERGED,
- *          HXS_ERROR_UNSUPPORTED (built without Spectra and CHOLMOD),
- *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped)
+ *          (no hexes, an inverted or degenerate hex, a hex repeating a vertex),
+ *          HXS_ERROR_NOT_CONVERGED (e.g. pieces apart or joined at an edge or vertex: a
+ *          multiple zero eigenvalue), HXS_ERROR_UNSUPPORTED (built without Spectra and CHOLMOD;
+ *          a mesh whose extent is outside [2^-30, 2^64] (scale it)), HXS_ERROR_VERSION_MISMATCH
+ *          (a struct_size no release has shipped)
  *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.1 */
 HXS_API hxs_status hxs_mesh_fem_eigenvalues(const hxs_mesh_t* mesh, hxs_fem_application application,
                                             const hxs_study_options* options, double* out_smallest,
