@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // hxs_mesh_*: creation, files, counts and copies.
-#include <limits>
 #include <memory>
 
 #include "core/hex_topology.hpp"
