@@ -55,8 +55,8 @@ HexMesh::HexMesh(HexMesh&&) noexcept = default;
 HexMesh& HexMesh::operator=(HexMesh&&) noexcept = default;
 HexMesh::~HexMesh() = default;
 
-const HexTopology& HexMesh::topology() const {
-  return cache_->topology.get([this] { return std::make_unique<HexTopology>(*this); });
+const HexTopology& HexMesh::topology(int threads, const Progress& progress) const {
+  return cache_->topology.get([&] { return std::make_unique<HexTopology>(*this, threads, progress); });
 }
 
 }  // namespace hxs

@@ -168,21 +168,22 @@ void check_boundary(const HexTopology& t, ValidationReport& r) {
 
 // The checks that decide "valid for structure", in the order their problems are reported.
 // False when a hex repeats a vertex (r.repeated_vertex_hex): nothing topological is defined.
-bool check_structure(const HexMesh& mesh, const VertexEdges* vertex_edges, ValidationReport& r) {
+bool check_structure(const HexMesh& mesh, const VertexEdges* vertex_edges, int threads, ValidationReport& r) {
   for (int64_t h = 0; h < mesh.num_hexes(); ++h)
     if (has_repeated_vertex(mesh, h)) {
       r.repeated_vertex_hex = HexId(h);
       return false;
     }
   check_duplicate_hexes(mesh, r);
-  const HexTopology& t = mesh.topology();
+  const HexTopology& t = mesh.topology(threads);
   r.topology_checked = true;
   r.num_edges = t.num_edges();
   r.num_quads = t.num_quads();
   r.non_manifold_quads = t.non_manifold_quads();
   r.non_manifold_edges = t.non_manifold_edges();
   r.non_manifold_vertices =
-      vertex_edges ? find_non_manifold_vertices(mesh, *vertex_edges) : find_non_manifold_vertices(mesh, VertexEdges(t));
+      vertex_edges ? find_non_manifold_vertices(mesh, *vertex_edges, threads)
+                   : find_non_manifold_vertices(mesh, VertexEdges(t, threads), threads);
   check_orientation(mesh, t, r);
   check_boundary(t, r);
   return true;
@@ -261,16 +262,16 @@ std::string structure_problem(const HexMesh& mesh, const ValidationReport& r) {
   return "";
 }
 
-ValidationReport validate_for_structure(const HexMesh& mesh, const VertexEdges& vertex_edges) {
+ValidationReport validate_for_structure(const HexMesh& mesh, const VertexEdges& vertex_edges, int threads) {
   ValidationReport r;
   r.num_vertices = mesh.num_vertices();
   r.num_hexes = mesh.num_hexes();
-  check_structure(mesh, &vertex_edges, r);
+  check_structure(mesh, &vertex_edges, threads, r);
   return r;
 }
 
-void require_valid_for_structure(const HexMesh& mesh, const VertexEdges& vertex_edges) {
-  const std::string problem = structure_problem(mesh, validate_for_structure(mesh, vertex_edges));
+void require_valid_for_structure(const HexMesh& mesh, const VertexEdges& vertex_edges, int threads) {
+  const std::string problem = structure_problem(mesh, validate_for_structure(mesh, vertex_edges, threads));
   if (!problem.empty()) throw Error(ErrorCode::InvalidMesh, problem);
 }
 
@@ -280,7 +281,7 @@ ValidationReport validate_mesh(const HexMesh& mesh) {
   r.num_hexes = mesh.num_hexes();
   check_geometry(mesh, r);
   check_duplicate_vertices(mesh, r);
-  if (!check_structure(mesh, nullptr, r)) {  // topology undefined: stop here
+  if (!check_structure(mesh, nullptr, 0, r)) {  // topology undefined: stop here
     check_duplicate_hexes(mesh, r);
     return r;
   }

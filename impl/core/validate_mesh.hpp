@@ -55,12 +55,13 @@ ValidationReport validate_mesh(const HexMesh& mesh);
 std::string structure_problem(const HexMesh& mesh, const ValidationReport& r);
 
 /// Only the checks structure_problem() reads (no geometry, no duplicate vertices, no Euler
-/// characteristics): linear time, for operations that need a mesh valid for structure.
-ValidationReport validate_for_structure(const HexMesh& mesh, const VertexEdges& vertex_edges);
+/// characteristics): linear time, for operations that need a mesh valid for structure; on
+/// `threads` threads (0 = all), the same result for any number.
+ValidationReport validate_for_structure(const HexMesh& mesh, const VertexEdges& vertex_edges, int threads = 0);
 
 /// Throws Error(InvalidMesh) with structure_problem()'s message unless the mesh is valid for
 /// structure.
-void require_valid_for_structure(const HexMesh& mesh, const VertexEdges& vertex_edges);
+void require_valid_for_structure(const HexMesh& mesh, const VertexEdges& vertex_edges, int threads = 0);
 
 /// Corner Jacobian determinants (the 8 tets at the corners, in corner order), used for
 /// inversion checks: det[(p_a - p_c), (p_b - p_c), (p_d - p_c)] over the corner's

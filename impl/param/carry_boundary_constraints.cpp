@@ -59,4 +59,18 @@ BoundaryConstraints source_constraints(const SurfaceModel& model, int64_t num_ve
   return {model.source_roles(), model.source_curves()};
 }
 
+std::vector<double> project_onto_surface(const HexMesh& mesh, const BoundaryConstraints& c, const SurfaceModel& model) {
+  if (c.roles.size() != static_cast<size_t>(mesh.num_vertices()) || c.curves.size() != c.roles.size())
+    throw Error(ErrorCode::InvalidArgument, "the constraints need one role and curve per vertex");
+  std::vector<double> xyz = mesh.coordinates();
+  for (size_t v = 0; v < c.roles.size(); ++v) {
+    Point3 p{xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]};
+    if (c.roles[v] == SurfaceRole::Surface) p = model.project_to_surface(p);
+    else if (c.roles[v] == SurfaceRole::Curve && c.curves[v] >= 0) p = model.project_to_curve(c.curves[v], p);
+    else continue;
+    for (int d = 0; d < 3; ++d) xyz[3 * v + static_cast<size_t>(d)] = p[static_cast<size_t>(d)];
+  }
+  return xyz;
+}
+
 }  // namespace hxs

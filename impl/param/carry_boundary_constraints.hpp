@@ -19,4 +19,10 @@ BoundaryConstraints carry_boundary_constraints(const ResampledMesh& resampled, c
 /// vertex as the model classified it.
 BoundaryConstraints source_constraints(const SurfaceModel& model, int64_t num_vertices);
 
+/// The mesh's coordinates (#vertices × 3) with its boundary vertices put back onto the surface
+/// model as `constraints` hold them: Surface ones onto the surface, Curve ones onto their curve;
+/// corners and interior vertices stay. O(#vertices · log #surface faces).
+std::vector<double> project_onto_surface(const HexMesh& mesh, const BoundaryConstraints& constraints,
+                                         const SurfaceModel& model);
+
 }  // namespace hxs

@@ -22,17 +22,29 @@ size_t Structure::memory_bytes() const {
 }
 
 Structure extract_structure(const HexMesh& mesh, const Progress& progress) {
-  const Progress& stages = progress;
+  StructureOptions options;
+  options.progress = progress;
+  return extract_structure(mesh, options);
+}
+
+Structure extract_structure(const HexMesh& mesh, const StructureOptions& options) {
+  return extract_structure(mesh, options, nullptr);
+}
+
+Structure extract_structure(const HexMesh& mesh, const StructureOptions& options, const KnownBlocks* known) {
+  const Progress& stages = options.progress;
   stages.report(0.0, "building topology");
-  const HexTopology& topology = mesh.topology();
-  const VertexEdges vertex_edges(topology);
-  require_valid_for_structure(mesh, vertex_edges);  // the one definition (core/validate_mesh.hpp)
+  const HexTopology& topology = mesh.topology(options.threads, stages.slice(0.0, 0.05));
+  const VertexEdges vertex_edges(topology, options.threads);
+  // The one definition of "valid for structure" (core/validate_mesh.hpp).
+  require_valid_for_structure(mesh, vertex_edges, options.threads);
   Structure s;
   s.num_vertices = mesh.num_vertices();
   s.num_hexes = mesh.num_hexes();
   stages.report(0.05, "extracting the singularity graph");
   s.singularity = extract_singularity_graph(topology, vertex_edges);
-  s.base_complex = extract_base_complex(mesh, topology, vertex_edges, s.singularity, stages.slice(0.1, 0.9));
+  s.base_complex = extract_base_complex(mesh, topology, vertex_edges, s.singularity, stages.slice(0.1, 0.9),
+                                        options.threads, known);
   stages.report(0.9, "extracting sheets and chords");
   s.sheets = extract_base_complex_sheets(s.base_complex);
   s.chords = extract_base_complex_chords(s.base_complex);
