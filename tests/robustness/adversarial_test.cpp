@@ -167,6 +167,28 @@ std::vector<Operation> operations() {
                    // No candidate may pass the quality test (inverted input, one flat hex).
                    return Expected{{HXS_OK, HXS_ERROR_NOT_CONVERGED}, ""};
                  }});
+  ops.push_back({"align",
+                 [](const hxs_mesh_t* m) {
+                   return run_mesh_operation(m, hxs_align_options_init, hxs_align_report_init,
+                                             +[](hxs_align_options& o) {
+                                               o.max_corrections = 2;
+                                               o.max_iterations = 300;
+                                               o.time_limit_seconds = 10;
+                                               o.threads = 2;
+                                             },
+                                             hxs_align);
+                 },
+                 [](const BadMesh& b) {
+                   if (b.num_hexes() == 0) return fails(HXS_ERROR_INVALID_MESH, "no hexes");
+                   if (!b.valid_for_structure) return structure_refusal(b);
+                   if (b.inverted_or_degenerate)
+                     return Expected{{HXS_OK, HXS_ERROR_NOT_CONVERGED, HXS_ERROR_INVALID_MESH}, ""};
+                   // Known shortfall: align is not yet scale-free (its re-parameterisation leaves
+                   // inverted hexes on a grid scaled by 1e300 or 1e-160): NOT_CONVERGED, cleanly.
+                   if (b.name.rfind("huge", 0) == 0 || b.name.rfind("tiny", 0) == 0)
+                     return fails(HXS_ERROR_NOT_CONVERGED, "inverted");
+                   return ok();
+                 }});
   ops.push_back({"dataset",
                  [](const hxs_mesh_t* m) {
                    hxs_dataset_options o;

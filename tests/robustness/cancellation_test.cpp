@@ -139,7 +139,8 @@ std::vector<Case> cases(const hxs_mesh_t* mesh) {
 void check_cancel_and_budget(const std::string& name, const LongOperation& run, const hxs_mesh_t* mesh) {
   SCOPED_TRACE(name);
   const uint64_t before = mesh ? mesh_hash(mesh) : 0;
-  Counter full;
+  Counter warm, full;  // the first run may also build the mesh's cached topology (with progress)
+  run(warm, 0);
   const Outcome done = run(full, 0);
   ASSERT_EQ(done.status, HXS_OK) << hxs_last_error();
   ASSERT_TRUE(done.output);

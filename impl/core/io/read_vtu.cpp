@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/mesh_limits.hpp"
 #include "core/io/base64_reader.hpp"
 #include "core/io/binary_scalar.hpp"
 #include "core/io/keep_hex_cell_entries.hpp"
@@ -286,7 +287,8 @@ void VtuAssembler::add_points(const VtuPiece& p) {
   const ArrayDecoder dec(c_, p.points, "Points");
   const int64_t n = value_count(p.num_points, 3);
   if (n < 0) fail_at(p.line, "NumberOfPoints " + std::to_string(p.num_points) + " is absurd");
-  const std::vector<double> v = dec.values<double>(n);
+  const std::vector<double> v = dec.values<double>(n);  // (checks the data holds them)
+  require_mesh_limit(point_base_ + p.num_points, "points", c_.file + ":" + std::to_string(p.line));
   for (size_t i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i]))
       dec.fail("point " + std::to_string(point_base_ + static_cast<int64_t>(i / 3)) + " has a non-finite coordinate " +
