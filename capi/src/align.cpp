@@ -4,6 +4,7 @@
 #include <string>
 
 #include "align/align_mesh.hpp"
+#include "core/memory_budget.hpp"
 #include "guard.hpp"
 #include "handles.hpp"
 #include "optimize_options.hpp"
@@ -22,6 +23,10 @@ hxs_status hxs_align(const hxs_mesh_t* mesh, const hxs_align_options* options, h
     const hxs_align_options o = hxs::capi::read_options(options, hxs_align_options_init, "options");
     if (o.max_corrections < -1) fail(hxs::ErrorCode::InvalidArgument, "max_corrections must be -1 (no limit) or >= 0");
     if (!(o.max_boundary_distance >= 0)) fail(hxs::ErrorCode::InvalidArgument, "max_boundary_distance must be >= 0");
+    // Alignment re-parameterises like remesh (on a few refined layers more): its estimate.
+    hxs::MemoryBudget(o.memory_limit_bytes)
+        .require(2.0 * hxs::MemoryEstimate::remesh(m.mesh.num_vertices(), m.mesh.num_hexes(), o.target_hexes),
+                 "alignment");
     hxs::AlignOptions ao;
     ao.max_corrections = o.max_corrections;
     ao.seed = static_cast<uint64_t>(o.seed);

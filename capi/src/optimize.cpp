@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "core/memory_budget.hpp"
 #include "guard.hpp"
 #include "handles.hpp"
 #include "optimize_options.hpp"
@@ -24,6 +25,8 @@ hxs_status hxs_optimize(const hxs_mesh_t* mesh, const hxs_optimize_options* opti
     hxs::capi::require(out_mesh, "out_mesh");
     hxs::capi::check_report(report, "report");
     const hxs_optimize_options o = hxs::capi::read_options(options, hxs_optimize_options_init, "options");
+    hxs::MemoryBudget(o.memory_limit_bytes)
+        .require(hxs::MemoryEstimate::optimize(m.mesh.num_vertices(), m.mesh.num_hexes()), "optimisation");
     hxs::OptimizeResult r = hxs::optimize_mesh(m.mesh, to_impl(o));
     hxs_optimize_report out{};
     out.struct_size = sizeof(out);
@@ -45,6 +48,8 @@ hxs_status hxs_remesh(const hxs_mesh_t* mesh, const hxs_remesh_options* options,
     hxs::capi::check_report(report, "report");
     const hxs_remesh_options o = hxs::capi::read_options(options, hxs_remesh_options_init, "options");
     const hxs::RemeshOptions ro = hxs::capi::to_remesh(o);
+    hxs::MemoryBudget(o.memory_limit_bytes)
+        .require(hxs::MemoryEstimate::remesh(m.mesh.num_vertices(), m.mesh.num_hexes(), o.target_hexes), "remeshing");
     hxs::RemeshResult r = hxs::remesh(m.mesh, ro);
     hxs_remesh_report out{};
     out.struct_size = sizeof(out);

@@ -18,12 +18,13 @@
 #include "core/error.hpp"
 #include "core/hex_mesh.hpp"
 #include "core/hex_reference.hpp"
+#include "core/mesh_limits.hpp"
 #include "core/parallel_chunks.hpp"
 
 namespace hxs {
 namespace {
 
-constexpr int64_t kMaxEntities = std::numeric_limits<int32_t>::max();
+constexpr int64_t kMaxEntities = kMaxMeshEntities;
 constexpr int64_t kVertexGrain = 4096;  // vertices per piece of a parallel pass
 constexpr int64_t kHexGrain = 16384;
 // Below this many hexes the passes run on the calling thread: starting and joining threads
