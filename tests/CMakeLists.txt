@@ -42,6 +42,11 @@ foreach(dir ${HXS_IMPL_TEST_DIRS})
       if(HXS_HAVE_VTK)
         target_link_libraries(impl_${name}_tests PRIVATE ${VTK_LIBRARIES})
       endif()
+      # OpenMesh's readers only serve as the oracle of our surface readers' tests.
+      if(HXS_HAVE_OPENMESH AND name STREQUAL "core")
+        target_link_libraries(impl_${name}_tests PRIVATE OpenMeshCore)
+        target_compile_definitions(impl_${name}_tests PRIVATE HXS_HAVE_OPENMESH=1)
+      endif()
       gtest_discover_tests(impl_${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
     endif()
   endif()
@@ -50,6 +55,7 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/capi/CMakeLists.txt)
   add_subdirectory(capi)
 endif()
+add_subdirectory(robustness)
 # The Python binding needs NumPy (Debian python3-numpy) and its tests pytest (python3-pytest):
 # when the first python3 found lacks them (a pyenv shim, say), the system interpreter they are
 # packaged for is used. HXS_PYTHON is empty when there is none.

@@ -16,6 +16,8 @@ extern const Command kBlocksCommand;
 extern const Command kStudyCommand;
 extern const Command kOptimizeCommand;
 extern const Command kRemeshCommand;
+extern const Command kAlignCommand;
+extern const Command kSimplifyCommand;
 extern const Command kGenerateCommand;
 }  // namespace cli
 
@@ -30,6 +32,8 @@ const cli::Command* const kCommands[] = {
     &cli::kStudyCommand,
     &cli::kOptimizeCommand,
     &cli::kRemeshCommand,
+    &cli::kAlignCommand,
+    &cli::kSimplifyCommand,
     &cli::kGenerateCommand,
 };
 

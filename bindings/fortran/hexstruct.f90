@@ -124,6 +124,7 @@ module hexstruct
     integer(c_int64_t) :: euler_boundary = 0
     integer(c_int64_t) :: boundary_components = 0
     integer(c_int64_t) :: genus = 0
+    integer(c_int32_t) :: valid_for_structure = 0
   end type hxs_validation_report
 
   !> A triangle surface; destroy with hxs_surface_destroy.
@@ -207,6 +208,7 @@ module hexstruct
     type(c_ptr) :: user_data = c_null_ptr
     integer(c_int32_t) :: use_reference_volume = 0
     real(c_double) :: reference_volume = 0
+    integer(c_size_t) :: memory_limit_bytes = 0
   end type hxs_quality_options
 
   !> Mirrors hxs_quality_report. Id fields are 1-based after the call that fills it.
@@ -234,6 +236,7 @@ module hexstruct
     integer(c_size_t) :: struct_size = 0
     type(c_funptr) :: progress = c_null_funptr
     type(c_ptr) :: user_data = c_null_ptr
+    integer(c_size_t) :: memory_limit_bytes = 0
   end type hxs_structure_options
 
   !> Mirrors hxs_structure_summary.
@@ -327,6 +330,7 @@ module hexstruct
     integer(c_int32_t) :: threads = 0
     type(c_funptr) :: progress = c_null_funptr
     type(c_ptr) :: user_data = c_null_ptr
+    integer(c_size_t) :: memory_limit_bytes = 0
   end type hxs_dataset_options
 
   !> Mirrors hxs_study_options.
@@ -340,6 +344,7 @@ module hexstruct
     integer(c_int32_t) :: threads = 0
     type(c_funptr) :: progress = c_null_funptr
     type(c_ptr) :: user_data = c_null_ptr
+    integer(c_size_t) :: memory_limit_bytes = 0
   end type hxs_study_options
 
   ! What may happen to boundary vertices.
@@ -358,6 +363,7 @@ module hexstruct
     integer(c_int32_t) :: accept_inverted = 0
     type(c_funptr) :: progress = c_null_funptr
     type(c_ptr) :: user_data = c_null_ptr
+    integer(c_size_t) :: memory_limit_bytes = 0
   end type hxs_optimize_options
 
   !> Mirrors hxs_optimize_report.
@@ -388,6 +394,7 @@ module hexstruct
     integer(c_int32_t) :: accept_inverted = 0
     type(c_funptr) :: progress = c_null_funptr
     type(c_ptr) :: user_data = c_null_ptr
+    integer(c_size_t) :: memory_limit_bytes = 0
   end type hxs_remesh_options
 
   !> Mirrors hxs_remesh_report.
@@ -407,6 +414,103 @@ module hexstruct
     real(c_double) :: seconds = 0
     integer(c_int32_t) :: stopped_by_limit = 0
   end type hxs_remesh_report
+
+  !> Mirrors hxs_align_options.
+  type, public, bind(C) :: hxs_align_options
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int64_t) :: max_corrections = 0
+    integer(c_int64_t) :: target_hexes = 0
+    integer(c_int64_t) :: seed = 0
+    real(c_double) :: max_boundary_distance = 0
+    integer(c_int32_t) :: optimize = 0
+    integer(c_int32_t) :: boundary = 0
+    real(c_double) :: feature_angle_degrees = 0
+    integer(c_int32_t) :: max_iterations = 0
+    real(c_double) :: time_limit_seconds = 0
+    integer(c_int32_t) :: threads = 0
+    integer(c_int32_t) :: accept_inverted = 0
+    type(c_funptr) :: progress = c_null_funptr
+    type(c_ptr) :: user_data = c_null_ptr
+    integer(c_size_t) :: memory_limit_bytes = 0
+  end type hxs_align_options
+
+  !> Mirrors hxs_align_report.
+  type, public, bind(C) :: hxs_align_report
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int64_t) :: candidates = 0
+    integer(c_int64_t) :: corrections = 0
+    integer(c_int64_t) :: components_before = 0
+    integer(c_int64_t) :: components_after = 0
+    integer(c_int64_t) :: singular_edges_before = 0
+    integer(c_int64_t) :: singular_edges_after = 0
+    integer(c_int32_t) :: singularity_graph_unchanged = 0
+    integer(c_int64_t) :: hexes = 0
+    real(c_double) :: min_scaled_jacobian_before = 0
+    real(c_double) :: avg_scaled_jacobian_before = 0
+    integer(c_int64_t) :: inverted_before = 0
+    real(c_double) :: min_scaled_jacobian = 0
+    real(c_double) :: avg_scaled_jacobian = 0
+    integer(c_int64_t) :: inverted = 0
+    real(c_double) :: hausdorff_relative = 0
+    integer(c_int64_t) :: iterations = 0
+    real(c_double) :: seconds = 0
+    integer(c_int32_t) :: stopped_by_limit = 0
+  end type hxs_align_report
+
+  ! How many candidates a hxs_simplify_report lists at most, fixed forever.
+  integer(c_int32_t), parameter, public :: HXS_SIMPLIFY_CANDIDATE_CAPACITY = 64
+
+  !> Mirrors hxs_simplify_options.
+  type, public, bind(C) :: hxs_simplify_options
+    integer(c_size_t) :: struct_size = 0
+    real(c_double) :: min_scaled_jacobian = 0
+    real(c_double) :: max_boundary_distance = 0
+    integer(c_int64_t) :: target_components = 0
+    real(c_double) :: target_ratio = 0
+    integer(c_int32_t) :: max_valence = 0
+    integer(c_int64_t) :: target_hexes = 0
+    integer(c_int32_t) :: features = 0
+    real(c_double) :: feature_angle_degrees = 0
+    integer(c_int32_t) :: strict_features = 0
+    integer(c_int32_t) :: max_removals = 0
+    integer(c_int32_t) :: max_candidates_per_step = 0
+    integer(c_int32_t) :: optimize_iterations = 0
+    real(c_double) :: optimize_time_limit_seconds = 0
+    real(c_double) :: time_limit_seconds = 0
+    integer(c_int64_t) :: memory_budget_bytes = 0
+    integer(c_int64_t) :: seed = 0
+    integer(c_int32_t) :: threads = 0
+    type(c_funptr) :: progress = c_null_funptr
+    type(c_ptr) :: user_data = c_null_ptr
+  end type hxs_simplify_options
+
+  !> Mirrors hxs_simplify_report.
+  type, public, bind(C) :: hxs_simplify_report
+    integer(c_size_t) :: struct_size = 0
+    integer(c_int64_t) :: components_before = 0
+    integer(c_int64_t) :: components_after = 0
+    integer(c_int64_t) :: hexes_before = 0
+    integer(c_int64_t) :: hexes = 0
+    integer(c_int64_t) :: removals = 0
+    integer(c_int64_t) :: sheet_removals = 0
+    integer(c_int64_t) :: chord_removals = 0
+    integer(c_int64_t) :: chosen_index = 0
+    integer(c_int64_t) :: rejected_removals = 0
+    real(c_double) :: min_scaled_jacobian_before = 0
+    real(c_double) :: avg_scaled_jacobian_before = 0
+    real(c_double) :: min_scaled_jacobian = 0
+    real(c_double) :: avg_scaled_jacobian = 0
+    real(c_double) :: hausdorff_relative = 0
+    real(c_double) :: seconds = 0
+    integer(c_int32_t) :: stopped_by_limit = 0
+    integer(c_int32_t) :: num_candidates = 0
+    integer(c_int64_t) :: candidate_index(64) = 0
+    integer(c_int64_t) :: candidate_components(64) = 0
+    real(c_double) :: candidate_min_scaled_jacobian(64) = 0
+    real(c_double) :: candidate_hausdorff_relative(64) = 0
+    integer(c_int64_t) :: candidate_inverted(64) = 0
+    integer(c_int32_t) :: candidate_passed(64) = 0
+  end type hxs_simplify_report
 
   public :: hxs_version, hxs_version_string
   public :: hxs_status_string, hxs_last_error
@@ -474,6 +578,9 @@ module hexstruct
   public :: hxs_optimize_options_init, hxs_optimize_report_init
   public :: hxs_optimize, hxs_remesh_options_init
   public :: hxs_remesh_report_init, hxs_remesh
+  public :: hxs_align_options_init, hxs_align_report_init
+  public :: hxs_align, hxs_simplify_options_init
+  public :: hxs_simplify_report_init, hxs_simplify
   public :: hxs_c_string
 
   interface
@@ -1460,6 +1567,38 @@ module hexstruct
       type(hxs_remesh_report), intent(inout) :: report
       integer(c_int32_t) :: r
     end function
+    subroutine c_hxs_align_options_init(options) bind(C, name="hxs_align_options_init")
+      import
+      type(hxs_align_options), intent(inout) :: options
+    end subroutine
+    subroutine c_hxs_align_report_init(report) bind(C, name="hxs_align_report_init")
+      import
+      type(hxs_align_report), intent(inout) :: report
+    end subroutine
+    function c_hxs_align(mesh, options, out_mesh, report) bind(C, name="hxs_align") result(r)
+      import
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: options
+      type(c_ptr), intent(out) :: out_mesh
+      type(hxs_align_report), intent(inout) :: report
+      integer(c_int32_t) :: r
+    end function
+    subroutine c_hxs_simplify_options_init(options) bind(C, name="hxs_simplify_options_init")
+      import
+      type(hxs_simplify_options), intent(inout) :: options
+    end subroutine
+    subroutine c_hxs_simplify_report_init(report) bind(C, name="hxs_simplify_report_init")
+      import
+      type(hxs_simplify_report), intent(inout) :: report
+    end subroutine
+    function c_hxs_simplify(mesh, options, out_mesh, report) bind(C, name="hxs_simplify") result(r)
+      import
+      type(c_ptr), value :: mesh
+      type(c_ptr), value :: options
+      type(c_ptr), intent(out) :: out_mesh
+      type(hxs_simplify_report), intent(inout) :: report
+      integer(c_int32_t) :: r
+    end function
     function c_strlen(s) bind(C, name="strlen") result(n)
       import
       type(c_ptr), value :: s
@@ -1611,7 +1750,7 @@ contains
     call c_hxs_write_options_init(options)
   end subroutine hxs_write_options_init
 
-  !> Write a mesh atomically (temporary file beside the target, then rename).
+  !> Write a mesh atomically (temporary file beside the target, then rename). Links are followed
   subroutine hxs_mesh_write(mesh, path, stat, options)
     type(hxs_mesh), intent(in) :: mesh
     character(len=*), intent(in) :: path
@@ -3251,5 +3390,55 @@ contains
     if (present(options)) options_p = c_loc(options)
     stat = c_hxs_remesh(mesh%p, options_p, out_mesh%p, report)
   end subroutine hxs_remesh
+
+  !> Set struct_size and every default. NULL is a no-op.
+  subroutine hxs_align_options_init(options)
+    type(hxs_align_options), intent(out) :: options
+    call c_hxs_align_options_init(options)
+  end subroutine hxs_align_options_init
+
+  !> Set struct_size; zero the rest. NULL is a no-op.
+  subroutine hxs_align_report_init(report)
+    type(hxs_align_report), intent(out) :: report
+    call c_hxs_align_report_init(report)
+  end subroutine hxs_align_report_init
+
+  !> Align a hex mesh's singularities: fewer base-complex components, the same singularity graph
+  subroutine hxs_align(mesh, out_mesh, report, stat, options)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_align_options), intent(in), optional, target :: options
+    type(hxs_mesh), intent(out) :: out_mesh
+    type(hxs_align_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: options_p
+    options_p = c_null_ptr
+    if (present(options)) options_p = c_loc(options)
+    stat = c_hxs_align(mesh%p, options_p, out_mesh%p, report)
+  end subroutine hxs_align
+
+  !> Set struct_size and every default. NULL is a no-op.
+  subroutine hxs_simplify_options_init(options)
+    type(hxs_simplify_options), intent(out) :: options
+    call c_hxs_simplify_options_init(options)
+  end subroutine hxs_simplify_options_init
+
+  !> Set struct_size; zero the rest. NULL is a no-op.
+  subroutine hxs_simplify_report_init(report)
+    type(hxs_simplify_report), intent(out) :: report
+    call c_hxs_simplify_report_init(report)
+  end subroutine hxs_simplify_report_init
+
+  !> Simplify a hex mesh's base-complex by collapsing sheets and chords (dissertation ch. 6).
+  subroutine hxs_simplify(mesh, out_mesh, report, stat, options)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_simplify_options), intent(in), optional, target :: options
+    type(hxs_mesh), intent(out) :: out_mesh
+    type(hxs_simplify_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: options_p
+    options_p = c_null_ptr
+    if (present(options)) options_p = c_loc(options)
+    stat = c_hxs_simplify(mesh%p, options_p, out_mesh%p, report)
+  end subroutine hxs_simplify
 
 end module hexstruct

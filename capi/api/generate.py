@@ -67,6 +67,9 @@ struct("hxs_generate_options",
            field("double", "optimize_seconds", "time limit of the final optimiser pass (run when a corner\n"
                  "scaled Jacobian is below 0.5), [0, 1e6]; 0 = skip; default 60 (a safety net: the\n"
                  "iteration limit normally ends it, so results do not depend on the load)", default="60"),
+           field("size_t", "memory_limit_bytes", "working memory allowed, bytes; 0 (default) = no limit: a request\n"
+          "whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY\n"
+          "before its large allocations", default="0", since="0.2"),
            field("double", "interior_edge_fraction", "inside, the tets grow from the surface's size up to\n"
                  "this fraction of the diagonal, [0, 0.2]; <= edge_fraction = uniform; default 0.02",
                  default="0.02", since="0.2"),

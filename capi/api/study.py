@@ -45,6 +45,9 @@ struct("hxs_dataset_options", "Options of hxs_dataset_generate(); defaults as th
           default="0"),
     field("hxs_progress_fn", "progress", "may be NULL (default); non-zero cancels", default="NULL"),
     field("void*", "user_data", "passed to progress; default NULL", default="NULL"),
+    field("size_t", "memory_limit_bytes", "working memory allowed, bytes; 0 (default) = no limit: a request\n"
+          "whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY\n"
+          "before its large allocations", default="0", since="0.2"),
 ])
 
 function("hxs_dataset_generate", "Make the perturbed dataset of a mesh (Algorithm 4).",
@@ -87,6 +90,9 @@ struct("hxs_study_options", "Options of the FEM eigenvalues and the sample evalu
           default="0"),
     field("hxs_progress_fn", "progress", "may be NULL (default); non-zero cancels", default="NULL"),
     field("void*", "user_data", "passed to progress; default NULL", default="NULL"),
+    field("size_t", "memory_limit_bytes", "working memory allowed, bytes; 0 (default) = no limit: a request\n"
+          "whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY\n"
+          "before its large allocations", default="0", since="0.2"),
 ])
 
 APPS = [("INVALID_ARGUMENT", "an unknown or repeated application, an option out of range")]
@@ -112,8 +118,10 @@ function("hxs_mesh_fem_eigenvalues",
          [Handle("mesh"), Value("hxs_fem_application", "application", "HXS_FEM_*"), Options("hxs_study_options"),
           ScalarOut("double", "out_smallest", "Min.E."), ScalarOut("double", "out_largest", "Max.E.")],
          statuses=[("INVALID_ARGUMENT", "bad Lame parameters or tolerance"), ("OUT_OF_RANGE", "application"),
-                   ("INVALID_MESH", "no hexes, an inverted or degenerate hex"), ("NOT_CONVERGED", ""),
-                   ("UNSUPPORTED", "built without Spectra and CHOLMOD")])
+                   ("INVALID_MESH", "no hexes, an inverted or degenerate hex, a hex repeating a vertex"),
+                   ("NOT_CONVERGED", "e.g. pieces apart or joined at an edge or vertex: a multiple zero eigenvalue"),
+                   ("UNSUPPORTED", "built without Spectra and CHOLMOD; a mesh whose extent is outside\n"
+                    "[2^-30, 2^64] (scale it)")])
 function("hxs_correlation_matrix",
          "Pearson correlation matrix (Eq. 7.1-7.2) of the columns of a row-major matrix of num_values =\n"
          "num_samples * num_columns values: num_columns^2 doubles. A constant column has r = 0 with\n"

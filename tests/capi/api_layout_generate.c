@@ -40,6 +40,7 @@ int main(void) {
   FIELD(hxs_generate_options, user_data);
   FIELD(hxs_generate_options, max_hausdorff_relative);
   FIELD(hxs_generate_options, optimize_seconds);
+  FIELD(hxs_generate_options, memory_limit_bytes);
   FIELD(hxs_generate_options, interior_edge_fraction);
   FIELD(hxs_generate_options, optimize_iterations);
   FIELD(hxs_generate_options, padding);

@@ -73,6 +73,10 @@ typedef struct hxs_generate_options {
    * scaled Jacobian is below 0.5), [0, 1e6]; 0 = skip; default 60 (a safety net: the
    * iteration limit normally ends it, so results do not depend on the load) */
   double optimize_seconds;
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
   /* inside, the tets grow from the surface's size up to
    * this fraction of the diagonal, [0, 0.2]; <= edge_fraction = uniform; default 0.02 (since 0.2) */
   double interior_edge_fraction;

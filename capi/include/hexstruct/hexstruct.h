@@ -27,6 +27,25 @@
  * - Options and report structs start with struct_size; call the matching _init() first.
  * - Thread safety: "per handle" unless stated: calls on different handles may run
  *   concurrently, and const queries on one handle too; never destroy a handle in use.
+ * - Handle lifetime: a handle is valid from the call that creates it until its destroy
+ *   call. Using a handle after destroying it, destroying it twice, or passing a pointer the
+ *   library did not return (or a handle of another type) is undefined behaviour, as with
+ *   free() and SQLite's sqlite3_close(): the memory may already belong to something else.
+ *   Every handle starts with a magic tag that its destroy clears, so such a pointer is often
+ *   refused with HXS_ERROR_INVALID_HANDLE (and a destroy of it ignored) — a best-effort
+ *   diagnostic, never a guarantee. Set your pointer to NULL after destroying it: destroy
+ *   functions accept NULL.
+ * - Limits: a mesh holds at most 2^31-1 vertices, hexes, edges and quads (topology stores
+ *   32-bit indices); larger counts are refused with HXS_ERROR_UNSUPPORTED where they are
+ *   first known (array counts before anything is copied, a file's declared counts), edges
+ *   and quads when the topology is built.
+ * - Files are written atomically (a temporary file in the target's folder, renamed over
+ *   it). Symbolic links are followed as cp follows them: the link stays and its final
+ *   target is replaced. A target that exists but is not a regular file (a directory, a
+ *   device node such as /dev/null, a FIFO) is refused with HXS_ERROR_IO.
+ * - Long operations take a progress callback that can cancel (HXS_ERROR_CANCELLED, no
+ *   output) and, in their options, memory_limit_bytes: a request whose estimated working
+ *   memory exceeds it fails with HXS_ERROR_OUT_OF_MEMORY before the large allocations.
  */
 #ifndef HEXSTRUCT_H
 #define HEXSTRUCT_H
@@ -109,8 +128,8 @@ HXS_API void hxs_free(void* pointer);
 /** Optional parts of the library, compiled in or out at build time. */
 typedef int32_t hxs_feature;
 enum {
-  HXS_FEATURE_VTU = 1, /* .vtu reading and writing (the VTK part) */
-  HXS_FEATURE_SURFACES = 2, /* OFF/OBJ/STL/PLY triangle surfaces (the OpenMesh part) */
+  HXS_FEATURE_VTU = 1, /* .vtu writing (the VTK part); .vtu reading is always built */
+  HXS_FEATURE_SURFACES = 2, /* OFF/OBJ/STL/PLY triangle surfaces (always built since 0.2: our own readers) */
   HXS_FEATURE_EXODUS = 3, /* Exodus II reading and writing (libexodusii) */
   HXS_FEATURE_CGNS = 4, /* CGNS reading and writing (libcgns) */
   HXS_FEATURE_STUDY_EIGENVALUES = 5 /* FEM eigenvalues of the metric study (the Spectra and CHOLMOD part) */
@@ -167,7 +186,8 @@ enum {
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL coordinates with a non-zero num_vertices;
  *          NULL hexes with a non-zero num_hexes; NULL out_mesh; negative count),
  *          HXS_ERROR_OUT_OF_RANGE (a vertex id outside [0, num_vertices)),
- *          HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (NaN or infinite coordinate)
+ *          HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (NaN or infinite coordinate),
+ *          HXS_ERROR_UNSUPPORTED (more than 2^31-1 vertices or hexes (refused before copying))
  *  Ownership: the caller destroys *out_mesh with hxs_mesh_destroy. Thread safety: any.
  *  Since: 0.1 */
 HXS_API hxs_status hxs_mesh_create(const double* coordinates, hxs_id num_vertices, const hxs_id* hexes,
@@ -203,9 +223,10 @@ HXS_API void hxs_read_options_init(hxs_read_options* options);
  *          HXS_ERROR_FORMAT (malformed, truncated, a hex using a missing vertex, a NaN/Inf
  *          coordinate, an unknown cell type, 8-node cells under VTK type 10 without the option:
  *          the message names file, line and problem), HXS_ERROR_IO (cannot open or read),
- *          HXS_ERROR_UNSUPPORTED (.vtu without the VTK part, Exodus or CGNS without theirs;
- *          MFEM files; binary Gmsh; Abaqus, which is written only), HXS_ERROR_VERSION_MISMATCH
- *          (a struct_size no release has shipped)
+ *          HXS_ERROR_UNSUPPORTED (Exodus or CGNS without their parts; .vtu compressed with LZ4
+ *          or LZMA; MFEM files; binary Gmsh; Abaqus, which is written only; a file that holds
+ *          more than 2^31-1 vertices or hexes), HXS_ERROR_VERSION_MISMATCH (a struct_size no
+ *          release has shipped)
  *  Ownership: the caller destroys *out_mesh. Thread safety: any. Since: 0.2 */
 HXS_API hxs_status hxs_mesh_read(const char* path, const hxs_read_options* options, hxs_mesh_t** out_mesh);
 
@@ -240,15 +261,17 @@ typedef struct hxs_write_options {
  *  Ownership: nothing is retained. Thread safety: any. Since: 0.1 */
 HXS_API void hxs_write_options_init(hxs_write_options* options);
 
-/** Write a mesh atomically (temporary file beside the target, then rename).
+/** Write a mesh atomically (temporary file beside the target, then rename). Links are followed
+ *  (the link's final target is replaced); a target that is not a regular file is refused.
  *  @param[in] mesh  a mesh handle
  *  @param[in] path  UTF-8 file name; the extension picks the format with HXS_FORMAT_AUTO
  *  @param[in] options  NULL = defaults; else initialised by hxs_write_options_init()
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL path; NULL path, unknown extension, an
  *          array whose num_entries is not the mesh's number of hexes or vertices),
  *          HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_OUT_OF_RANGE (unknown
- *          options->format), HXS_ERROR_IO, HXS_ERROR_UNSUPPORTED, HXS_ERROR_VERSION_MISMATCH (a
- *          struct_size no release has shipped)
+ *          options->format), HXS_ERROR_IO (the folder is missing or not writable; the target is
+ *          a directory, device node, FIFO or socket; a link loop), HXS_ERROR_UNSUPPORTED,
+ *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped)
  *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.1 */
 HXS_API hxs_status hxs_mesh_write(const hxs_mesh_t* mesh, const char* path, const hxs_write_options* options);
 
@@ -421,7 +444,7 @@ enum { HXS_PROBLEM_CAPACITY = 16 };
 /** The validation report. Set struct_size (hxs_validation_report_init) before the call. */
 typedef struct hxs_validation_report {
   size_t struct_size; /* set by hxs_validation_report_init() */
-  int32_t valid; /* 1: manifold, oriented, no inverted/degenerate/duplicate hex */
+  int32_t valid; /* 1: valid_for_structure and no inverted or degenerate hex */
   int32_t topology_checked; /* 0 when a hex repeats a vertex: topological checks skipped */
   hxs_id num_problems[HXS_PROBLEM_CAPACITY]; /* indexed by hxs_problem */
   hxs_id num_vertices;
@@ -435,6 +458,11 @@ typedef struct hxs_validation_report {
   hxs_id euler_boundary; /* Vb - Eb + Fb */
   hxs_id boundary_components; /* connected boundary surfaces */
   hxs_id genus; /* total genus of the boundary: (2*components - euler_boundary)/2 */
+  /* 1: hxs_structure_extract() (and remesh, optimise) accept the mesh: no hex repeats a vertex,
+   * no duplicate hexes, no non-manifold quad, edge or vertex, no open boundary edge, no
+   * inconsistently oriented quad. Inverted and degenerate hexes are fine. `valid` adds: no
+   * inverted or degenerate hex (since 0.2) */
+  int32_t valid_for_structure;
 } hxs_validation_report;
 
 /** Set struct_size; zero the rest. NULL is a no-op.
@@ -483,8 +511,9 @@ typedef struct hxs_surface_s hxs_surface_t;
 /** Read a triangle surface (OFF, OBJ, STL, PLY; polygons are refused).
  *  @param[in] path  UTF-8 file name
  *  @param[out] out_surface  the new surface, NULL on failure
- *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL path; NULL out_surface), HXS_ERROR_FORMAT,
- *          HXS_ERROR_IO, HXS_ERROR_UNSUPPORTED (built without OpenMesh)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL path; NULL out_surface), HXS_ERROR_FORMAT
+ *          (malformed, truncated, polygons, NaN/Inf, ids out of range: the message names file
+ *          and line (or byte)), HXS_ERROR_IO, HXS_ERROR_UNSUPPORTED (binary OFF)
  *  Ownership: the caller destroys *out_surface with hxs_surface_destroy. Thread safety: any.
  *  Since: 0.1 */
 HXS_API hxs_status hxs_surface_read(const char* path, hxs_surface_t** out_surface);
@@ -683,6 +712,10 @@ typedef struct hxs_quality_options {
    * mean signed hex volume; 1: reference_volume below */
   int32_t use_reference_volume;
   double reference_volume; /* used when use_reference_volume is 1; default 0 */
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
 } hxs_quality_options;
 
 /** Set struct_size and every default. NULL is a no-op.
@@ -803,6 +836,10 @@ typedef struct hxs_structure_options {
   size_t struct_size; /* set by hxs_structure_options_init() */
   hxs_progress_fn progress; /* called with fractions 0..1; non-zero return cancels; default NULL */
   void* user_data; /* passed to progress; default NULL */
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
 } hxs_structure_options;
 
 /** Set struct_size and every default. NULL is a no-op.
@@ -816,11 +853,13 @@ HXS_API void hxs_structure_options_init(hxs_structure_options* options);
  *  @param[in] options  NULL = defaults; else initialised by hxs_structure_options_init()
  *  @param[out] out_structure  the new structure, NULL on failure
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_structure), HXS_ERROR_INVALID_HANDLE
- *          (NULL or stale mesh), HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (not manifold,
- *          or a hex repeats a vertex: the message names the first offending quad, edge, vertex
- *          or hex), HXS_ERROR_UNSUPPORTED (more than 2^31-1 elements),
- *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped),
- *          HXS_ERROR_CANCELLED (the progress callback returned non-zero; no structure)
+ *          (NULL or stale mesh), HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (not valid for
+ *          structure (hxs_validation_report.valid_for_structure: a hex repeating a vertex,
+ *          duplicate hexes, not manifold, an open boundary, inconsistent orientation): the
+ *          message names the first offending hex, quad, edge or vertex), HXS_ERROR_UNSUPPORTED
+ *          (more than 2^31-1 elements), HXS_ERROR_VERSION_MISMATCH (a struct_size no release
+ *          has shipped), HXS_ERROR_CANCELLED (the progress callback returned non-zero; no
+ *          structure)
  *  Ownership: the caller destroys *out_structure with hxs_structure_destroy. Thread safety: per
  *  handle (the mesh may be used concurrently by const calls). Since: 0.2 */
 HXS_API hxs_status hxs_structure_extract(const hxs_mesh_t* mesh, const hxs_structure_options* options,
@@ -1650,6 +1689,10 @@ typedef struct hxs_dataset_options {
   int32_t threads; /* >= 0; 0 (default) = all hardware threads; the result does not depend on it */
   hxs_progress_fn progress; /* may be NULL (default); non-zero cancels */
   void* user_data; /* passed to progress; default NULL */
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
 } hxs_dataset_options;
 
 /** Set struct_size and every default. NULL is a no-op.
@@ -1747,6 +1790,10 @@ typedef struct hxs_study_options {
   int32_t threads; /* >= 0; 0 (default) = all hardware threads; values do not depend on it */
   hxs_progress_fn progress; /* may be NULL (default); non-zero cancels */
   void* user_data; /* passed to progress; default NULL */
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
 } hxs_study_options;
 
 /** Set struct_size and every default. NULL is a no-op.
@@ -1808,9 +1855,11 @@ HXS_API hxs_status hxs_dataset_evaluate(const hxs_dataset_t* dataset, hxs_id fir
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_smallest; NULL out_largest; bad Lame
  *          parameters or tolerance), HXS_ERROR_INVALID_HANDLE (NULL or stale mesh),
  *          HXS_ERROR_OUT_OF_RANGE (unknown application; application), HXS_ERROR_INVALID_MESH
- *          (no hexes, an inverted or degenerate hex), HXS_ERROR_NOT_CONVERGED,
- *          HXS_ERROR_UNSUPPORTED (built without Spectra and CHOLMOD),
- *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped)
+ *          (no hexes, an inverted or degenerate hex, a hex repeating a vertex),
+ *          HXS_ERROR_NOT_CONVERGED (e.g. pieces apart or joined at an edge or vertex: a
+ *          multiple zero eigenvalue), HXS_ERROR_UNSUPPORTED (built without Spectra and CHOLMOD;
+ *          a mesh whose extent is outside [2^-30, 2^64] (scale it)), HXS_ERROR_VERSION_MISMATCH
+ *          (a struct_size no release has shipped)
  *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.1 */
 HXS_API hxs_status hxs_mesh_fem_eigenvalues(const hxs_mesh_t* mesh, hxs_fem_application application,
                                             const hxs_study_options* options, double* out_smallest,
@@ -1959,6 +2008,10 @@ typedef struct hxs_optimize_options {
   int32_t accept_inverted; /* 1: return the mesh even with inverted hexes left; default 0 */
   hxs_progress_fn progress; /* called on the calling thread; non-zero cancels; default NULL */
   void* user_data; /* passed to progress; default NULL */
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
 } hxs_optimize_options;
 
 /** Set struct_size and every default. NULL is a no-op.
@@ -2020,6 +2073,10 @@ typedef struct hxs_remesh_options {
   int32_t accept_inverted; /* 1: return the mesh even with inverted hexes left; default 0 */
   hxs_progress_fn progress; /* called on the calling thread; non-zero cancels; default NULL */
   void* user_data; /* passed to progress; default NULL */
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
 } hxs_remesh_options;
 
 /** Set struct_size and every default. NULL is a no-op.
@@ -2073,6 +2130,216 @@ HXS_API void hxs_remesh_report_init(hxs_remesh_report* report);
  *  Thread safety: per handle (the input may be used concurrently by const calls). Since: 0.2 */
 HXS_API hxs_status hxs_remesh(const hxs_mesh_t* mesh, const hxs_remesh_options* options, hxs_mesh_t** out_mesh,
                               hxs_remesh_report* report);
+
+/* ======================================================================================
+ * Align
+ *
+ * Alignment keeps the singularity graph and removes the components that misaligned
+ * singularities create. A misalignment candidate is a base-complex sheet between two face
+ * sheets whose singular edges are not aligned with each other; correcting it replaces the
+ * two face sheets by one zig-zag face sheet through the candidate's components, whose corners
+ * keep every singular edge in place, so the neighbouring components grow into the sheet's
+ * space and the singular edges of both sides end up on one separation surface. Candidates
+ * are ranked by W = G + N_B' (G = A + 6 T^2: A the quads of a face sheet, T its thickness;
+ * N_B' the component count the correction leaves, learnt on a coarse copy of the
+ * base-complex), corrected one by one, each result checked (singularity graph equal to the
+ * input's, every component a cuboid, boundary within max_boundary_distance of the input's
+ * surface; else the next candidate is tried) until none is left or max_corrections are done. The
+ * corrected mesh is then re-parameterised to target_hexes hexes over its base-complex and
+ * optimised as hxs_remesh() does. Results are the same for any thread count.
+ * ====================================================================================== */
+
+/** Options for hxs_align(). */
+typedef struct hxs_align_options {
+  size_t struct_size; /* set by hxs_align_options_init() */
+  hxs_id max_corrections; /* p: corrections at most, >= -1; -1 (default) = until no candidate is left */
+  hxs_id target_hexes; /* N_H, the element count to aim at, >= 0; 0 (default) = the input's */
+  int64_t seed; /* for configuration choices the constraints leave open; any value; default 1 */
+  /* a correction is taken only if the corrected mesh's boundary stays this close to the input
+   * surface, relative to its bounding-box diagonal, >= 0; 0 = no limit; default 0.01 */
+  double max_boundary_distance;
+  int32_t optimize; /* 1 (default): optimise the re-parameterised mesh; 0: return it as laid */
+  int32_t boundary; /* an hxs_boundary_mode; default HXS_BOUNDARY_SURFACE_FEATURES */
+  double feature_angle_degrees; /* sharp when boundary face normals differ by more, in (0, 180); default 35 */
+  int32_t max_iterations; /* L-BFGS iterations in all, >= 1; default 4000 */
+  double time_limit_seconds; /* >= 0; 0 (default) = none; else the best mesh reached is kept */
+  int32_t threads; /* worker threads, >= 0; 0 (default) = all hardware threads */
+  int32_t accept_inverted; /* 1: return the mesh even with inverted hexes left; default 0 */
+  hxs_progress_fn progress; /* called on the calling thread; non-zero cancels; default NULL */
+  void* user_data; /* passed to progress; default NULL */
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (from the counts and options) exceeds it fails with HXS_ERROR_OUT_OF_MEMORY
+   * before its large allocations (since 0.2) */
+  size_t memory_limit_bytes;
+} hxs_align_options;
+
+/** Set struct_size and every default. NULL is a no-op.
+ *  @param[out] options  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.2 */
+HXS_API void hxs_align_options_init(hxs_align_options* options);
+
+/** What hxs_align() did. Set struct_size (hxs_align_report_init) before the call; it is filled
+ *  also when the call returns HXS_ERROR_NOT_CONVERGED. "before" is the re-parameterised mesh
+ *  before optimisation; hausdorff_relative is measured against the input's boundary. */
+typedef struct hxs_align_report {
+  size_t struct_size; /* set by hxs_align_report_init() */
+  hxs_id candidates; /* misalignment candidates detected in the input */
+  hxs_id corrections; /* candidates corrected */
+  hxs_id components_before; /* base-complex components of the input */
+  hxs_id components_after; /* of the result, extracted anew */
+  hxs_id singular_edges_before; /* singular edges of the input */
+  hxs_id singular_edges_after; /* of the result */
+  int32_t singularity_graph_unchanged; /* 1 when the result's singularity graph equals the input's */
+  hxs_id hexes; /* of the result */
+  double min_scaled_jacobian_before;
+  double avg_scaled_jacobian_before;
+  hxs_id inverted_before; /* hexes with scaled Jacobian <= 0 */
+  double min_scaled_jacobian; /* of the result */
+  double avg_scaled_jacobian;
+  hxs_id inverted;
+  double hausdorff_relative; /* symmetric boundary distance / input bounding-box diagonal */
+  hxs_id iterations; /* L-BFGS iterations done */
+  double seconds; /* wall-clock time of the call */
+  int32_t stopped_by_limit; /* 1 when the iteration or time limit ended the optimisation */
+} hxs_align_report;
+
+/** Set struct_size; zero the rest. NULL is a no-op.
+ *  @param[out] report  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.2 */
+HXS_API void hxs_align_report_init(hxs_align_report* report);
+
+/** Align a hex mesh's singularities: fewer base-complex components, the same singularity graph
+ *  (dissertation ch. 5), re-parameterised to about target_hexes hexes and optimised.
+ *  @param[in] mesh  a manifold mesh whose base-complex components are all topological cubes
+ *  @param[in] options  NULL = defaults; else initialised by hxs_align_options_init()
+ *  @param[out] out_mesh  the new mesh, NULL on failure
+ *  @param[in,out] report  struct_size set by hxs_align_report_init(); filled by the call
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_mesh; NULL report; an option out of its
+ *          range), HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_OUT_OF_MEMORY,
+ *          HXS_ERROR_INVALID_MESH (empty, not manifold, not consistently oriented, duplicate
+ *          hexes, or a hex repeats a vertex: the message names the first problem; a
+ *          base-complex component is not a topological cube), HXS_ERROR_NOT_CONVERGED (inverted
+ *          hexes remain (report->inverted) and accept_inverted is 0: no mesh),
+ *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped),
+ *          HXS_ERROR_CANCELLED (the progress callback returned non-zero: no mesh)
+ *  A mesh without misalignment candidates is re-parameterised and optimised only
+ *  (corrections = 0).
+ *  Ownership: the caller destroys *out_mesh with hxs_mesh_destroy; the input is not modified.
+ *  Thread safety: per handle (the input may be used concurrently by const calls). Since: 0.2 */
+HXS_API hxs_status hxs_align(const hxs_mesh_t* mesh, const hxs_align_options* options, hxs_mesh_t** out_mesh,
+                             hxs_align_report* report);
+
+/* ======================================================================================
+ * Simplify
+ *
+ * hxs_simplify() returns a mesh with a far simpler base-complex and leaves the input untouched.
+ * It repeatedly ranks the base-complex sheets (Eq. 6.1-6.8: thin, small sheets whose removal
+ * keeps edge valences near ideal first), collapses the best regular one - for a tangled or
+ * tangent sheet a chord at that region first, chords when no sheet can go - and skips every
+ * removal that would change either Euler characteristic, break manifoldness, push an edge
+ * valence outside [3, max_valence] or leave a boundary vertex in fewer than 3 boundary quads.
+ * After each removal the mesh is re-parameterised over its new base-complex (target_hexes
+ * elements) with its boundary projected onto the input's surface. The whole sequence is kept
+ * (within memory_budget_bytes; other states are rebuilt by replaying their removals), then
+ * binary-searched: each candidate is optimised like hxs_optimize (boundary on the input's
+ * surface, sharp features kept) and passes when no hex is inverted, its minimum scaled
+ * Jacobian exceeds min_scaled_jacobian and its boundary distance is at most
+ * max_boundary_distance. The simplest passing candidate is returned. Deterministic: the same
+ * input and options give the same mesh for any thread count.
+ * ====================================================================================== */
+
+/** How many candidates a hxs_simplify_report lists at most, fixed forever. */
+enum { HXS_SIMPLIFY_CANDIDATE_CAPACITY = 64 };
+
+/** Options for hxs_simplify(). */
+typedef struct hxs_simplify_options {
+  size_t struct_size; /* set by hxs_simplify_options_init() */
+  double min_scaled_jacobian; /* the test: min scaled Jacobian above this, in [-1, 1); default 0 */
+  /* the test: boundary distance / bounding-box diagonal at most this, > 0;
+   * default 0.01 */
+  double max_boundary_distance;
+  hxs_id target_components; /* stop removing at this many components, >= 0; 0 (default) = as far as possible */
+  double target_ratio; /* or once this fraction of the components is gone, in [0, 1); 0 (default) = none */
+  /* largest edge valence a removal may create, >= 0; 0 (default) = 1 + the
+   * input's largest (a larger value relaxes the constraint, Fig. 6.17) */
+  int32_t max_valence;
+  hxs_id target_hexes; /* element count of every state, >= 0; 0 (default) = the input's */
+  int32_t features; /* 1 (default): keep sharp edges and corners; 0: the boundary is one smooth surface */
+  double feature_angle_degrees; /* sharp when boundary face normals differ by more, in (0, 180); default 35 */
+  int32_t strict_features; /* 1: never merge two feature corners or curves (fewer removals); default 0 */
+  int32_t max_removals; /* length limit of the sequence, >= 0; 0 (default) = none */
+  int32_t max_candidates_per_step; /* removals tried per step, >= 1; default 256 */
+  int32_t optimize_iterations; /* L-BFGS budget of each candidate's optimisation, >= 1; default 2000 */
+  double optimize_time_limit_seconds; /* per candidate, >= 0; 0 (default) = none */
+  double time_limit_seconds; /* the removal phase stops after this, >= 0; 0 (default) = none */
+  int64_t memory_budget_bytes; /* bytes the stored sequence may use, >= 0; 0 (default) = 1 GiB */
+  int64_t seed; /* breaks exact ranking ties; default 0 (by id) */
+  int32_t threads; /* worker threads, >= 0; 0 (default) = all hardware threads */
+  hxs_progress_fn progress; /* called on the calling thread; non-zero cancels; default NULL */
+  void* user_data; /* passed to progress; default NULL */
+} hxs_simplify_options;
+
+/** Set struct_size and every default. NULL is a no-op.
+ *  @param[out] options  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.2 */
+HXS_API void hxs_simplify_options_init(hxs_simplify_options* options);
+
+/** What hxs_simplify() did. Set struct_size (hxs_simplify_report_init) before the call; it is
+ *  filled also when the call returns HXS_ERROR_NOT_CONVERGED. */
+typedef struct hxs_simplify_report {
+  size_t struct_size; /* set by hxs_simplify_report_init() */
+  hxs_id components_before; /* base-complex components of the input */
+  hxs_id components_after; /* of the result (0 when no candidate passed) */
+  hxs_id hexes_before;
+  hxs_id hexes; /* of the result */
+  hxs_id removals; /* length of the removal sequence */
+  hxs_id sheet_removals;
+  hxs_id chord_removals;
+  hxs_id chosen_index; /* position of the result in the sequence (0 = the input), -1 when none passed */
+  hxs_id rejected_removals; /* removals skipped because a constraint would break */
+  double min_scaled_jacobian_before; /* of the input */
+  double avg_scaled_jacobian_before;
+  double min_scaled_jacobian; /* of the result */
+  double avg_scaled_jacobian;
+  double hausdorff_relative; /* symmetric boundary distance / input bounding-box diagonal */
+  double seconds; /* wall-clock time of the call */
+  int32_t stopped_by_limit; /* 1 when time_limit_seconds ended the removal phase */
+  int32_t num_candidates; /* candidates optimised by the search (the first listed below) */
+  hxs_id candidate_index[HXS_SIMPLIFY_CANDIDATE_CAPACITY]; /* sequence position of each candidate */
+  hxs_id candidate_components[HXS_SIMPLIFY_CANDIDATE_CAPACITY]; /* its component count */
+  double candidate_min_scaled_jacobian[HXS_SIMPLIFY_CANDIDATE_CAPACITY]; /* after optimisation */
+  double candidate_hausdorff_relative[HXS_SIMPLIFY_CANDIDATE_CAPACITY];
+  hxs_id candidate_inverted[HXS_SIMPLIFY_CANDIDATE_CAPACITY]; /* hexes left inverted */
+  int32_t candidate_passed[HXS_SIMPLIFY_CANDIDATE_CAPACITY]; /* 1 when it passed the test */
+} hxs_simplify_report;
+
+/** Set struct_size; zero the rest. NULL is a no-op.
+ *  @param[out] report  the struct to initialise, or NULL
+ *  Cannot fail.
+ *  Ownership: nothing is retained. Thread safety: any. Since: 0.2 */
+HXS_API void hxs_simplify_report_init(hxs_simplify_report* report);
+
+/** Simplify a hex mesh's base-complex by collapsing sheets and chords (dissertation ch. 6).
+ *  @param[in] mesh  a manifold hex mesh with a closed boundary (inverted hexes are fine)
+ *  @param[in] options  NULL = defaults; else initialised by hxs_simplify_options_init()
+ *  @param[out] out_mesh  the new mesh, NULL on failure
+ *  @param[in,out] report  struct_size set by hxs_simplify_report_init(); filled by the call
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_mesh; NULL report; an option out of its
+ *          range), HXS_ERROR_INVALID_HANDLE (NULL or stale mesh), HXS_ERROR_OUT_OF_MEMORY,
+ *          HXS_ERROR_INVALID_MESH (empty, not manifold, open boundary, duplicate hexes, or a
+ *          hex repeats a vertex: the message names the first problem), HXS_ERROR_NOT_CONVERGED
+ *          (no candidate, not even the optimised input, passed the test: no mesh; the report
+ *          lists the candidates and why they failed), HXS_ERROR_VERSION_MISMATCH (a struct_size
+ *          no release has shipped), HXS_ERROR_CANCELLED (the progress callback returned
+ *          non-zero: no mesh)
+ *  Vertex and hex numbering of the result are new; data arrays of the input are not carried over.
+ *  Ownership: the caller destroys *out_mesh with hxs_mesh_destroy; the input is not modified.
+ *  Thread safety: per handle (the input may be used concurrently by const calls). Since: 0.2 */
+HXS_API hxs_status hxs_simplify(const hxs_mesh_t* mesh, const hxs_simplify_options* options, hxs_mesh_t** out_mesh,
+                                hxs_simplify_report* report);
 
 #ifdef __cplusplus
 }
