@@ -58,7 +58,7 @@ TetMesh tetgen_tetrahedralize(const TriangleSurface& surface, double max_edge) {
   const int64_t nv = surface.num_vertices();
   tetgenio in, out;
   fill_plc(surface, in);
-  // p: PLC, q1.5: radius-edge quality, a: max volume (a regular tet of the edge), Y: keep the
+  // p: PLC, q2: radius-edge ratio bound, a: max volume (a regular tet of the edge), Y: keep the
   // boundary triangles, z: 0-based, Q: quiet. Refinement under q grades the tets from the
   // boundary triangles' size up to max_edge inside.
   const double volume = max_edge * max_edge * max_edge / (6.0 * std::sqrt(2.0));

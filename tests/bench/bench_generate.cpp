@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/hex_topology.hpp"
 #include "core/io/mesh_io.hpp"
 #include "fixtures/surface_fixtures.hpp"
 #include "generate/generate_sweep.hpp"
@@ -29,6 +30,31 @@ hxs::SweepExtremum around(std::vector<std::array<double, 3>> points, double radi
   e.points = std::move(points);
   e.radius = radius;
   return e;
+}
+
+// The boundary quads of a published hex mesh, each split into two triangles, unused vertices
+// dropped: the surfaces of Table 4.1's kitten and rocker arm are not in ../shared/data/surf,
+// but hex meshes of the same models are (coarser than the originals, so the shape is faceted).
+hxs::TriangleSurface hex_boundary(const std::string& path) {
+  const hxs::HexMesh mesh = hxs::read_hex_mesh(path).mesh;
+  const hxs::HexTopology& topology = mesh.topology();
+  std::vector<int64_t> index(static_cast<size_t>(mesh.num_vertices()), -1);
+  hxs::TriangleSurface out;
+  auto vertex = [&](hxs::VertexId v) {
+    int64_t& i = index[static_cast<size_t>(v.value())];
+    if (i < 0) {
+      i = out.num_vertices();
+      const double* p = &mesh.coordinates()[3 * static_cast<size_t>(v.value())];
+      out.coordinates.insert(out.coordinates.end(), p, p + 3);
+    }
+    return i;
+  };
+  for (const hxs::QuadId q : topology.boundary_quads()) {
+    const auto c = topology.quad_vertices(q);
+    const int64_t a = vertex(c[0]), b = vertex(c[1]), d = vertex(c[2]), e = vertex(c[3]);
+    out.triangles.insert(out.triangles.end(), {a, b, d, a, d, e});
+  }
+  return out;
 }
 
 struct Shape {
@@ -131,6 +157,9 @@ int main(int argc, char** argv) {
     for (const char* f : {"cinolib_sphere_coarse.obj", "libigl_bunny.off", "cgal_femur.off", "cgal_hand.off",
                           "cgal_knot.off", "cgal_eight.off", "cgal_joint.off", "cinolib_torus.obj"})
       shapes.push_back({f, file(f), none});
+    const std::string hex = std::string(HXS_SHARED_DATA_DIR) + "/hex/pz_hexalab_copies/";
+    for (const char* f : {"kitten.mesh", "rockarm.vtk"})
+      shapes.push_back({std::string(f) + " (hex boundary)", [path = hex + f] { return hex_boundary(path); }, none});
     // §4.5's designs for the bunny: the maxima at the two ear tips, the minimum at the tail or
     // on the whole base.
     shapes.push_back({"libigl_bunny.off, tail to ears", file("libigl_bunny.off"), [](hxs::SweepOptions& s) {
