@@ -82,21 +82,43 @@ ExtremaSets select_extrema(const TriangleSurface& s, const SweepOptions& options
     std::vector<double> t(static_cast<size_t>(nv));
     for (int64_t i = 0; i < nv; ++i) t[i] = (vertex(s, i) - mean).dot(axis);
     const double lo = *std::min_element(t.begin(), t.end()), hi = *std::max_element(t.begin(), t.end());
-    // Each end's band doubles (at most 64×) until it holds at least 4 whole triangles: a
-    // pointed end may have a single vertex within the first band.
+    // Per end, the patch around the extreme vertex: the band's whole triangles connected to it
+    // through shared vertices. A band may also catch the tip of another protrusion (a second
+    // ear), which would make the end region two parts; the principal axis has one end.
+    // The band doubles (at most 64×) until the patch holds at least 4 triangles: a pointed
+    // end may have a single vertex within the first band.
+    const int64_t nt = s.num_triangles();
+    std::vector<std::vector<int64_t>> vertex_triangles(static_cast<size_t>(nv));
+    for (int64_t f = 0; f < nt; ++f)
+      for (int k = 0; k < 3; ++k) vertex_triangles[s.triangles[3 * f + k]].push_back(f);
     for (int end = 0; end < 2; ++end) {
+      const int64_t tip = static_cast<int64_t>(
+          (end == 0 ? std::min_element(t.begin(), t.end()) : std::max_element(t.begin(), t.end())) - t.begin());
       double band = options.default_end_band * (hi - lo);
       auto in = [&](int64_t i) { return end == 0 ? t[i] <= lo + band : t[i] >= hi - band; };
-      auto whole_triangles = [&] {
-        int64_t n = 0;
-        for (int64_t f = 0; f < s.num_triangles(); ++f)
-          n += in(s.triangles[3 * f]) && in(s.triangles[3 * f + 1]) && in(s.triangles[3 * f + 2]);
-        return n;
+      auto whole = [&](int64_t f) { return in(s.triangles[3 * f]) && in(s.triangles[3 * f + 1]) && in(s.triangles[3 * f + 2]); };
+      std::vector<uint8_t> in_patch;
+      auto patch = [&] {  // triangles reached from the tip's whole triangles (breadth first)
+        in_patch.assign(static_cast<size_t>(nt), 0);
+        std::vector<int64_t> queue;
+        for (int64_t f : vertex_triangles[tip])
+          if (whole(f)) in_patch[f] = 1, queue.push_back(f);
+        for (size_t q = 0; q < queue.size(); ++q)
+          for (int k = 0; k < 3; ++k)
+            for (int64_t g : vertex_triangles[s.triangles[3 * queue[q] + k]])
+              if (!in_patch[g] && whole(g)) in_patch[g] = 1, queue.push_back(g);
+        return static_cast<int64_t>(queue.size());
       };
-      for (int k = 0; k < 6 && whole_triangles() < 4; ++k) band *= 2;
+      for (int k = 0; k < 6 && patch() < 4; ++k) band *= 2;
+      patch();
+      std::vector<uint8_t> chosen(static_cast<size_t>(nv), 0);
+      chosen[tip] = 1;
+      for (int64_t f = 0; f < nt; ++f)
+        if (in_patch[f])
+          for (int k = 0; k < 3; ++k) chosen[s.triangles[3 * f + k]] = 1;
       auto& set = end == 0 ? sets.minimum : sets.maximum;
       for (int64_t i = 0; i < nv; ++i)
-        if (in(i)) set.push_back(i);
+        if (chosen[i]) set.push_back(i);
     }
   }
   std::vector<int64_t> both;

@@ -16,9 +16,9 @@ struct ExtremaSets {
 };
 
 /// Throws Error(InvalidArgument) for an out-of-range id, an empty set, or overlapping sets.
-/// Default ends: the surface vertices whose coordinate along the principal axis (PCA of the
-/// vertices) lies within `default_end_band` of the extent from the smallest / largest value,
-/// the band doubled (at most 64×) until it holds at least 4 whole triangles.
+/// Default ends: at each end of the principal axis (PCA of the vertices), the patch of whole
+/// triangles within `default_end_band` of the extent that is connected to the extreme vertex
+/// (vertex-sharing), the band doubled (at most 64×) until the patch has at least 4 triangles.
 ExtremaSets select_extrema(const TriangleSurface& surface, const SweepOptions& options);
 
 }  // namespace hxs

@@ -63,17 +63,31 @@ hxs_generate_options read_options(const hxs_generate_options* in) {
   return o;
 }
 
-// The memory budget against the tet mesh (a target edge of edge_fraction times the bounding-box
-// diagonal fills at most the box: about 8.5 tets per edge^3) and the hex mesh asked for.
-// Out-of-range options are left to generate_sweep(), which names them.
-void check_budget(const hxs_generate_options& o, const double* xyz, hxs_id num_vertices) {
+// The memory budget against the tet mesh and the hex mesh asked for. The tets are graded: a
+// shell of about 7.5 tets per boundary triangle of the surface edge (edge_fraction × the
+// bounding-box diagonal; 0.433 edge² per triangle), and inside at most the box filled at the
+// interior edge (about 8.5 tets per edge³); the shared sphere's 0.70M tets are estimated as
+// 0.93M. Out-of-range options and ids are left to generate_sweep(), which names them.
+void check_budget(const hxs_generate_options& o, const double* xyz, hxs_id num_vertices, const hxs_id* triangles,
+                  hxs_id num_triangles) {
   if (o.memory_limit_bytes == 0 || num_vertices <= 0 || !(o.edge_fraction >= 1e-4 && o.edge_fraction <= 0.2)) return;
   double lo[3] = {xyz[0], xyz[1], xyz[2]}, hi[3] = {xyz[0], xyz[1], xyz[2]};
   for (hxs_id i = 1; i < num_vertices; ++i)
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], xyz[3 * i + k]), hi[k] = std::max(hi[k], xyz[3 * i + k]);
+  double area = 0;
+  for (hxs_id t = 0; t < num_triangles; ++t) {
+    const hxs_id* v = triangles + 3 * t;
+    if (v[0] < 0 || v[1] < 0 || v[2] < 0 || v[0] >= num_vertices || v[1] >= num_vertices || v[2] >= num_vertices) continue;
+    double e1[3], e2[3];
+    for (int k = 0; k < 3; ++k) e1[k] = xyz[3 * v[1] + k] - xyz[3 * v[0] + k], e2[k] = xyz[3 * v[2] + k] - xyz[3 * v[0] + k];
+    const double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+    area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
   const double a = hi[0] - lo[0], b = hi[1] - lo[1], c = hi[2] - lo[2];
-  const double edge = o.edge_fraction * std::sqrt(a * a + b * b + c * c);
-  const double tets = edge > 0 ? 8.5 * a * b * c / (edge * edge * edge) : 0;
+  const double diagonal = std::sqrt(a * a + b * b + c * c);
+  const double edge = o.edge_fraction * diagonal;
+  const double inner = std::max(edge, o.interior_edge_fraction * diagonal);
+  const double tets = edge > 0 && std::isfinite(area) ? 7.5 * area / (0.433 * edge * edge) + 8.5 * a * b * c / (inner * inner * inner) : 0;
   const double hexes = o.resolution[0] > 0 ? double(o.resolution[0]) * double(o.resolution[1]) * double(o.resolution[2])
                                            : double(o.target_hexes);
   hxs::MemoryBudget(o.memory_limit_bytes).require(hxs::MemoryEstimate::generate(tets, hexes), "sweep generation");
@@ -101,7 +115,7 @@ void sweep(const double* coordinates, hxs_id num_vertices, const hxs_id* triangl
   if (num_vertices < 0 || num_triangles < 0 || (num_vertices > 0 && !coordinates) || (num_triangles > 0 && !triangles))
     fail(hxs::ErrorCode::InvalidArgument, "surface arrays: NULL pointer with a non-zero count, or a negative count");
   const hxs_generate_options o = read_options(options);
-  check_budget(o, coordinates, num_vertices);
+  check_budget(o, coordinates, num_vertices, triangles, num_triangles);
   hxs::TriangleSurface surface;
   surface.coordinates.assign(coordinates, coordinates + 3 * num_vertices);
   surface.triangles.assign(triangles, triangles + 3 * num_triangles);

@@ -63,6 +63,7 @@ void expect_good_sweep(const SweepResult& r, const char* name) {
 TEST(GenerateSweep, CylinderDefaultExtremaGivesFiveComponents) {
   SweepOptions o;
   o.edge_fraction = 0.02;
+  o.target_hexes = 3000;  // the CI budget: smoothing time grows with the hex count
   const SweepResult r = generate_sweep(fixtures::cylinder(6.0), o);
   expect_good_sweep(r, "cylinder");
 }
@@ -70,6 +71,7 @@ TEST(GenerateSweep, CylinderDefaultExtremaGivesFiveComponents) {
 TEST(GenerateSweep, UTubeWithUserExtremaGivesFiveComponents) {
   SweepOptions o;
   o.edge_fraction = 0.015;
+  o.target_hexes = 3000;  // the CI budget: smoothing time grows with the hex count
   o.minimum = cap_at(-1.5, 0, 2.0, 0.505);
   o.maximum = cap_at(1.5, 0, 2.0, 0.505);
   const SweepResult r = generate_sweep(fixtures::u_tube(), o);
@@ -79,6 +81,7 @@ TEST(GenerateSweep, UTubeWithUserExtremaGivesFiveComponents) {
 TEST(GenerateSweep, OpenTorusGivesFiveComponents) {
   SweepOptions o;
   o.edge_fraction = 0.015;
+  o.target_hexes = 3000;  // the CI budget: smoothing time grows with the hex count
   const double end = 300.0 * M_PI / 180.0;
   o.minimum = cap_at(2.0, 0, 0, 0.605);
   o.maximum = cap_at(2.0 * std::cos(end), 2.0 * std::sin(end), 0, 0.605);
@@ -91,6 +94,7 @@ TEST(GenerateSweep, YTubeSplitsOnceAtItsSaddle) {
   // between the arms; the rounded ends are padded.
   SweepOptions o;
   o.edge_fraction = 0.02;
+  o.target_hexes = 3000;  // the CI budget: smoothing time grows with the hex count
   o.minimum = cap_at(0, 0, -2.5, 0.3);
   const double tip = 1 + 0.45 / std::hypot(1.5, 1.8);
   o.maximum = cap_at(-1.5 * tip, 0, 1.8 * tip, 0.3);
