@@ -82,9 +82,10 @@ ExtremaSets select_extrema(const TriangleSurface& s, const SweepOptions& options
     std::vector<double> t(static_cast<size_t>(nv));
     for (int64_t i = 0; i < nv; ++i) t[i] = (vertex(s, i) - mean).dot(axis);
     const double lo = *std::min_element(t.begin(), t.end()), hi = *std::max_element(t.begin(), t.end());
-    // Per end, the patch around the extreme vertex: the band's whole triangles connected to it
-    // through shared vertices. A band may also catch the tip of another protrusion (a second
-    // ear), which would make the end region two parts; the principal axis has one end.
+    // Per end, the patch around the extreme vertex: the band's whole triangles reached from it
+    // across shared edges. A band may also catch the tip of another protrusion (a second ear),
+    // which would make the end region two parts, or triangles touching the patch at a vertex
+    // only, which would pinch its rim; the principal axis has one end, a disk.
     // The band doubles (at most 64×) until the patch holds at least 4 triangles: a pointed
     // end may have a single vertex within the first band.
     const int64_t nt = s.num_triangles();
@@ -104,9 +105,13 @@ ExtremaSets select_extrema(const TriangleSurface& s, const SweepOptions& options
         for (int64_t f : vertex_triangles[tip])
           if (whole(f)) in_patch[f] = 1, queue.push_back(f);
         for (size_t q = 0; q < queue.size(); ++q)
-          for (int k = 0; k < 3; ++k)
-            for (int64_t g : vertex_triangles[s.triangles[3 * queue[q] + k]])
-              if (!in_patch[g] && whole(g)) in_patch[g] = 1, queue.push_back(g);
+          for (int k = 0; k < 3; ++k) {  // across edge (a, b) of the triangle
+            const int64_t a = s.triangles[3 * queue[q] + k], b = s.triangles[3 * queue[q] + (k + 1) % 3];
+            for (int64_t g : vertex_triangles[a]) {
+              const int64_t* h = &s.triangles[3 * g];
+              if (!in_patch[g] && (h[0] == b || h[1] == b || h[2] == b) && whole(g)) in_patch[g] = 1, queue.push_back(g);
+            }
+          }
         return static_cast<int64_t>(queue.size());
       };
       for (int k = 0; k < 6 && patch() < 4; ++k) band *= 2;

@@ -17,8 +17,8 @@ struct ExtremaSets {
 
 /// Throws Error(InvalidArgument) for an out-of-range id, an empty set, or overlapping sets.
 /// Default ends: at each end of the principal axis (PCA of the vertices), the patch of whole
-/// triangles within `default_end_band` of the extent that is connected to the extreme vertex
-/// (vertex-sharing), the band doubled (at most 64×) until the patch has at least 4 triangles.
+/// triangles within `default_end_band` of the extent reached from the extreme vertex's
+/// triangles across shared edges, the band doubled (at most 64×) until the patch has at least 4 triangles.
 ExtremaSets select_extrema(const TriangleSurface& surface, const SweepOptions& options);
 
 }  // namespace hxs

@@ -8,13 +8,15 @@
 
 namespace hxs {
 
-/// Quality tetrahedralisation (radius-edge ≤ 1.5, no tet larger than a regular one of edge
+/// Quality tetrahedralisation (radius-edge ≤ 2, no tet larger than a regular one of edge
 /// `max_edge`) keeping the boundary triangles as given (no Steiner points on it), so the first
 /// surface.num_vertices() vertices are the surface's and the boundary faces are its triangles
 /// (TetMesh::boundary). Near the surface the tets take the size of its triangles (refine_surface
 /// sets that), growing inwards. The surface must pass check_closed_surface() and use all its
 /// vertices. Throws Error(InvalidMesh) for a self-intersecting surface (TetGen's detection, with
-/// the message saying so), Error(NotConverged) for other TetGen failures.
+/// the message saying so), Error(NotConverged) for other TetGen failures, including an abort in
+/// one of its assertions: TetGen runs in a forked child process (POSIX), so that ends the child,
+/// not the caller.
 TetMesh tetgen_tetrahedralize(const TriangleSurface& surface, double max_edge);
 
 }  // namespace hxs

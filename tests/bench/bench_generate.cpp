@@ -154,18 +154,9 @@ int main(int argc, char** argv) {
                       }});
   }
   if (surfaces) {
-    // Not cgal_joint.off: its long thin CAD triangles, refined to the 0.5 % edge, stop TetGen
-    // 1.5.0 (Debian) in an assertion of its segment recovery under -Y, which aborts the process
-    // (README, generate: known problems). Name it to run it anyway.
-    const bool joint = [&] {
-      for (int i = 1; i < argc; ++i)
-        if (std::strstr(argv[i], "joint")) return true;
-      return false;
-    }();
     for (const char* f : {"cinolib_sphere_coarse.obj", "libigl_bunny.off", "cgal_femur.off", "cgal_hand.off",
                           "cgal_knot.off", "cgal_eight.off", "cgal_joint.off", "cinolib_torus.obj"})
-      if (joint || std::strcmp(f, "cgal_joint.off") != 0)
-        shapes.push_back({f, file(f), none});
+      shapes.push_back({f, file(f), none});
     const std::string hex = std::string(HXS_SHARED_DATA_DIR) + "/hex/pz_hexalab_copies/";
     for (const char* f : {"kitten.mesh", "rockarm.vtk"})
       shapes.push_back({std::string(f) + " (hex boundary)", [path = hex + f] { return hex_boundary(path); }, none});

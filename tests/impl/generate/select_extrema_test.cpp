@@ -25,7 +25,8 @@ TEST(SelectExtrema, DefaultEndIsOnePatchAroundTheExtremeVertex) {
   const auto& arm = std::abs(s.coordinates[3 * sets.minimum.front()]) > 0.5 ? sets.minimum : sets.maximum;
   const bool left = s.coordinates[3 * arm.front()] < 0;
   for (int64_t v : arm) EXPECT_EQ(s.coordinates[3 * v] < 0, left) << "vertex " << v << " is on the other arm";
-  // The patch is connected through its whole triangles and has at least 4 of them.
+  // The patch has at least 4 whole triangles, connected (through vertices, which edge-connected
+  // triangles also are).
   const std::set<int64_t> in(arm.begin(), arm.end());
   std::vector<int64_t> whole;
   for (int64_t t = 0; t < s.num_triangles(); ++t)
