@@ -14,6 +14,7 @@
 #include "optimize/hex_foldover_free_energy.hpp"
 #include "optimize/lbfgs.hpp"
 #include "optimize/raise_min_scaled_jacobian.hpp"
+#include "optimize/surface_coverage.hpp"
 #include "core/parallel_chunks.hpp"
 #include "core/unit_scale.hpp"
 #include "quality/evaluate_per_hex_metrics.hpp"
@@ -34,6 +35,10 @@ constexpr double kTheta = 0.5;  // shape vs volume, as Garanzha et al.
 constexpr int kInnerIterations = 100;
 constexpr int kMaxRounds = 200;
 constexpr double kMinSigma = 0.3;
+// Coverage (SurfaceCoverage): a sample of the input surface farther than kCoverageTolerance
+// local sizes from the boundary pulls it with weight kCoverageWeight per local size squared.
+constexpr double kCoverageWeight = 1000.0;
+constexpr double kCoverageTolerance = 0.05;
 
 struct SjStats {
   double min = 0, avg = 0;
@@ -159,6 +164,15 @@ class ConstrainedOptimiser {
     }
     for (int64_t v = 0; v < nv; ++v)
       if (roles_[v] == SurfaceRole::Surface || roles_[v] == SurfaceRole::Curve) held_.push_back(v);
+    if (!held_.empty()) {
+      coverage_ = std::make_unique<SurfaceCoverage>(mesh, surface, centre_, unit_);
+      coverage_tolerance_.resize(static_cast<size_t>(nv));
+      coverage_weight_.resize(static_cast<size_t>(nv));
+      for (int64_t v = 0; v < nv; ++v) {
+        coverage_tolerance_[v] = kCoverageTolerance * vertex_size_[v];
+        coverage_weight_[v] = kCoverageWeight / (vertex_size_[v] * vertex_size_[v]);
+      }
+    }
     // An untangled input starts in the barrier regime: no round is spent relaxing ε.
     if (energy_->evaluate(x_, 1.0, nullptr).min_det > 0) eps_ = 1e-10;
   }
@@ -175,7 +189,11 @@ class ConstrainedOptimiser {
     const std::vector<SurfaceRole> sliding = roles_;
     const std::vector<int64_t> sliding_held = held_;
     fix_boundary();
+    // At most half the budget: when the laid boundary itself folds, no interior move can
+    // untangle it, and sliding (B) must keep iterations to free it.
+    phase_limit_ = options_.max_iterations / 2;
     if (!pinned_inversion()) untangle(false, 0.0, 0.4);
+    phase_limit_ = -1;
     const bool untangled = energy_->evaluate(x_, eps_, nullptr).min_det > 0;
     // B. Let the boundary slide on the surface (from an untangled mesh the barrier keeps it
     //    untangled; from a tangled one — a folded input boundary — sliding may be what frees it).
@@ -219,6 +237,7 @@ class ConstrainedOptimiser {
  private:
   double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   bool out_of_budget() {
+    if (phase_limit_ >= 0 && iterations_ >= phase_limit_) return true;
     if (iterations_ >= options_.max_iterations ||
         (options_.time_limit_seconds > 0 && seconds() >= options_.time_limit_seconds))
       stopped_ = true;
@@ -277,6 +296,7 @@ class ConstrainedOptimiser {
         anchors_[3 * v + a] = x_[3 * v + a];
       }
     }
+    if (coverage_ && !held_.empty()) coverage_->update(x_, coverage_tolerance_, coverage_weight_, options_.threads);
   }
 
   // Moves every held vertex onto the surface (or its curve), backing off towards where it is
@@ -337,6 +357,7 @@ class ConstrainedOptimiser {
     });
     double e = 0;
     for (double x_c : partial) e += x_c;
+    if (coverage_) e += coverage_->evaluate(x, g);
     return e;
   }
 
@@ -408,7 +429,10 @@ class ConstrainedOptimiser {
   std::vector<int64_t> held_;
   mutable std::vector<int64_t> hints_;  // per held vertex: its last closest triangle (search hint)
   std::unique_ptr<HexFoldoverFreeEnergy> energy_;
+  std::unique_ptr<SurfaceCoverage> coverage_;  // null when no boundary vertex slides
+  std::vector<double> coverage_tolerance_, coverage_weight_;
   int64_t iterations_ = 0;
+  int64_t phase_limit_ = -1;  // ≥ 0: the current phase ends at this iteration count
   bool stopped_ = false;
   double eps_ = 1.0;
   double boundary_weight_ = kBoundaryWeight;

@@ -88,9 +88,23 @@ class Collapser {
           id = static_cast<int64_t>(coordinates.size() / 3);
           if (touched_[static_cast<size_t>(r)]) {
             const Merge& m = merges.at(r);
-            for (int d = 0; d < 3; ++d) coordinates.push_back(m.sum[d] / m.count);
-            constraints.roles.push_back(m.role);
-            constraints.curves.push_back(m.role == SurfaceRole::Curve ? m.curve : m.role == SurfaceRole::Corner ? curves[static_cast<size_t>(m.corner)] : -1);
+            // Merged corners keep the first one's position: their mean is off the surface, and
+            // a corner is never projected.
+            if (m.role == SurfaceRole::Corner) {
+              const auto p = mesh.point(VertexId(m.corner));
+              coordinates.insert(coordinates.end(), p.begin(), p.end());
+            } else {
+              for (int d = 0; d < 3; ++d) coordinates.push_back(m.sum[d] / m.count);
+            }
+            // Two corners or two curves merged: the feature cannot survive where it was, so the
+            // vertex slides on the surface (a fixed off-feature corner only tangles the hexes
+            // around it); the quality test's boundary distance bounds what that costs.
+            const bool lost_feature = (m.role == SurfaceRole::Corner && m.corners > 1) || (m.role == SurfaceRole::Curve && m.curves_differ);
+            constraints.roles.push_back(lost_feature ? SurfaceRole::Surface : m.role);
+            constraints.curves.push_back(lost_feature ? -1
+                                         : m.role == SurfaceRole::Curve ? m.curve
+                                         : m.role == SurfaceRole::Corner ? curves[static_cast<size_t>(m.corner)]
+                                                                         : -1);
           } else {
             const auto p = mesh.point(VertexId(r));
             coordinates.insert(coordinates.end(), p.begin(), p.end());

@@ -14,6 +14,7 @@
 #include "core/hex_topology.hpp"
 #include "core/validate_mesh.hpp"
 #include "param/carry_boundary_constraints.hpp"
+#include "param/fit_boundary_to_surface.hpp"
 #include "param/resample_base_complex.hpp"
 #include "param/sheet_layer_counts.hpp"
 #include "simplify/chord_diagonals.hpp"
@@ -62,7 +63,9 @@ MeshState resample(const MeshState& state, const Structure& s, const std::vector
   BoundaryConstraints c = carry_boundary_constraints(r, s, state.constraints);
   if (!project_on) return {std::move(r.mesh), std::move(c)};
   std::vector<double> xyz = project_onto_surface(r.mesh, c, *project_on);
-  return {HexMesh(std::move(xyz), r.mesh.hexes()), std::move(c)};
+  HexMesh projected(std::move(xyz), r.mesh.hexes());
+  std::vector<double> fitted = fit_boundary_to_surface(projected, c, *project_on);
+  return {HexMesh(std::move(fitted), r.mesh.hexes()), std::move(c)};
 }
 
 struct Step {

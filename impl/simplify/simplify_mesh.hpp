@@ -26,8 +26,9 @@ struct SimplifyOptions {
   int64_t target_hexes = 0;  ///< element count every state is re-parameterised to; 0 = the input's
   bool features = true;      ///< keep sharp edges and corners (§6.2.4)
   /// Never let a removal merge two feature corners or two feature curves (the 2017 reference's
-  /// rule; fewer removals). Off: a merged corner stays a corner at one of the two positions and
-  /// the quality test's boundary distance bounds what the merge costs.
+  /// rule; fewer removals). Off: two merged corners (or curves) become one surface vertex at the
+  /// first corner's position (the curves' mean), free to slide, and the quality test's boundary
+  /// distance bounds what the merge costs.
   bool strict_features = false;
   double feature_angle_degrees = 35.0;
   int64_t max_removals = 0;        ///< 0 = no limit but the structure's size
