@@ -155,5 +155,28 @@ TEST(OptimizeMesh, InputIsNotModified) {
   EXPECT_EQ(tangled.coordinates(), before);
 }
 
+// Boundary vertices on the surface are not enough: a mesh squeezed onto 70 % of a box (its
+// vertices projected onto the box, the far end bare) is pulled back over the whole surface by
+// the coverage term while it slides.
+TEST(OptimizeMesh, SlidingBoundaryCoversTheWholeSurface) {
+  const HexMesh box = fixtures::grid(6, 6, 6);
+  SurfaceModelOptions plain;
+  plain.detect_features = false;
+  const SurfaceModel surface = SurfaceModel::from_hex_boundary(box, plain);
+  std::vector<double> xyz = box.coordinates();
+  for (size_t v = 0; v < xyz.size(); v += 3) xyz[v] *= 0.7;
+  const HexMesh squeezed(std::move(xyz), box.hexes());
+  BoundaryConstraints c{std::vector<SurfaceRole>(static_cast<size_t>(squeezed.num_vertices()), SurfaceRole::Interior),
+                        std::vector<int32_t>(static_cast<size_t>(squeezed.num_vertices()), -1)};
+  for (VertexId v : squeezed.topology().boundary_vertices()) c.roles[static_cast<size_t>(v.value())] = SurfaceRole::Surface;
+  const double before = relative_boundary_distance(squeezed, surface);
+  ASSERT_GT(before, 0.1);
+  OptimizeOptions o;
+  o.boundary = BoundaryMode::Surface;
+  const OptimizeResult r = optimize_mesh(squeezed, surface, c, o);
+  EXPECT_EQ(r.report.inverted, 0);
+  EXPECT_LT(r.report.hausdorff_relative, 0.5 * before) << "before " << before;
+}
+
 }  // namespace
 }  // namespace hxs
