@@ -94,6 +94,10 @@ void SurfaceCoverage::update(const std::vector<double>& x, const std::vector<dou
     for (int64_t s = chunk * kChunk; s < std::min(n, (chunk + 1) * kChunk); ++s) {
       const auto hit = tree.closest(samples_[static_cast<size_t>(s)], closest);
       Tie& tie = ties_[static_cast<size_t>(s)];
+      if (hit.primitive < 0) {  // no boundary, or coordinates no box contains (NaN): no pull
+        tie = Tie{};
+        continue;
+      }
       const int64_t* v = &boundary_triangles_[static_cast<size_t>(3 * hit.primitive)];
       tie.tolerance = tie.weight = 0;
       for (int k = 0; k < 3; ++k) {
@@ -113,6 +117,7 @@ double SurfaceCoverage::evaluate(const std::vector<double>& x, std::vector<doubl
   double e = 0;
   for (size_t s = 0; s < ties_.size(); ++s) {
     const Tie& tie = ties_[s];
+    if (!(tie.weight > 0)) continue;  // an untied sample
     double r[3];
     for (int a = 0; a < 3; ++a)
       r[a] = tie.b[0] * x[3 * tie.v[0] + a] + tie.b[1] * x[3 * tie.v[1] + a] + tie.b[2] * x[3 * tie.v[2] + a] - samples_[s][a];
@@ -131,6 +136,7 @@ std::vector<double> SurfaceCoverage::pull(const std::vector<double>& x) const {
   std::vector<double> move(x.size(), 0.0), weight(x.size() / 3, 0.0);
   for (size_t s = 0; s < ties_.size(); ++s) {
     const Tie& tie = ties_[s];
+    if (!(tie.weight > 0)) continue;  // an untied sample
     double r[3];
     for (int a = 0; a < 3; ++a)
       r[a] = samples_[s][a] - (tie.b[0] * x[3 * tie.v[0] + a] + tie.b[1] * x[3 * tie.v[1] + a] + tie.b[2] * x[3 * tie.v[2] + a]);
@@ -150,6 +156,7 @@ std::vector<double> SurfaceCoverage::pull(const std::vector<double>& x) const {
   std::vector<double> worst(weight.size(), 0.0);
   for (size_t s = 0; s < ties_.size(); ++s) {
     const Tie& tie = ties_[s];
+    if (!(tie.weight > 0)) continue;  // an untied sample
     double gap[3];
     for (int a = 0; a < 3; ++a)
       gap[a] = samples_[s][a] - (tie.b[0] * x[3 * tie.v[0] + a] + tie.b[1] * x[3 * tie.v[1] + a] + tie.b[2] * x[3 * tie.v[2] + a]);

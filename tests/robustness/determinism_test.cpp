@@ -183,6 +183,12 @@ TEST(Determinism, EveryWriter) {
     expect_deterministic(ext.c_str(), [&](int) {
       const std::string path = out("mesh." + ext);
       EXPECT_EQ(hxs_mesh_write(m.get(), path.c_str(), nullptr), HXS_OK) << hxs_last_error();
+      // HDF5 (under CGNS) stamps every object header with the time it was written, which the
+      // CGNS API cannot switch off: for .cgns the content read back is what must not vary.
+      if (ext == "cgns") {
+        const Mesh back = read(path);
+        return back ? mesh_hash(back.get()) : 0;
+      }
       return file_hash(path);
     });
 }
