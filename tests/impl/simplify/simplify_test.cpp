@@ -14,7 +14,9 @@
 #include "core/error.hpp"
 #include "core/io/mesh_io.hpp"
 #include "core/validate_mesh.hpp"
+#include "core/hex_topology.hpp"
 #include "fixtures/mesh_fixtures.hpp"
+#include "fixtures/shape_fixtures.hpp"
 #include "fixtures/structure_fixtures.hpp"
 #include "optimize/surface_model.hpp"
 #include "param/carry_boundary_constraints.hpp"
@@ -271,6 +273,32 @@ HexMesh read_shared(const std::string& file) {
   ReadOptions o;
   o.accept_hex_as_cell_type_10 = true;
   return read_hex_mesh(std::string(HXS_SHARED_DATA_DIR) + file, o).mesh;
+}
+
+// Fig. 6.17: a ball from a tet mesh split into hexes has a very complex base-complex (every hex
+// its own component); with the valence bound relaxed to five times the input's largest valence
+// the removals reach its simplest form, one cube-like block, and the search returns a far
+// simpler mesh that passes. (Measured: under the default bound the sequence stops at 174
+// components; relaxed it reaches 1, whose optimised form keeps its 8 block-corner hexes flat —
+// a cube's corners on a smooth sphere — so the search picks 250 with SJ 0.28.)
+TEST(SimplifyMesh, TetSubdividedBallReachesOneBlockWithRelaxedValence) {
+  const HexMesh mesh = fixtures::tet_subdivided_ball(1);
+  ASSERT_EQ(mesh.num_hexes(), 320);
+  ASSERT_TRUE(validate_mesh(mesh).valid());
+  int64_t largest = 0;
+  const HexTopology& t = mesh.topology();
+  for (int64_t e = 0; e < t.num_edges(); ++e) largest = std::max(largest, t.edge_valence(EdgeId(e)));
+  SimplifyOptions o = fast_options();
+  o.max_boundary_distance = 0.05;  // the dissertation's test for this mesh is min SJ > 0 alone
+  o.max_valence = 5 * largest;
+  const SimplifyResult r = simplify_mesh(mesh, o);
+  EXPECT_EQ(r.report.components_before, 320);
+  ASSERT_FALSE(r.report.sequence_components.empty());
+  EXPECT_EQ(r.report.sequence_components.back(), 1);
+  ASSERT_TRUE(r.report.passed);
+  EXPECT_LT(r.report.components_after, 300);
+  EXPECT_GT(r.report.min_scaled_jacobian, 0.0);
+  expect_valid_like(mesh, r.mesh, "ball");
 }
 
 bool shared_data() { return std::ifstream(std::string(HXS_SHARED_DATA_DIR) + "/MANIFEST.md").good(); }
