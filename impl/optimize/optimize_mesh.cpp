@@ -53,7 +53,10 @@ SjStats scaled_jacobian_stats(const HexMesh& mesh, int threads) {
   if (sj.empty()) return s;
   s.min = std::numeric_limits<double>::infinity();
   double sum = 0;
-  for (double v : sj) {
+  for (double raw : sj) {
+    // Verdict gives 1e30 for a hex with a zero-length corner edge: degenerate, so it counts as
+    // 0 (inverted) rather than lifting the mean to 1e26 and passing as untangled.
+    const double v = raw > 1.5 ? 0.0 : raw;
     s.min = std::min(s.min, v);
     sum += v;
     s.inverted += v <= 0;

@@ -178,5 +178,16 @@ TEST(OptimizeMesh, SlidingBoundaryCoversTheWholeSurface) {
   EXPECT_LT(r.report.hausdorff_relative, 0.5 * before) << "before " << before;
 }
 
+// A hex with a zero-length edge has no scaled Jacobian (Verdict reports 1e30): it is counted
+// as inverted, and the mean stays a mean.
+TEST(OptimizeMesh, MeasureCountsADegenerateHexAsInverted) {
+  const HexMesh degenerate = fixtures::collapsed_cube();
+  const SurfaceModel surface = SurfaceModel::from_hex_boundary(fixtures::unit_cube());
+  const OptimizeReport r = measure_mesh(degenerate, surface);
+  EXPECT_GE(r.inverted, 1);
+  EXPECT_LE(r.avg_scaled_jacobian, 1.0);
+  EXPECT_LE(r.min_scaled_jacobian, 0.0);
+}
+
 }  // namespace
 }  // namespace hxs
