@@ -221,7 +221,7 @@ class ConstrainedOptimiser {
     for (size_t i = 0; i < x_.size(); ++i) out[i] = centre_[i % 3] + unit_ * x_[i];
     if (options_.time_limit_seconds <= 0 || seconds() < options_.time_limit_seconds) {
       RaiseMinOptions ro;
-      ro.progress = options_.progress;
+      ro.progress = options_.progress.slice(0.9, 1.0);  // its own fractions, after the phases above
       raise_min_scaled_jacobian(out, mesh_.hexes(), roles_, curves_, surface_, ro);
     }
     result.mesh = HexMesh(std::move(out), mesh_.hexes());

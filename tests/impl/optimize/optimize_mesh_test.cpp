@@ -189,5 +189,19 @@ TEST(OptimizeMesh, MeasureCountsADegenerateHexAsInverted) {
   EXPECT_LE(r.min_scaled_jacobian, 0.0);
 }
 
+TEST(OptimizeMesh, ProgressNeverRunsBackwards) {
+  const HexMesh tangled = fixtures::perturb_interior(fixtures::cylinder(6, 4, 2.0), 0.3, 3);
+  OptimizeOptions o;
+  std::vector<double> seen;
+  o.progress = Progress([&seen](double f, const char*) {
+    seen.push_back(f);
+    return false;
+  });
+  optimize_mesh(tangled, o);
+  ASSERT_FALSE(seen.empty());
+  for (size_t i = 1; i < seen.size(); ++i) ASSERT_GE(seen[i], seen[i - 1]) << "report " << i;
+  EXPECT_EQ(seen.back(), 1.0);
+}
+
 }  // namespace
 }  // namespace hxs
