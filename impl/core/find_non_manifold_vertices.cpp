@@ -11,32 +11,35 @@
 namespace hxs {
 namespace {
 
-/// Whether the hexes around v are connected through the quads at v (a BFS over at most a few
-/// dozen hexes). `local` holds v's hexes, ascending.
-bool hexes_face_connected(const HexMesh& mesh, const HexTopology& t, int64_t v, const std::vector<int64_t>& local,
-                          std::vector<uint8_t>& seen, std::vector<int64_t>& stack) {
-  seen.assign(local.size(), 0);
+/// Whether the hexes around v are connected through the quads at v (a search over at most a
+/// few dozen hexes). `hexes` are v's hexes, ascending; only the three faces at v's corner of
+/// each hex are crossed.
+bool hexes_face_connected(const HexMesh& mesh, const HexTopology& t, int64_t v, IdSpan<HexId> hexes,
+                          std::vector<uint8_t>& seen, std::vector<int32_t>& stack) {
+  const size_t n = hexes.size();
+  seen.assign(n, 0);
   stack.assign(1, 0);
   seen[0] = 1;
   size_t reached = 1;
   while (!stack.empty()) {
-    const HexId h(local[static_cast<size_t>(stack.back())]);
+    const HexId h = hexes[static_cast<size_t>(stack.back())];
     stack.pop_back();
-    for (int f = 0; f < 6; ++f) {
-      bool at_v = false;
-      for (int c : hex_ref::kFaceCorners[f]) at_v |= mesh.hex_vertex(h, c).value() == v;
-      if (!at_v) continue;
-      const HexId n = t.hex_neighbor(h, f);
-      if (!n.valid()) continue;
-      const size_t j = static_cast<size_t>(std::lower_bound(local.begin(), local.end(), n.value()) - local.begin());
-      if (j < local.size() && local[j] == n.value() && !seen[j]) {
+    int c = 0;
+    while (c < 8 && mesh.hex_vertex(h, c).value() != v) ++c;
+    if (c == 8) continue;
+    for (int f : hex_ref::kCornerFaces[c]) {
+      const HexId other = t.hex_neighbor(h, f);
+      if (!other.valid()) continue;
+      size_t j = 0;
+      while (j < n && hexes[j] != other) ++j;
+      if (j < n && !seen[j]) {
         seen[j] = 1;
         ++reached;
-        stack.push_back(static_cast<int64_t>(j));
+        stack.push_back(static_cast<int32_t>(j));
       }
     }
   }
-  return reached == local.size();
+  return reached == n;
 }
 
 }  // namespace
@@ -56,22 +59,20 @@ std::vector<VertexId> find_non_manifold_vertices(const HexMesh& mesh, const Vert
   std::vector<std::vector<VertexId>> failed(static_cast<size_t>((n_all + kGrain - 1) / kGrain));
   parallel_ranges(n_all, kGrain, threads, Progress(), "vertex neighbourhoods", [&](int64_t begin, int64_t end) {
     std::vector<VertexId>& out = failed[static_cast<size_t>(begin / kGrain)];
-    std::vector<int64_t> local, stack;
+    std::vector<int32_t> stack;
     std::vector<uint8_t> seen;
     for (int64_t i = begin; i < end; ++i) {
       const int64_t v = i;
       const VertexId id(v);
       const auto hexes = t.vertex_hexes(id);
       if (hexes.empty()) continue;
-      local.clear();
-      for (HexId h : hexes) local.push_back(h.value());
       const bool boundary = t.is_boundary_vertex(id);
       const size_t k = static_cast<size_t>(v);
-      const int64_t n = static_cast<int64_t>(local.size());
+      const int64_t n = static_cast<int64_t>(hexes.size());
       const int64_t quads2 = 3 * n + boundary_quads_at[k];  // twice the number of quads at v
       const int64_t chi2 = 2 * vertex_edges.degree(id) - quads2 + 2 * n;
       const bool manifold = (!boundary || boundary_quads_at[k] == boundary_edges_at[k]) &&
-                            chi2 == (boundary ? 2 : 4) && hexes_face_connected(mesh, t, v, local, seen, stack);
+                            chi2 == (boundary ? 2 : 4) && hexes_face_connected(mesh, t, v, hexes, seen, stack);
       if (!manifold) out.push_back(id);
     }
   });

@@ -1,16 +1,20 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The topology is built per vertex: a vertex owns the edges and quads of which it is the
-// smallest vertex, and numbers them by first use in its (ascending) hexes. Each parallel pass
-// takes pieces of consecutive vertices; a piece's edges and quads therefore have consecutive
-// ids, known once the pieces before it are counted. So every piece builds its part with local
-// ids into its own buffers, a prefix sum over the pieces gives each piece's first id, and a
-// streaming pass adds that base to the hexes' slots (the owner of a slot is the smallest
-// vertex of its edge or face, so its piece is known). No two threads write the same memory,
-// no atomics are needed, and the ids are those a single thread would give.
+// smallest vertex, and numbers them by first use in its (ascending) hexes; the fan of an edge
+// is ordered from the hexes of its smaller vertex that contain it, without looking anything
+// up elsewhere (each such hex gives the edge's two faces in it).
+//
+// Pieces of consecutive vertices own consecutive ids. On one thread the pieces run in order,
+// each knows its first ids from the pieces before, so ids are written final and each vertex's
+// fans are built right after its edges and quads, while its hexes are in cache. On several
+// threads every piece numbers with local ids into its own buffers, a prefix sum over the
+// pieces gives each piece's first id, a streaming pass adds that base to the hexes' slots (the
+// owner of a slot is the smallest vertex of its edge or face, so its piece is known), and a
+// second pass over the pieces builds the fans. No two threads write the same memory and the
+// ids are those a single thread gives.
 #include "core/hex_topology.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <limits>
 #include <string>
 #include <utility>
@@ -25,7 +29,8 @@ namespace hxs {
 namespace {
 
 constexpr int64_t kMaxEntities = kMaxMeshEntities;
-constexpr int64_t kVertexGrain = 4096;  // vertices per piece of a parallel pass
+constexpr int64_t kVertexGrain = 4096;  // vertices per piece of a parallel pass, at least
+constexpr int64_t kSequentialPiece = 1 << 16;  // vertices per piece on one thread (progress, cancelling)
 constexpr int64_t kHexGrain = 16384;
 // Below this many hexes the passes run on the calling thread: starting and joining threads
 // for each pass costs more than the work (and much more on a busy machine).
@@ -38,27 +43,434 @@ void require_compact(int64_t count, const char* what) {
                                             "; topology supports at most 2^31-1");
 }
 
-// Which corner of hex h is vertex v (v is known to be a corner).
-inline int corner_of(const int64_t* hex, int64_t v) {
+// For corner c and its i-th face kCornerFaces[c][i], the face's other corners in ring order
+// from c. The quad key seen from its smallest vertex v is (opposite, min(next, previous),
+// max(next, previous)): the same from either hex, with no sort.
+struct FaceRing {
+  int next = 0, opposite = 0, previous = 0;
+};
+constexpr std::array<std::array<FaceRing, 3>, 8> make_face_rings() {
+  std::array<std::array<FaceRing, 3>, 8> out{};
   for (int c = 0; c < 8; ++c)
-    if (hex[c] == v) return c;
-  return -1;
+    for (int i = 0; i < 3; ++i) {
+      const auto& fc = hex_ref::kFaceCorners[hex_ref::kCornerFaces[c][i]];
+      int k = 0;
+      while (fc[k] != c) ++k;
+      out[c][i] = FaceRing{fc[(k + 1) % 4], fc[(k + 2) % 4], fc[(k + 3) % 4]};
+    }
+  return out;
 }
+constexpr auto kFaceRings = make_face_rings();
 
-// The quad key seen from its smallest vertex v at hex corner c, face f: the corner opposite v,
-// then v's two face neighbours in ascending order (the same from either hex, no sort needed);
-// false if v is not the quad's smallest vertex.
-inline bool owned_quad_key(const int64_t* hex, int c, int f, int64_t v, std::array<int64_t, 3>& key) {
-  const auto& fc = hex_ref::kFaceCorners[f];
-  int k = 0;
-  while (fc[k] != c) ++k;
-  const int64_t a = hex[fc[(k + 1) % 4]], opposite = hex[fc[(k + 2) % 4]], b = hex[fc[(k + 3) % 4]];
-  if (a < v || b < v || opposite < v) return false;
-  key = {opposite, std::min(a, b), std::max(a, b)};
-  return true;
-}
+struct QuadKey {
+  int64_t opposite, low, high;
+};
+
+// One hex around an edge, with the edge's two faces in it (as mesh quads).
+struct FanHex {
+  int32_t rank;  // which of the vertex's edges
+  int32_t hex, qa, qb;
+};
+
+// A distinct quad around an edge: how many of the edge's hexes contain it and the first two
+// of them (indices into the edge's hexes, ascending, so they are the quad's sides 0 and 1).
+struct FanQuad {
+  int32_t quad, count, side0, side1;
+};
+
+// Per piece of vertices: its part of the per-entity arrays, indexed by local id.
+struct Piece {
+  LargeVector<int32_t> edge_ends;    // 2 per edge
+  LargeVector<int32_t> valence;      // 1 per edge
+  LargeVector<int32_t> quad_hexes;   // 2 per quad
+  LargeVector<int8_t> quad_faces;    // 2 per quad
+  std::vector<int32_t> extra;        // local quad ids met a third time
+  LargeVector<int32_t> fan_quads;    // the fans of the piece's edges, in edge order
+  LargeVector<int32_t> fan_sizes;    // 1 per edge
+  LargeVector<uint8_t> edge_flags;   // 1 per edge
+  int64_t first_edge = 0, first_quad = 0;
+};
+
+// Scratch reused from vertex to vertex (no allocation per vertex once warm).
+struct Scratch {
+  std::vector<int64_t> neighbours;  // the far end of each owned edge of the vertex, by rank
+  std::vector<QuadKey> keys;        // each owned quad of the vertex, by rank
+  std::vector<FanHex> around, sorted;
+  std::vector<int32_t> rank_start;
+  std::vector<FanQuad> quads;
+  std::vector<int32_t> ordered;
+};
 
 }  // namespace
+
+struct HexTopology::Builder {
+  HexTopology& t;
+  const int64_t* hexes;
+  int64_t nv = 0, nh = 0;
+  LargeVector<uint8_t> corners;  // the corner of vertex_hexes_[k] in its hex, during the build
+  int64_t grain = 1, num_pieces = 0;
+  bool sequential = true;
+  std::vector<Piece> pieces;
+
+  explicit Builder(HexTopology& topology, const HexMesh& mesh)
+      : t(topology), hexes(mesh.hexes().data()), nv(mesh.num_vertices()), nh(mesh.num_hexes()) {}
+
+  void build_vertex_hexes();
+  void check_repeated_vertices() const;
+  void plan_pieces(int threads);
+  void number_vertex(int64_t v, Piece& piece, Scratch& s);
+  void fans_of_vertex(int64_t v, Piece& piece, Scratch& s);
+  void build(int threads, const Progress& progress);
+  void add_piece_bases(int threads, const Progress& progress);
+  void gather(int threads);
+  void build_boundary();
+};
+
+void HexTopology::Builder::build_vertex_hexes() {
+  LargeVector<int64_t>& offsets = t.vertex_hex_offsets_;
+  offsets.assign(nv + 1, 0);
+  for (int64_t i = 0; i < 8 * nh; ++i) ++offsets[hexes[i] + 1];
+  for (int64_t v = 0; v < nv; ++v) offsets[v + 1] += offsets[v];
+  // Filling backwards from each range's end leaves every vertex's hexes ascending and moves
+  // offsets[v + 1] to the start of v's range; shifting by one then gives the offsets. The
+  // corner of each entry is kept beside it so that no pass searches a hex for its vertex.
+  t.vertex_hexes_.resize(8 * nh);
+  corners.resize(8 * nh);
+  int32_t* out = t.vertex_hexes_.data();
+  uint8_t* corner = corners.data();
+  for (int64_t h = nh - 1; h >= 0; --h)
+    for (int c = 7; c >= 0; --c) {
+      const int64_t k = --offsets[hexes[8 * h + c] + 1];
+      out[k] = static_cast<int32_t>(h);
+      corner[k] = static_cast<uint8_t>(c);
+    }
+  for (int64_t v = 0; v < nv; ++v) offsets[v] = offsets[v + 1];
+  offsets[nv] = 8 * nh;
+}
+
+void HexTopology::Builder::check_repeated_vertices() const {
+  // A hex using v twice appears twice in a row in v's (ascending) hexes; the smallest such hex
+  // is the first bad one in the mesh.
+  int64_t bad = nh;
+  const int32_t* vh = t.vertex_hexes_.data();
+  for (int64_t v = 0; v < nv; ++v)
+    for (int64_t k = t.vertex_hex_offsets_[v] + 1; k < t.vertex_hex_offsets_[v + 1]; ++k)
+      if (vh[k] == vh[k - 1] && vh[k] < bad) bad = vh[k];
+  if (bad == nh) return;
+  const int64_t* c = hexes + 8 * bad;
+  for (int i = 0; i < 8; ++i)
+    for (int j = i + 1; j < 8; ++j)
+      if (c[i] == c[j])
+        throw Error(ErrorCode::InvalidMesh, "hex " + std::to_string(bad) + " uses vertex " + std::to_string(c[i]) +
+                                                " twice (corners " + std::to_string(i) + " and " + std::to_string(j) +
+                                                "); topology is undefined for it");
+}
+
+void HexTopology::Builder::plan_pieces(int threads) {
+  const int used = resolve_thread_count(threads, (nv + kVertexGrain - 1) / kVertexGrain);
+  sequential = used == 1;
+  // Several pieces per thread even out uneven pieces; on one thread pieces only serve progress
+  // reports and cancelling. Ids do not depend on the piece size.
+  grain = sequential ? kSequentialPiece
+                     : std::max<int64_t>(kVertexGrain, (nv + 4 * used - 1) / (4 * static_cast<int64_t>(used)));
+  num_pieces = std::max<int64_t>(1, (nv + grain - 1) / grain);
+  pieces.resize(static_cast<size_t>(num_pieces));
+  // Each piece reserves its share of the expected counts (~3.3 edges and quads per hex) and a
+  // tenth more, so its buffers rarely grow (a copy).
+  const size_t share = static_cast<size_t>(1.1 * 3.3 * static_cast<double>(nh) / static_cast<double>(num_pieces)) + 64;
+  for (Piece& p : pieces) {
+    p.edge_ends.reserve(2 * share);
+    p.valence.reserve(share);
+    p.quad_hexes.reserve(2 * share);
+    p.quad_faces.reserve(2 * share);
+  }
+}
+
+// Numbers v's edges (to neighbours w > v) and quads (of which v is the smallest vertex) by
+// first use in v's hexes. The first hex (ascending) of a quad is its side 0, the second its
+// side 1; any further one makes it non-manifold. Hex slots get piece.first_edge/first_quad plus
+// the local id: the final id on one thread, the local one (fixed later) on several.
+void HexTopology::Builder::number_vertex(int64_t v, Piece& piece, Scratch& s) {
+  s.neighbours.clear();
+  s.keys.clear();
+  const int64_t first_edge = static_cast<int64_t>(piece.valence.size());
+  const int64_t first_quad = static_cast<int64_t>(piece.quad_faces.size() / 2);
+  const int32_t edge_base = static_cast<int32_t>(piece.first_edge + first_edge);
+  const int32_t quad_base = static_cast<int32_t>(piece.first_quad + first_quad);
+  const int32_t* vh = t.vertex_hexes_.data();
+  for (int64_t k = t.vertex_hex_offsets_[v]; k < t.vertex_hex_offsets_[v + 1]; ++k) {
+    const int64_t h = vh[k];
+    const int c = corners[k];
+    const int64_t* hex = hexes + 8 * h;
+    int32_t* hex_edges = t.hex_edges_.data() + 12 * h;
+    for (int n = 0; n < 3; ++n) {
+      const int64_t w = hex[hex_ref::kCornerNeighbors[c][n]];
+      if (w < v) continue;
+      size_t rank = 0;
+      while (rank < s.neighbours.size() && s.neighbours[rank] != w) ++rank;
+      if (rank == s.neighbours.size()) {
+        s.neighbours.push_back(w);
+        piece.edge_ends.push_back(static_cast<int32_t>(v));
+        piece.edge_ends.push_back(static_cast<int32_t>(w));
+        piece.valence.push_back(0);
+      }
+      ++piece.valence[static_cast<size_t>(first_edge) + rank];
+      hex_edges[hex_ref::kCornerEdges[c][n]] = edge_base + static_cast<int32_t>(rank);
+    }
+    int32_t* hex_quads = t.hex_quads_.data() + 6 * h;
+    for (int i = 0; i < 3; ++i) {
+      const FaceRing& ring = kFaceRings[c][i];
+      const int64_t a = hex[ring.next], opposite = hex[ring.opposite], b = hex[ring.previous];
+      if (a < v || b < v || opposite < v) continue;
+      const int64_t low = std::min(a, b), high = std::max(a, b);
+      size_t rank = 0;
+      while (rank < s.keys.size() &&
+             (s.keys[rank].opposite != opposite || s.keys[rank].low != low || s.keys[rank].high != high))
+        ++rank;
+      const int f = hex_ref::kCornerFaces[c][i];
+      const size_t id = static_cast<size_t>(first_quad) + rank;
+      if (rank == s.keys.size()) {
+        s.keys.push_back({opposite, low, high});
+        piece.quad_hexes.push_back(static_cast<int32_t>(h));
+        piece.quad_hexes.push_back(-1);
+        piece.quad_faces.push_back(static_cast<int8_t>(f));
+        piece.quad_faces.push_back(-1);
+      } else if (piece.quad_hexes[2 * id + 1] < 0) {
+        piece.quad_hexes[2 * id + 1] = static_cast<int32_t>(h);
+        piece.quad_faces[2 * id + 1] = static_cast<int8_t>(f);
+      } else {
+        piece.extra.push_back(static_cast<int32_t>(id));
+      }
+      hex_quads[f] = quad_base + static_cast<int32_t>(rank);
+    }
+  }
+}
+
+// The fans of v's edges, in edge order, from final hex slots. Each fan is ordered by walking
+// hex to hex across the quads that contain the edge, from its smallest boundary quad if it has
+// one (so boundary fans run boundary to boundary), else from its smallest quad, leaving through
+// that quad's side 0. A fan that does not close into one disc (interior) or half-disc
+// (boundary) is kept ascending and flagged non-manifold.
+void HexTopology::Builder::fans_of_vertex(int64_t v, Piece& piece, Scratch& s) {
+  s.around.clear();
+  int32_t first_edge = -1, ranks = 0;
+  const int32_t* vh = t.vertex_hexes_.data();
+  for (int64_t k = t.vertex_hex_offsets_[v]; k < t.vertex_hex_offsets_[v + 1]; ++k) {
+    const int32_t h = vh[k];
+    const int c = corners[k];
+    const int64_t* hex = hexes + 8 * static_cast<int64_t>(h);
+    const int32_t* hex_edges = t.hex_edges_.data() + 12 * static_cast<int64_t>(h);
+    const int32_t* hex_quads = t.hex_quads_.data() + 6 * static_cast<int64_t>(h);
+    for (int n = 0; n < 3; ++n) {
+      if (hex[hex_ref::kCornerNeighbors[c][n]] < v) continue;
+      const int le = hex_ref::kCornerEdges[c][n];
+      const int32_t e = hex_edges[le];
+      if (first_edge < 0) first_edge = e;  // ranks follow first use, so rank 0 comes first
+      const int32_t rank = e - first_edge;
+      ranks = std::max(ranks, rank + 1);
+      s.around.push_back({rank, h, hex_quads[hex_ref::kEdgeFaces[le][0]], hex_quads[hex_ref::kEdgeFaces[le][1]]});
+    }
+  }
+  if (ranks == 0) return;
+  // Group by edge, keeping each edge's hexes ascending (a counting sort over the ranks).
+  s.rank_start.assign(static_cast<size_t>(ranks) + 1, 0);
+  for (const FanHex& a : s.around) ++s.rank_start[static_cast<size_t>(a.rank) + 1];
+  for (int32_t r = 0; r < ranks; ++r) s.rank_start[r + 1] += s.rank_start[r];
+  s.sorted.resize(s.around.size());
+  for (const FanHex& a : s.around) s.sorted[static_cast<size_t>(s.rank_start[a.rank]++)] = a;
+  int32_t begin = 0;
+  for (int32_t r = 0; r < ranks; ++r) {
+    const int32_t end = s.rank_start[r];  // moved to the next rank's start by the fill
+    const FanHex* around = s.sorted.data() + begin;
+    const int32_t valence = end - begin;
+    begin = end;
+    s.quads.clear();
+    for (int32_t i = 0; i < valence; ++i)
+      for (int32_t q : {around[i].qa, around[i].qb}) {
+        size_t j = 0;
+        while (j < s.quads.size() && s.quads[j].quad != q) ++j;
+        if (j == s.quads.size()) s.quads.push_back({q, 1, i, -1});
+        else if (++s.quads[j].count == 2) s.quads[j].side1 = i;
+      }
+    const int64_t n = static_cast<int64_t>(s.quads.size());
+    int64_t boundary_count = 0;
+    int32_t start = -1, smallest = s.quads[0].quad;
+    for (const FanQuad& fq : s.quads) {
+      smallest = std::min(smallest, fq.quad);
+      if (fq.count == 1) {
+        ++boundary_count;
+        if (start < 0 || fq.quad < start) start = fq.quad;
+      }
+    }
+    if (start < 0) start = smallest;
+    uint8_t flags = boundary_count > 0 ? kBoundary : 0;
+    bool manifold = (boundary_count == 0 || boundary_count == 2) && n == valence + (boundary_count > 0 ? 1 : 0);
+    s.ordered.assign(1, start);
+    int32_t q = start, prev_hex = -1;
+    while (manifold) {
+      size_t j = 0;
+      while (s.quads[j].quad != q) ++j;
+      const FanQuad& fq = s.quads[j];
+      const int32_t side = around[fq.side0].hex != prev_hex ? fq.side0 : fq.side1;
+      if (side < 0) break;  // reached the boundary
+      const int32_t next = around[side].qa == q ? around[side].qb : around[side].qa;
+      if (next == start) break;  // closed the cycle
+      if (static_cast<int64_t>(s.ordered.size()) >= n) {
+        manifold = false;
+        break;
+      }
+      s.ordered.push_back(next);
+      prev_hex = around[side].hex;
+      q = next;
+    }
+    if (manifold && static_cast<int64_t>(s.ordered.size()) == n) {
+      piece.fan_quads.insert(piece.fan_quads.end(), s.ordered.begin(), s.ordered.end());
+    } else {
+      flags |= kNonManifold;  // quads left in ascending order
+      s.ordered.clear();
+      for (const FanQuad& fq : s.quads) s.ordered.push_back(fq.quad);
+      std::sort(s.ordered.begin(), s.ordered.end());
+      piece.fan_quads.insert(piece.fan_quads.end(), s.ordered.begin(), s.ordered.end());
+    }
+    piece.fan_sizes.push_back(static_cast<int32_t>(n));
+    piece.edge_flags.push_back(flags);
+  }
+}
+
+void HexTopology::Builder::build(int threads, const Progress& progress) {
+  build_vertex_hexes();
+  check_repeated_vertices();
+  progress.report(0.1, kStage);
+  plan_pieces(threads);
+  t.hex_edges_.resize(12 * nh);  // every slot is written by its edge's smaller vertex
+  t.hex_quads_.resize(6 * nh);   // and by its face's smallest vertex
+  if (sequential) {
+    // Pieces in order: each starts where the previous ended, so ids are final at once.
+    int64_t edges = 0, quads = 0;
+    parallel_ranges(nv, grain, 1, progress.slice(0.1, 0.9), kStage, [&](int64_t begin, int64_t end) {
+      Piece& piece = pieces[static_cast<size_t>(begin / grain)];
+      piece.first_edge = edges;
+      piece.first_quad = quads;
+      Scratch s;
+      for (int64_t v = begin; v < end; ++v) {
+        number_vertex(v, piece, s);
+        fans_of_vertex(v, piece, s);
+      }
+      edges += static_cast<int64_t>(piece.valence.size());
+      quads += static_cast<int64_t>(piece.quad_faces.size() / 2);
+      require_compact(edges, "edges");
+      require_compact(quads, "quads");
+    });
+  } else {
+    parallel_ranges(nv, grain, threads, progress.slice(0.1, 0.5), kStage, [&](int64_t begin, int64_t end) {
+      Piece& piece = pieces[static_cast<size_t>(begin / grain)];
+      Scratch s;
+      for (int64_t v = begin; v < end; ++v) number_vertex(v, piece, s);
+    });
+    add_piece_bases(threads, progress.slice(0.5, 0.6));
+    parallel_ranges(nv, grain, threads, progress.slice(0.6, 0.9), kStage, [&](int64_t begin, int64_t end) {
+      Piece& piece = pieces[static_cast<size_t>(begin / grain)];
+      Scratch s;
+      for (int64_t v = begin; v < end; ++v) fans_of_vertex(v, piece, s);
+    });
+  }
+  gather(threads);
+  progress.report(0.95, kStage);
+  build_boundary();
+  progress.report(1.0, kStage);
+}
+
+// Several threads: each piece's first ids from the counts of the pieces before it, added to
+// every hex slot the piece numbered.
+void HexTopology::Builder::add_piece_bases(int threads, const Progress& progress) {
+  int64_t edges = 0, quads = 0;
+  for (Piece& piece : pieces) {
+    piece.first_edge = edges;
+    piece.first_quad = quads;
+    edges += static_cast<int64_t>(piece.valence.size());
+    quads += static_cast<int64_t>(piece.quad_faces.size() / 2);
+  }
+  require_compact(edges, "edges");
+  require_compact(quads, "quads");
+  parallel_ranges(nh, kHexGrain, threads, progress, kStage, [&](int64_t begin, int64_t end) {
+    for (int64_t h = begin; h < end; ++h) {
+      const int64_t* hex = hexes + 8 * h;
+      int32_t* hex_edges = t.hex_edges_.data() + 12 * h;
+      for (int le = 0; le < 12; ++le) {
+        const int64_t owner = std::min(hex[hex_ref::kEdgeCorners[le][0]], hex[hex_ref::kEdgeCorners[le][1]]);
+        hex_edges[le] += static_cast<int32_t>(pieces[static_cast<size_t>(owner / grain)].first_edge);
+      }
+      int32_t* hex_quads = t.hex_quads_.data() + 6 * h;
+      for (int f = 0; f < 6; ++f) {
+        const auto& fc = hex_ref::kFaceCorners[f];
+        const int64_t owner = std::min(std::min(hex[fc[0]], hex[fc[1]]), std::min(hex[fc[2]], hex[fc[3]]));
+        hex_quads[f] += static_cast<int32_t>(pieces[static_cast<size_t>(owner / grain)].first_quad);
+      }
+    }
+  });
+}
+
+// Moves the pieces' parts into the final arrays (exactly sized), each piece at its first id.
+void HexTopology::Builder::gather(int threads) {
+  const Piece& last = pieces.back();
+  const int64_t ne = last.first_edge + static_cast<int64_t>(last.valence.size());
+  const int64_t nq = last.first_quad + static_cast<int64_t>(last.quad_faces.size() / 2);
+  std::vector<int64_t> first_fan(pieces.size() + 1, 0);
+  for (size_t p = 0; p < pieces.size(); ++p)
+    first_fan[p + 1] = first_fan[p] + static_cast<int64_t>(pieces[p].fan_quads.size());
+  t.edge_vertices_.resize(2 * ne);
+  t.edge_valence_.resize(ne);
+  t.edge_flags_.resize(ne);
+  t.edge_quad_offsets_.resize(ne + 1);
+  t.edge_quads_.resize(first_fan.back());
+  t.quad_hexes_.resize(2 * nq);
+  t.quad_faces_.resize(2 * nq);
+  parallel_chunks(num_pieces, sequential ? 1 : threads, Progress(), kStage, [&](int64_t p) {
+    Piece& piece = pieces[static_cast<size_t>(p)];
+    const int64_t e0 = piece.first_edge, q0 = piece.first_quad;
+    std::copy(piece.edge_ends.begin(), piece.edge_ends.end(), t.edge_vertices_.begin() + 2 * e0);
+    std::copy(piece.valence.begin(), piece.valence.end(), t.edge_valence_.begin() + e0);
+    std::copy(piece.edge_flags.begin(), piece.edge_flags.end(), t.edge_flags_.begin() + e0);
+    std::copy(piece.quad_hexes.begin(), piece.quad_hexes.end(), t.quad_hexes_.begin() + 2 * q0);
+    std::copy(piece.quad_faces.begin(), piece.quad_faces.end(), t.quad_faces_.begin() + 2 * q0);
+    std::copy(piece.fan_quads.begin(), piece.fan_quads.end(), t.edge_quads_.begin() + first_fan[p]);
+    int64_t at = first_fan[p];
+    for (size_t k = 0; k < piece.fan_sizes.size(); ++k) {
+      t.edge_quad_offsets_[e0 + static_cast<int64_t>(k)] = at;
+      at += piece.fan_sizes[k];
+    }
+    LargeVector<int32_t>().swap(piece.edge_ends);
+    LargeVector<int32_t>().swap(piece.valence);
+    LargeVector<uint8_t>().swap(piece.edge_flags);
+    LargeVector<int32_t>().swap(piece.quad_hexes);
+    LargeVector<int8_t>().swap(piece.quad_faces);
+    LargeVector<int32_t>().swap(piece.fan_quads);
+    LargeVector<int32_t>().swap(piece.fan_sizes);
+  });
+  t.edge_quad_offsets_[ne] = first_fan.back();
+  for (const Piece& piece : pieces)
+    for (int32_t id : piece.extra) t.non_manifold_quads_.push_back(QuadId(id + piece.first_quad));
+  std::sort(t.non_manifold_quads_.begin(), t.non_manifold_quads_.end());
+  t.non_manifold_quads_.erase(std::unique(t.non_manifold_quads_.begin(), t.non_manifold_quads_.end()),
+                              t.non_manifold_quads_.end());
+  for (int64_t e = 0; e < ne; ++e)
+    if (t.edge_flags_[e] & kNonManifold) t.non_manifold_edges_.push_back(EdgeId(e));
+  LargeVector<uint8_t>().swap(corners);
+}
+
+void HexTopology::Builder::build_boundary() {
+  const int64_t nq = t.num_quads();
+  t.vertex_boundary_.assign(nv, 0);
+  for (int64_t q = 0; q < nq; ++q) {
+    if (t.quad_hexes_[2 * q + 1] >= 0) continue;
+    t.boundary_quads_.push_back(QuadId(q));
+    for (VertexId v : t.quad_vertices(QuadId(q))) t.vertex_boundary_[v.value()] = 1;
+  }
+  for (int64_t e = 0; e < t.num_edges(); ++e)
+    if (t.edge_flags_[e] & kBoundary) t.boundary_edges_.push_back(EdgeId(e));
+  for (int64_t v = 0; v < nv; ++v)
+    if (t.vertex_boundary_[v]) t.boundary_vertices_.push_back(VertexId(v));
+}
 
 HexTopology::HexTopology(const HexMesh& mesh, int threads, const Progress& progress)
     : num_vertices_(mesh.num_vertices()) {
@@ -67,351 +479,7 @@ HexTopology::HexTopology(const HexMesh& mesh, int threads, const Progress& progr
   hex_vertices_ = mesh.hexes().data();
   if (mesh.num_hexes() < kSerialBelow) threads = 1;
   progress.report(0.0, kStage);
-  check_corners(mesh.num_hexes(), threads);
-  build_vertex_hexes(mesh);
-  progress.report(0.15, kStage);
-  build_edges(threads, progress.slice(0.15, 0.4));
-  build_quads(threads, progress.slice(0.4, 0.65));
-  build_fans(threads, progress.slice(0.65, 0.95));
-  build_boundary(threads, progress.slice(0.95, 1.0));
-}
-
-void HexTopology::check_corners(int64_t num_hexes, int threads) const {
-  // Each piece stops at its first bad hex; the smallest of those is the first in the mesh.
-  std::atomic<int64_t> first_bad{num_hexes};
-  parallel_ranges(num_hexes, kHexGrain, threads, Progress(), kStage, [&](int64_t begin, int64_t end) {
-    for (int64_t h = begin; h < end && h < first_bad.load(std::memory_order_relaxed); ++h) {
-      const int64_t* c = hex_vertices_ + 8 * h;
-      bool bad = false;
-      for (int i = 0; i < 8 && !bad; ++i)
-        for (int j = i + 1; j < 8 && !bad; ++j) bad = c[i] == c[j];
-      if (!bad) continue;
-      int64_t seen = first_bad.load();
-      while (h < seen && !first_bad.compare_exchange_weak(seen, h)) {}
-      return;
-    }
-  });
-  const int64_t h = first_bad.load();
-  if (h == num_hexes) return;
-  const int64_t* c = hex_vertices_ + 8 * h;
-  for (int i = 0; i < 8; ++i)
-    for (int j = i + 1; j < 8; ++j)
-      if (c[i] == c[j])
-        throw Error(ErrorCode::InvalidMesh, "hex " + std::to_string(h) + " uses vertex " + std::to_string(c[i]) +
-                                                " twice (corners " + std::to_string(i) + " and " + std::to_string(j) +
-                                                "); topology is undefined for it");
-}
-
-void HexTopology::build_vertex_hexes(const HexMesh& mesh) {
-  const int64_t nv = mesh.num_vertices();
-  const int64_t nh = mesh.num_hexes();
-  vertex_hex_offsets_.assign(nv + 1, 0);
-  for (int64_t i = 0; i < 8 * nh; ++i) ++vertex_hex_offsets_[hex_vertices_[i] + 1];
-  for (int64_t v = 0; v < nv; ++v) vertex_hex_offsets_[v + 1] += vertex_hex_offsets_[v];
-  // Filling backwards from each range's end leaves every vertex's hexes ascending and moves
-  // offsets[v + 1] to the start of v's range; shifting by one then gives the offsets.
-  vertex_hexes_.resize(8 * nh);
-  for (int64_t h = nh - 1; h >= 0; --h)
-    for (int c = 7; c >= 0; --c)
-      vertex_hexes_[--vertex_hex_offsets_[hex_vertices_[8 * h + c] + 1]] = static_cast<int32_t>(h);
-  for (int64_t v = 0; v < nv; ++v) vertex_hex_offsets_[v] = vertex_hex_offsets_[v + 1];
-  vertex_hex_offsets_[nv] = 8 * nh;
-}
-
-namespace {
-
-// Per piece of vertices: the piece's part of some per-entity arrays, with local ids.
-template <class T>
-struct PieceBuffers {
-  std::vector<LargeVector<T>> parts;
-  // `per_hex` values per hex expected in all: each part reserves its share and a tenth more,
-  // so parts rarely grow (a copy) and their pages are huge ones.
-  PieceBuffers(int64_t pieces, int64_t num_hexes, double per_hex) : parts(static_cast<size_t>(pieces)) {
-    const double share = 1.1 * per_hex * static_cast<double>(num_hexes) / static_cast<double>(std::max<int64_t>(pieces, 1));
-    for (auto& part : parts) part.reserve(static_cast<size_t>(share) + 64);
-  }
-  // First global index of every piece (in units of `per` values per entity), and the total.
-  std::vector<int64_t> bases(int64_t per, const char* what, int64_t* total) const {
-    std::vector<int64_t> out(parts.size());
-    int64_t sum = 0;
-    for (size_t p = 0; p < parts.size(); ++p) {
-      out[p] = sum;
-      sum += static_cast<int64_t>(parts[p].size()) / per;
-    }
-    require_compact(sum, what);
-    *total = sum;
-    return out;
-  }
-  // Moves the parts into `into` (already sized), piece p at bases[p] * per; frees them.
-  template <class Vector>
-  void gather(Vector& into, const std::vector<int64_t>& bases, int64_t per, int threads) {
-    parallel_chunks(static_cast<int64_t>(parts.size()), threads, Progress(), kStage, [&](int64_t p) {
-      LargeVector<T>& part = parts[static_cast<size_t>(p)];
-      std::copy(part.begin(), part.end(), into.begin() + bases[static_cast<size_t>(p)] * per);
-      LargeVector<T>().swap(part);
-    });
-  }
-};
-
-// Vertices per piece: a few pieces per thread (ids do not depend on it), at least a grain.
-int64_t piece_size(int64_t nv, int threads) {
-  const int64_t wanted = 4 * static_cast<int64_t>(resolve_thread_count(threads, nv));
-  return std::max<int64_t>(kVertexGrain, (nv + wanted - 1) / std::max<int64_t>(wanted, 1));
-}
-int64_t pieces_of(int64_t nv, int64_t size) { return (nv + size - 1) / size; }
-
-}  // namespace
-
-void HexTopology::build_edges(int threads, const Progress& progress) {
-  const int64_t nv = num_vertices_;
-  const int64_t nh = static_cast<int64_t>(vertex_hexes_.size() / 8);
-  const int64_t grain = piece_size(nv, threads), pieces = pieces_of(nv, grain);
-  hex_edges_.resize(12 * nh);  // every slot is written by its edge's smaller vertex
-  PieceBuffers<int32_t> ends(pieces, nh, 2 * 3.3), valence(pieces, nh, 3.3);  // ~3 edges per hex
-  // v's edges are those to neighbours w > v, numbered by first use in v's hexes; a vertex
-  // has few neighbours, so a small list deduplicates them.
-  parallel_ranges(nv, grain, threads, progress.slice(0.0, 0.7), kStage, [&](int64_t begin, int64_t end) {
-    const size_t p = static_cast<size_t>(begin / grain);
-    LargeVector<int32_t>& my_ends = ends.parts[p];
-    LargeVector<int32_t>& my_valence = valence.parts[p];
-    for (int64_t v = begin; v < end; ++v) {
-      const size_t first = my_valence.size();
-      for (int64_t k = vertex_hex_offsets_[v]; k < vertex_hex_offsets_[v + 1]; ++k) {
-        const int64_t h = vertex_hexes_[k];
-        const int64_t* hex = hex_vertices_ + 8 * h;
-        const int c = corner_of(hex, v);
-        for (int n = 0; n < 3; ++n) {
-          const int64_t w = hex[hex_ref::kCornerNeighbors[c][n]];
-          if (w < v) continue;
-          size_t id = first;
-          while (id < my_valence.size() && my_ends[2 * id + 1] != w) ++id;
-          if (id == my_valence.size()) {
-            my_ends.push_back(static_cast<int32_t>(v));
-            my_ends.push_back(static_cast<int32_t>(w));
-            my_valence.push_back(0);
-          }
-          ++my_valence[id];
-          hex_edges_[12 * h + hex_ref::kCornerEdges[c][n]] = static_cast<int32_t>(id);
-        }
-      }
-    }
-  });
-  int64_t ne = 0;
-  const std::vector<int64_t> base = valence.bases(1, "edges", &ne);
-  edge_vertices_.resize(2 * ne);
-  edge_valence_.resize(ne);
-  ends.gather(edge_vertices_, base, 2, threads);
-  valence.gather(edge_valence_, base, 1, threads);
-  parallel_ranges(nh, kHexGrain, threads, progress.slice(0.7, 1.0), kStage, [&](int64_t begin, int64_t end) {
-    for (int64_t h = begin; h < end; ++h) {
-      const int64_t* hex = hex_vertices_ + 8 * h;
-      for (int le = 0; le < 12; ++le) {
-        const int64_t owner = std::min(hex[hex_ref::kEdgeCorners[le][0]], hex[hex_ref::kEdgeCorners[le][1]]);
-        hex_edges_[12 * h + le] += static_cast<int32_t>(base[static_cast<size_t>(owner / grain)]);
-      }
-    }
-  });
-}
-
-void HexTopology::build_quads(int threads, const Progress& progress) {
-  const int64_t nv = num_vertices_;
-  const int64_t nh = static_cast<int64_t>(vertex_hexes_.size() / 8);
-  const int64_t grain = piece_size(nv, threads), pieces = pieces_of(nv, grain);
-  hex_quads_.resize(6 * nh);
-  PieceBuffers<int32_t> hexes(pieces, nh, 2 * 3.2);  // ~3 quads per hex
-  PieceBuffers<int8_t> faces(pieces, nh, 2 * 3.2);
-  std::vector<std::vector<int32_t>> extra(static_cast<size_t>(pieces));  // local ids met a third time
-  // v's quads are those whose smallest vertex it is, numbered by first use; the first hex
-  // (ascending) is side 0, the second side 1, any further one makes the quad non-manifold.
-  parallel_ranges(nv, grain, threads, progress.slice(0.0, 0.7), kStage, [&](int64_t begin, int64_t end) {
-    const size_t p = static_cast<size_t>(begin / grain);
-    LargeVector<int32_t>& my_hexes = hexes.parts[p];
-    LargeVector<int8_t>& my_faces = faces.parts[p];
-    std::vector<std::array<int64_t, 3>> keys;
-    std::array<int64_t, 3> key;
-    for (int64_t v = begin; v < end; ++v) {
-      keys.clear();
-      const size_t first = my_hexes.size() / 2;
-      for (int64_t k = vertex_hex_offsets_[v]; k < vertex_hex_offsets_[v + 1]; ++k) {
-        const int64_t h = vertex_hexes_[k];
-        const int64_t* hex = hex_vertices_ + 8 * h;
-        const int c = corner_of(hex, v);
-        for (int f : hex_ref::kCornerFaces[c]) {
-          if (!owned_quad_key(hex, c, f, v, key)) continue;
-          size_t rank = 0;
-          while (rank < keys.size() && keys[rank] != key) ++rank;
-          const size_t id = first + rank;
-          if (rank == keys.size()) {
-            keys.push_back(key);
-            my_hexes.push_back(static_cast<int32_t>(h));
-            my_hexes.push_back(-1);
-            my_faces.push_back(static_cast<int8_t>(f));
-            my_faces.push_back(-1);
-          } else if (my_hexes[2 * id + 1] < 0) {
-            my_hexes[2 * id + 1] = static_cast<int32_t>(h);
-            my_faces[2 * id + 1] = static_cast<int8_t>(f);
-          } else {
-            extra[p].push_back(static_cast<int32_t>(id));
-          }
-          hex_quads_[6 * h + f] = static_cast<int32_t>(id);
-        }
-      }
-    }
-  });
-  int64_t nq = 0;
-  const std::vector<int64_t> base = hexes.bases(2, "quads", &nq);
-  quad_hexes_.resize(2 * nq);
-  quad_faces_.resize(2 * nq);
-  hexes.gather(quad_hexes_, base, 2, threads);
-  faces.gather(quad_faces_, base, 2, threads);
-  for (size_t p = 0; p < extra.size(); ++p)
-    for (int32_t id : extra[p]) non_manifold_quads_.push_back(QuadId(id + base[p]));
-  std::sort(non_manifold_quads_.begin(), non_manifold_quads_.end());
-  non_manifold_quads_.erase(std::unique(non_manifold_quads_.begin(), non_manifold_quads_.end()),
-                            non_manifold_quads_.end());
-  parallel_ranges(nh, kHexGrain, threads, progress.slice(0.7, 1.0), kStage, [&](int64_t begin, int64_t end) {
-    for (int64_t h = begin; h < end; ++h) {
-      const int64_t* hex = hex_vertices_ + 8 * h;
-      for (int f = 0; f < 6; ++f) {
-        const auto& fc = hex_ref::kFaceCorners[f];
-        const int64_t owner = std::min(std::min(hex[fc[0]], hex[fc[1]]), std::min(hex[fc[2]], hex[fc[3]]));
-        hex_quads_[6 * h + f] += static_cast<int32_t>(base[static_cast<size_t>(owner / grain)]);
-      }
-    }
-  });
-}
-
-void HexTopology::build_fans(int threads, const Progress& progress) {
-  const int64_t nv = num_vertices_;
-  const int64_t ne = num_edges();
-  const int64_t nh = static_cast<int64_t>(vertex_hexes_.size() / 8);
-  const int64_t grain = piece_size(nv, threads), pieces = pieces_of(nv, grain);
-  edge_flags_.resize(ne);
-  PieceBuffers<int32_t> fans(pieces, nh, 4 * 3.2);  // 4 edges per quad
-  std::vector<std::vector<int64_t>> sizes(static_cast<size_t>(pieces));  // per edge of the piece
-  // The edges a piece owns have consecutive ids, so its fans, in id order, are one run of
-  // the final array. Each fan is ordered by walking hex to hex across the quads that contain
-  // the edge, from the edge's smallest boundary quad if it has one (so boundary fans run
-  // boundary to boundary), else from its smallest quad, leaving through side 0's hex.
-  parallel_ranges(nv, grain, threads, progress.slice(0.0, 0.9), kStage, [&](int64_t begin, int64_t end) {
-    const size_t p = static_cast<size_t>(begin / grain);
-    LargeVector<int32_t>& out = fans.parts[p];
-    std::vector<int64_t>& my_sizes = sizes[p];
-    std::vector<std::vector<int32_t>> around;  // quads at each edge of v, by rank
-    std::vector<int32_t> ordered;
-    for (int64_t v = begin; v < end; ++v) {
-      int32_t first_edge = -1;
-      size_t count = 0;
-      for (int64_t k = vertex_hex_offsets_[v]; k < vertex_hex_offsets_[v + 1]; ++k) {
-        const int64_t h = vertex_hexes_[k];
-        const int64_t* hex = hex_vertices_ + 8 * h;
-        const int c = corner_of(hex, v);
-        for (int n = 0; n < 3; ++n) {
-          if (hex[hex_ref::kCornerNeighbors[c][n]] < v) continue;
-          const int le = hex_ref::kCornerEdges[c][n];
-          const int32_t e = hex_edges_[12 * h + le];
-          if (first_edge < 0) first_edge = e;  // ranks follow first use, so rank 0 comes first
-          const size_t rank = static_cast<size_t>(e - first_edge);
-          if (rank >= around.size()) around.resize(rank + 1);
-          if (rank >= count) {
-            for (size_t r = count; r <= rank; ++r) around[r].clear();
-            count = rank + 1;
-          }
-          for (int side = 0; side < 2; ++side) {
-            const int32_t q = hex_quads_[6 * h + hex_ref::kEdgeFaces[le][side]];
-            if (std::find(around[rank].begin(), around[rank].end(), q) == around[rank].end()) around[rank].push_back(q);
-          }
-        }
-      }
-      for (size_t rank = 0; rank < count; ++rank) {
-        const int32_t e = first_edge + static_cast<int32_t>(rank);
-        std::vector<int32_t>& quads = around[rank];
-        const int64_t n = static_cast<int64_t>(quads.size());
-        int64_t boundary_count = 0;
-        int32_t start = -1, smallest = quads.empty() ? -1 : quads[0];
-        for (int32_t q : quads) {
-          smallest = std::min(smallest, q);
-          if (quad_hexes_[2 * q + 1] < 0) {
-            ++boundary_count;
-            if (start < 0 || q < start) start = q;
-          }
-        }
-        if (start < 0) start = smallest;
-        uint8_t flags = boundary_count > 0 ? kBoundary : 0;
-        bool manifold = n > 0 && (boundary_count == 0 || boundary_count == 2) &&
-                        n == edge_valence_[e] + (boundary_count > 0 ? 1 : 0);
-        ordered.assign(1, start);
-        int32_t q = start;
-        int32_t prev_hex = -1;
-        while (manifold) {
-          const int32_t h = quad_hexes_[2 * q] != prev_hex ? quad_hexes_[2 * q] : quad_hexes_[2 * q + 1];
-          if (h < 0) break;  // reached the boundary
-          const int le = local_edge_of(HexId(h), EdgeId(e));
-          const int32_t qa = hex_quads_[6 * h + hex_ref::kEdgeFaces[le][0]];
-          const int32_t qb = hex_quads_[6 * h + hex_ref::kEdgeFaces[le][1]];
-          const int32_t next = qa == q ? qb : qa;
-          if (next == start) break;  // closed the cycle
-          if (static_cast<int64_t>(ordered.size()) >= n) {
-            manifold = false;
-            break;
-          }
-          ordered.push_back(next);
-          prev_hex = h;
-          q = next;
-        }
-        if (manifold && static_cast<int64_t>(ordered.size()) == n) {
-          out.insert(out.end(), ordered.begin(), ordered.end());
-        } else {
-          flags |= kNonManifold;  // quads left in ascending order
-          std::sort(quads.begin(), quads.end());
-          out.insert(out.end(), quads.begin(), quads.end());
-        }
-        my_sizes.push_back(n);
-        edge_flags_[e] = flags;
-      }
-    }
-  });
-  // Offsets: each piece's run starts where the previous pieces' runs end.
-  std::vector<int64_t> run(static_cast<size_t>(pieces)), first_edge(static_cast<size_t>(pieces));
-  int64_t quads_total = 0, edges_total = 0;
-  for (size_t p = 0; p < run.size(); ++p) {
-    run[p] = quads_total;
-    first_edge[p] = edges_total;
-    quads_total += static_cast<int64_t>(fans.parts[p].size());
-    edges_total += static_cast<int64_t>(sizes[p].size());
-  }
-  edge_quad_offsets_.resize(ne + 1);
-  edge_quad_offsets_[ne] = quads_total;
-  edge_quads_.resize(quads_total);
-  parallel_chunks(pieces, threads, progress.slice(0.9, 1.0), kStage, [&](int64_t p) {
-    const size_t i = static_cast<size_t>(p);
-    int64_t at = run[i];
-    for (size_t k = 0; k < sizes[i].size(); ++k) {
-      edge_quad_offsets_[first_edge[i] + static_cast<int64_t>(k)] = at;
-      at += sizes[i][k];
-    }
-    std::copy(fans.parts[i].begin(), fans.parts[i].end(), edge_quads_.begin() + run[i]);
-    LargeVector<int32_t>().swap(fans.parts[i]);
-    std::vector<int64_t>().swap(sizes[i]);
-  });
-  for (int64_t e = 0; e < ne; ++e)
-    if (edge_flags_[e] & kNonManifold) non_manifold_edges_.push_back(EdgeId(e));
-}
-
-void HexTopology::build_boundary(int /*threads*/, const Progress& progress) {
-  // Streaming passes over quads, edges and vertices: cheap next to the passes above.
-  const int64_t nq = num_quads();
-  vertex_boundary_.assign(num_vertices_, 0);
-  for (int64_t q = 0; q < nq; ++q) {
-    if (quad_hexes_[2 * q + 1] >= 0) continue;
-    boundary_quads_.push_back(QuadId(q));
-    for (VertexId v : quad_vertices(QuadId(q))) vertex_boundary_[v.value()] = 1;
-  }
-  for (int64_t e = 0; e < num_edges(); ++e)
-    if (edge_flags_[e] & kBoundary) boundary_edges_.push_back(EdgeId(e));
-  for (int64_t v = 0; v < num_vertices_; ++v)
-    if (vertex_boundary_[v]) boundary_vertices_.push_back(VertexId(v));
-  progress.report(1.0, kStage);
+  Builder(*this, mesh).build(threads, progress);
 }
 
 int HexTopology::local_edge_of(HexId h, EdgeId e) const {

@@ -107,12 +107,10 @@ class HexTopology {
   static constexpr uint8_t kBoundary = 1;
   static constexpr uint8_t kNonManifold = 2;
 
-  void check_corners(int64_t num_hexes, int threads) const;
-  void build_vertex_hexes(const HexMesh& mesh);
-  void build_edges(int threads, const Progress& progress);
-  void build_quads(int threads, const Progress& progress);
-  void build_fans(int threads, const Progress& progress);
-  void build_boundary(int threads, const Progress& progress);
+  // The build's passes and their scratch arrays (hex_topology.cpp): kept out of this header
+  // so that changing how the topology is built does not touch its users.
+  struct Builder;
+  friend struct Builder;
 
   int64_t num_vertices_ = 0;
   LargeVector<int64_t> vertex_hex_offsets_;  // #vertices + 1

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <utility>
 
-#include "core/hex_reference.hpp"
 #include "core/parallel_chunks.hpp"
 
 namespace hxs {
@@ -12,44 +11,48 @@ namespace {
 
 constexpr int64_t kVertexGrain = 4096;
 
-// (other end point, edge) of every edge at v, ascending by the other end point, once each.
-void edges_at(const HexTopology& t, int64_t v, std::vector<std::pair<int32_t, int32_t>>& out) {
-  out.clear();
-  for (HexId h : t.vertex_hexes(VertexId(v))) {
-    int c = 0;
-    while (c < 8 && t.hex_vertex(h, c).value() != v) ++c;
-    if (c == 8) continue;
-    for (int n = 0; n < 3; ++n)
-      out.emplace_back(static_cast<int32_t>(t.hex_vertex(h, hex_ref::kCornerNeighbors[c][n]).value()),
-                       static_cast<int32_t>(t.hex_edge(h, hex_ref::kCornerEdges[c][n]).value()));
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-}
-
 }  // namespace
 
 VertexEdges::VertexEdges(const HexTopology& topology, int threads) : topology_(&topology) {
-  // Per vertex from its hexes, in pieces of consecutive vertices: counts, running sums, then
-  // each vertex writes its own range.
+  // No per-vertex sorting is needed: HexTopology numbers edges by their smaller end point, so
+  // scanning edges by id visits smaller end points in ascending order. Each vertex's list is
+  // its edges to smaller neighbours, then to larger ones:
+  //  - the first part is filled by scanning the edges by id (its other ends ascend);
+  //  - the second by scanning vertices b ascending and, for each edge (a, b) of b's first part,
+  //    appending it to a's second part (its other ends b ascend).
+  // Two counting passes, no comparisons. On several threads each thread scans everything and
+  // writes only the lists of its own range of vertices, so the lists are the same.
   const int64_t nv = topology.num_vertices();
-  if (nv < 16 * kVertexGrain) threads = 1;  // threads would cost more than they save
+  const int64_t ne = topology.num_edges();
   offsets_.assign(static_cast<size_t>(nv + 1), 0);
-  parallel_ranges(nv, kVertexGrain, threads, Progress(), "vertex edges", [&](int64_t begin, int64_t end) {
-    std::vector<std::pair<int32_t, int32_t>> local;
-    for (int64_t i = begin; i < end; ++i) {
-      edges_at(topology, i, local);
-      offsets_[i + 1] = static_cast<int64_t>(local.size());
-    }
-  });
+  std::vector<int32_t> smaller(static_cast<size_t>(nv), 0);  // edges to smaller neighbours
+  for (int64_t e = 0; e < ne; ++e) {
+    const auto ends = topology.edge_vertices(EdgeId(e));
+    ++offsets_[static_cast<size_t>(ends[0].value()) + 1];
+    ++offsets_[static_cast<size_t>(ends[1].value()) + 1];
+    ++smaller[static_cast<size_t>(ends[1].value())];
+  }
   for (int64_t v = 0; v < nv; ++v) offsets_[v + 1] += offsets_[v];
   edges_.resize(static_cast<size_t>(offsets_[nv]));
-  parallel_ranges(nv, kVertexGrain, threads, Progress(), "vertex edges", [&](int64_t begin, int64_t end) {
-    std::vector<std::pair<int32_t, int32_t>> local;
-    for (int64_t i = begin; i < end; ++i) {
-      edges_at(topology, i, local);
-      int32_t* out = edges_.data() + offsets_[i];
-      for (const auto& [other, e] : local) *out++ = e;
+  const int used = nv < 16 * kVertexGrain ? 1 : resolve_thread_count(threads, nv / kVertexGrain);
+  const int64_t range = (nv + used - 1) / used;
+  std::vector<int64_t> cursor(offsets_.begin(), offsets_.end() - 1);  // fill positions
+  parallel_chunks(used, used, Progress(), "vertex edges", [&](int64_t part) {
+    const int64_t lo = part * range, hi = std::min(nv, lo + range);
+    for (int64_t e = 0; e < ne; ++e) {
+      const int64_t b = topology.edge_vertices(EdgeId(e))[1].value();
+      if (b >= lo && b < hi) edges_[static_cast<size_t>(cursor[b]++)] = static_cast<int32_t>(e);
+    }
+  });
+  // cursor[v] is now where v's edges to larger neighbours start.
+  parallel_chunks(used, used, Progress(), "vertex edges", [&](int64_t part) {
+    const int64_t lo = part * range, hi = std::min(nv, lo + range);
+    for (int64_t b = 0; b < nv; ++b) {
+      for (int64_t k = offsets_[b]; k < offsets_[b] + smaller[static_cast<size_t>(b)]; ++k) {
+        const int32_t e = edges_[static_cast<size_t>(k)];
+        const int64_t a = topology.edge_vertices(EdgeId(e))[0].value();
+        if (a >= lo && a < hi) edges_[static_cast<size_t>(cursor[a]++)] = e;
+      }
     }
   });
 }
