@@ -91,14 +91,34 @@ struct Piece {
   int64_t first_edge = 0, first_quad = 0;
 };
 
-// Scratch reused from vertex to vertex (no allocation per vertex once warm).
+// Scratch reused from vertex to vertex. fit() sizes it for a vertex's hexes (it only grows),
+// so the inner loops write through plain pointers and nothing is allocated per vertex.
 struct Scratch {
   std::vector<int64_t> neighbours;  // the far end of each owned edge of the vertex, by rank
+  std::vector<int32_t> edge_hexes;  // hexes containing each owned edge, by rank
   std::vector<QuadKey> keys;        // each owned quad of the vertex, by rank
+  std::vector<int32_t> quad_hexes;  // 2 per owned quad
+  std::vector<int8_t> quad_faces;   // 2 per owned quad
   std::vector<FanHex> around, sorted;
   std::vector<int32_t> rank_start;
   std::vector<FanQuad> quads;
   std::vector<int32_t> ordered;
+  int32_t num_around = 0, ranks = 0;
+
+  void fit(size_t hexes) {
+    const size_t slots = 3 * hexes;  // a corner has three edges and three faces
+    if (around.size() >= slots) return;
+    neighbours.resize(slots);
+    edge_hexes.resize(slots);
+    keys.resize(slots);
+    quad_hexes.resize(2 * slots);
+    quad_faces.resize(2 * slots);
+    around.resize(slots);
+    sorted.resize(slots);
+    rank_start.resize(slots + 1);
+    quads.resize(2 * slots);
+    ordered.resize(2 * slots);
+  }
 };
 
 }  // namespace
@@ -118,8 +138,9 @@ struct HexTopology::Builder {
   void build_vertex_hexes();
   void check_repeated_vertices() const;
   void plan_pieces(int threads);
-  void number_vertex(int64_t v, Piece& piece, Scratch& s);
-  void fans_of_vertex(int64_t v, Piece& piece, Scratch& s);
+  void number_vertex(int64_t v, Piece& piece, Scratch& s, bool record_fans);
+  void collect_fan_hexes(int64_t v, Scratch& s) const;
+  void order_fans(Piece& piece, Scratch& s) const;
   void build(int threads, const Progress& progress);
   void add_piece_bases(int threads, const Progress& progress);
   void gather(int threads);
@@ -189,73 +210,96 @@ void HexTopology::Builder::plan_pieces(int threads) {
 // Numbers v's edges (to neighbours w > v) and quads (of which v is the smallest vertex) by
 // first use in v's hexes. The first hex (ascending) of a quad is its side 0, the second its
 // side 1; any further one makes it non-manifold. Hex slots get piece.first_edge/first_quad plus
-// the local id: the final id on one thread, the local one (fixed later) on several.
-void HexTopology::Builder::number_vertex(int64_t v, Piece& piece, Scratch& s) {
-  s.neighbours.clear();
-  s.keys.clear();
-  const int64_t first_edge = static_cast<int64_t>(piece.valence.size());
+// the local id: the final id on one thread, the local one (fixed later) on several. With
+// `record_fans` (one thread, where every face at v already has its final id once v's own are
+// numbered) the hexes around each owned edge are noted for order_fans().
+void HexTopology::Builder::number_vertex(int64_t v, Piece& piece, Scratch& s, bool record_fans) {
+  const int64_t k0 = t.vertex_hex_offsets_[v], k1 = t.vertex_hex_offsets_[v + 1];
+  s.fit(static_cast<size_t>(k1 - k0));
+  int64_t* neighbours = s.neighbours.data();
+  int32_t* edge_hexes = s.edge_hexes.data();
+  QuadKey* keys = s.keys.data();
+  int32_t* quad_hexes = s.quad_hexes.data();
+  int8_t* quad_faces = s.quad_faces.data();
+  FanHex* around = s.around.data();
+  int32_t edges = 0, quads = 0, num_around = 0;
   const int64_t first_quad = static_cast<int64_t>(piece.quad_faces.size() / 2);
-  const int32_t edge_base = static_cast<int32_t>(piece.first_edge + first_edge);
+  const int32_t edge_base = static_cast<int32_t>(piece.first_edge + static_cast<int64_t>(piece.valence.size()));
   const int32_t quad_base = static_cast<int32_t>(piece.first_quad + first_quad);
   const int32_t* vh = t.vertex_hexes_.data();
-  for (int64_t k = t.vertex_hex_offsets_[v]; k < t.vertex_hex_offsets_[v + 1]; ++k) {
-    const int64_t h = vh[k];
+  for (int64_t k = k0; k < k1; ++k) {
+    const int32_t h = vh[k];
     const int c = corners[k];
-    const int64_t* hex = hexes + 8 * h;
-    int32_t* hex_edges = t.hex_edges_.data() + 12 * h;
+    const int64_t* hex = hexes + 8 * static_cast<int64_t>(h);
+    int32_t* hex_edges = t.hex_edges_.data() + 12 * static_cast<int64_t>(h);
+    int32_t* hex_quads = t.hex_quads_.data() + 6 * static_cast<int64_t>(h);
+    int32_t owned_edges[3];
+    int owned = 0;
     for (int n = 0; n < 3; ++n) {
       const int64_t w = hex[hex_ref::kCornerNeighbors[c][n]];
       if (w < v) continue;
-      size_t rank = 0;
-      while (rank < s.neighbours.size() && s.neighbours[rank] != w) ++rank;
-      if (rank == s.neighbours.size()) {
-        s.neighbours.push_back(w);
-        piece.edge_ends.push_back(static_cast<int32_t>(v));
-        piece.edge_ends.push_back(static_cast<int32_t>(w));
-        piece.valence.push_back(0);
+      int32_t rank = 0;
+      while (rank < edges && neighbours[rank] != w) ++rank;
+      if (rank == edges) {
+        neighbours[edges] = w;
+        edge_hexes[edges] = 0;
+        ++edges;
       }
-      ++piece.valence[static_cast<size_t>(first_edge) + rank];
-      hex_edges[hex_ref::kCornerEdges[c][n]] = edge_base + static_cast<int32_t>(rank);
+      ++edge_hexes[rank];
+      const int le = hex_ref::kCornerEdges[c][n];
+      hex_edges[le] = edge_base + rank;
+      owned_edges[owned++] = le | (rank << 4);
     }
-    int32_t* hex_quads = t.hex_quads_.data() + 6 * h;
     for (int i = 0; i < 3; ++i) {
       const FaceRing& ring = kFaceRings[c][i];
       const int64_t a = hex[ring.next], opposite = hex[ring.opposite], b = hex[ring.previous];
       if (a < v || b < v || opposite < v) continue;
       const int64_t low = std::min(a, b), high = std::max(a, b);
-      size_t rank = 0;
-      while (rank < s.keys.size() &&
-             (s.keys[rank].opposite != opposite || s.keys[rank].low != low || s.keys[rank].high != high))
+      int32_t rank = 0;
+      while (rank < quads && (keys[rank].opposite != opposite || keys[rank].low != low || keys[rank].high != high))
         ++rank;
       const int f = hex_ref::kCornerFaces[c][i];
-      const size_t id = static_cast<size_t>(first_quad) + rank;
-      if (rank == s.keys.size()) {
-        s.keys.push_back({opposite, low, high});
-        piece.quad_hexes.push_back(static_cast<int32_t>(h));
-        piece.quad_hexes.push_back(-1);
-        piece.quad_faces.push_back(static_cast<int8_t>(f));
-        piece.quad_faces.push_back(-1);
-      } else if (piece.quad_hexes[2 * id + 1] < 0) {
-        piece.quad_hexes[2 * id + 1] = static_cast<int32_t>(h);
-        piece.quad_faces[2 * id + 1] = static_cast<int8_t>(f);
+      if (rank == quads) {
+        keys[quads] = {opposite, low, high};
+        quad_hexes[2 * quads] = h;
+        quad_hexes[2 * quads + 1] = -1;
+        quad_faces[2 * quads] = static_cast<int8_t>(f);
+        quad_faces[2 * quads + 1] = -1;
+        ++quads;
+      } else if (quad_hexes[2 * rank + 1] < 0) {
+        quad_hexes[2 * rank + 1] = h;
+        quad_faces[2 * rank + 1] = static_cast<int8_t>(f);
       } else {
-        piece.extra.push_back(static_cast<int32_t>(id));
+        piece.extra.push_back(static_cast<int32_t>(first_quad + rank));
       }
-      hex_quads[f] = quad_base + static_cast<int32_t>(rank);
+      hex_quads[f] = quad_base + rank;
     }
+    if (record_fans)
+      for (int i = 0; i < owned; ++i) {
+        const int le = owned_edges[i] & 15;
+        around[num_around++] = {owned_edges[i] >> 4, h, hex_quads[hex_ref::kEdgeFaces[le][0]],
+                                hex_quads[hex_ref::kEdgeFaces[le][1]]};
+      }
   }
+  for (int32_t r = 0; r < edges; ++r) {
+    piece.edge_ends.push_back(static_cast<int32_t>(v));
+    piece.edge_ends.push_back(static_cast<int32_t>(neighbours[r]));
+  }
+  piece.valence.insert(piece.valence.end(), edge_hexes, edge_hexes + edges);
+  piece.quad_hexes.insert(piece.quad_hexes.end(), quad_hexes, quad_hexes + 2 * quads);
+  piece.quad_faces.insert(piece.quad_faces.end(), quad_faces, quad_faces + 2 * quads);
+  s.num_around = num_around;
+  s.ranks = edges;
 }
 
-// The fans of v's edges, in edge order, from final hex slots. Each fan is ordered by walking
-// hex to hex across the quads that contain the edge, from its smallest boundary quad if it has
-// one (so boundary fans run boundary to boundary), else from its smallest quad, leaving through
-// that quad's side 0. A fan that does not close into one disc (interior) or half-disc
-// (boundary) is kept ascending and flagged non-manifold.
-void HexTopology::Builder::fans_of_vertex(int64_t v, Piece& piece, Scratch& s) {
-  s.around.clear();
-  int32_t first_edge = -1, ranks = 0;
+// Several threads: the hexes around v's edges, from final hex slots (after add_piece_bases).
+void HexTopology::Builder::collect_fan_hexes(int64_t v, Scratch& s) const {
+  const int64_t k0 = t.vertex_hex_offsets_[v], k1 = t.vertex_hex_offsets_[v + 1];
+  s.fit(static_cast<size_t>(k1 - k0));
+  FanHex* around = s.around.data();
+  int32_t first_edge = -1, ranks = 0, num_around = 0;
   const int32_t* vh = t.vertex_hexes_.data();
-  for (int64_t k = t.vertex_hex_offsets_[v]; k < t.vertex_hex_offsets_[v + 1]; ++k) {
+  for (int64_t k = k0; k < k1; ++k) {
     const int32_t h = vh[k];
     const int c = corners[k];
     const int64_t* hex = hexes + 8 * static_cast<int64_t>(h);
@@ -268,73 +312,94 @@ void HexTopology::Builder::fans_of_vertex(int64_t v, Piece& piece, Scratch& s) {
       if (first_edge < 0) first_edge = e;  // ranks follow first use, so rank 0 comes first
       const int32_t rank = e - first_edge;
       ranks = std::max(ranks, rank + 1);
-      s.around.push_back({rank, h, hex_quads[hex_ref::kEdgeFaces[le][0]], hex_quads[hex_ref::kEdgeFaces[le][1]]});
+      around[num_around++] = {rank, h, hex_quads[hex_ref::kEdgeFaces[le][0]], hex_quads[hex_ref::kEdgeFaces[le][1]]};
     }
   }
+  s.num_around = num_around;
+  s.ranks = ranks;
+}
+
+// The fans of v's edges, in edge order, from the hexes around them (s.around). Each fan is
+// ordered by walking hex to hex across the quads that contain the edge, from its smallest
+// boundary quad if it has one (so boundary fans run boundary to boundary), else from its
+// smallest quad, leaving through that quad's side 0. A fan that does not close into one disc
+// (interior) or half-disc (boundary) is kept ascending and flagged non-manifold.
+void HexTopology::Builder::order_fans(Piece& piece, Scratch& s) const {
+  const int32_t ranks = s.ranks, num_around = s.num_around;
   if (ranks == 0) return;
   // Group by edge, keeping each edge's hexes ascending (a counting sort over the ranks).
-  s.rank_start.assign(static_cast<size_t>(ranks) + 1, 0);
-  for (const FanHex& a : s.around) ++s.rank_start[static_cast<size_t>(a.rank) + 1];
-  for (int32_t r = 0; r < ranks; ++r) s.rank_start[r + 1] += s.rank_start[r];
-  s.sorted.resize(s.around.size());
-  for (const FanHex& a : s.around) s.sorted[static_cast<size_t>(s.rank_start[a.rank]++)] = a;
+  int32_t* rank_start = s.rank_start.data();
+  std::fill(rank_start, rank_start + ranks + 1, 0);
+  const FanHex* all = s.around.data();
+  for (int32_t i = 0; i < num_around; ++i) ++rank_start[all[i].rank + 1];
+  for (int32_t r = 0; r < ranks; ++r) rank_start[r + 1] += rank_start[r];
+  FanHex* sorted = s.sorted.data();
+  for (int32_t i = 0; i < num_around; ++i) sorted[rank_start[all[i].rank]++] = all[i];
+  // Every fan lists at most two quads per hex around it.
+  const size_t fan_at = piece.fan_quads.size(), edge_at = piece.fan_sizes.size();
+  piece.fan_quads.resize(fan_at + 2 * static_cast<size_t>(num_around));
+  piece.fan_sizes.resize(edge_at + static_cast<size_t>(ranks));
+  piece.edge_flags.resize(edge_at + static_cast<size_t>(ranks));
+  int32_t* out = piece.fan_quads.data() + fan_at;
+  FanQuad* quads = s.quads.data();
+  int32_t* ordered = s.ordered.data();
   int32_t begin = 0;
   for (int32_t r = 0; r < ranks; ++r) {
-    const int32_t end = s.rank_start[r];  // moved to the next rank's start by the fill
-    const FanHex* around = s.sorted.data() + begin;
+    const int32_t end = rank_start[r];  // moved to the next rank's start by the fill
+    const FanHex* around = sorted + begin;
     const int32_t valence = end - begin;
     begin = end;
-    s.quads.clear();
+    int32_t n = 0;
     for (int32_t i = 0; i < valence; ++i)
-      for (int32_t q : {around[i].qa, around[i].qb}) {
-        size_t j = 0;
-        while (j < s.quads.size() && s.quads[j].quad != q) ++j;
-        if (j == s.quads.size()) s.quads.push_back({q, 1, i, -1});
-        else if (++s.quads[j].count == 2) s.quads[j].side1 = i;
+      for (int side = 0; side < 2; ++side) {
+        const int32_t q = side == 0 ? around[i].qa : around[i].qb;
+        int32_t j = 0;
+        while (j < n && quads[j].quad != q) ++j;
+        if (j == n) quads[n++] = {q, 1, i, -1};
+        else if (++quads[j].count == 2) quads[j].side1 = i;
       }
-    const int64_t n = static_cast<int64_t>(s.quads.size());
-    int64_t boundary_count = 0;
-    int32_t start = -1, smallest = s.quads[0].quad;
-    for (const FanQuad& fq : s.quads) {
-      smallest = std::min(smallest, fq.quad);
-      if (fq.count == 1) {
+    int32_t boundary_count = 0;
+    int32_t start = -1, smallest = quads[0].quad;
+    for (int32_t j = 0; j < n; ++j) {
+      smallest = std::min(smallest, quads[j].quad);
+      if (quads[j].count == 1) {
         ++boundary_count;
-        if (start < 0 || fq.quad < start) start = fq.quad;
+        if (start < 0 || quads[j].quad < start) start = quads[j].quad;
       }
     }
     if (start < 0) start = smallest;
     uint8_t flags = boundary_count > 0 ? kBoundary : 0;
     bool manifold = (boundary_count == 0 || boundary_count == 2) && n == valence + (boundary_count > 0 ? 1 : 0);
-    s.ordered.assign(1, start);
+    int32_t count = 1;
+    ordered[0] = start;
     int32_t q = start, prev_hex = -1;
     while (manifold) {
-      size_t j = 0;
-      while (s.quads[j].quad != q) ++j;
-      const FanQuad& fq = s.quads[j];
-      const int32_t side = around[fq.side0].hex != prev_hex ? fq.side0 : fq.side1;
+      int32_t j = 0;
+      while (quads[j].quad != q) ++j;
+      const int32_t side = around[quads[j].side0].hex != prev_hex ? quads[j].side0 : quads[j].side1;
       if (side < 0) break;  // reached the boundary
       const int32_t next = around[side].qa == q ? around[side].qb : around[side].qa;
       if (next == start) break;  // closed the cycle
-      if (static_cast<int64_t>(s.ordered.size()) >= n) {
+      if (count >= n) {
         manifold = false;
         break;
       }
-      s.ordered.push_back(next);
+      ordered[count++] = next;
       prev_hex = around[side].hex;
       q = next;
     }
-    if (manifold && static_cast<int64_t>(s.ordered.size()) == n) {
-      piece.fan_quads.insert(piece.fan_quads.end(), s.ordered.begin(), s.ordered.end());
+    if (manifold && count == n) {
+      std::copy(ordered, ordered + n, out);
     } else {
       flags |= kNonManifold;  // quads left in ascending order
-      s.ordered.clear();
-      for (const FanQuad& fq : s.quads) s.ordered.push_back(fq.quad);
-      std::sort(s.ordered.begin(), s.ordered.end());
-      piece.fan_quads.insert(piece.fan_quads.end(), s.ordered.begin(), s.ordered.end());
+      for (int32_t j = 0; j < n; ++j) out[j] = quads[j].quad;
+      std::sort(out, out + n);
     }
-    piece.fan_sizes.push_back(static_cast<int32_t>(n));
-    piece.edge_flags.push_back(flags);
+    out += n;
+    piece.fan_sizes[edge_at + static_cast<size_t>(r)] = n;
+    piece.edge_flags[edge_at + static_cast<size_t>(r)] = flags;
   }
+  piece.fan_quads.resize(static_cast<size_t>(out - piece.fan_quads.data()));
 }
 
 void HexTopology::Builder::build(int threads, const Progress& progress) {
@@ -353,8 +418,8 @@ void HexTopology::Builder::build(int threads, const Progress& progress) {
       piece.first_quad = quads;
       Scratch s;
       for (int64_t v = begin; v < end; ++v) {
-        number_vertex(v, piece, s);
-        fans_of_vertex(v, piece, s);
+        number_vertex(v, piece, s, true);
+        order_fans(piece, s);
       }
       edges += static_cast<int64_t>(piece.valence.size());
       quads += static_cast<int64_t>(piece.quad_faces.size() / 2);
@@ -365,13 +430,16 @@ void HexTopology::Builder::build(int threads, const Progress& progress) {
     parallel_ranges(nv, grain, threads, progress.slice(0.1, 0.5), kStage, [&](int64_t begin, int64_t end) {
       Piece& piece = pieces[static_cast<size_t>(begin / grain)];
       Scratch s;
-      for (int64_t v = begin; v < end; ++v) number_vertex(v, piece, s);
+      for (int64_t v = begin; v < end; ++v) number_vertex(v, piece, s, false);
     });
     add_piece_bases(threads, progress.slice(0.5, 0.6));
     parallel_ranges(nv, grain, threads, progress.slice(0.6, 0.9), kStage, [&](int64_t begin, int64_t end) {
       Piece& piece = pieces[static_cast<size_t>(begin / grain)];
       Scratch s;
-      for (int64_t v = begin; v < end; ++v) fans_of_vertex(v, piece, s);
+      for (int64_t v = begin; v < end; ++v) {
+        collect_fan_hexes(v, s);
+        order_fans(piece, s);
+      }
     });
   }
   gather(threads);
@@ -480,32 +548,6 @@ HexTopology::HexTopology(const HexMesh& mesh, int threads, const Progress& progr
   if (mesh.num_hexes() < kSerialBelow) threads = 1;
   progress.report(0.0, kStage);
   Builder(*this, mesh).build(threads, progress);
-}
-
-int HexTopology::local_edge_of(HexId h, EdgeId e) const {
-  const int32_t* edges = hex_edges_.data() + 12 * h.value();
-  for (int k = 0; k < 12; ++k)
-    if (edges[k] == e.value()) return k;
-  return -1;
-}
-
-int HexTopology::local_face_of(HexId h, QuadId q) const {
-  const int32_t* quads = hex_quads_.data() + 6 * h.value();
-  for (int k = 0; k < 6; ++k)
-    if (quads[k] == q.value()) return k;
-  return -1;
-}
-
-HexId HexTopology::hex_neighbor(HexId h, int local_face) const {
-  return quad_other_hex(hex_quad(h, local_face), h);
-}
-
-HexId HexTopology::quad_other_hex(QuadId q, HexId h) const {
-  const int32_t a = quad_hexes_[2 * q.value()];
-  const int32_t b = quad_hexes_[2 * q.value() + 1];
-  if (a == h.value()) return HexId(b);
-  if (b == h.value()) return HexId(a);
-  return HexId::invalid();
 }
 
 HexId HexTopology::edge_fan_hex(EdgeId e, int64_t i) const {

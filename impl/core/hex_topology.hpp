@@ -44,12 +44,23 @@ class HexTopology {
   VertexId hex_vertex(HexId h, int corner) const { return VertexId(hex_vertices_[8 * h.value() + corner]); }
   /// The mesh quad at local face `local_face` of hex h.
   QuadId hex_quad(HexId h, int local_face) const { return QuadId(hex_quads_[6 * h.value() + local_face]); }
+  // The small queries below are inline: the structure passes call them per hex and face.
   /// Local edge index of e in h, or -1.
-  int local_edge_of(HexId h, EdgeId e) const;
+  int local_edge_of(HexId h, EdgeId e) const {
+    const int32_t* edges = hex_edges_.data() + 12 * h.value();
+    for (int k = 0; k < 12; ++k)
+      if (edges[k] == e.value()) return k;
+    return -1;
+  }
   /// Local face index of q in h, or -1.
-  int local_face_of(HexId h, QuadId q) const;
+  int local_face_of(HexId h, QuadId q) const {
+    const int32_t* quads = hex_quads_.data() + 6 * h.value();
+    for (int k = 0; k < 6; ++k)
+      if (quads[k] == q.value()) return k;
+    return -1;
+  }
   /// The hex across local face f of h (invalid on the boundary).
-  HexId hex_neighbor(HexId h, int local_face) const;
+  HexId hex_neighbor(HexId h, int local_face) const { return quad_other_hex(hex_quad(h, local_face), h); }
 
   // --- edges
   std::array<VertexId, 2> edge_vertices(EdgeId e) const {
@@ -78,7 +89,13 @@ class HexTopology {
   /// Edge k joins quad_vertices k and k+1 (mod 4).
   EdgeId quad_edge(QuadId q, int k) const;
   /// The hex on the other side of q from h (invalid on the boundary or if h is not beside q).
-  HexId quad_other_hex(QuadId q, HexId h) const;
+  HexId quad_other_hex(QuadId q, HexId h) const {
+    const int32_t a = quad_hexes_[2 * q.value()];
+    const int32_t b = quad_hexes_[2 * q.value() + 1];
+    if (a == h.value()) return HexId(b);
+    if (b == h.value()) return HexId(a);
+    return HexId::invalid();
+  }
 
   // --- vertices
   IdSpan<HexId> vertex_hexes(VertexId v) const {

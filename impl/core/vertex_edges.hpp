@@ -17,7 +17,7 @@ namespace hxs {
 
 class VertexEdges {
  public:
-  /// Linear time (plus sorting the few edges of each vertex), on `threads` threads (0 = all);
+  /// Linear time (two counting passes over the edges, no sorting), on `threads` threads (0 = all);
   /// the result does not depend on the thread count.
   explicit VertexEdges(const HexTopology& topology, int threads = 0);
 
