@@ -62,6 +62,43 @@ constexpr std::array<std::array<FaceRing, 3>, 8> make_face_rings() {
 }
 constexpr auto kFaceRings = make_face_rings();
 
+// For local edge le: the index of the edge's other corner among each end corner's neighbours
+// (kCornerNeighbors), at end 0 and at end 1.
+constexpr std::array<std::array<int, 2>, 12> make_edge_slots() {
+  std::array<std::array<int, 2>, 12> out{};
+  for (int le = 0; le < 12; ++le)
+    for (int end = 0; end < 2; ++end) {
+      const int c = hex_ref::kEdgeCorners[le][end], other = hex_ref::kEdgeCorners[le][1 - end];
+      for (int n = 0; n < 3; ++n)
+        if (hex_ref::kCornerNeighbors[c][n] == other) out[le][end] = n;
+    }
+  return out;
+}
+constexpr auto kEdgeSlots = make_edge_slots();
+
+// For face f and its k-th corner c = kFaceCorners[f][k]: the index of f among c's faces.
+constexpr std::array<std::array<int, 4>, 6> make_face_slots() {
+  std::array<std::array<int, 4>, 6> out{};
+  for (int f = 0; f < 6; ++f)
+    for (int k = 0; k < 4; ++k) {
+      const int c = hex_ref::kFaceCorners[f][k];
+      for (int i = 0; i < 3; ++i)
+        if (hex_ref::kCornerFaces[c][i] == f) out[f][k] = i;
+    }
+  return out;
+}
+constexpr auto kFaceSlots = make_face_slots();
+
+// What a vertex-hex entry of the build knows: the vertex's corner in the hex (bits 0-2), which
+// of the corner's three edges the vertex owns (bits 3-5, by kCornerNeighbors index: the far
+// end is larger) and which of its three faces (bits 6-8, by kCornerFaces index: the vertex is
+// the face's smallest). Computed once per hex, so the per-vertex passes look only at what the
+// vertex owns.
+using CornerCode = uint16_t;
+inline int code_corner(CornerCode x) { return x & 7; }
+inline int code_edges(CornerCode x) { return (x >> 3) & 7; }
+inline int code_faces(CornerCode x) { return (x >> 6) & 7; }
+
 struct QuadKey {
   int64_t opposite, low, high;
 };
@@ -127,7 +164,7 @@ struct HexTopology::Builder {
   HexTopology& t;
   const int64_t* hexes;
   int64_t nv = 0, nh = 0;
-  LargeVector<uint8_t> corners;  // the corner of vertex_hexes_[k] in its hex, during the build
+  LargeVector<CornerCode> corners;  // what vertex_hexes_[k]'s vertex owns in it, during the build
   int64_t grain = 1, num_pieces = 0;
   bool sequential = true;
   std::vector<Piece> pieces;
@@ -153,18 +190,33 @@ void HexTopology::Builder::build_vertex_hexes() {
   for (int64_t i = 0; i < 8 * nh; ++i) ++offsets[hexes[i] + 1];
   for (int64_t v = 0; v < nv; ++v) offsets[v + 1] += offsets[v];
   // Filling backwards from each range's end leaves every vertex's hexes ascending and moves
-  // offsets[v + 1] to the start of v's range; shifting by one then gives the offsets. The
-  // corner of each entry is kept beside it so that no pass searches a hex for its vertex.
+  // offsets[v + 1] to the start of v's range; shifting by one then gives the offsets. Each
+  // entry gets its CornerCode beside it, so no pass searches a hex for its vertex or compares
+  // the hex's vertices again.
   t.vertex_hexes_.resize(8 * nh);
   corners.resize(8 * nh);
   int32_t* out = t.vertex_hexes_.data();
-  uint8_t* corner = corners.data();
-  for (int64_t h = nh - 1; h >= 0; --h)
-    for (int c = 7; c >= 0; --c) {
-      const int64_t k = --offsets[hexes[8 * h + c] + 1];
-      out[k] = static_cast<int32_t>(h);
-      corner[k] = static_cast<uint8_t>(c);
+  CornerCode* corner = corners.data();
+  for (int64_t h = nh - 1; h >= 0; --h) {
+    const int64_t* hex = hexes + 8 * h;
+    CornerCode code[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+    for (int le = 0; le < 12; ++le) {
+      const int end = hex[hex_ref::kEdgeCorners[le][1]] < hex[hex_ref::kEdgeCorners[le][0]];  // the smaller end
+      code[hex_ref::kEdgeCorners[le][end]] |= static_cast<CornerCode>(8 << kEdgeSlots[le][end]);
     }
+    for (int f = 0; f < 6; ++f) {
+      const auto& fc = hex_ref::kFaceCorners[f];
+      int k = 0;
+      for (int j = 1; j < 4; ++j)
+        if (hex[fc[j]] < hex[fc[k]]) k = j;
+      code[fc[k]] |= static_cast<CornerCode>(64 << kFaceSlots[f][k]);
+    }
+    for (int c = 7; c >= 0; --c) {
+      const int64_t k = --offsets[hex[c] + 1];
+      out[k] = static_cast<int32_t>(h);
+      corner[k] = code[c];
+    }
+  }
   for (int64_t v = 0; v < nv; ++v) offsets[v] = offsets[v + 1];
   offsets[nv] = 8 * nh;
 }
@@ -229,15 +281,16 @@ void HexTopology::Builder::number_vertex(int64_t v, Piece& piece, Scratch& s, bo
   const int32_t* vh = t.vertex_hexes_.data();
   for (int64_t k = k0; k < k1; ++k) {
     const int32_t h = vh[k];
-    const int c = corners[k];
+    const CornerCode code = corners[k];
+    const int c = code_corner(code);
     const int64_t* hex = hexes + 8 * static_cast<int64_t>(h);
     int32_t* hex_edges = t.hex_edges_.data() + 12 * static_cast<int64_t>(h);
     int32_t* hex_quads = t.hex_quads_.data() + 6 * static_cast<int64_t>(h);
     int32_t owned_edges[3];
     int owned = 0;
     for (int n = 0; n < 3; ++n) {
+      if (!(code_edges(code) >> n & 1)) continue;
       const int64_t w = hex[hex_ref::kCornerNeighbors[c][n]];
-      if (w < v) continue;
       int32_t rank = 0;
       while (rank < edges && neighbours[rank] != w) ++rank;
       if (rank == edges) {
@@ -251,9 +304,9 @@ void HexTopology::Builder::number_vertex(int64_t v, Piece& piece, Scratch& s, bo
       owned_edges[owned++] = le | (rank << 4);
     }
     for (int i = 0; i < 3; ++i) {
+      if (!(code_faces(code) >> i & 1)) continue;
       const FaceRing& ring = kFaceRings[c][i];
       const int64_t a = hex[ring.next], opposite = hex[ring.opposite], b = hex[ring.previous];
-      if (a < v || b < v || opposite < v) continue;
       const int64_t low = std::min(a, b), high = std::max(a, b);
       int32_t rank = 0;
       while (rank < quads && (keys[rank].opposite != opposite || keys[rank].low != low || keys[rank].high != high))
@@ -301,12 +354,12 @@ void HexTopology::Builder::collect_fan_hexes(int64_t v, Scratch& s) const {
   const int32_t* vh = t.vertex_hexes_.data();
   for (int64_t k = k0; k < k1; ++k) {
     const int32_t h = vh[k];
-    const int c = corners[k];
-    const int64_t* hex = hexes + 8 * static_cast<int64_t>(h);
+    const CornerCode code = corners[k];
+    const int c = code_corner(code);
     const int32_t* hex_edges = t.hex_edges_.data() + 12 * static_cast<int64_t>(h);
     const int32_t* hex_quads = t.hex_quads_.data() + 6 * static_cast<int64_t>(h);
     for (int n = 0; n < 3; ++n) {
-      if (hex[hex_ref::kCornerNeighbors[c][n]] < v) continue;
+      if (!(code_edges(code) >> n & 1)) continue;
       const int le = hex_ref::kCornerEdges[c][n];
       const int32_t e = hex_edges[le];
       if (first_edge < 0) first_edge = e;  // ranks follow first use, so rank 0 comes first
@@ -523,7 +576,7 @@ void HexTopology::Builder::gather(int threads) {
                               t.non_manifold_quads_.end());
   for (int64_t e = 0; e < ne; ++e)
     if (t.edge_flags_[e] & kNonManifold) t.non_manifold_edges_.push_back(EdgeId(e));
-  LargeVector<uint8_t>().swap(corners);
+  LargeVector<CornerCode>().swap(corners);
 }
 
 void HexTopology::Builder::build_boundary() {
