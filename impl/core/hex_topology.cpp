@@ -181,6 +181,7 @@ struct HexTopology::Builder {
   void build(int threads, const Progress& progress);
   void add_piece_bases(int threads, const Progress& progress);
   void gather(int threads);
+  void finish_gather();
   void build_boundary();
 };
 
@@ -256,6 +257,9 @@ void HexTopology::Builder::plan_pieces(int threads) {
     p.valence.reserve(share);
     p.quad_hexes.reserve(2 * share);
     p.quad_faces.reserve(2 * share);
+    p.fan_quads.reserve(4 * share);  // each quad is in the fans of its four edges
+    p.fan_sizes.reserve(share);
+    p.edge_flags.reserve(share);
   }
 }
 
@@ -533,6 +537,30 @@ void HexTopology::Builder::add_piece_bases(int threads, const Progress& progress
 
 // Moves the pieces' parts into the final arrays (exactly sized), each piece at its first id.
 void HexTopology::Builder::gather(int threads) {
+  if (num_pieces == 1) {
+    // One piece (up to kSequentialPiece vertices on one thread): its buffers are the arrays.
+    // Moving them instead of copying touches half the memory, which matters where first
+    // touches are slow (a fresh page costs more here than building the topology on it); they
+    // keep the reserve's slack (about a tenth).
+    Piece& piece = pieces[0];
+    t.edge_vertices_.swap(piece.edge_ends);
+    t.edge_valence_.swap(piece.valence);
+    t.edge_flags_.swap(piece.edge_flags);
+    t.quad_hexes_.swap(piece.quad_hexes);
+    t.quad_faces_.swap(piece.quad_faces);
+    t.edge_quads_.swap(piece.fan_quads);
+    const int64_t ne = static_cast<int64_t>(t.edge_valence_.size());
+    t.edge_quad_offsets_.resize(ne + 1);
+    int64_t at = 0;
+    for (int64_t e = 0; e < ne; ++e) {
+      t.edge_quad_offsets_[e] = at;
+      at += piece.fan_sizes[static_cast<size_t>(e)];
+    }
+    t.edge_quad_offsets_[ne] = at;
+    LargeVector<int32_t>().swap(piece.fan_sizes);
+    finish_gather();
+    return;
+  }
   const Piece& last = pieces.back();
   const int64_t ne = last.first_edge + static_cast<int64_t>(last.valence.size());
   const int64_t nq = last.first_quad + static_cast<int64_t>(last.quad_faces.size() / 2);
@@ -569,6 +597,12 @@ void HexTopology::Builder::gather(int threads) {
     LargeVector<int32_t>().swap(piece.fan_sizes);
   });
   t.edge_quad_offsets_[ne] = first_fan.back();
+  finish_gather();
+}
+
+// The non-manifold lists from the pieces' findings; frees the build's corner codes.
+void HexTopology::Builder::finish_gather() {
+  const int64_t ne = t.num_edges();
   for (const Piece& piece : pieces)
     for (int32_t id : piece.extra) t.non_manifold_quads_.push_back(QuadId(id + piece.first_quad));
   std::sort(t.non_manifold_quads_.begin(), t.non_manifold_quads_.end());
