@@ -4,9 +4,10 @@
 // is ordered from the hexes of its smaller vertex that contain it, without looking anything
 // up elsewhere (each such hex gives the edge's two faces in it).
 //
-// Pieces of consecutive vertices own consecutive ids. On one thread the pieces run in order,
-// each knows its first ids from the pieces before, so ids are written final and each vertex's
-// fans are built right after its edges and quads, while its hexes are in cache. On several
+// Pieces of consecutive vertices own consecutive ids. On one thread all vertices form one
+// piece taken in order, so ids are written final, each vertex's fans are built right after its
+// edges and quads (while its hexes are in cache) and the piece's buffers become the arrays
+// without a copy (first touches of memory are expensive). On several
 // threads every piece numbers with local ids into its own buffers, a prefix sum over the
 // pieces gives each piece's first id, a streaming pass adds that base to the hexes' slots (the
 // owner of a slot is the smallest vertex of its edge or face, so its piece is known), and a
@@ -30,7 +31,7 @@ namespace {
 
 constexpr int64_t kMaxEntities = kMaxMeshEntities;
 constexpr int64_t kVertexGrain = 4096;  // vertices per piece of a parallel pass, at least
-constexpr int64_t kSequentialPiece = 1 << 16;  // vertices per piece on one thread (progress, cancelling)
+constexpr int64_t kSequentialPiece = 1 << 16;  // vertices between progress reports on one thread
 constexpr int64_t kHexGrain = 16384;
 // Below this many hexes the passes run on the calling thread: starting and joining threads
 // for each pass costs more than the work (and much more on a busy machine).
@@ -243,15 +244,17 @@ void HexTopology::Builder::check_repeated_vertices() const {
 void HexTopology::Builder::plan_pieces(int threads) {
   const int used = resolve_thread_count(threads, (nv + kVertexGrain - 1) / kVertexGrain);
   sequential = used == 1;
-  // Several pieces per thread even out uneven pieces; on one thread pieces only serve progress
-  // reports and cancelling. Ids do not depend on the piece size.
-  grain = sequential ? kSequentialPiece
+  // Several pieces per thread even out uneven pieces; one thread takes one piece. Ids do not
+  // depend on the piece size.
+  grain = sequential ? std::max<int64_t>(nv, 1)
                      : std::max<int64_t>(kVertexGrain, (nv + 4 * used - 1) / (4 * static_cast<int64_t>(used)));
   num_pieces = std::max<int64_t>(1, (nv + grain - 1) / grain);
   pieces.resize(static_cast<size_t>(num_pieces));
-  // Each piece reserves its share of the expected counts (~3.3 edges and quads per hex) and a
-  // tenth more, so its buffers rarely grow (a copy).
-  const size_t share = static_cast<size_t>(1.1 * 3.3 * static_cast<double>(nh) / static_cast<double>(num_pieces)) + 64;
+  // Each piece reserves its share of the expected counts (~3.3 edges and quads per hex; a
+  // tenth more when there are several, which are uneven), so its buffers rarely grow (a copy).
+  // A single piece's buffers are kept as the arrays, reserve included.
+  const double slack = sequential ? 1.0 : 1.1;
+  const size_t share = static_cast<size_t>(slack * 3.3 * static_cast<double>(nh) / static_cast<double>(num_pieces)) + 64;
   for (Piece& p : pieces) {
     p.edge_ends.reserve(2 * share);
     p.valence.reserve(share);
@@ -467,22 +470,23 @@ void HexTopology::Builder::build(int threads, const Progress& progress) {
   t.hex_edges_.resize(12 * nh);  // every slot is written by its edge's smaller vertex
   t.hex_quads_.resize(6 * nh);   // and by its face's smallest vertex
   if (sequential) {
-    // Pieces in order: each starts where the previous ended, so ids are final at once.
-    int64_t edges = 0, quads = 0;
-    parallel_ranges(nv, grain, 1, progress.slice(0.1, 0.9), kStage, [&](int64_t begin, int64_t end) {
-      Piece& piece = pieces[static_cast<size_t>(begin / grain)];
-      piece.first_edge = edges;
-      piece.first_quad = quads;
-      Scratch s;
-      for (int64_t v = begin; v < end; ++v) {
-        number_vertex(v, piece, s, true);
-        order_fans(piece, s);
+    // One piece, the vertices in order: ids are final at once and the piece's buffers become
+    // the arrays (gather). Progress is reported, and may cancel, every kSequentialPiece vertices.
+    Piece& piece = pieces[0];
+    Scratch s;
+    const Progress numbering = progress.slice(0.1, 0.9);
+    for (int64_t v = 0; v < nv; ++v) {
+      if (v % kSequentialPiece == 0) {
+        numbering.report(static_cast<double>(v) / static_cast<double>(nv), kStage);
+        require_compact(static_cast<int64_t>(piece.valence.size()), "edges");
+        require_compact(static_cast<int64_t>(piece.quad_faces.size() / 2), "quads");
       }
-      edges += static_cast<int64_t>(piece.valence.size());
-      quads += static_cast<int64_t>(piece.quad_faces.size() / 2);
-      require_compact(edges, "edges");
-      require_compact(quads, "quads");
-    });
+      number_vertex(v, piece, s, true);
+      order_fans(piece, s);
+    }
+    require_compact(static_cast<int64_t>(piece.valence.size()), "edges");
+    require_compact(static_cast<int64_t>(piece.quad_faces.size() / 2), "quads");
+    numbering.report(1.0, kStage);
   } else {
     parallel_ranges(nv, grain, threads, progress.slice(0.1, 0.5), kStage, [&](int64_t begin, int64_t end) {
       Piece& piece = pieces[static_cast<size_t>(begin / grain)];
@@ -538,10 +542,10 @@ void HexTopology::Builder::add_piece_bases(int threads, const Progress& progress
 // Moves the pieces' parts into the final arrays (exactly sized), each piece at its first id.
 void HexTopology::Builder::gather(int threads) {
   if (num_pieces == 1) {
-    // One piece (up to kSequentialPiece vertices on one thread): its buffers are the arrays.
+    // One piece (always on one thread): its buffers are the arrays.
     // Moving them instead of copying touches half the memory, which matters where first
-    // touches are slow (a fresh page costs more here than building the topology on it); they
-    // keep the reserve's slack (about a tenth).
+    // touches are slow (on this project's virtual machine a fresh 4 KiB page costs ~13 us);
+    // they keep what the reserve left unused.
     Piece& piece = pieces[0];
     t.edge_vertices_.swap(piece.edge_ends);
     t.edge_valence_.swap(piece.valence);
