@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "core/hex_reference.hpp"
+#include "core/huge_page_allocator.hpp"
 #include "core/hex_topology.hpp"
 #include "core/parallel_chunks.hpp"
 
@@ -17,7 +18,7 @@ constexpr int64_t kVertexGrain = 4096;
 // them exactly when its slot points back at it, so slots are written per vertex and never
 // cleared, and finding a neighbour costs one load instead of a search.
 struct Around {
-  std::vector<int32_t> slot;
+  LargeVector<int32_t> slot;  // one per hex: huge pages when large (first touches are costly)
   std::vector<uint64_t> adjacent;
   std::vector<uint8_t> seen;
   std::vector<int32_t> stack;
@@ -88,7 +89,7 @@ bool hexes_face_connected(const HexMesh& mesh, const HexTopology& t, int64_t v, 
 std::vector<VertexId> find_non_manifold_vertices(const HexMesh& mesh, const VertexEdges& vertex_edges, int threads) {
   const HexTopology& t = mesh.topology(threads);
   const size_t nv = static_cast<size_t>(t.num_vertices());
-  std::vector<int32_t> boundary_quads_at(nv, 0), boundary_edges_at(nv, 0);
+  LargeVector<int32_t> boundary_quads_at(nv, 0), boundary_edges_at(nv, 0);
   for (QuadId q : t.boundary_quads())
     for (VertexId v : t.quad_vertices(q)) ++boundary_quads_at[static_cast<size_t>(v.value())];
   for (EdgeId e : t.boundary_edges())

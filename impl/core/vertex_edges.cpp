@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "core/huge_page_allocator.hpp"
 #include "core/parallel_chunks.hpp"
 
 namespace hxs {
@@ -25,7 +26,8 @@ VertexEdges::VertexEdges(const HexTopology& topology, int threads) : topology_(&
   const int64_t nv = topology.num_vertices();
   const int64_t ne = topology.num_edges();
   offsets_.assign(static_cast<size_t>(nv + 1), 0);
-  std::vector<int32_t> smaller(static_cast<size_t>(nv), 0);  // edges to smaller neighbours
+  // Temporaries on huge pages when large: first touches of fresh memory are costly.
+  LargeVector<int32_t> smaller(static_cast<size_t>(nv), 0);  // edges to smaller neighbours
   for (int64_t e = 0; e < ne; ++e) {
     const auto ends = topology.edge_vertices(EdgeId(e));
     ++offsets_[static_cast<size_t>(ends[0].value()) + 1];
@@ -36,7 +38,7 @@ VertexEdges::VertexEdges(const HexTopology& topology, int threads) : topology_(&
   edges_.resize(static_cast<size_t>(offsets_[nv]));
   const int used = nv < 16 * kVertexGrain ? 1 : resolve_thread_count(threads, nv / kVertexGrain);
   const int64_t range = (nv + used - 1) / used;
-  std::vector<int64_t> cursor(offsets_.begin(), offsets_.end() - 1);  // fill positions
+  LargeVector<int64_t> cursor(offsets_.begin(), offsets_.end() - 1);  // fill positions
   parallel_chunks(used, used, Progress(), "vertex edges", [&](int64_t part) {
     const int64_t lo = part * range, hi = std::min(nv, lo + range);
     for (int64_t e = 0; e < ne; ++e) {

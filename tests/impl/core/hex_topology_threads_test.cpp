@@ -112,5 +112,20 @@ TEST(HexTopologyThreads, RealMeshIsTheSameForAnyThreadCount) {
   expect_same_for_1_2_4_threads(shuffled(mesh, 11));
 }
 
+// Quads in three hexes (some hexes repeated) and fans that are not discs (some hexes twisted):
+// the non-manifold paths of the build (extra quads, fans left ascending) on several threads.
+TEST(HexTopologyThreads, NonManifoldInputIsTheSameForAnyThreadCount) {
+  const HexMesh grid = shuffled(fixtures::grid(40, 40, 33), 7);
+  std::vector<int64_t> hexes = grid.hexes();
+  const int64_t n = grid.num_hexes();
+  for (int64_t h = 0; h < n; h += 11) hexes.insert(hexes.end(), grid.hexes().begin() + 8 * h, grid.hexes().begin() + 8 * h + 8);
+  for (int64_t h = 0; h < n; h += 13) std::swap(hexes[8 * h + 1], hexes[8 * h + 2]);
+  const HexMesh mesh(grid.coordinates(), std::move(hexes));
+  const HexTopology t(mesh, 1);
+  EXPECT_FALSE(t.non_manifold_quads().empty());
+  EXPECT_FALSE(t.non_manifold_edges().empty());
+  expect_same_for_1_2_4_threads(mesh);
+}
+
 }  // namespace
 }  // namespace hxs
