@@ -53,7 +53,10 @@ SjStats scaled_jacobian_stats(const HexMesh& mesh, int threads) {
   if (sj.empty()) return s;
   s.min = std::numeric_limits<double>::infinity();
   double sum = 0;
-  for (double v : sj) {
+  for (double raw : sj) {
+    // Verdict gives 1e30 for a hex with a zero-length corner edge: degenerate, so it counts as
+    // 0 (inverted) rather than lifting the mean to 1e26 and passing as untangled.
+    const double v = raw > 1.5 ? 0.0 : raw;
     s.min = std::min(s.min, v);
     sum += v;
     s.inverted += v <= 0;
@@ -218,7 +221,7 @@ class ConstrainedOptimiser {
     for (size_t i = 0; i < x_.size(); ++i) out[i] = centre_[i % 3] + unit_ * x_[i];
     if (options_.time_limit_seconds <= 0 || seconds() < options_.time_limit_seconds) {
       RaiseMinOptions ro;
-      ro.progress = options_.progress;
+      ro.progress = options_.progress.slice(0.9, 1.0);  // its own fractions, after the phases above
       raise_min_scaled_jacobian(out, mesh_.hexes(), roles_, curves_, surface_, ro);
     }
     result.mesh = HexMesh(std::move(out), mesh_.hexes());
