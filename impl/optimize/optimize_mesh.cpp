@@ -167,7 +167,7 @@ class ConstrainedOptimiser {
     }
     for (int64_t v = 0; v < nv; ++v)
       if (roles_[v] == SurfaceRole::Surface || roles_[v] == SurfaceRole::Curve) held_.push_back(v);
-    if (!held_.empty()) {
+    if (options.cover_surface && !held_.empty()) {
       coverage_ = std::make_unique<SurfaceCoverage>(mesh, surface, centre_, unit_);
       coverage_tolerance_.resize(static_cast<size_t>(nv));
       coverage_weight_.resize(static_cast<size_t>(nv));

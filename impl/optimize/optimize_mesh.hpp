@@ -22,6 +22,12 @@ struct OptimizeOptions {
   int max_iterations = 4000;            ///< L-BFGS iterations in all (≥ 1)
   double time_limit_seconds = 0;        ///< 0 = none; else stop (keeping the best so far) after this
   int threads = 0;                      ///< 0 = all cores; results do not depend on it
+  /// While the boundary slides, also tie the surface to the mesh (optimize/surface_coverage.hpp):
+  /// each surface sample pulls its closest boundary point, so sliding cannot leave part of the
+  /// shape bare. For a mesh laid over another's surface (simplify). Off by default: on a tangled
+  /// input the surface is the folded boundary itself, and its folds would pull the mesh in
+  /// (Livesu et al.'s block: 0.96 % → 1.77 %).
+  bool cover_surface = false;
   Progress progress;
 };
 

@@ -157,7 +157,7 @@ TEST(OptimizeMesh, InputIsNotModified) {
 
 // Boundary vertices on the surface are not enough: a mesh squeezed onto 70 % of a box (its
 // vertices projected onto the box, the far end bare) is pulled back over the whole surface by
-// the coverage term while it slides.
+// the coverage term (cover_surface) while it slides; without it the far end stays bare.
 TEST(OptimizeMesh, SlidingBoundaryCoversTheWholeSurface) {
   const HexMesh box = fixtures::grid(6, 6, 6);
   SurfaceModelOptions plain;
@@ -173,6 +173,7 @@ TEST(OptimizeMesh, SlidingBoundaryCoversTheWholeSurface) {
   ASSERT_GT(before, 0.1);
   OptimizeOptions o;
   o.boundary = BoundaryMode::Surface;
+  o.cover_surface = true;
   const OptimizeResult r = optimize_mesh(squeezed, surface, c, o);
   EXPECT_EQ(r.report.inverted, 0);
   EXPECT_LT(r.report.hausdorff_relative, 0.5 * before) << "before " << before;
