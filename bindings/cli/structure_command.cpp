@@ -36,12 +36,6 @@ std::vector<hxs_id> copy_all(const hxs_structure_t* s, CopyFn fn, const char* wh
   return values;
 }
 
-int64_t count(hxs_status (*fn)(const hxs_structure_t*, hxs_id*), const hxs_structure_t* s) {
-  hxs_id n = 0;
-  check(fn(s, &n), "counting");
-  return n;
-}
-
 // FILE.vtk -> FILE_<suffix>.vtk
 std::string beside(const std::string& path, const std::string& suffix) {
   const size_t slash = path.find_last_of('/');

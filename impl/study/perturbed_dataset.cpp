@@ -188,7 +188,9 @@ class Perturber {
         const int64_t w = mesh_.hex_vertex(h, a).value();
         corners[a] = {xyz[3 * w], xyz[3 * w + 1], xyz[3 * w + 2]};
       }
-      if (!(evaluate_hex_metrics(corners, 1.0).value[static_cast<size_t>(HexMetric::ScaledJacobian)] > 0.0)) return false;
+      // Verdict's scaled Jacobian is in [-1, 1]; 1e30 marks a hex with a zero-length edge.
+      const double sj = evaluate_hex_metrics(corners, 1.0).value[static_cast<size_t>(HexMetric::ScaledJacobian)];
+      if (!(sj > 0.0 && sj <= 1.5)) return false;
     }
     return true;
   }
