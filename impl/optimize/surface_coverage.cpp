@@ -89,7 +89,6 @@ void SurfaceCoverage::update(const std::vector<double>& x, const std::vector<dou
   constexpr int64_t kChunk = 512;
   const int64_t n = static_cast<int64_t>(samples_.size());
   const int64_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<double> chunk_max(static_cast<size_t>(chunks), 0.0);
   parallel_chunks(chunks, threads, Progress(), "surface coverage", [&](int64_t chunk) {
     for (int64_t s = chunk * kChunk; s < std::min(n, (chunk + 1) * kChunk); ++s) {
       const auto hit = tree.closest(samples_[static_cast<size_t>(s)], closest);
@@ -106,11 +105,15 @@ void SurfaceCoverage::update(const std::vector<double>& x, const std::vector<dou
         tie.weight += vertex_weight[static_cast<size_t>(v[k])] / 3.0;
       }
       barycentric(hit.point, vertex(x, v[0]), vertex(x, v[1]), vertex(x, v[2]), tie.b);
-      chunk_max[static_cast<size_t>(chunk)] = std::max(chunk_max[static_cast<size_t>(chunk)], std::sqrt(hit.squared_distance));
     }
   });
-  max_distance_ = 0;
-  for (double d : chunk_max) max_distance_ = std::max(max_distance_, d);
+}
+
+double SurfaceCoverage::gap(size_t s, const std::vector<double>& x, double out[3]) const {
+  const Tie& tie = ties_[s];
+  for (int a = 0; a < 3; ++a)
+    out[a] = samples_[s][a] - (tie.b[0] * x[3 * tie.v[0] + a] + tie.b[1] * x[3 * tie.v[1] + a] + tie.b[2] * x[3 * tie.v[2] + a]);
+  return std::sqrt(out[0] * out[0] + out[1] * out[1] + out[2] * out[2]);
 }
 
 double SurfaceCoverage::evaluate(const std::vector<double>& x, std::vector<double>& g) const {
@@ -118,16 +121,14 @@ double SurfaceCoverage::evaluate(const std::vector<double>& x, std::vector<doubl
   for (size_t s = 0; s < ties_.size(); ++s) {
     const Tie& tie = ties_[s];
     if (!(tie.weight > 0)) continue;  // an untied sample
-    double r[3];
-    for (int a = 0; a < 3; ++a)
-      r[a] = tie.b[0] * x[3 * tie.v[0] + a] + tie.b[1] * x[3 * tie.v[1] + a] + tie.b[2] * x[3 * tie.v[2] + a] - samples_[s][a];
-    const double d = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    double r[3];  // sample − tied point
+    const double d = gap(s, x, r);
     if (!(d > tie.tolerance)) continue;
     const double excess = d - tie.tolerance;
     e += tie.weight * excess * excess;
     const double f = 2.0 * tie.weight * excess / d;
     for (int k = 0; k < 3; ++k)
-      for (int a = 0; a < 3; ++a) g[3 * tie.v[k] + a] += f * tie.b[k] * r[a];
+      for (int a = 0; a < 3; ++a) g[3 * tie.v[k] + a] -= f * tie.b[k] * r[a];
   }
   return e;
 }
@@ -138,9 +139,7 @@ std::vector<double> SurfaceCoverage::pull(const std::vector<double>& x) const {
     const Tie& tie = ties_[s];
     if (!(tie.weight > 0)) continue;  // an untied sample
     double r[3];
-    for (int a = 0; a < 3; ++a)
-      r[a] = samples_[s][a] - (tie.b[0] * x[3 * tie.v[0] + a] + tie.b[1] * x[3 * tie.v[1] + a] + tie.b[2] * x[3 * tie.v[2] + a]);
-    const double d = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
+    const double d = gap(s, x, r);
     if (!(d > tie.tolerance)) continue;
     const double f = (d - tie.tolerance) / d;
     for (int k = 0; k < 3; ++k) {
@@ -157,10 +156,8 @@ std::vector<double> SurfaceCoverage::pull(const std::vector<double>& x) const {
   for (size_t s = 0; s < ties_.size(); ++s) {
     const Tie& tie = ties_[s];
     if (!(tie.weight > 0)) continue;  // an untied sample
-    double gap[3];
-    for (int a = 0; a < 3; ++a)
-      gap[a] = samples_[s][a] - (tie.b[0] * x[3 * tie.v[0] + a] + tie.b[1] * x[3 * tie.v[1] + a] + tie.b[2] * x[3 * tie.v[2] + a]);
-    const double d = std::sqrt(gap[0] * gap[0] + gap[1] * gap[1] + gap[2] * gap[2]);
+    double r[3];
+    const double d = gap(s, x, r);
     const int k = tie.b[0] >= tie.b[1] && tie.b[0] >= tie.b[2] ? 0 : (tie.b[1] >= tie.b[2] ? 1 : 2);
     const size_t v = static_cast<size_t>(tie.v[k]);
     if (!(d > 2 * tie.tolerance) || d <= worst[v]) continue;

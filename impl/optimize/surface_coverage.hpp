@@ -37,9 +37,6 @@ class SurfaceCoverage {
   /// farthest such sample instead, so the largest gaps close first.
   std::vector<double> pull(const std::vector<double>& x) const;
 
-  /// The largest distance of a sample to its tied point at the last update.
-  double max_distance() const { return max_distance_; }
-
  private:
   struct Tie {
     int64_t v[3];
@@ -49,7 +46,8 @@ class SurfaceCoverage {
   std::vector<Point3> samples_;
   std::vector<int64_t> boundary_triangles_;  // 3 mesh vertex ids each, two per boundary quad
   std::vector<Tie> ties_;                    // one per sample
-  double max_distance_ = 0;
+  // out = sample s − its tied point at x; returns |out|.
+  double gap(size_t s, const std::vector<double>& x, double out[3]) const;
 };
 
 }  // namespace hxs
