@@ -154,4 +154,20 @@ Point3 closest_point_on_segment(const Point3& p, const Point3& a, const Point3& 
   return add_scaled(a, ab, t);
 }
 
+std::vector<double> triangle_boxes(const std::vector<double>& xyz, const std::vector<int64_t>& tris) {
+  std::vector<double> boxes(tris.size() * 2);
+  for (size_t t = 0; t < tris.size() / 3; ++t)
+    for (int a = 0; a < 3; ++a) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int k = 0; k < 3; ++k) {
+        const double x = xyz[3 * tris[3 * t + k] + a];
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+      boxes[6 * t + a] = lo;
+      boxes[6 * t + 3 + a] = hi;
+    }
+  return boxes;
+}
+
 }  // namespace hxs

@@ -46,6 +46,10 @@ class BoundingVolumeTree {
   std::vector<int64_t> order_;
 };
 
+/// The boxes (6 doubles each, as the constructor takes them) of triangles `tris` (3 vertex ids
+/// each) over coordinates `xyz` (3 per vertex).
+std::vector<double> triangle_boxes(const std::vector<double>& xyz, const std::vector<int64_t>& tris);
+
 /// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection §5.1.5).
 Point3 closest_point_on_triangle(const Point3& p, const Point3& a, const Point3& b, const Point3& c);
 /// Closest point on segment ab to p.

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "core/hex_reference.hpp"
 #include "core/hex_topology.hpp"
@@ -67,18 +66,7 @@ SurfaceCoverage::SurfaceCoverage(const HexMesh& mesh, const SurfaceModel& surfac
 
 void SurfaceCoverage::update(const std::vector<double>& x, const std::vector<double>& vertex_tolerance,
                              const std::vector<double>& vertex_weight, int threads) {
-  const size_t nt = boundary_triangles_.size() / 3;
-  std::vector<double> boxes(6 * nt);
-  for (size_t t = 0; t < nt; ++t)
-    for (int a = 0; a < 3; ++a) {
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      for (int k = 0; k < 3; ++k) {
-        const double c = x[3 * boundary_triangles_[3 * t + k] + a];
-        lo = std::min(lo, c), hi = std::max(hi, c);
-      }
-      boxes[6 * t + a] = lo, boxes[6 * t + 3 + a] = hi;
-    }
-  const BoundingVolumeTree tree(boxes);
+  const BoundingVolumeTree tree(triangle_boxes(x, boundary_triangles_));
   auto closest = [&](int64_t t, const Point3& q, Point3& c) {
     const int64_t* v = &boundary_triangles_[static_cast<size_t>(3 * t)];
     c = closest_point_on_triangle(q, vertex(x, v[0]), vertex(x, v[1]), vertex(x, v[2]));
