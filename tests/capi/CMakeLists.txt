@@ -100,3 +100,4 @@ endif()
 add_test(NAME abi_header_has_no_tracking_markers COMMAND sh -c
   "! grep -nEi 'issue [0-9]|section (begins|ends)|TODO|FIXME' \"$0\"/*.h" ${PROJECT_SOURCE_DIR}/capi/include/hexstruct)
 set_tests_properties(abi_header_has_no_tracking_markers PROPERTIES LABELS unit)
+hxs_skip_tests_without_shared_data()

@@ -22,7 +22,7 @@ function(hxs_robustness_test name)
   target_compile_definitions(${name} PRIVATE HXS_TEST_GENERATE=${HXS_ROBUSTNESS_HAVE_GENERATE}
     HXS_SHARED_DATA_DIR="${HXS_SHARED_DATA_DIR}" HXS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     HXS_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;robustness" TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;robustness" TIMEOUT 600 ${HXS_SHARED_DATA_SKIP})
 endfunction()
 
 hxs_robustness_test(robustness_tests adversarial_test.cpp determinism_test.cpp cancellation_test.cpp)
