@@ -12,12 +12,15 @@ target_link_libraries(example_c_poisson PRIVATE hexstruct::hexstruct m)
 target_compile_options(example_c_poisson PRIVATE -Wall -Wextra -pedantic)
 add_test(NAME example_c_poisson COMMAND example_c_poisson)
 set_tests_properties(example_c_poisson PROPERTIES PASS_REGULAR_EXPRESSION "second-order L2 convergence ok")
-add_test(NAME example_c_poisson_sphere COMMAND example_c_poisson
-  ${HXS_SHARED_DATA_DIR}/hex/pz_hexalab_copies/sphere_small_inner.vtk)
-set_tests_properties(example_c_poisson_sphere PROPERTIES PASS_REGULAR_EXPRESSION "relative_l2_error [0-9.]+e-0[2-9]")
-add_test(NAME example_c_poisson_refuses_inverted COMMAND example_c_poisson
-  ${HXS_SHARED_DATA_DIR}/hex/livesu2015_edgecone/block_in.mesh)
-set_tests_properties(example_c_poisson_refuses_inverted PROPERTIES WILL_FAIL TRUE)
+# These two need the shared real meshes (their pass/fail expectations would hide a missing file).
+if(EXISTS ${HXS_SHARED_DATA_DIR}/MANIFEST.md)
+  add_test(NAME example_c_poisson_sphere COMMAND example_c_poisson
+    ${HXS_SHARED_DATA_DIR}/hex/pz_hexalab_copies/sphere_small_inner.vtk)
+  set_tests_properties(example_c_poisson_sphere PROPERTIES PASS_REGULAR_EXPRESSION "relative_l2_error [0-9.]+e-0[2-9]")
+  add_test(NAME example_c_poisson_refuses_inverted COMMAND example_c_poisson
+    ${HXS_SHARED_DATA_DIR}/hex/livesu2015_edgecone/block_in.mesh)
+  set_tests_properties(example_c_poisson_refuses_inverted PROPERTIES WILL_FAIL TRUE)
+endif()
 # Tricubic B-spline volumes per block lattice: a cubic polynomial map is reproduced to rounding
 # error (analytic), and the ellipsoid's 7 blocks are fitted within 1% of its size.
 add_executable(example_spline_fit spline/spline_fit.c)

@@ -251,6 +251,8 @@ std::vector<std::string> shared_meshes() {
 }
 
 class RealMesh : public testing::TestWithParam<std::string> {};
+// Without the shared data there is nothing to instantiate; SharedDataHasMeshes says so.
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(RealMesh);
 
 TEST_P(RealMesh, EveryMetricOfEveryHexAgreesWithVtk) {
   const std::string& path = GetParam();
@@ -279,7 +281,7 @@ std::string test_name(const testing::TestParamInfo<std::string>& info) {
 
 INSTANTIATE_TEST_SUITE_P(SharedData, RealMesh, testing::ValuesIn(shared_meshes()), test_name);
 
-TEST(VerdictOracle, SharedDataHasMeshes) { EXPECT_GE(shared_meshes().size(), 50u); }
+TEST(VerdictOracle, SharedDataHasMeshes) { EXPECT_GE(shared_meshes().size(), 50u) << "shared data: " << HXS_SHARED_DATA_DIR; }
 
 // ---------------------------------------------------------------------------------------------
 // Synthetic hexes: each test builds independent hexes (8 own vertices each).

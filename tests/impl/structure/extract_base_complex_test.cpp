@@ -62,6 +62,8 @@ HexMesh read(const std::string& path) {
 }
 
 class PublishedCounts : public ::testing::TestWithParam<ReferenceCase> {};
+// Without the shared data there is nothing to instantiate; FolderHasAllThirtyOneMeshes says so.
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(PublishedCounts);
 
 TEST_P(PublishedCounts, MatchTheReferenceImplementation) {
   const ReferenceCase& want = GetParam();
@@ -86,7 +88,7 @@ INSTANTIATE_TEST_SUITE_P(Xu2019, PublishedCounts, ::testing::ValuesIn(reference_
                            return n;
                          });
 
-TEST(PublishedCounts, FolderHasAllThirtyOneMeshes) { EXPECT_EQ(reference_cases().size(), 31u); }
+TEST(PublishedCounts, FolderHasAllThirtyOneMeshes) { EXPECT_EQ(reference_cases().size(), 31u) << "shared data: " << HXS_SHARED_DATA_DIR; }
 
 TEST(PublishedCounts, RodHas122Components) {
   const HexMesh mesh = read(std::string(HXS_SHARED_DATA_DIR) + "/hex/huang2014_l1polycube/rod.vtk");

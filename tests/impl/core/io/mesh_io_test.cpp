@@ -39,7 +39,7 @@ ErrorCode code_of(const std::function<void()>& f, std::string* message = nullptr
 // Every hex file listed in MANIFEST.md reads with the published vertex and hex counts.
 TEST(MeshIo, CountsOfEveryManifestMeshMatch) {
   const auto rows = io_test::read_manifest();
-  ASSERT_GT(rows.size(), 100u);
+  ASSERT_GT(rows.size(), 100u) << "shared data: " << HXS_SHARED_DATA_DIR;
   int checked_vtk = 0, checked_medit = 0, checked_ovm = 0, checked_gmsh = 0, refused = 0;
   for (const auto& row : rows) {
     if (row.file.rfind("hex/", 0) != 0) continue;

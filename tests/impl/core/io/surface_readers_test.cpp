@@ -35,7 +35,7 @@ TEST(TriangleSurfaceIo, CountsOfEveryManifestSurfaceMatch) {
     EXPECT_EQ(s.num_triangles(), row.triangles) << row.file;
     ++checked;
   }
-  EXPECT_GE(checked, 8);
+  EXPECT_GE(checked, 8) << "shared data: " << HXS_SHARED_DATA_DIR;
 }
 
 // Every edge of a closed, consistently oriented triangle surface is used once in each
@@ -289,7 +289,7 @@ TEST(SurfaceReaders, OpenMeshReadsTheSameSharedSurfaces) {
     }
     ++checked;
   }
-  EXPECT_GE(checked, 8);
+  EXPECT_GE(checked, 8) << "shared data: " << HXS_SHARED_DATA_DIR;
 }
 #endif
 
