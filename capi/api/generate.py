@@ -115,7 +115,7 @@ SWEEP_STATUSES = [
      "surface: the message says which"),
     ("INVALID_ARGUMENT", "an option out of range, one end given without the other, or extrema whose\n"
      "slices are not disks (the message suggests other extrema)"),
-    ("OUT_OF_RANGE", "a vertex id"),
+    ("OUT_OF_RANGE", "a triangle's or an end's vertex id"),
     ("UNSUPPORTED", "an n-way junction within one slab of slices, or junctions whose corners cannot\n"
      "be lined up: the message says where"),
     ("NOT_CONVERGED", "the result would be invalid, inverted or too far from the surface: no mesh"),

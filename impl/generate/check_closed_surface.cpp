@@ -30,7 +30,9 @@ void check_closed_surface(const TriangleSurface& s) {
     const int64_t* f = &s.triangles[3 * t];
     for (int k = 0; k < 3; ++k)
       if (f[k] < 0 || f[k] >= nv)
-        refuse("triangle " + std::to_string(t) + " uses vertex " + std::to_string(f[k]) + " of " + std::to_string(nv));
+        // Out of range, as hxs_mesh_create says of a hex's vertex id.
+        throw Error(ErrorCode::OutOfRange,
+                    "triangle " + std::to_string(t) + " uses vertex " + std::to_string(f[k]) + " of " + std::to_string(nv));
     if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) refuse("triangle " + std::to_string(t) + " repeats a vertex");
   }
   // Directed edges (from, to, triangle), sorted by undirected key.

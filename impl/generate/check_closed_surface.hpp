@@ -10,7 +10,8 @@
 namespace hxs {
 
 /// Throws Error(InvalidMesh) naming the first problem ("open surface: edge (3, 17) belongs to
-/// one triangle only"). O(#triangles log #triangles).
+/// one triangle only"); Error(OutOfRange) for a triangle's vertex id outside the vertices.
+/// O(#triangles log #triangles).
 void check_closed_surface(const TriangleSurface& surface);
 
 }  // namespace hxs

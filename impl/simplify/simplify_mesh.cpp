@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/unit_scale.hpp"
 #include "core/hex_reference.hpp"
 #include "core/hex_topology.hpp"
 #include "core/validate_mesh.hpp"
@@ -263,6 +264,13 @@ class Sequence {
 }  // namespace
 
 SimplifyResult simplify_mesh(const HexMesh& mesh, const SimplifyOptions& options) {
+  // Far from unit size: in exactly rescaled coordinates (core/unit_scale.hpp), then back; every
+  // reported length is relative.
+  if (const int e = unit_scale_exponent(mesh); e != 0) {
+    SimplifyResult r = simplify_mesh(scale_by_power_of_two(mesh, e), options);
+    r.mesh = scale_by_power_of_two(r.mesh, -e);
+    return r;
+  }
   const Clock::time_point start = Clock::now();
   if (!(options.min_scaled_jacobian >= -1 && options.min_scaled_jacobian < 1))
     throw Error(ErrorCode::InvalidArgument, "the minimum scaled Jacobian must lie in [-1, 1)");

@@ -183,10 +183,8 @@ std::vector<Operation> operations() {
                    if (!b.valid_for_structure) return structure_refusal(b);
                    if (b.inverted_or_degenerate)
                      return Expected{{HXS_OK, HXS_ERROR_NOT_CONVERGED, HXS_ERROR_INVALID_MESH}, ""};
-                   // Known shortfall: align is not yet scale-free (its re-parameterisation leaves
-                   // inverted hexes on a grid scaled by 1e300 or 1e-160): NOT_CONVERGED, cleanly.
-                   if (b.name.rfind("huge", 0) == 0 || b.name.rfind("tiny", 0) == 0)
-                     return fails(HXS_ERROR_NOT_CONVERGED, "inverted");
+                   // A grid scaled by 1e300 or 1e-160 aligns as the unit grid does (exactly
+                   // rescaled coordinates, core/unit_scale.hpp).
                    return ok();
                  }});
   ops.push_back({"dataset",
@@ -377,8 +375,7 @@ std::vector<BadSurface> bad_surfaces() {
   all.push_back({"non-manifold edge", nonmanifold, {HXS_ERROR_INVALID_MESH}, ""});
   hxs::TriangleSurface out_of_range = tube;
   out_of_range.triangles[4] = nv + 7;
-  // (generate.h lists OUT_OF_RANGE for a vertex id; the surface check names it as INVALID_MESH)
-  all.push_back({"id out of range", out_of_range, {HXS_ERROR_INVALID_MESH, HXS_ERROR_OUT_OF_RANGE}, "uses vertex"});
+  all.push_back({"id out of range", out_of_range, {HXS_ERROR_OUT_OF_RANGE}, "uses vertex"});
   hxs::TriangleSurface nan = tube;
   nan.coordinates[5] = std::nan("");
   all.push_back({"NaN coordinate", nan, {HXS_ERROR_INVALID_MESH, HXS_ERROR_INVALID_ARGUMENT}, ""});

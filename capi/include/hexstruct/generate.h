@@ -143,9 +143,9 @@ HXS_GENERATE_API void hxs_generate_report_init(hxs_generate_report* report);
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_mesh; NULL report; an option out of
  *          range, one end given without the other, or extrema whose slices are not disks (the
  *          message suggests other extrema)), HXS_ERROR_INVALID_HANDLE (NULL or stale surface),
- *          HXS_ERROR_OUT_OF_RANGE (a vertex id), HXS_ERROR_OUT_OF_MEMORY,
- *          HXS_ERROR_INVALID_MESH (open, non-manifold, inconsistently oriented,
- *          self-intersecting or multi-part surface: the message says which),
+ *          HXS_ERROR_OUT_OF_RANGE (a triangle's or an end's vertex id),
+ *          HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (open, non-manifold, inconsistently
+ *          oriented, self-intersecting or multi-part surface: the message says which),
  *          HXS_ERROR_NOT_CONVERGED (the result would be invalid, inverted or too far from the
  *          surface: no mesh), HXS_ERROR_UNSUPPORTED (an n-way junction within one slab of
  *          slices, or junctions whose corners cannot be lined up: the message says where),
@@ -167,14 +167,14 @@ HXS_GENERATE_API hxs_status hxs_generate_sweep(const hxs_surface_t* surface, con
  *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL coordinates with a non-zero num_vertices;
  *          NULL triangles with a non-zero num_triangles; NULL out_mesh; NULL report; an option
  *          out of range, one end given without the other, or extrema whose slices are not disks
- *          (the message suggests other extrema)), HXS_ERROR_OUT_OF_RANGE (a vertex id),
- *          HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (open, non-manifold, inconsistently
- *          oriented, self-intersecting or multi-part surface: the message says which),
- *          HXS_ERROR_NOT_CONVERGED (the result would be invalid, inverted or too far from the
- *          surface: no mesh), HXS_ERROR_UNSUPPORTED (an n-way junction within one slab of
- *          slices, or junctions whose corners cannot be lined up: the message says where),
- *          HXS_ERROR_VERSION_MISMATCH (a struct_size no release has shipped),
- *          HXS_ERROR_CANCELLED (the progress callback returned non-zero: no mesh)
+ *          (the message suggests other extrema)), HXS_ERROR_OUT_OF_RANGE (a triangle's or an
+ *          end's vertex id), HXS_ERROR_OUT_OF_MEMORY, HXS_ERROR_INVALID_MESH (open,
+ *          non-manifold, inconsistently oriented, self-intersecting or multi-part surface: the
+ *          message says which), HXS_ERROR_NOT_CONVERGED (the result would be invalid, inverted
+ *          or too far from the surface: no mesh), HXS_ERROR_UNSUPPORTED (an n-way junction
+ *          within one slab of slices, or junctions whose corners cannot be lined up: the
+ *          message says where), HXS_ERROR_VERSION_MISMATCH (a struct_size no release has
+ *          shipped), HXS_ERROR_CANCELLED (the progress callback returned non-zero: no mesh)
  *  Ownership: the caller destroys *out_mesh with hxs_mesh_destroy. Thread safety: any.
  *  Since: 0.2 */
 HXS_GENERATE_API hxs_status hxs_generate_sweep_arrays(const double* coordinates, hxs_id num_vertices,

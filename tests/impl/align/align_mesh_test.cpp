@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -13,6 +15,7 @@
 #include "core/error.hpp"
 #include "core/io/mesh_io.hpp"
 #include "core/validate_mesh.hpp"
+#include "core/unit_scale.hpp"
 #include "fixtures/alignment_fixtures.hpp"
 #include "fixtures/mesh_fixtures.hpp"
 #include "fixtures/structure_fixtures.hpp"
@@ -61,6 +64,28 @@ TEST(AlignMesh, LensReachesItsAlignedTwin) {
   EXPECT_LT(r.report.quality.hausdorff_relative, 0.01);
   EXPECT_NEAR(static_cast<double>(r.report.hexes), static_cast<double>(lens.num_hexes()), 0.2 * lens.num_hexes());
   expect_valid(r.mesh, "lens");
+}
+
+// Far from unit size the lens aligns as at unit size: same structure, same quality, and the
+// result at the input's scale (it works in exactly rescaled coordinates).
+TEST(AlignMesh, LensAtHugeAndTinyScaleAlignsAsAtUnitScale) {
+  const HexMesh lens = fixtures::misaligned_diamond(4, 2, 3, 2);
+  AlignOptions o;
+  o.remesh.threads = 2;
+  const AlignResult unit = align_mesh(lens, o);
+  for (const double scale : {std::ldexp(1.0, 1000), std::ldexp(1.0, -530)}) {
+    const AlignResult r = align_mesh(scale_by_power_of_two(lens, std::ilogb(scale)), o);
+    EXPECT_EQ(r.report.components_after, unit.report.components_after) << scale;
+    EXPECT_EQ(r.report.corrections, unit.report.corrections) << scale;
+    EXPECT_EQ(r.report.quality.inverted, 0) << scale;
+    EXPECT_NEAR(r.report.quality.min_scaled_jacobian, unit.report.quality.min_scaled_jacobian, 1e-6) << scale;
+    ASSERT_EQ(r.mesh.num_vertices(), unit.mesh.num_vertices());
+    // The result's coordinates are the unit result's, scaled.
+    double worst = 0;
+    for (size_t i = 0; i < unit.mesh.coordinates().size(); ++i)
+      worst = std::max(worst, std::abs(r.mesh.coordinates()[i] / scale - unit.mesh.coordinates()[i]));
+    EXPECT_LT(worst, 1e-6) << scale;
+  }
 }
 
 TEST(AlignMesh, ShippedLensIsTheFixture) {
