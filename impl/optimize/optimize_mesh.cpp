@@ -39,6 +39,10 @@ constexpr double kMinSigma = 0.3;
 // local sizes from the boundary pulls it with weight kCoverageWeight per local size squared.
 constexpr double kCoverageWeight = 1000.0;
 constexpr double kCoverageTolerance = 0.05;
+// A polish that would pass polish_max_distance is redone sliding a boundary vertex this many
+// local edge lengths at most: free sliding took simplify's bone candidates from 0.4–0.9 % of
+// the diagonal to 0.9–1.2 % by uncovering the surface.
+constexpr double kPolishSlide = 0.1;
 
 struct SjStats {
   double min = 0, avg = 0;
@@ -221,8 +225,17 @@ class ConstrainedOptimiser {
     for (size_t i = 0; i < x_.size(); ++i) out[i] = centre_[i % 3] + unit_ * x_[i];
     if (options_.time_limit_seconds <= 0 || seconds() < options_.time_limit_seconds) {
       RaiseMinOptions ro;
-      ro.progress = options_.progress.slice(0.9, 1.0);  // its own fractions, after the phases above
-      raise_min_scaled_jacobian(out, mesh_.hexes(), roles_, curves_, surface_, ro);
+      ro.progress = options_.progress.slice(0.9, 0.95);  // its own fractions, after the phases above
+      std::vector<double> polished = out;
+      raise_min_scaled_jacobian(polished, mesh_.hexes(), roles_, curves_, surface_, ro);
+      if (options_.polish_max_distance > 0 &&
+          relative_boundary_distance(HexMesh(polished, mesh_.hexes()), surface_, options_.threads) > options_.polish_max_distance) {
+        ro.progress = options_.progress.slice(0.95, 1.0);
+        ro.max_boundary_slide = kPolishSlide;
+        raise_min_scaled_jacobian(out, mesh_.hexes(), roles_, curves_, surface_, ro);
+      } else {
+        out = std::move(polished);
+      }
     }
     result.mesh = HexMesh(std::move(out), mesh_.hexes());
     const SjStats after = scaled_jacobian_stats(result.mesh, options_.threads);

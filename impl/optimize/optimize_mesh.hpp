@@ -28,6 +28,10 @@ struct OptimizeOptions {
   /// input the surface is the folded boundary itself, and its folds would pull the mesh in
   /// (Livesu et al.'s block: 0.96 % → 1.77 %).
   bool cover_surface = false;
+  /// When > 0: if the final min-SJ polish (which slides boundary vertices along the surface)
+  /// would take the boundary distance past this (relative to the diagonal), it is redone with
+  /// boundary vertices of untangled hexes kept within a tenth of an edge of where they were.
+  double polish_max_distance = 0;
   Progress progress;
 };
 

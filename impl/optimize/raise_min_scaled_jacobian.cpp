@@ -84,6 +84,12 @@ void raise_min_scaled_jacobian(std::vector<double>& x, const std::vector<int64_t
     return q;
   };
 
+  const std::vector<double> initial = x;
+  auto within_slide = [&](int64_t v, const Point3& p, double size) {
+    if (options.max_boundary_slide <= 0 || roles[v] == SurfaceRole::Interior) return true;
+    const Point3 d = sub(p, {initial[3 * v], initial[3 * v + 1], initial[3 * v + 2]});
+    return dot(d, d) <= options.max_boundary_slide * options.max_boundary_slide * size * size;
+  };
   std::vector<double> sj(static_cast<size_t>(nh));
   std::vector<int64_t> order(static_cast<size_t>(nh));
   std::vector<uint8_t> mark(static_cast<size_t>(nv), 0);
@@ -146,14 +152,16 @@ void raise_min_scaled_jacobian(std::vector<double>& x, const std::vector<int64_t
       double best = local_min(v);
       const Point3 start = point(v);
       Point3 at = start;
-      double step = 0.2 * local_size(v);
-      const double min_step = 1e-3 * local_size(v);
+      const double size = local_size(v);
+      double step = 0.2 * size;
+      const double min_step = 1e-3 * size;
       for (int tries = 0; tries < 16 && step > min_step; ++tries) {
         bool moved = false;
         for (int d = 0; d < ndirs && !moved; ++d)
           for (double sense : {1.0, -1.0}) {
             const Point3 cand = place(v, {at[0] + sense * step * dirs[d][0], at[1] + sense * step * dirs[d][1],
                                           at[2] + sense * step * dirs[d][2]});
+            if (best > 0 && !within_slide(v, cand, size)) continue;  // untangling may go further
             for (int a = 0; a < 3; ++a) x[3 * v + a] = cand[a];
             const double m = local_min(v);
             if (m > best + 1e-5) {  // a real gain, not round-off

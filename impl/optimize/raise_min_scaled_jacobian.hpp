@@ -16,6 +16,10 @@ struct RaiseMinOptions {
   int max_sweeps = 40;         ///< passes over the worst region
   double band = 0.05;          ///< a sweep works on hexes within `band` of the current minimum
   int max_worst_hexes = 2000;  ///< at most this many hexes per sweep (the worst first)
+  /// When > 0, a surface or curve vertex of untangled hexes stays within this many local edge
+  /// lengths of where it was when the polish began (untangling moves are not limited): sliding
+  /// keeps every vertex on the surface, but a vertex sliding off a bump leaves it uncovered.
+  double max_boundary_slide = 0;
   Progress progress;
 };
 

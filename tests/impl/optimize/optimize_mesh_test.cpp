@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -202,6 +203,39 @@ TEST(OptimizeMesh, ProgressNeverRunsBackwards) {
   ASSERT_FALSE(seen.empty());
   for (size_t i = 1; i < seen.size(); ++i) ASSERT_GE(seen[i], seen[i - 1]) << "report " << i;
   EXPECT_EQ(seen.back(), 1.0);
+}
+
+// The final min-SJ polish slides boundary vertices along the surface. With polish_max_distance
+// below what the free polish reaches, it is redone with each boundary vertex of an untangled
+// hex kept within a tenth of an edge of where the polish found it (raise_min_scaled_jacobian's
+// own test checks that bound): the boundary moves less, and the mesh stays untangled.
+TEST(OptimizeMesh, PolishSlidesTheBoundaryLessWhenTheDistanceIsBounded) {
+  // A 4×4×4 grid of unit edges whose top face has one inner vertex pushed 0.45 along the face:
+  // skewed hexes, none inverted; the free polish slides it a good part of the way back.
+  std::vector<double> xyz = fixtures::grid(4, 4, 4).coordinates();
+  for (size_t v = 0; v < xyz.size(); v += 3)
+    if (xyz[v] == 2 && xyz[v + 1] == 2 && xyz[v + 2] == 4) xyz[v] += 0.45;
+  const HexMesh input(std::move(xyz), fixtures::grid(4, 4, 4).hexes());
+  auto largest_boundary_move = [&](const HexMesh& out) {
+    double worst = 0;
+    for (VertexId v : input.topology().boundary_vertices()) {
+      const auto p = input.point(v), q = out.point(v);
+      worst = std::max(worst, std::hypot(q[0] - p[0], q[1] - p[1], q[2] - p[2]));
+    }
+    return worst;
+  };
+  OptimizeOptions o;
+  o.boundary = BoundaryMode::Surface;
+  o.max_iterations = 1;
+  const OptimizeResult free_polish = optimize_mesh(input, o);
+  o.polish_max_distance = 1e-9;  // below anything the polish reaches: always redone
+  const OptimizeResult bounded = optimize_mesh(input, o);
+  const double edge = 1;
+  ASSERT_EQ(free_polish.report.inverted_before, 0);
+  EXPECT_GT(largest_boundary_move(free_polish.mesh), 0.2 * edge);
+  EXPECT_LT(largest_boundary_move(bounded.mesh), largest_boundary_move(free_polish.mesh) - 0.02 * edge);
+  EXPECT_EQ(bounded.report.inverted, 0);
+  EXPECT_GT(bounded.report.min_scaled_jacobian, free_polish.report.min_scaled_jacobian_before);
 }
 
 }  // namespace

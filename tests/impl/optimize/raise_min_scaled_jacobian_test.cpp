@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The min-SJ polish: it raises the minimum, and with max_boundary_slide it keeps the boundary
+// vertices of untangled hexes near where they were (a vertex sliding far along the surface
+// leaves part of it uncovered).
+#include "optimize/raise_min_scaled_jacobian.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/hex_topology.hpp"
+#include "fixtures/mesh_fixtures.hpp"
+#include "optimize/surface_model.hpp"
+
+namespace hxs {
+namespace {
+
+struct Sheared {
+  HexMesh grid = fixtures::grid(4, 4, 4);  // unit edges
+  std::vector<double> xyz;
+  std::vector<SurfaceRole> roles;
+  std::vector<int32_t> curves;
+  int64_t moved = -1;  // the boundary vertex pushed along its face
+};
+
+// A 4×4×4 grid whose top face has one inner vertex pushed 0.45 along the face: its hexes are
+// skewed but not inverted, and moving that vertex back along the surface restores them.
+Sheared sheared() {
+  Sheared s;
+  s.xyz = s.grid.coordinates();
+  const int64_t nv = s.grid.num_vertices();
+  s.roles.assign(static_cast<size_t>(nv), SurfaceRole::Interior);
+  s.curves.assign(static_cast<size_t>(nv), -1);
+  for (VertexId v : s.grid.topology().boundary_vertices()) s.roles[static_cast<size_t>(v.value())] = SurfaceRole::Surface;
+  for (int64_t v = 0; v < nv; ++v)
+    if (s.xyz[3 * v] == 2 && s.xyz[3 * v + 1] == 2 && s.xyz[3 * v + 2] == 4) s.moved = v;
+  s.xyz[3 * s.moved] += 0.45;
+  return s;
+}
+
+double min_sj(const std::vector<double>& xyz, const HexMesh& grid) {
+  double m = 1;
+  for (int64_t h = 0; h < grid.num_hexes(); ++h) {
+    Point3 p[8];
+    for (int c = 0; c < 8; ++c)
+      for (int a = 0; a < 3; ++a) p[c][a] = xyz[3 * grid.hexes()[8 * h + c] + a];
+    m = std::min(m, hex_scaled_jacobian(p));
+  }
+  return m;
+}
+
+TEST(RaiseMinScaledJacobian, BoundarySlideIsBoundedWhenAsked) {
+  SurfaceModelOptions plain;
+  plain.detect_features = false;
+  for (const double limit : {0.0, 0.1}) {
+    Sheared s = sheared();
+    const SurfaceModel surface = SurfaceModel::from_hex_boundary(s.grid, plain);
+    const double before = min_sj(s.xyz, s.grid);
+    ASSERT_GT(before, 0);
+    std::vector<double> x = s.xyz;
+    RaiseMinOptions o;
+    o.max_boundary_slide = limit;
+    raise_min_scaled_jacobian(x, s.grid.hexes(), s.roles, s.curves, surface, o);
+    EXPECT_GE(min_sj(x, s.grid), before) << limit;
+    const double slide = std::hypot(x[3 * s.moved] - s.xyz[3 * s.moved], x[3 * s.moved + 1] - s.xyz[3 * s.moved + 1]);
+    EXPECT_NEAR(x[3 * s.moved + 2], 4.0, 1e-12) << "stays on its face";
+    if (limit == 0) {
+      EXPECT_GT(slide, 0.3) << "unbounded, the vertex goes most of the way back";
+    } else {
+      // Local size is the mean of its edges, at most 1.5 here.
+      double worst = 0;
+      for (int64_t v = 0; v < s.grid.num_vertices(); ++v)
+        if (s.roles[static_cast<size_t>(v)] == SurfaceRole::Surface)
+          worst = std::max(worst, std::hypot(x[3 * v] - s.xyz[3 * v], x[3 * v + 1] - s.xyz[3 * v + 1], x[3 * v + 2] - s.xyz[3 * v + 2]));
+      EXPECT_LE(worst, limit * 1.5) << "bounded slide";
+      EXPECT_GT(slide, 0.05) << "but it still slides a little";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hxs
