@@ -172,6 +172,43 @@ TEST(Determinism, StudyDatasetEvaluationAndAnalysis) {
   });
 }
 
+// Simplify and align on the shipped lens (7 components): the mesh and the reported figures
+// are the same for every run and thread count (iteration bounds only, no time limits).
+TEST(Determinism, SimplifyAndAlign) {
+  const Mesh m = read(kData + "/examples/misaligned_lens.vtk");
+  ASSERT_TRUE(m) << hxs_last_error();
+  expect_deterministic("simplify", [&](int threads) {
+    hxs_simplify_options o;
+    hxs_simplify_options_init(&o);
+    o.threads = threads;
+    o.max_removals = 3;
+    o.optimize_iterations = 200;
+    hxs_simplify_report r;
+    hxs_simplify_report_init(&r);
+    hxs_mesh_t* raw = nullptr;
+    EXPECT_EQ(hxs_simplify(m.get(), &o, &raw, &r), HXS_OK) << hxs_last_error();
+    const Mesh result(raw);
+    const double figures[] = {static_cast<double>(r.components_after), static_cast<double>(r.chosen_index),
+                              static_cast<double>(r.removals), r.min_scaled_jacobian, r.avg_scaled_jacobian,
+                              r.hausdorff_relative};
+    return result ? hash_bytes(figures, sizeof figures, mesh_hash(result.get())) : 0;
+  });
+  expect_deterministic("align", [&](int threads) {
+    hxs_align_options o;
+    hxs_align_options_init(&o);
+    o.threads = threads;
+    o.max_iterations = 200;
+    hxs_align_report r;
+    hxs_align_report_init(&r);
+    hxs_mesh_t* raw = nullptr;
+    EXPECT_EQ(hxs_align(m.get(), &o, &raw, &r), HXS_OK) << hxs_last_error();
+    const Mesh result(raw);
+    const double figures[] = {static_cast<double>(r.corrections), static_cast<double>(r.components_after),
+                              static_cast<double>(r.hexes), r.min_scaled_jacobian, r.hausdorff_relative};
+    return result ? hash_bytes(figures, sizeof figures, mesh_hash(result.get())) : 0;
+  });
+}
+
 TEST(Determinism, EveryWriter) {
   const Mesh m = read(kData + "/examples/ellipsoid.mesh");
   ASSERT_TRUE(m);
