@@ -171,7 +171,10 @@ class ConstrainedOptimiser {
     }
     for (int64_t v = 0; v < nv; ++v)
       if (roles_[v] == SurfaceRole::Surface || roles_[v] == SurfaceRole::Curve) held_.push_back(v);
-    if (options.cover_surface && !held_.empty()) {
+    const bool untangled_input = energy_->evaluate(x_, 1.0, nullptr).min_det > 0;
+    const bool cover = options.coverage == CoverageMode::Always ||
+                       (options.coverage == CoverageMode::WhenUntangled && untangled_input);
+    if (cover && !held_.empty()) {
       coverage_ = std::make_unique<SurfaceCoverage>(mesh, surface, centre_, unit_);
       coverage_tolerance_.resize(static_cast<size_t>(nv));
       coverage_weight_.resize(static_cast<size_t>(nv));
@@ -181,7 +184,7 @@ class ConstrainedOptimiser {
       }
     }
     // An untangled input starts in the barrier regime: no round is spent relaxing ε.
-    if (energy_->evaluate(x_, 1.0, nullptr).min_det > 0) eps_ = 1e-10;
+    if (untangled_input) eps_ = 1e-10;
   }
 
   OptimizeResult run() {

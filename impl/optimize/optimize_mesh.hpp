@@ -16,6 +16,9 @@ enum class BoundaryMode : int {
   SurfaceFeatures = 2,  ///< they slide on the surface; feature-curve vertices on their curve; corners fixed
 };
 
+/// When the coverage term is on (OptimizeOptions::coverage).
+enum class CoverageMode : int { Never = 0, WhenUntangled = 1, Always = 2 };
+
 struct OptimizeOptions {
   BoundaryMode boundary = BoundaryMode::SurfaceFeatures;
   double feature_angle_degrees = 35.0;  ///< for SurfaceFeatures, see SurfaceModelOptions
@@ -24,10 +27,10 @@ struct OptimizeOptions {
   int threads = 0;                      ///< 0 = all cores; results do not depend on it
   /// While the boundary slides, also tie the surface to the mesh (optimize/surface_coverage.hpp):
   /// each surface sample pulls its closest boundary point, so sliding cannot leave part of the
-  /// shape bare. For a mesh laid over another's surface (simplify). Off by default: on a tangled
-  /// input the surface is the folded boundary itself, and its folds would pull the mesh in
-  /// (Livesu et al.'s block: 0.96 % → 1.77 %).
-  bool cover_surface = false;
+  /// shape bare. WhenUntangled (default): for an input without inverted hexes — on a tangled
+  /// input the surface may be the folded boundary itself, and its folds would pull the mesh in
+  /// (Livesu et al.'s block: 0.96 % → 1.77 %). Always: simplify's re-laid candidates.
+  CoverageMode coverage = CoverageMode::WhenUntangled;
   /// When > 0: if the final min-SJ polish (which slides boundary vertices along the surface)
   /// would take the boundary distance past this (relative to the diagonal), it is redone with
   /// boundary vertices of untangled hexes kept within a tenth of an edge of where they were.

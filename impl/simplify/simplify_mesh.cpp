@@ -378,7 +378,7 @@ SimplifyResult simplify_mesh(const HexMesh& mesh, const SimplifyOptions& options
   oo.max_iterations = options.optimize_iterations;
   oo.time_limit_seconds = options.optimize_time_limit_seconds;
   oo.threads = options.threads;
-  oo.cover_surface = true;  // a collapsed, re-laid boundary must not slide off parts of the input
+  oo.coverage = CoverageMode::Always;  // a collapsed, re-laid boundary must not slide off parts of the input
   oo.polish_max_distance = options.max_boundary_distance;
   const int64_t n = report.removals;
   const int expected_tests = 2 + static_cast<int>(std::ceil(std::log2(static_cast<double>(n) + 1)));

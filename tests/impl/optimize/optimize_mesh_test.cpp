@@ -158,7 +158,7 @@ TEST(OptimizeMesh, InputIsNotModified) {
 
 // Boundary vertices on the surface are not enough: a mesh squeezed onto 70 % of a box (its
 // vertices projected onto the box, the far end bare) is pulled back over the whole surface by
-// the coverage term (cover_surface) while it slides; without it the far end stays bare.
+// the coverage term (OptimizeOptions::coverage) while it slides; without it the far end stays bare.
 TEST(OptimizeMesh, SlidingBoundaryCoversTheWholeSurface) {
   const HexMesh box = fixtures::grid(6, 6, 6);
   SurfaceModelOptions plain;
@@ -172,12 +172,18 @@ TEST(OptimizeMesh, SlidingBoundaryCoversTheWholeSurface) {
   for (VertexId v : squeezed.topology().boundary_vertices()) c.roles[static_cast<size_t>(v.value())] = SurfaceRole::Surface;
   const double before = relative_boundary_distance(squeezed, surface);
   ASSERT_GT(before, 0.1);
-  OptimizeOptions o;
-  o.boundary = BoundaryMode::Surface;
-  o.cover_surface = true;
-  const OptimizeResult r = optimize_mesh(squeezed, surface, c, o);
-  EXPECT_EQ(r.report.inverted, 0);
-  EXPECT_LT(r.report.hausdorff_relative, 0.5 * before) << "before " << before;
+  // The squeezed grid is untangled, so the default (WhenUntangled) covers too; Never does not.
+  for (const CoverageMode mode : {CoverageMode::Always, CoverageMode::WhenUntangled, CoverageMode::Never}) {
+    OptimizeOptions o;
+    o.boundary = BoundaryMode::Surface;
+    o.coverage = mode;
+    const OptimizeResult r = optimize_mesh(squeezed, surface, c, o);
+    EXPECT_EQ(r.report.inverted, 0);
+    if (mode == CoverageMode::Never)
+      EXPECT_GT(r.report.hausdorff_relative, 0.5 * before) << "before " << before;
+    else
+      EXPECT_LT(r.report.hausdorff_relative, 0.5 * before) << "before " << before << " mode " << static_cast<int>(mode);
+  }
 }
 
 // A hex with a zero-length edge has no scaled Jacobian (Verdict reports 1e30): it is counted
