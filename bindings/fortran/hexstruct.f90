@@ -482,6 +482,7 @@ module hexstruct
     integer(c_int32_t) :: threads = 0
     type(c_funptr) :: progress = c_null_funptr
     type(c_ptr) :: user_data = c_null_ptr
+    integer(c_size_t) :: memory_limit_bytes = 0
   end type hxs_simplify_options
 
   !> Mirrors hxs_simplify_report.

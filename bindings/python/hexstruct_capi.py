@@ -311,7 +311,7 @@ class hxs_simplify_options(ctypes.Structure):
                 ('optimize_iterations', ctypes.c_int32), ('optimize_time_limit_seconds', ctypes.c_double),
                 ('time_limit_seconds', ctypes.c_double), ('memory_budget_bytes', ctypes.c_int64),
                 ('seed', ctypes.c_int64), ('threads', ctypes.c_int32), ('progress', hxs_progress_fn),
-                ('user_data', ctypes.c_void_p)]
+                ('user_data', ctypes.c_void_p), ('memory_limit_bytes', ctypes.c_size_t)]
 
 
 class hxs_simplify_report(ctypes.Structure):

@@ -53,6 +53,10 @@ struct("hxs_simplify_options", "Options for hxs_simplify().", [
     field("int32_t", "threads", "worker threads, >= 0; 0 (default) = all hardware threads", default="0"),
     field("hxs_progress_fn", "progress", "called on the calling thread; non-zero cancels; default NULL", default="NULL"),
     field("void*", "user_data", "passed to progress; default NULL", default="NULL"),
+    field("size_t", "memory_limit_bytes", "working memory allowed, bytes; 0 (default) = no limit: a request\n"
+          "whose estimate (one re-laid state, its optimisation and two stored states) exceeds it\n"
+          "fails with HXS_ERROR_OUT_OF_MEMORY before any work; within it, the stored sequence gets\n"
+          "at most what the rest leaves (and at most memory_budget_bytes)", default="0"),
 ], since="0.2")
 
 struct("hxs_simplify_report",

@@ -128,7 +128,7 @@ inline const ShippedSize* shipped_sizes(const hxs_align_report*, size_t* count) 
 }
 
 inline const ShippedSize* shipped_sizes(const hxs_simplify_options*, size_t* count) {
-  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_simplify_options, user_data)}};
+  static const ShippedSize sizes[] = {{"0.2", HXS_SIZE_THROUGH(hxs_simplify_options, memory_limit_bytes)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
 }

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "core/memory_budget.hpp"
 #include "guard.hpp"
 #include "handles.hpp"
 #include "simplify/simplify_mesh.hpp"
@@ -84,7 +85,18 @@ hxs_status hxs_simplify(const hxs_mesh_t* mesh, const hxs_simplify_options* opti
     hxs::capi::require(out_mesh, "out_mesh");
     hxs::capi::check_report(report, "report");
     const hxs_simplify_options o = hxs::capi::read_options(options, hxs_simplify_options_init, "options");
-    hxs::SimplifyResult r = hxs::simplify_mesh(m.mesh, to_impl(o));
+    hxs::SimplifyOptions s = to_impl(o);
+    if (o.memory_limit_bytes > 0) {
+      // The working set first; the stored sequence gets what it leaves (at least two states).
+      const int64_t target = o.target_hexes > 0 ? o.target_hexes : m.mesh.num_hexes();
+      const double working = hxs::MemoryEstimate::simplify_working(m.mesh.num_vertices(), m.mesh.num_hexes(), target);
+      const double state = hxs::MemoryEstimate::simplify_state(target);
+      hxs::MemoryBudget(o.memory_limit_bytes).require(working + 2 * state, "simplification");
+      const double left = static_cast<double>(o.memory_limit_bytes) - working;
+      const double budget = s.memory_budget_bytes > 0 ? static_cast<double>(s.memory_budget_bytes) : double(int64_t(1) << 30);
+      s.memory_budget_bytes = static_cast<int64_t>(std::min(budget, left));
+    }
+    hxs::SimplifyResult r = hxs::simplify_mesh(m.mesh, s);
     hxs_simplify_report out{};
     out.struct_size = sizeof(out);
     fill(r.report, out);

@@ -40,6 +40,13 @@ double MemoryEstimate::remesh(int64_t vertices, int64_t hexes, int64_t target_he
   return structure(vertices, hexes) + 2500.0 * target;  // the re-sampled mesh, optimised
 }
 
+double MemoryEstimate::simplify_working(int64_t vertices, int64_t hexes, int64_t target_hexes) {
+  return remesh(vertices, hexes, target_hexes);
+}
+
+// 8 ids per hex and about one vertex per hex (24 B of coordinates, 5 B of constraints).
+double MemoryEstimate::simplify_state(int64_t hexes) { return 100.0 * d(hexes); }
+
 double MemoryEstimate::dataset(int64_t vertices, int64_t hexes, int64_t samples) {
   return 24.0 * d(vertices) * (d(samples) + 4.0) + 200.0 * d(hexes);
 }

@@ -36,6 +36,11 @@ struct MemoryEstimate {
   /// remesh(): the input's structure, then the re-sampled mesh of about `target_hexes` hexes
   /// and its optimisation.
   static double remesh(int64_t vertices, int64_t hexes, int64_t target_hexes);
+  /// simplify_mesh()'s working set without its stored sequence: remesh()'s (one re-laid state and
+  /// its optimisation at about `target_hexes` hexes; not calibrated on its own).
+  static double simplify_working(int64_t vertices, int64_t hexes, int64_t target_hexes);
+  /// One stored state of simplify's sequence of about `hexes` hexes (mesh and constraints).
+  static double simplify_state(int64_t hexes);
   /// A perturbed dataset of `samples` samples (each a copy of the coordinates).
   static double dataset(int64_t vertices, int64_t hexes, int64_t samples);
   /// FEM eigenvalues of one application with `dofs_per_vertex` unknowns per vertex.

@@ -261,6 +261,7 @@ int main(void) {
   FIELD(hxs_simplify_options, threads);
   FIELD(hxs_simplify_options, progress);
   FIELD(hxs_simplify_options, user_data);
+  FIELD(hxs_simplify_options, memory_limit_bytes);
   printf("%s - 0 %zu\n", "hxs_simplify_report", sizeof(hxs_simplify_report));
   FIELD(hxs_simplify_report, struct_size);
   FIELD(hxs_simplify_report, components_before);

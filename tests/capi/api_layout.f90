@@ -970,6 +970,10 @@ program api_layout
     transfer(c_loc(v_hxs_simplify_options%user_data), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
     c_sizeof(v_hxs_simplify_options%user_data)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_options", "memory_limit_bytes", &
+    transfer(c_loc(v_hxs_simplify_options%memory_limit_bytes), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_simplify_options), 0_c_intptr_t), &
+    c_sizeof(v_hxs_simplify_options%memory_limit_bytes)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "-", 0, c_sizeof(v_hxs_simplify_report)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_simplify_report", "struct_size", &
     transfer(c_loc(v_hxs_simplify_report%struct_size), 0_c_intptr_t) - &

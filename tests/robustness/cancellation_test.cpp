@@ -172,6 +172,31 @@ TEST(Cancellation, EveryLongOperationStopsInTheMiddleAndHonoursItsMemoryLimit) {
   for (const Case& c : cases(mesh.get())) check_cancel_and_budget(c.name, c.run, mesh.get());
 }
 
+// Simplify and align need a mesh with something to do: the shipped lens (7 components, two
+// misaligned singular edges).
+TEST(Cancellation, SimplifyAndAlignStopInTheMiddleAndHonourTheirMemoryLimit) {
+  const Mesh lens = read(kData + "/examples/misaligned_lens.vtk");
+  ASSERT_TRUE(lens) << hxs_last_error();
+  const hxs_mesh_t* mesh = lens.get();
+  check_cancel_and_budget("simplify", [mesh](Counter& c, size_t limit) {
+    hxs_simplify_options o;
+    hxs_simplify_options_init(&o);
+    o.progress = count_and_cancel, o.user_data = &c, o.memory_limit_bytes = limit;
+    o.max_removals = 2, o.optimize_iterations = 200, o.threads = 2;
+    hxs_simplify_report r;
+    hxs_simplify_report_init(&r);
+    hxs_mesh_t* out = nullptr;
+    const hxs_status st = hxs_simplify(mesh, &o, &out, &r);
+    const bool made = out != nullptr;
+    hxs_mesh_destroy(out);
+    return Outcome{st, made};
+  }, mesh);
+  check_cancel_and_budget("align", [mesh](Counter& c, size_t limit) {
+    return mesh_operation(mesh, c, limit, hxs_align_options_init, hxs_align_report_init,
+                          +[](hxs_align_options&) {}, hxs_align);
+  }, mesh);
+}
+
 TEST(MemoryLimit, TheMessageSaysWhatWasNeeded) {
   const Mesh mesh = read(kData + "/examples/ellipsoid.mesh");
   ASSERT_TRUE(mesh);

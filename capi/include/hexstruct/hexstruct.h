@@ -2279,6 +2279,11 @@ typedef struct hxs_simplify_options {
   int32_t threads; /* worker threads, >= 0; 0 (default) = all hardware threads */
   hxs_progress_fn progress; /* called on the calling thread; non-zero cancels; default NULL */
   void* user_data; /* passed to progress; default NULL */
+  /* working memory allowed, bytes; 0 (default) = no limit: a request
+   * whose estimate (one re-laid state, its optimisation and two stored states) exceeds it
+   * fails with HXS_ERROR_OUT_OF_MEMORY before any work; within it, the stored sequence gets
+   * at most what the rest leaves (and at most memory_budget_bytes) */
+  size_t memory_limit_bytes;
 } hxs_simplify_options;
 
 /** Set struct_size and every default. NULL is a no-op.
