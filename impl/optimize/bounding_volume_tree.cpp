@@ -89,14 +89,21 @@ BoundingVolumeTree::Hit BoundingVolumeTree::closest(const Point3& query, const C
     best.squared_distance = closest_point(hint, query, best.point);
     best.primitive = hint;
   }
-  // Depth-first, nearer child first; the stack is bounded by the tree depth (O(log n)).
-  std::vector<int64_t> stack;
-  stack.reserve(64);
-  stack.push_back(0);
-  while (!stack.empty()) {
-    const Node& node = nodes_[static_cast<size_t>(stack.back())];
-    stack.pop_back();
-    if (box_squared_distance(node.box, query) > best.squared_distance) continue;
+  // Depth-first, nearer child first. Median splits halve every level, so the depth is at most
+  // log2(n) + 1 < 64 and the stack (depth + 1 entries) fits a fixed array: no allocation per
+  // query, which the optimiser and the surface fit make millions of.
+  // Each entry keeps its box's distance, computed once when its parent was opened.
+  struct Entry {
+    int64_t node;
+    double squared_distance;
+  };
+  std::array<Entry, 130> stack;
+  size_t top = 0;
+  stack[top++] = {0, box_squared_distance(nodes_[0].box, query)};
+  while (top > 0) {
+    const Entry entry = stack[--top];
+    if (entry.squared_distance > best.squared_distance) continue;
+    const Node& node = nodes_[static_cast<size_t>(entry.node)];
     if (node.left < 0) {
       for (int64_t k = node.first; k < node.first + node.count; ++k) {
         const int64_t p = order_[static_cast<size_t>(k)];
@@ -112,13 +119,12 @@ BoundingVolumeTree::Hit BoundingVolumeTree::closest(const Point3& query, const C
     }
     const double dl = box_squared_distance(nodes_[static_cast<size_t>(node.left)].box, query);
     const double dr = box_squared_distance(nodes_[static_cast<size_t>(node.right)].box, query);
-    if (dl <= dr) {
-      stack.push_back(node.right);
-      stack.push_back(node.left);
-    } else {
-      stack.push_back(node.left);
-      stack.push_back(node.right);
-    }
+    // Nearer child on top; a child already farther than the best is not pushed at all.
+    const Entry l{node.left, dl}, r{node.right, dr};
+    const Entry& near = dl <= dr ? l : r;
+    const Entry& far = dl <= dr ? r : l;
+    if (far.squared_distance <= best.squared_distance) stack[top++] = far;
+    if (near.squared_distance <= best.squared_distance) stack[top++] = near;
   }
   return best;
 }

@@ -79,13 +79,16 @@ void SurfaceCoverage::update(const std::vector<double>& x, const std::vector<dou
   const int64_t chunks = (n + kChunk - 1) / kChunk;
   parallel_chunks(chunks, threads, Progress(), "surface coverage", [&](int64_t chunk) {
     for (int64_t s = chunk * kChunk; s < std::min(n, (chunk + 1) * kChunk); ++s) {
-      const auto hit = tree.closest(samples_[static_cast<size_t>(s)], closest);
       Tie& tie = ties_[static_cast<size_t>(s)];
+      // The last tie's triangle bounds the search (the boundary moved a little since): the
+      // answer is the same, ties included (the smaller id wins either way).
+      const auto hit = tree.closest(samples_[static_cast<size_t>(s)], closest, tie.triangle);
       if (hit.primitive < 0) {  // no boundary, or coordinates no box contains (NaN): no pull
         tie = Tie{};
         continue;
       }
       const int64_t* v = &boundary_triangles_[static_cast<size_t>(3 * hit.primitive)];
+      tie.triangle = hit.primitive;
       tie.tolerance = tie.weight = 0;
       for (int k = 0; k < 3; ++k) {
         tie.v[k] = v[k];

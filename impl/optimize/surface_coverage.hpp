@@ -39,6 +39,7 @@ class SurfaceCoverage {
 
  private:
   struct Tie {
+    int64_t triangle = -1;  // in boundary_triangles_; the next update's search hint
     int64_t v[3];
     double b[3];
     double tolerance, weight;
