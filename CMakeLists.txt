@@ -21,7 +21,7 @@ option(HXS_WITH_EXODUS "Exodus II io through libexodusii" ON)
 option(HXS_WITH_CGNS "CGNS io through libcgns" ON)
 option(HXS_WITH_GENERATE "Build libhexstruct_generate (TetGen AGPL-3, CGAL GPL-3, CHOLMOD): sweep hex-meshing" ON)
 option(HXS_WITH_FORTRAN "Build the Fortran module and examples" ON)
-option(HXS_WITH_STUDY "FEM eigenvalues of the metric study through Spectra and CHOLMOD" ON)
+option(HXS_WITH_STUDY "FEM eigenvalues of the metric study through Spectra" ON)
 option(HXS_WITH_MPI "Let 'hexstruct study' split its samples over MPI ranks (OpenMPI)" ON)
 option(HXS_BUILD_TESTS "Build the test suite" ON)
 option(HXS_BUILD_BENCH "Build the benchmarks (not tests)" ON)
@@ -83,15 +83,14 @@ if(HXS_WITH_CGNS)
     set(HXS_HAVE_CGNS ON)
   endif()
 endif()
-# The study's eigenvalue solvers (impl/study/spectra_*.cpp, cholmod_*.cpp): Debian's
-# libspectra-dev and libsuitesparse-dev. Without them the study builds all but the FEM
+# The study's Lanczos solver (impl/study/spectra_*.cpp): Debian's libspectra-dev (header
+# only, MPL-2.0). Its sparse Cholesky factors are Eigen's, not CHOLMOD (GPL-2+ Supernodal), so
+# libhexstruct links no copyleft code. Without Spectra the study builds all but the FEM
 # eigenvalues, which report Unsupported.
 set(HXS_HAVE_STUDY_SOLVERS OFF)
 if(HXS_WITH_STUDY)
   find_package(spectra CONFIG QUIET PATHS /usr/share/spectra/cmake)
-  find_path(HXS_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
-  find_library(HXS_CHOLMOD_LIBRARY cholmod)
-  if(TARGET Spectra::Spectra AND HXS_CHOLMOD_INCLUDE_DIR AND HXS_CHOLMOD_LIBRARY)
+  if(TARGET Spectra::Spectra)
     set(HXS_HAVE_STUDY_SOLVERS ON)
   endif()
 endif()
@@ -130,7 +129,7 @@ message(STATUS "  Exodus II io (libexodusii-dev):                            ${H
 message(STATUS "  CGNS io (libcgns-dev):                                     ${HXS_HAVE_CGNS}")
 message(STATUS "  generate (libhexstruct_generate: TetGen AGPL-3, CGAL GPL-3): ${HXS_HAVE_GENERATE}")
 message(STATUS "  Fortran module and examples:                               ${HXS_HAVE_FORTRAN}")
-message(STATUS "  study FEM eigenvalues (Spectra, CHOLMOD):                  ${HXS_HAVE_STUDY_SOLVERS}")
+message(STATUS "  study FEM eigenvalues (Spectra):                           ${HXS_HAVE_STUDY_SOLVERS}")
 message(STATUS "  study under mpirun (OpenMPI, CLI only):                    ${HXS_HAVE_MPI}")
 message(STATUS "  tests: ${HXS_BUILD_TESTS}  benchmarks: ${HXS_BUILD_BENCH}  sanitizers: ${HXS_SANITIZE}")
 

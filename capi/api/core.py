@@ -56,7 +56,7 @@ enum("hxs_feature", "Optional parts of the library, compiled in or out at build 
     ("HXS_FEATURE_SURFACES", 2, "OFF/OBJ/STL/PLY triangle surfaces (always built since 0.2: our own readers)"),
     ("HXS_FEATURE_EXODUS", 3, "Exodus II reading and writing (libexodusii)"),
     ("HXS_FEATURE_CGNS", 4, "CGNS reading and writing (libcgns)"),
-    ("HXS_FEATURE_STUDY_EIGENVALUES", 5, "FEM eigenvalues of the metric study (the Spectra and CHOLMOD part)"),
+    ("HXS_FEATURE_STUDY_EIGENVALUES", 5, "FEM eigenvalues of the metric study (the Spectra part)"),
 ])
 
 function("hxs_has_feature",

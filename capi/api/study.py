@@ -120,7 +120,7 @@ function("hxs_mesh_fem_eigenvalues",
          statuses=[("INVALID_ARGUMENT", "bad Lame parameters or tolerance"), ("OUT_OF_RANGE", "application"),
                    ("INVALID_MESH", "no hexes, an inverted or degenerate hex, a hex repeating a vertex"),
                    ("NOT_CONVERGED", "e.g. pieces apart or joined at an edge or vertex: a multiple zero eigenvalue"),
-                   ("UNSUPPORTED", "built without Spectra and CHOLMOD; a mesh whose extent is outside\n"
+                   ("UNSUPPORTED", "built without Spectra; a mesh whose extent is outside\n"
                     "[2^-30, 2^64] (scale it)")])
 function("hxs_correlation_matrix",
          "Pearson correlation matrix (Eq. 7.1-7.2) of the columns of a row-major matrix of num_values =\n"

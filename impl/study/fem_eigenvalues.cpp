@@ -7,7 +7,7 @@
 #include "core/error.hpp"
 #include "core/unit_scale.hpp"
 #if HXS_HAVE_STUDY_SOLVERS
-#include "study/cholmod_sparse_factor.hpp"
+#include "study/sparse_cholesky.hpp"
 #include "study/lobpcg_smallest_eigenvalue.hpp"
 #include "study/spectra_largest_eigenvalue.hpp"
 #endif
@@ -78,10 +78,10 @@ FemEigenvalues fem_eigenvalues(const HexMesh& mesh, FemApplication app, const Fe
   const FemMatrix scalar = app == FemApplication::Stokes ? assemble_laplacian(mesh) : FemMatrix();
   FemMatrix scalar_identity(scalar.rows(), scalar.rows());
   scalar_identity.setIdentity();
-  const CholmodSparseFactor shifted(app == FemApplication::Stokes ? FemMatrix(scalar + delta * scalar_identity)
+  const SparseCholesky shifted(app == FemApplication::Stokes ? FemMatrix(scalar + delta * scalar_identity)
                                                                   : FemMatrix(a + delta * (with_mass ? m : identity)));
-  std::unique_ptr<CholmodSparseFactor> mass_factor;
-  if (with_mass) mass_factor = std::make_unique<CholmodSparseFactor>(m);
+  std::unique_ptr<SparseCholesky> mass_factor;
+  if (with_mass) mass_factor = std::make_unique<SparseCholesky>(m);
 
   SymmetricEigenproblem problem;
   problem.size = a.rows();
@@ -105,11 +105,11 @@ FemEigenvalues fem_eigenvalues(const HexMesh& mesh, FemApplication app, const Fe
   problem.null_space = null_space;
 
   FemMatrix b;
-  std::unique_ptr<CholmodSparseFactor> bbt;
+  std::unique_ptr<SparseCholesky> bbt;
   if (app == FemApplication::Stokes) {
     b = assemble_divergence(mesh);
     const FemMatrix gram = b * FemMatrix(b.transpose());
-    bbt = std::make_unique<CholmodSparseFactor>(gram);
+    bbt = std::make_unique<SparseCholesky>(gram);
     // Eq. 7.5: d* = (I − Bᵀ(BBᵀ)⁻¹B) d, the closest vector to d with B d* = 0.
     problem.constrain = [&b, &bbt](Eigen::VectorXd& x) {
       const Eigen::VectorXd lambda = bbt->solve(b * x);
@@ -131,7 +131,7 @@ FemEigenvalues fem_eigenvalues(const HexMesh& mesh, FemApplication app, const Fe
 
 FemEigenvalues fem_eigenvalues(const HexMesh&, FemApplication app, const FemEigenOptions&) {
   throw Error(ErrorCode::Unsupported, std::string("FEM eigenvalues (") + fem_application_name(app) +
-                                          "): hexstruct was built without Spectra and CHOLMOD");
+                                          "): hexstruct was built without Spectra");
 }
 
 #endif

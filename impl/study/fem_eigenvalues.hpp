@@ -2,7 +2,7 @@
 // The extreme non-trivial eigenvalues of the three FEM systems of dissertation §7.2.2 on one
 // mesh: linear elasticity (null space: the 6 rigid-body motions), Poisson (the constants) and
 // Stokes (the component-wise velocity Laplacian on the kernel of the Q0 divergence B, reached
-// by the projection I − Bᵀ(BBᵀ)⁻¹B of Eq. 7.5 with BBᵀ factorised by CHOLMOD; null space: the
+// by the projection I − Bᵀ(BBᵀ)⁻¹B of Eq. 7.5 with BBᵀ factorised by a sparse Cholesky; null space: the
 // constant velocities). The dissertation's eigenproblem is the plain Rayleigh quotient
 // xᵀAx / xᵀx (mass = Identity); with mass = Consistent it is A x = λ M x, whose eigenvalues
 // approximate the continuous operator's (used to check the discretisation).
@@ -40,7 +40,7 @@ struct FemEigenvalues {
 };
 
 /// Throws Error(InvalidMesh) for an inverted or degenerate hex, Error(NotConverged) when a
-/// solver does not converge, Error(Unsupported) when built without Spectra and CHOLMOD.
+/// solver does not converge, Error(Unsupported) when built without Spectra.
 FemEigenvalues fem_eigenvalues(const HexMesh& mesh, FemApplication app, const FemEigenOptions& options = {});
 
 }  // namespace hxs

@@ -48,7 +48,10 @@ target_link_libraries(abi_header_alone_cxx PRIVATE hexstruct::hexstruct)
 add_test(NAME abi_header_alone_cxx COMMAND abi_header_alone_cxx)
 add_test(NAME abi_exported_symbols COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.sh
   $<TARGET_FILE:hexstruct> ${PROJECT_SOURCE_DIR}/capi/include/hexstruct/hexstruct.h)
-set_tests_properties(abi_header_alone_c abi_header_alone_cxx abi_exported_symbols PROPERTIES LABELS unit)
+add_test(NAME abi_core_links_no_copyleft COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_no_copyleft.sh
+  $<TARGET_FILE:hexstruct>)
+set_tests_properties(abi_header_alone_c abi_header_alone_cxx abi_exported_symbols abi_core_links_no_copyleft
+  PROPERTIES LABELS unit)
 if(TARGET hexstruct_generate)
   add_test(NAME abi_generate_exported_symbols COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.sh
     $<TARGET_FILE:hexstruct_generate> ${PROJECT_SOURCE_DIR}/capi/include/hexstruct/generate.h HXS_GENERATE_API)

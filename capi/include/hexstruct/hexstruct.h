@@ -132,7 +132,7 @@ enum {
   HXS_FEATURE_SURFACES = 2, /* OFF/OBJ/STL/PLY triangle surfaces (always built since 0.2: our own readers) */
   HXS_FEATURE_EXODUS = 3, /* Exodus II reading and writing (libexodusii) */
   HXS_FEATURE_CGNS = 4, /* CGNS reading and writing (libcgns) */
-  HXS_FEATURE_STUDY_EIGENVALUES = 5 /* FEM eigenvalues of the metric study (the Spectra and CHOLMOD part) */
+  HXS_FEATURE_STUDY_EIGENVALUES = 5 /* FEM eigenvalues of the metric study (the Spectra part) */
 };
 
 /** 1 if the optional part is compiled in, 0 if not or unknown. A call that needs a missing
@@ -1857,9 +1857,9 @@ HXS_API hxs_status hxs_dataset_evaluate(const hxs_dataset_t* dataset, hxs_id fir
  *          HXS_ERROR_OUT_OF_RANGE (unknown application; application), HXS_ERROR_INVALID_MESH
  *          (no hexes, an inverted or degenerate hex, a hex repeating a vertex),
  *          HXS_ERROR_NOT_CONVERGED (e.g. pieces apart or joined at an edge or vertex: a
- *          multiple zero eigenvalue), HXS_ERROR_UNSUPPORTED (built without Spectra and CHOLMOD;
- *          a mesh whose extent is outside [2^-30, 2^64] (scale it)), HXS_ERROR_VERSION_MISMATCH
- *          (a struct_size no release has shipped)
+ *          multiple zero eigenvalue), HXS_ERROR_UNSUPPORTED (built without Spectra; a mesh
+ *          whose extent is outside [2^-30, 2^64] (scale it)), HXS_ERROR_VERSION_MISMATCH (a
+ *          struct_size no release has shipped)
  *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.1 */
 HXS_API hxs_status hxs_mesh_fem_eigenvalues(const hxs_mesh_t* mesh, hxs_fem_application application,
                                             const hxs_study_options* options, double* out_smallest,

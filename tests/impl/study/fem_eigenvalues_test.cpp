@@ -23,7 +23,7 @@ const double kPi = 3.14159265358979323846;
 #if HXS_HAVE_STUDY_SOLVERS
 #define HXS_REQUIRE_SOLVERS()
 #else
-#define HXS_REQUIRE_SOLVERS() GTEST_SKIP() << "built without Spectra and CHOLMOD"
+#define HXS_REQUIRE_SOLVERS() GTEST_SKIP() << "built without Spectra"
 #endif
 
 // The unit cube as an n³ grid, optionally with jittered interior vertices.

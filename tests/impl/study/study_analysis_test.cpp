@@ -121,7 +121,7 @@ TEST(WriteStudyOutputs, WritesEveryTableAndPicture) {
 
 TEST(EvaluateSamples, RowsAreStatisticsThenEigenvaluesForAnyThreadCount) {
 #if !HXS_HAVE_STUDY_SOLVERS
-  GTEST_SKIP() << "built without Spectra and CHOLMOD";
+  GTEST_SKIP() << "built without Spectra";
 #endif
   const HexMesh mesh = fixtures::grid(2, 2, 2, 0.1, 5);
   DatasetOptions d;

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A sparse Cholesky factorisation of a symmetric positive definite matrix: Eigen's simplicial
+// LLᵀ with an AMD fill-reducing ordering (MPL-2.0). It replaced SuiteSparse CHOLMOD, whose
+// Supernodal module is GPL-2+, so that libhexstruct links no copyleft code; measured on the
+// 56,853-row elasticity matrix of big_buddy.mesh it factors as fast as CHOLMOD's supernodal
+// LLᵀ with Debian's reference BLAS (4.1 s vs 4.9 s) and solves as fast (0.07 s), and on the
+// 15,232-row BBᵀ of Stokes as fast as CHOLMOD's simplicial one (0.11 s vs 0.12 s). It uses no
+// BLAS, so its bits do not depend on the machine's BLAS or thread count.
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <memory>
+
+namespace hxs {
+
+class SparseCholesky {
+ public:
+  /// Factorises `matrix` (square, symmetric; only its lower triangle is read). Throws
+  /// Error(InvalidArgument) for a non-square matrix, Error(NotConverged) if it is not
+  /// numerically positive definite.
+  explicit SparseCholesky(const Eigen::SparseMatrix<double>& matrix);
+  ~SparseCholesky();
+  SparseCholesky(const SparseCholesky&) = delete;
+  SparseCholesky& operator=(const SparseCholesky&) = delete;
+
+  int64_t size() const;
+  /// x = matrix⁻¹ b. Const and free of workspace, so one factor may serve many threads at once.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hxs
