@@ -2,12 +2,14 @@
 #include "study/evaluate_samples.hpp"
 
 #include <limits>
+#include <memory>
 #include <sstream>
 
 #include "core/error.hpp"
 #include "quality/evaluate_mesh_quality.hpp"
 #include "core/parallel_chunks.hpp"
 #include "quality/quality_statistic.hpp"
+#include "study/fem_eigen_model.hpp"
 
 namespace hxs {
 
@@ -47,6 +49,19 @@ std::vector<double> evaluate_samples(const PerturbedDataset& dataset, const std:
   const size_t cols = kNumQualityStatistics + 2 * options.apps.size();
   for (int64_t s : samples) dataset.sample_coordinates(s);  // range check before any work
   std::vector<double> values(samples.size() * cols);
+  if (samples.empty()) return values;
+  // One model per application, from the dataset's reference rather than from any evaluated
+  // sample, so every sample's values are the same whichever thread or rank evaluates it. A
+  // reference that does not converge or is invalid leaves its application to cold solves per sample.
+  const HexMesh reference = dataset.reference_mesh();
+  std::vector<std::unique_ptr<FemEigenModel>> models(options.apps.size());
+  parallel_chunks(static_cast<int64_t>(options.apps.size()), options.threads, Progress(), "FEM reference", [&](int64_t a) {
+    try {
+      models[static_cast<size_t>(a)] = std::make_unique<FemEigenModel>(reference, options.apps[static_cast<size_t>(a)], options.fem);
+    } catch (const Error& err) {
+      if (err.code() != ErrorCode::NotConverged && err.code() != ErrorCode::InvalidMesh) throw;
+    }
+  });
   parallel_chunks(static_cast<int64_t>(samples.size()), options.threads, options.progress, "evaluating samples",
                   [&](int64_t i) {
                     const HexMesh mesh = dataset.sample_mesh(samples[static_cast<size_t>(i)]);
@@ -58,7 +73,8 @@ std::vector<double> evaluate_samples(const PerturbedDataset& dataset, const std:
                     for (size_t a = 0; a < options.apps.size(); ++a) {
                       double* e = row + kNumQualityStatistics + 2 * a;
                       try {
-                        const FemEigenvalues ev = fem_eigenvalues(mesh, options.apps[a], options.fem);
+                        const FemEigenvalues ev = models[a] ? models[a]->eigenvalues(mesh)
+                                                            : fem_eigenvalues(mesh, options.apps[a], options.fem);
                         e[0] = ev.largest, e[1] = ev.smallest;
                       } catch (const Error& err) {
                         if (err.code() != ErrorCode::NotConverged) throw;

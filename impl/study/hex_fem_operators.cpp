@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/hex_reference.hpp"
+#include "study/fem_pattern.hpp"
 
 namespace hxs {
 namespace {
@@ -86,60 +87,52 @@ FemMatrix from_triplets(int64_t rows, int64_t cols, const Triplets& t) {
 
 }  // namespace
 
-FemMatrix assemble_laplacian(const HexMesh& mesh) {
-  Triplets t;
-  t.reserve(static_cast<size_t>(mesh.num_hexes()) * 64);
-  for (int64_t h = 0; h < mesh.num_hexes(); ++h) {
-    Eigen::Matrix<double, 8, 8> ke = Eigen::Matrix<double, 8, 8>::Zero();
-    for_each_gauss_point(mesh, h, 2, [&](const GaussPoint& gp) { ke.noalias() += gp.weight * gp.grad * gp.grad.transpose(); });
-    for (int a = 0; a < 8; ++a)
-      for (int b = 0; b < 8; ++b)
-        t.emplace_back(mesh.hex_vertex(HexId(h), a).value(), mesh.hex_vertex(HexId(h), b).value(), ke(a, b));
-  }
-  return from_triplets(mesh.num_vertices(), mesh.num_vertices(), t);
+Eigen::Matrix<double, 8, 8> laplacian_element(const HexMesh& mesh, int64_t h) {
+  Eigen::Matrix<double, 8, 8> ke = Eigen::Matrix<double, 8, 8>::Zero();
+  for_each_gauss_point(mesh, h, 2, [&](const GaussPoint& gp) { ke.noalias() += gp.weight * gp.grad * gp.grad.transpose(); });
+  return ke;
 }
 
-FemMatrix assemble_mass(const HexMesh& mesh) {
-  Triplets t;
-  t.reserve(static_cast<size_t>(mesh.num_hexes()) * 64);
-  for (int64_t h = 0; h < mesh.num_hexes(); ++h) {
-    Eigen::Matrix<double, 8, 8> me = Eigen::Matrix<double, 8, 8>::Zero();
-    for_each_gauss_point(mesh, h, 2, [&](const GaussPoint& gp) {
-      const Eigen::Map<const Eigen::Matrix<double, 8, 1>> n(gp.n.data());
-      me.noalias() += gp.weight * n * n.transpose();
-    });
-    for (int a = 0; a < 8; ++a)
-      for (int b = 0; b < 8; ++b)
-        t.emplace_back(mesh.hex_vertex(HexId(h), a).value(), mesh.hex_vertex(HexId(h), b).value(), me(a, b));
-  }
-  return from_triplets(mesh.num_vertices(), mesh.num_vertices(), t);
+Eigen::Matrix<double, 8, 8> mass_element(const HexMesh& mesh, int64_t h) {
+  Eigen::Matrix<double, 8, 8> me = Eigen::Matrix<double, 8, 8>::Zero();
+  for_each_gauss_point(mesh, h, 2, [&](const GaussPoint& gp) {
+    const Eigen::Map<const Eigen::Matrix<double, 8, 1>> n(gp.n.data());
+    me.noalias() += gp.weight * n * n.transpose();
+  });
+  return me;
 }
 
-FemMatrix assemble_elasticity(const HexMesh& mesh, const LameParameters& lame) {
+void check_lame(const LameParameters& lame) {
   if (!(lame.mu > 0.0) || !(lame.lambda >= 0.0) || !std::isfinite(lame.mu) || !std::isfinite(lame.lambda))
     throw Error(ErrorCode::InvalidArgument, "Lamé parameters need mu > 0 and lambda >= 0 (finite), got lambda " +
                                                 std::to_string(lame.lambda) + ", mu " + std::to_string(lame.mu));
-  Triplets t;
-  t.reserve(static_cast<size_t>(mesh.num_hexes()) * 576);
-  for (int64_t h = 0; h < mesh.num_hexes(); ++h) {
-    Eigen::Matrix<double, 24, 24> ke = Eigen::Matrix<double, 24, 24>::Zero();
-    for_each_gauss_point(mesh, h, 2, [&](const GaussPoint& gp) {
-      const Eigen::Matrix<double, 8, 8> dot = gp.grad * gp.grad.transpose();
-      for (int a = 0; a < 8; ++a)
-        for (int b = 0; b < 8; ++b)
-          for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j)
-              ke(3 * a + i, 3 * b + j) += gp.weight * (lame.mu * ((i == j ? dot(a, b) : 0.0) + gp.grad(a, j) * gp.grad(b, i)) +
-                                                       lame.lambda * gp.grad(a, i) * gp.grad(b, j));
-    });
+}
+
+Eigen::Matrix<double, 24, 24> elasticity_element(const HexMesh& mesh, int64_t h, const LameParameters& lame) {
+  Eigen::Matrix<double, 24, 24> ke = Eigen::Matrix<double, 24, 24>::Zero();
+  for_each_gauss_point(mesh, h, 2, [&](const GaussPoint& gp) {
+    const Eigen::Matrix<double, 8, 8> dot = gp.grad * gp.grad.transpose();
     for (int a = 0; a < 8; ++a)
-      for (int b = 0; b < 8; ++b) {
-        const int64_t va = mesh.hex_vertex(HexId(h), a).value(), vb = mesh.hex_vertex(HexId(h), b).value();
+      for (int b = 0; b < 8; ++b)
         for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) t.emplace_back(3 * va + i, 3 * vb + j, ke(3 * a + i, 3 * b + j));
-      }
-  }
-  return from_triplets(3 * mesh.num_vertices(), 3 * mesh.num_vertices(), t);
+          for (int j = 0; j < 3; ++j)
+            ke(3 * a + i, 3 * b + j) += gp.weight * (lame.mu * ((i == j ? dot(a, b) : 0.0) + gp.grad(a, j) * gp.grad(b, i)) +
+                                                     lame.lambda * gp.grad(a, i) * gp.grad(b, j));
+  });
+  return ke;
+}
+
+FemMatrix assemble_laplacian(const HexMesh& mesh) {
+  return FemPattern(mesh.hexes(), mesh.num_vertices(), 1).assemble([&](int64_t h) { return laplacian_element(mesh, h); });
+}
+
+FemMatrix assemble_mass(const HexMesh& mesh) {
+  return FemPattern(mesh.hexes(), mesh.num_vertices(), 1).assemble([&](int64_t h) { return mass_element(mesh, h); });
+}
+
+FemMatrix assemble_elasticity(const HexMesh& mesh, const LameParameters& lame) {
+  check_lame(lame);
+  return FemPattern(mesh.hexes(), mesh.num_vertices(), 3).assemble([&](int64_t h) { return elasticity_element(mesh, h, lame); });
 }
 
 FemMatrix assemble_divergence(const HexMesh& mesh) {

@@ -23,6 +23,15 @@ struct LameParameters {
   double mu = 1.0;
 };
 
+/// Element matrices of hex h (2×2×2 Gauss), local dof 3a + c (elasticity) or a for corner a;
+/// assembled by FemPattern. Each throws like the assemblies below.
+Eigen::Matrix<double, 8, 8> laplacian_element(const HexMesh& mesh, int64_t h);
+Eigen::Matrix<double, 8, 8> mass_element(const HexMesh& mesh, int64_t h);
+/// Does not check `lame` (check_lame does).
+Eigen::Matrix<double, 24, 24> elasticity_element(const HexMesh& mesh, int64_t h, const LameParameters& lame);
+/// Throws Error(InvalidArgument) unless mu > 0 and lambda >= 0, both finite.
+void check_lame(const LameParameters& lame);
+
 /// Every assembly throws Error(InvalidMesh) naming the first hex whose Jacobian determinant is
 /// not positive at a Gauss point (the study never makes one).
 ///

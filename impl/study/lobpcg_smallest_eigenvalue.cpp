@@ -97,14 +97,21 @@ EigenEstimate lobpcg_smallest_eigenvalue(const SymmetricEigenproblem& problem, c
   // cube — and one vector would then converge at the rate of the tiny gap.
   const Eigen::Index b = std::max<Eigen::Index>(1, std::min<Eigen::Index>(options.block_size, n / 4));
 
-  // Start: fixed pseudo-random vectors (64-bit LCG), made admissible.
+  // Start: the given vectors, then fixed pseudo-random ones (64-bit LCG), made admissible.
+  if (problem.start.cols() > 0 && problem.start.rows() != n)
+    throw Error(ErrorCode::InvalidArgument, "LOBPCG start vectors of " + std::to_string(problem.start.rows()) +
+                                                " rows for " + std::to_string(n) + " unknowns");
   Eigen::MatrixXd x(n, b);
   uint64_t state = 0x9E3779B97F4A7C15ull;
   for (Eigen::Index j = 0; j < b; ++j) {
     Eigen::VectorXd v(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      state = state * 6364136223846793005ull + 1442695040888963407ull;
-      v[i] = static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0) - 0.5;
+    if (j < problem.start.cols()) {
+      v = problem.start.col(j);
+    } else {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        v[i] = static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0) - 0.5;
+      }
     }
     solver.admit(v);
     x.col(j) = v;
@@ -129,7 +136,7 @@ EigenEstimate lobpcg_smallest_eigenvalue(const SymmetricEigenproblem& problem, c
       if (problem.constrain) problem.constrain(r);
       if (j == 0) {
         residual = r.norm() / std::max(1e-300, std::abs(theta[0]) * mx.col(0).norm());
-        if (residual <= options.tolerance) return {theta[0], it};
+        if (residual <= options.tolerance) return {theta[0], it, x};
       }
       Eigen::VectorXd z(n);
       problem.precondition(r, z);
@@ -143,7 +150,7 @@ EigenEstimate lobpcg_smallest_eigenvalue(const SymmetricEigenproblem& problem, c
     as << ax, aw, (cols == 3 * b ? ap : Eigen::MatrixXd(n, 0));
     ms << mx, mw, (cols == 3 * b ? mp : Eigen::MatrixXd(n, 0));
     if (!rayleigh_ritz(s, as, ms, b, theta, coefficients)) {
-      if (residual <= 1e3 * options.tolerance) return {theta[0], it};  // as good as this precision allows
+      if (residual <= 1e3 * options.tolerance) return {theta[0], it, x};  // as good as this precision allows
       break;
     }
     const Eigen::MatrixXd tail = coefficients.bottomRows(cols - b);

@@ -283,6 +283,11 @@ HexMesh PerturbedDataset::sample_mesh(int64_t sample) const {
   return HexMesh(std::vector<double>(p, p + 3 * num_vertices), hexes);
 }
 
+HexMesh PerturbedDataset::reference_mesh() const {
+  if (base_coordinates.empty()) return sample_mesh(0);
+  return HexMesh(base_coordinates, hexes);
+}
+
 std::vector<int64_t> PerturbedDataset::average_samples() const {
   std::vector<int64_t> out;
   for (int64_t i = 0; i < num_samples(); ++i)
@@ -296,6 +301,7 @@ PerturbedDataset generate_perturbed_dataset(const HexMesh& mesh, const DatasetOp
   if (const int e = unit_scale_exponent(mesh); e != 0) {
     PerturbedDataset d = generate_perturbed_dataset(scale_by_power_of_two(mesh, e), options);
     d.coordinates = scale_by_power_of_two(std::move(d.coordinates), -e);
+    d.base_coordinates = mesh.coordinates();
     return d;
   }
   check_options(mesh, options);
@@ -303,6 +309,7 @@ PerturbedDataset generate_perturbed_dataset(const HexMesh& mesh, const DatasetOp
   PerturbedDataset out;
   out.hexes = mesh.hexes();
   out.num_vertices = mesh.num_vertices();
+  out.base_coordinates = mesh.coordinates();
   const std::vector<int>& mins = controlled_minimum_statistics();
   const std::vector<int>& avgs = controlled_average_statistics();
 

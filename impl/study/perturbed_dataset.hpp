@@ -54,12 +54,17 @@ struct PerturbedDataset {
   int64_t num_vertices = 0;
   std::vector<double> coordinates;  ///< num_samples() × #vertices × 3
   std::vector<DatasetSample> samples;
+  /// H0, the unperturbed input (#vertices × 3); empty for a dataset read from a file.
+  std::vector<double> base_coordinates;
 
   int64_t num_samples() const { return static_cast<int64_t>(samples.size()); }
   int64_t num_hexes() const { return static_cast<int64_t>(hexes.size() / 8); }
   const double* sample_coordinates(int64_t sample) const;
   /// Throws Error(OutOfRange) for a sample outside [0, num_samples()).
   HexMesh sample_mesh(int64_t sample) const;
+  /// The mesh every sample's FEM eigenvalues are warm-started and preconditioned from
+  /// (FemEigenModel): H0 when known, else sample 0. Error(OutOfRange) for an empty dataset.
+  HexMesh reference_mesh() const;
   /// The indices of the level-2 samples (Have), ascending.
   std::vector<int64_t> average_samples() const;
 };

@@ -1,24 +1,54 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "study/sparse_cholesky.hpp"
 
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
 #include <string>
 
 #include "core/error.hpp"
 
 namespace hxs {
+namespace {
 
-struct SparseCholesky::Impl {
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt;
-  int64_t n = 0;
-};
+using Matrix = Eigen::SparseMatrix<double>;
 
-SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& matrix) : impl_(std::make_unique<Impl>()) {
+void check_square(const Matrix& matrix) {
   if (matrix.rows() != matrix.cols())
     throw Error(ErrorCode::InvalidArgument, "Cholesky factor of a " + std::to_string(matrix.rows()) + " x " +
                                                 std::to_string(matrix.cols()) + " matrix");
+}
+
+}  // namespace
+
+// What Eigen's SimplicialLLT does inside (AMD on the full symmetric pattern, then the upper
+// triangle of P A Pᵀ), split so that the ordering can be kept and the factorisation repeated.
+struct SparseCholesky::Impl {
+  Eigen::SimplicialLLT<Matrix, Eigen::Upper, Eigen::NaturalOrdering<int>> llt;
+  Ordering p;
+  int64_t n = 0;
+};
+
+SparseCholesky::Ordering SparseCholesky::fill_reducing_ordering(const Matrix& matrix) {
+  check_square(matrix);
+  Matrix full;
+  full = matrix.selfadjointView<Eigen::Lower>();
+  Ordering inverse;
+  Eigen::AMDOrdering<int>()(full, inverse);
+  return inverse.inverse();
+}
+
+SparseCholesky::SparseCholesky(const Matrix& matrix) : SparseCholesky(matrix, fill_reducing_ordering(matrix)) {}
+
+SparseCholesky::SparseCholesky(const Matrix& matrix, const Ordering& ordering) : impl_(std::make_unique<Impl>()) {
+  check_square(matrix);
+  if (ordering.size() != matrix.rows())
+    throw Error(ErrorCode::InvalidArgument, "Cholesky ordering of " + std::to_string(ordering.size()) + " for " +
+                                                std::to_string(matrix.rows()) + " rows");
   impl_->n = matrix.rows();
-  impl_->llt.compute(matrix);
+  impl_->p = ordering;
+  Matrix permuted(matrix.rows(), matrix.rows());
+  permuted.selfadjointView<Eigen::Upper>() = matrix.selfadjointView<Eigen::Lower>().twistedBy(ordering);
+  impl_->llt.compute(permuted);
   if (impl_->llt.info() != Eigen::Success)
     throw Error(ErrorCode::NotConverged, "sparse Cholesky: the " + std::to_string(matrix.rows()) +
                                              "-row matrix is not numerically positive definite");
@@ -32,7 +62,8 @@ Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const {
   if (b.size() != impl_->n)
     throw Error(ErrorCode::InvalidArgument, "sparse Cholesky solve with " + std::to_string(b.size()) + " values for " +
                                                 std::to_string(impl_->n) + " rows");
-  return impl_->llt.solve(b);
+  const Eigen::VectorXd y = impl_->llt.solve(Eigen::VectorXd(impl_->p * b));
+  return impl_->p.inverse() * y;
 }
 
 }  // namespace hxs

@@ -15,10 +15,21 @@ namespace hxs {
 
 class SparseCholesky {
  public:
-  /// Factorises `matrix` (square, symmetric; only its lower triangle is read). Throws
-  /// Error(InvalidArgument) for a non-square matrix, Error(NotConverged) if it is not
-  /// numerically positive definite.
+  /// A symmetric permutation P; the factor is that of P A Pᵀ.
+  using Ordering = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+
+  /// AMD's fill-reducing ordering of `matrix`'s pattern (square; lower triangle read). It
+  /// depends on the pattern only, so matrices sharing one (the study's samples) compute it once:
+  /// it is a quarter of the cost of factoring big_buddy.mesh's elasticity matrix.
+  static Ordering fill_reducing_ordering(const Eigen::SparseMatrix<double>& matrix);
+
+  /// Factorises `matrix` (square, symmetric; only its lower triangle is read) in its own
+  /// fill_reducing_ordering(). Throws Error(InvalidArgument) for a non-square matrix,
+  /// Error(NotConverged) if it is not numerically positive definite.
   explicit SparseCholesky(const Eigen::SparseMatrix<double>& matrix);
+  /// The same in a given ordering of matrix's size (the same factor as above when it is
+  /// fill_reducing_ordering(matrix)).
+  SparseCholesky(const Eigen::SparseMatrix<double>& matrix, const Ordering& ordering);
   ~SparseCholesky();
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;

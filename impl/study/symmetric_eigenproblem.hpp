@@ -24,6 +24,10 @@ struct SymmetricEigenproblem {
   /// size × k: a basis of the null space of A inside the constraint kernel (need not be
   /// orthonormal); its eigenvalue 0 is trivial and excluded.
   Eigen::MatrixXd null_space;
+  /// LOBPCG's size × k start vectors (a warm start, e.g. a nearby problem's eigenvectors), made
+  /// admissible first. Empty, or fewer columns than the block: fixed pseudo-random ones. Lanczos
+  /// ignores it.
+  Eigen::MatrixXd start;
 };
 
 struct EigenSolverOptions {
@@ -35,6 +39,7 @@ struct EigenSolverOptions {
 struct EigenEstimate {
   double value = 0;
   int iterations = 0;
+  Eigen::MatrixXd vectors;  ///< LOBPCG: its final size × block Ritz vectors, the estimate's first
 };
 
 }  // namespace hxs

@@ -18,6 +18,7 @@
 #include "quality/quality_statistic.hpp"
 #include "study/correlation_matrix.hpp"
 #include "study/evaluate_samples.hpp"
+#include "study/fem_eigen_model.hpp"
 #include "study/write_study_outputs.hpp"
 
 namespace hxs {
@@ -139,9 +140,12 @@ TEST(EvaluateSamples, RowsAreStatisticsThenEigenvaluesForAnyThreadCount) {
   ASSERT_EQ(one.size(), 2u * 42u);
   const HexMesh last = ds.sample_mesh(ids[1]);
   EXPECT_EQ(one[42 + 20], evaluate_mesh_quality(last).statistic(20));
-  const FemEigenvalues p = fem_eigenvalues(last, FemApplication::Poisson, o.fem);
+  // Warm-started from the dataset's reference (FemEigenModel), within tolerance of a cold solve.
+  const FemEigenvalues p = FemEigenModel(ds.reference_mesh(), FemApplication::Poisson, o.fem).eigenvalues(last);
   EXPECT_EQ(one[42 + 38], p.largest);
   EXPECT_EQ(one[42 + 39], p.smallest);
+  const FemEigenvalues cold = fem_eigenvalues(last, FemApplication::Poisson, o.fem);
+  EXPECT_NEAR(one[42 + 39], cold.smallest, 1e-8 * cold.smallest);
   EXPECT_GT(one[42 + 41], 0.0);
   EXPECT_THROW(evaluate_samples(ds, {ds.num_samples()}, o), Error);
 }

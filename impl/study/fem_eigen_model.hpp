@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The FEM eigenvalues of many meshes sharing one connectivity, as the study's samples do: what
+// depends on the connectivity alone, or changes little between samples, is built once from a
+// reference mesh (the unperturbed input) and reused for every sample:
+//  - the sparsity pattern and element-to-value maps of A (FemPattern): no triplets per sample;
+//  - the fill-reducing orderings of LOBPCG's preconditioner A + δM and of Stokes' BBᵀ (AMD
+//    costs a quarter of the elasticity factorisation on big_buddy.mesh);
+//  - LOBPCG's start block: the reference's converged Ritz vectors (a warm start: 7–8
+//    iterations instead of 12 for elasticity, 5 instead of 9 for Poisson, 14–16 instead of 30
+//    for Stokes on big_buddy.mesh's samples).
+// Each sample still factors its own A + δM and BBᵀ: the reference's A + δI as a fixed
+// preconditioner was measured too, and took 54 LOBPCG iterations for elasticity instead of 8
+// (the perturbation changes element stiffnesses several-fold), costing more than the factor.
+// A sample's eigenvalues converge to the same relative residual as a cold solve and agree with
+// it within that tolerance (tests/impl/study/fem_eigen_model_test.cpp). Every sample starts
+// from the same reference, so results are the same bits whichever thread or rank solves it.
+#pragma once
+#include <memory>
+
+#include "core/hex_mesh.hpp"
+#include "study/fem_eigenvalues.hpp"
+
+namespace hxs {
+
+class FemEigenModel {
+ public:
+  /// Solves the reference cold (pseudo-random start, its own preconditioner): reference()
+  /// is then exactly fem_eigenvalues(reference, app, options). Throws as fem_eigenvalues().
+  FemEigenModel(const HexMesh& reference, FemApplication app, const FemEigenOptions& options = {});
+  ~FemEigenModel();
+  FemEigenModel(const FemEigenModel&) = delete;
+  FemEigenModel& operator=(const FemEigenModel&) = delete;
+
+  const FemEigenvalues& reference() const;
+
+  /// The eigenvalues of `sample`, which must have the reference's hexes (Error(InvalidArgument)
+  /// otherwise); throws as fem_eigenvalues(). Const: safe from many threads at once.
+  FemEigenvalues eigenvalues(const HexMesh& sample) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hxs

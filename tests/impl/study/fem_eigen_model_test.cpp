@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// FemEigenModel: its reference is fem_eigenvalues() exactly; a sample's warm-started
+// eigenvalues (reference orderings, reference Ritz vectors as LOBPCG's start) agree with a cold
+// solve of that sample to 1e-8 relative (measured: < 1e-12 on big_buddy.mesh's samples, the
+// solvers' relative residual being 1e-6); the warm start is used (an exact start converges at
+// once); results do not depend on the order samples are solved in.
+#include "study/fem_eigen_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/error.hpp"
+#include "fixtures/mesh_fixtures.hpp"
+#include "study/lobpcg_smallest_eigenvalue.hpp"
+#include "study/perturbed_dataset.hpp"
+#include "study/sparse_cholesky.hpp"
+
+namespace hxs {
+namespace {
+
+#if HXS_HAVE_STUDY_SOLVERS
+
+class FemEigenModelSamples : public ::testing::TestWithParam<FemApplication> {};
+
+TEST_P(FemEigenModelSamples, WarmStartedEqualsColdWithinTolerance) {
+  const HexMesh mesh = fixtures::grid(4, 3, 3, 0.1, 5);
+  DatasetOptions d;
+  d.alpha = 2;
+  d.beta = 2;
+  const PerturbedDataset ds = generate_perturbed_dataset(mesh, d);
+  const std::vector<int64_t> have = ds.average_samples();
+  ASSERT_GE(have.size(), 3u);
+  const FemEigenModel model(ds.reference_mesh(), GetParam());
+  const FemEigenvalues ref = fem_eigenvalues(mesh, GetParam());
+  EXPECT_EQ(model.reference().smallest, ref.smallest);
+  EXPECT_EQ(model.reference().largest, ref.largest);
+  std::vector<FemEigenvalues> warm;
+  for (size_t i = 0; i < 3; ++i) {
+    const HexMesh sample = ds.sample_mesh(have[i]);
+    const FemEigenvalues w = model.eigenvalues(sample);
+    const FemEigenvalues c = fem_eigenvalues(sample, GetParam());
+    EXPECT_NEAR(w.smallest, c.smallest, 1e-8 * c.smallest) << "sample " << have[i];
+    EXPECT_NEAR(w.largest, c.largest, 1e-8 * c.largest) << "sample " << have[i];
+    EXPECT_NE(w.smallest, ref.smallest);  // the sample's own operator, not the reference's
+    warm.push_back(w);
+  }
+  // Solved in another order: the same bits (no state carried from sample to sample).
+  for (size_t i = 3; i-- > 0;) {
+    const FemEigenvalues again = model.eigenvalues(ds.sample_mesh(have[i]));
+    EXPECT_EQ(again.smallest, warm[i].smallest);
+    EXPECT_EQ(again.largest, warm[i].largest);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllApplications, FemEigenModelSamples,
+                         ::testing::Values(FemApplication::Elasticity, FemApplication::Poisson, FemApplication::Stokes),
+                         [](const ::testing::TestParamInfo<FemApplication>& info) {
+                           return std::string(fem_application_name(info.param));
+                         });
+
+TEST(FemEigenModel, RefusesAnotherConnectivity) {
+  const FemEigenModel model(fixtures::grid(2, 2, 2), FemApplication::Poisson);
+  EXPECT_THROW(model.eigenvalues(fixtures::grid(2, 2, 3)), Error);
+}
+
+TEST(Lobpcg, StartsFromTheGivenVectors) {
+  // Diagonal A = diag(0, 1, 2, ..., n-1) with null space e_0: the smallest non-trivial
+  // eigenvalue is 1 with eigenvector e_1; started there (block 1) LOBPCG stops at once.
+  const int n = 40;
+  SymmetricEigenproblem p;
+  p.size = n;
+  p.apply_a = [](const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+    y = x;
+    for (int i = 0; i < x.size(); ++i) y[i] *= i;
+  };
+  p.precondition = [](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y = x; };
+  p.null_space = Eigen::MatrixXd::Identity(n, 1);
+  EigenSolverOptions o;
+  o.block_size = 1;
+  const EigenEstimate cold = lobpcg_smallest_eigenvalue(p, o);
+  EXPECT_NEAR(cold.value, 1.0, 1e-9);
+  EXPECT_GT(cold.iterations, 1);
+  p.start = Eigen::MatrixXd::Zero(n, 1);
+  p.start(1, 0) = 1.0;
+  const EigenEstimate warm = lobpcg_smallest_eigenvalue(p, o);
+  EXPECT_EQ(warm.iterations, 1);
+  EXPECT_DOUBLE_EQ(warm.value, 1.0);
+  ASSERT_EQ(warm.vectors.rows(), n);
+  EXPECT_NEAR(std::abs(warm.vectors(1, 0)), 1.0, 1e-12);
+  p.start = Eigen::MatrixXd::Zero(n - 1, 1);
+  EXPECT_THROW(lobpcg_smallest_eigenvalue(p, o), Error);
+}
+
+#endif
+
+TEST(SparseCholesky, KeptOrderingGivesTheSameFactor) {
+  const int n = 30;
+  FemMatrix a(n, n);
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < n; ++i) {
+    t.emplace_back(i, i, 4.0 + 0.1 * i);
+    if (i + 1 < n) t.emplace_back(i + 1, i, -1.0), t.emplace_back(i, i + 1, -1.0);
+    if (i + 7 < n) t.emplace_back(i + 7, i, -0.5), t.emplace_back(i, i + 7, -0.5);
+  }
+  a.setFromTriplets(t.begin(), t.end());
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+  const SparseCholesky own(a);
+  const SparseCholesky kept(a, SparseCholesky::fill_reducing_ordering(a));
+  const Eigen::VectorXd x = own.solve(b);
+  EXPECT_LE((a * x - b).norm(), 1e-13 * b.norm());
+  EXPECT_EQ(kept.solve(b), x);
+  FemMatrix indefinite = a;
+  indefinite.coeffRef(3, 3) = -10.0;
+  EXPECT_THROW(SparseCholesky{indefinite}, Error);
+  EXPECT_THROW(SparseCholesky(a, SparseCholesky::Ordering(n - 1)), Error);
+}
+
+}  // namespace
+}  // namespace hxs
