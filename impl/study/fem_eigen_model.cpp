@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "study/fem_eigen_model.hpp"
 
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/unit_scale.hpp"
@@ -52,6 +54,26 @@ struct FemEigenModel::Impl {
   SparseCholesky::Ordering preconditioner_ordering, bbt_ordering;
   FemEigenvalues reference;
   Eigen::MatrixXd low_start;
+  // Idle preconditioner factors, refactored in place by the next sample on any thread (at
+  // most one per thread at a time): a factor's values depend only on the matrix, never on
+  // which factor object held what before.
+  mutable std::mutex pool_mutex;
+  mutable std::vector<std::unique_ptr<SparseCholesky>> pool;
+
+  std::unique_ptr<SparseCholesky> preconditioner_factor(const FemMatrix& shifted_matrix) const {
+    std::unique_ptr<SparseCholesky> factor;
+    {
+      const std::lock_guard<std::mutex> lock(pool_mutex);
+      if (!pool.empty()) factor = std::move(pool.back()), pool.pop_back();
+    }
+    if (!factor) return std::make_unique<SparseCholesky>(shifted_matrix, preconditioner_ordering);
+    factor->refactor(shifted_matrix);
+    return factor;
+  }
+  void give_back(std::unique_ptr<SparseCholesky> factor) const {
+    const std::lock_guard<std::mutex> lock(pool_mutex);
+    pool.push_back(std::move(factor));
+  }
 
   Impl(const HexMesh& mesh, FemApplication a, const FemEigenOptions& o)
       : app(a), options(o), num_vertices(mesh.num_vertices()),
@@ -83,7 +105,8 @@ struct FemEigenModel::Impl {
   FemEigenvalues solve(const HexMesh& mesh, const FemMatrix& k, const FemMatrix& m, Eigen::MatrixXd* low) const {
     const FemMatrix a = app == FemApplication::Stokes ? expand_components(k) : FemMatrix();
     const FemMatrix& op = app == FemApplication::Stokes ? a : k;
-    const SparseCholesky factor(shifted(k, m), preconditioner_ordering);
+    std::unique_ptr<SparseCholesky> held = preconditioner_factor(shifted(k, m));
+    const SparseCholesky& factor = *held;
     const bool with_mass = m.rows() > 0;
     std::unique_ptr<SparseCholesky> mass_factor;
     if (with_mass) mass_factor = std::make_unique<SparseCholesky>(m);
@@ -141,6 +164,7 @@ struct FemEigenModel::Impl {
     result.largest = hi.value;
     result.largest_iterations = hi.iterations;
     if (low) *low = std::move(lo.vectors);
+    give_back(std::move(held));  // not after a throw: a failed factor stays unusable
     return result;
   }
 };

@@ -48,9 +48,24 @@ SparseCholesky::SparseCholesky(const Matrix& matrix, const Ordering& ordering) :
   impl_->p = ordering;
   Matrix permuted(matrix.rows(), matrix.rows());
   permuted.selfadjointView<Eigen::Upper>() = matrix.selfadjointView<Eigen::Lower>().twistedBy(ordering);
-  impl_->llt.compute(permuted);
+  impl_->llt.analyzePattern(permuted);
+  factor(permuted);
+}
+
+void SparseCholesky::refactor(const Matrix& matrix) {
+  if (matrix.rows() != impl_->n || matrix.cols() != impl_->n)
+    throw Error(ErrorCode::InvalidArgument, "Cholesky refactor of a " + std::to_string(matrix.rows()) + " x " +
+                                                std::to_string(matrix.cols()) + " matrix for " + std::to_string(impl_->n) +
+                                                " rows");
+  Matrix permuted(matrix.rows(), matrix.rows());
+  permuted.selfadjointView<Eigen::Upper>() = matrix.selfadjointView<Eigen::Lower>().twistedBy(impl_->p);
+  factor(permuted);
+}
+
+void SparseCholesky::factor(const Matrix& permuted) {
+  impl_->llt.factorize(permuted);
   if (impl_->llt.info() != Eigen::Success)
-    throw Error(ErrorCode::NotConverged, "sparse Cholesky: the " + std::to_string(matrix.rows()) +
+    throw Error(ErrorCode::NotConverged, "sparse Cholesky: the " + std::to_string(permuted.rows()) +
                                              "-row matrix is not numerically positive definite");
 }
 

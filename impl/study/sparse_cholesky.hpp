@@ -34,11 +34,18 @@ class SparseCholesky {
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;
 
+  /// Factors `matrix` anew in this factor's memory: it must have the pattern of the matrix this
+  /// factor was built from (the symbolic analysis is kept). Fresh factors of big_buddy.mesh's
+  /// elasticity matrix spent 15 % of a sample's time page-faulting their memory in. Throws as
+  /// the constructor; after a throw the factor is unusable.
+  void refactor(const Eigen::SparseMatrix<double>& matrix);
+
   int64_t size() const;
   /// x = matrix⁻¹ b. Const and free of workspace, so one factor may serve many threads at once.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
 
  private:
+  void factor(const Eigen::SparseMatrix<double>& permuted);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -3,7 +3,8 @@
 // eigenvalues (reference orderings, reference Ritz vectors as LOBPCG's start) agree with a cold
 // solve of that sample to 1e-8 relative (measured: < 1e-12 on big_buddy.mesh's samples, the
 // solvers' relative residual being 1e-6); the warm start is used (an exact start converges at
-// once); results do not depend on the order samples are solved in.
+// once); results do not depend on the order samples are solved in (nor on which pooled
+// factor a sample's preconditioner is refactored in).
 #include "study/fem_eigen_model.hpp"
 
 #include <gtest/gtest.h>
@@ -111,6 +112,14 @@ TEST(SparseCholesky, KeptOrderingGivesTheSameFactor) {
   const Eigen::VectorXd x = own.solve(b);
   EXPECT_LE((a * x - b).norm(), 1e-13 * b.norm());
   EXPECT_EQ(kept.solve(b), x);
+  // Refactored in place with other values of the pattern: the same bits as a fresh factor.
+  FemMatrix other = a;
+  for (int i = 0; i < n; ++i) other.coeffRef(i, i) += 1.0 + 0.01 * i;
+  SparseCholesky reused(a, SparseCholesky::fill_reducing_ordering(a));
+  reused.refactor(other);
+  EXPECT_EQ(reused.solve(b), SparseCholesky(other, SparseCholesky::fill_reducing_ordering(a)).solve(b));
+  EXPECT_NE(reused.solve(b), x);
+  EXPECT_THROW(reused.refactor(FemMatrix(n - 1, n - 1)), Error);
   FemMatrix indefinite = a;
   indefinite.coeffRef(3, 3) = -10.0;
   EXPECT_THROW(SparseCholesky{indefinite}, Error);
