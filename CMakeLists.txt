@@ -82,6 +82,10 @@ if(HXS_WITH_CGNS)
   if(HXS_CGNS_INCLUDE_DIR AND HXS_CGNS_LIBRARY)
     set(HXS_HAVE_CGNS ON)
   endif()
+  # libcgns writes through HDF5; the reader talks to HDF5 directly only to keep its error
+  # printing off and to close what a failed cg_open leaves open (cgns_hdf5_session.hpp).
+  find_path(HXS_HDF5_INCLUDE_DIR H5Epublic.h PATH_SUFFIXES hdf5/serial)
+  find_library(HXS_HDF5_LIBRARY NAMES hdf5_serial hdf5)
 endif()
 # The study's eigenvalue solvers (impl/study/spectra_*.cpp, cholmod_*.cpp): Debian's
 # libspectra-dev and libsuitesparse-dev. Without them the study builds all but the FEM

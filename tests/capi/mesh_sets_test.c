@@ -135,12 +135,10 @@ static void test_sets_survive_a_file_round_trip(void** state) {
     assert_int_equal(size, 2);
     assert_status(hxs_mesh_copy_side_set(back, 0, values, 8, &n), HXS_OK);
     assert_int_equal(n, 4);
-    if (p == 3) /* CGNS numbers hexes block by block: here hex 1 (block 4) comes first */
-      assert_true((values[0] == 1 && values[1] == 0 && values[2] == 0 && values[3] == 1) ||
-                  (values[0] == 0 && values[1] == 1 && values[2] == 1 && values[3] == 0));
-    else
-      assert_true((values[0] == 0 && values[1] == 0 && values[2] == 1 && values[3] == 1) ||
-                  (values[0] == 1 && values[1] == 1 && values[2] == 0 && values[3] == 0));
+    /* Every format keeps the hex order (CGNS too, though block 4 holds hex 1 and comes
+     * first in label order): the sides are (hex 0, face 0) and (hex 1, face 1). */
+    assert_true((values[0] == 0 && values[1] == 0 && values[2] == 1 && values[3] == 1) ||
+                (values[0] == 1 && values[1] == 1 && values[2] == 0 && values[3] == 0));
     assert_status(hxs_mesh_num_sets(back, HXS_SET_ELEMENT_BLOCK, &n), HXS_OK);
     assert_int_equal(n, 2);
     assert_status(hxs_mesh_get_set_info(back, HXS_SET_ELEMENT_BLOCK, 0, &id, &name, &size), HXS_OK);

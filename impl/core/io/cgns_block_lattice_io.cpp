@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/io/atomic_file_writer.hpp"
 #include "core/io/block_lattice_io.hpp"
+#include "core/io/cgns_hdf5_session.hpp"
 
 namespace hxs {
 namespace {
@@ -32,9 +33,13 @@ void write_block_lattices_cgns(const std::string& path, const HexMesh& mesh, con
     if (static_cast<double>(b.vertices.size()) > static_cast<double>(std::numeric_limits<cgsize_t>::max()))
       throw Error(ErrorCode::Unsupported, path + ": a block too large for this CGNS library's 32-bit sizes");
   AtomicFileWriter temp(path);
+  CgnsHdf5Session hdf5;
   if (cg_set_file_type(CG_FILE_HDF5) != CG_OK) fail("select HDF5 files");
   int fn = -1;
-  if (cg_open(temp.temporary_path().c_str(), CG_MODE_WRITE, &fn) != CG_OK) fail("create " + temp.temporary_path());
+  if (cg_open(temp.temporary_path().c_str(), CG_MODE_WRITE, &fn) != CG_OK) {
+    hdf5.close_files_left_open(temp.temporary_path());
+    fail("create " + temp.temporary_path());
+  }
   int B = 0;
   if (cg_base_write(fn, "hexstruct_blocks", 3, 3, &B) != CG_OK) {
     cg_close(fn);

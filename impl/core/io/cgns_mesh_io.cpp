@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/mesh_limits.hpp"
 #include "core/io/atomic_file_writer.hpp"
+#include "core/io/cgns_hdf5_session.hpp"
 
 namespace hxs {
 namespace {
@@ -58,9 +59,13 @@ void write_cgns(const std::string& path, const HexMesh& mesh, const MeshSets& se
   if (nv > std::numeric_limits<cgsize_t>::max() || nh + faces > std::numeric_limits<cgsize_t>::max())
     throw Error(ErrorCode::Unsupported, path + ": this CGNS library stores sizes in 32 bits; the mesh is too large");
   AtomicFileWriter temp(path);
+  CgnsHdf5Session hdf5;
   if (cg_set_file_type(CG_FILE_HDF5) != CG_OK) fail("select HDF5 files");
   int fn = -1;
-  if (cg_open(temp.temporary_path().c_str(), CG_MODE_WRITE, &fn) != CG_OK) fail("create " + temp.temporary_path());
+  if (cg_open(temp.temporary_path().c_str(), CG_MODE_WRITE, &fn) != CG_OK) {
+    hdf5.close_files_left_open(temp.temporary_path());
+    fail("create " + temp.temporary_path());
+  }
   CgnsFile file(fn);
   int B = 0, Z = 0, C = 0, S = 0, BC = 0;
   if (cg_base_write(fn, "hexstruct", 3, 3, &B) != CG_OK) fail("write the base");
@@ -72,25 +77,49 @@ void write_cgns(const std::string& path, const HexMesh& mesh, const MeshSets& se
     for (int64_t v = 0; v < nv; ++v) c[static_cast<size_t>(v)] = mesh.coordinates()[static_cast<size_t>(3 * v + k)];
     if (cg_coord_write(fn, B, Z, CGNS_ENUMV(RealDouble), names[k], c.data(), &C) != CG_OK) fail("write coordinates");
   }
+  // Hexes keep their order. Runs of consecutive hexes in one block become HEXA_8 sections
+  // (the volume groups other CGNS readers show) when each block is a single run; otherwise
+  // one "hexes" section holds them all and each block is a ZoneSubRegion_t listing its
+  // element numbers (CellCenter), which read_cgns prefers to the sections.
   const std::vector<int64_t> block = hex_block_index(mesh, sets);
-  std::vector<std::pair<std::string, std::vector<int64_t>>> sections;
-  for (const ElementBlock& b : sets.element_blocks)
-    sections.push_back({section_name(b.name, "block_" + std::to_string(b.id)), b.hexes});
-  std::vector<int64_t> rest;
+  std::vector<std::pair<int64_t, int64_t>> runs;  // (block index or -1, first hex)
   for (int64_t h = 0; h < nh; ++h)
-    if (block[static_cast<size_t>(h)] < 0) rest.push_back(h);
-  if (!rest.empty()) sections.push_back({"unblocked", rest});
+    if (runs.empty() || runs.back().first != block[static_cast<size_t>(h)]) runs.push_back({block[static_cast<size_t>(h)], h});
+  std::vector<int64_t> labels;
+  for (const auto& run : runs) labels.push_back(run.first);
+  std::sort(labels.begin(), labels.end());
+  const bool one_run_per_block = std::adjacent_find(labels.begin(), labels.end()) == labels.end();
+  if (!one_run_per_block) runs = {{-2, 0}};
   cgsize_t next = 1;
-  for (const auto& [name, hexes] : sections) {
-    if (hexes.empty()) continue;
+  for (size_t r = 0; r < runs.size(); ++r) {
+    const int64_t first = runs[r].second;
+    const int64_t last = r + 1 < runs.size() ? runs[r + 1].second : nh;  // one past
+    if (first == last) continue;
+    const int64_t b = runs[r].first;
+    const std::string name =
+        b == -2 ? "hexes"
+        : b < 0 ? "unblocked"
+                : section_name(sets.element_blocks[static_cast<size_t>(b)].name,
+                               "block_" + std::to_string(sets.element_blocks[static_cast<size_t>(b)].id));
     std::vector<cgsize_t> conn;
-    for (const int64_t h : hexes)
+    for (int64_t h = first; h < last; ++h)
       for (int k = 0; k < 8; ++k) conn.push_back(static_cast<cgsize_t>(mesh.hexes()[static_cast<size_t>(8 * h + k)] + 1));
-    const cgsize_t end = next + static_cast<cgsize_t>(hexes.size()) - 1;
+    const cgsize_t end = next + static_cast<cgsize_t>(last - first) - 1;
     if (cg_section_write(fn, B, Z, name.c_str(), CGNS_ENUMV(HEXA_8), next, end, 0, conn.data(), &S) != CG_OK)
       fail("write section " + name);
     next = end + 1;
   }
+  if (!one_run_per_block)
+    for (const ElementBlock& b : sets.element_blocks) {
+      if (b.hexes.empty()) continue;
+      const std::string name = section_name(b.name, "block_" + std::to_string(b.id));
+      std::vector<cgsize_t> elements;
+      for (const int64_t h : b.hexes) elements.push_back(static_cast<cgsize_t>(h + 1));
+      int R = 0;
+      if (cg_subreg_ptset_write(fn, B, Z, name.c_str(), 3, CGNS_ENUMV(CellCenter), CGNS_ENUMV(PointList),
+                                static_cast<cgsize_t>(elements.size()), elements.data(), &R) != CG_OK)
+        fail("write zone subregion " + name);
+    }
   for (const SideSet& s : sets.side_sets) {
     if (s.sides.empty()) continue;
     const std::string name = section_name(s.name, "sideset_" + std::to_string(s.id));
@@ -128,7 +157,12 @@ ReadResult read_cgns(const std::string& file, std::string_view bytes) {
   // HDF5 may compress; a generous bound still stops absurd sizes before allocation.
   const double budget = static_cast<double>(bytes.size()) * 1000.0 + 4096.0;
   int fn = -1;
-  if (cg_open(file.c_str(), CG_MODE_READ, &fn) != CG_OK) fail("cannot open (" + cgns_error() + ")");
+  CgnsHdf5Session hdf5;
+  if (cg_open(file.c_str(), CG_MODE_READ, &fn) != CG_OK) {
+    const std::string why = cgns_error();
+    hdf5.close_files_left_open(file);
+    fail("cannot open (" + why + ")");
+  }
   CgnsFile guard(fn);
   int nbases = 0, nzones = 0;
   if (cg_nbases(fn, &nbases) != CG_OK || nbases < 1) fail("no base");
@@ -168,6 +202,10 @@ ReadResult read_cgns(const std::string& file, std::string_view bytes) {
   if (cg_nsections(fn, B, Z, &nsections) != CG_OK) fail("cannot count sections (" + cgns_error() + ")");
   std::vector<int64_t> hexes;
   std::map<int64_t, std::array<int64_t, 4>> quads;  // element number → vertices
+  struct HexSection {
+    int64_t start, count, first_hex;
+  };
+  std::vector<HexSection> hex_sections;
   for (int s = 1; s <= nsections; ++s) {
     char name[33] = {0};
     CGNS_ENUMT(ElementType_t) type;
@@ -196,6 +234,7 @@ ReadResult read_cgns(const std::string& file, std::string_view bytes) {
         fail("element " + std::to_string(start + static_cast<cgsize_t>(i) / per) + " of section '" + name +
              "' uses vertex " + std::to_string(conn[i]) + " of " + std::to_string(nv));
     if (per == 8) {
+      hex_sections.push_back({start, n, static_cast<int64_t>(hexes.size() / 8)});
       ElementBlock b;
       b.id = static_cast<int64_t>(out.sets.element_blocks.size()) + 1;
       b.name = name;
@@ -212,6 +251,58 @@ ReadResult read_cgns(const std::string& file, std::string_view bytes) {
   }
   // A single block named like the writer's default carries no information.
   if (out.sets.element_blocks.size() == 1 && out.sets.element_blocks[0].name == "unblocked") out.sets.element_blocks.clear();
+  // Cell subregions, when there are any, are the element blocks (write_cgns uses them when
+  // blocks are not runs of consecutive hexes; the sections then only hold the hexes).
+  int nsubregs = 0;
+  if (cg_nsubregs(fn, B, Z, &nsubregs) != CG_OK) nsubregs = 0;
+  std::vector<ElementBlock> subregion_blocks;
+  for (int r = 1; r <= nsubregs; ++r) {
+    char name[33] = {0};
+    int dimension = 0, bcname_length = 0, gcname_length = 0;
+    CGNS_ENUMT(GridLocation_t) location;
+    CGNS_ENUMT(PointSetType_t) ptset;
+    cgsize_t npnts = 0;
+    if (cg_subreg_info(fn, B, Z, r, name, &dimension, &location, &ptset, &npnts, &bcname_length, &gcname_length) != CG_OK)
+      fail("cannot read zone subregion " + std::to_string(r) + " (" + cgns_error() + ")");
+    if (location != CGNS_ENUMV(CellCenter) || dimension != 3 ||
+        (ptset != CGNS_ENUMV(PointList) && ptset != CGNS_ENUMV(PointRange))) {
+      out.notes.push_back("skipped zone subregion '" + std::string(name) + "' (not a list of cells)");
+      continue;
+    }
+    if (npnts < 0 || 8.0 * static_cast<double>(npnts) > budget) fail("zone subregion '" + std::string(name) + "' size");
+    std::vector<cgsize_t> pnts(static_cast<size_t>(npnts));
+    if (npnts > 0 && cg_subreg_ptset_read(fn, B, Z, r, pnts.data()) != CG_OK)
+      fail("cannot read zone subregion '" + std::string(name) + "' (" + cgns_error() + ")");
+    std::vector<int64_t> elements(pnts.begin(), pnts.end());
+    if (ptset == CGNS_ENUMV(PointRange)) {
+      if (npnts != 2 || static_cast<double>(pnts[1]) - static_cast<double>(pnts[0]) > budget)
+        fail("zone subregion '" + std::string(name) + "' has a bad range");
+      elements.clear();
+      for (cgsize_t e = pnts[0]; e <= pnts[1]; ++e) elements.push_back(e);
+    }
+    ElementBlock b;
+    b.id = static_cast<int64_t>(subregion_blocks.size()) + 1;
+    b.name = name;
+    for (const int64_t e : elements) {
+      const auto in = std::find_if(hex_sections.begin(), hex_sections.end(),
+                                   [&](const HexSection& h) { return e >= h.start && e < h.start + h.count; });
+      if (in == hex_sections.end())
+        fail("zone subregion '" + std::string(name) + "' names element " + std::to_string(e) + ", which is not a hex");
+      b.hexes.push_back(in->first_hex + e - in->start);
+    }
+    std::sort(b.hexes.begin(), b.hexes.end());
+    b.hexes.erase(std::unique(b.hexes.begin(), b.hexes.end()), b.hexes.end());
+    subregion_blocks.push_back(std::move(b));
+  }
+  if (!subregion_blocks.empty()) {
+    std::vector<char> taken(hexes.size() / 8, 0);
+    for (const ElementBlock& b : subregion_blocks)
+      for (const int64_t h : b.hexes) {
+        if (taken[static_cast<size_t>(h)]) fail("hex " + std::to_string(h + 1) + " is in two zone subregions");
+        taken[static_cast<size_t>(h)] = 1;
+      }
+    out.sets.element_blocks = std::move(subregion_blocks);
+  }
   if (hexes.empty()) out.notes.push_back("the file has no hexahedra: the mesh is empty");
   out.mesh = HexMesh(std::move(xyz), std::move(hexes));
 
