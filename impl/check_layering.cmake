@@ -36,3 +36,16 @@ foreach(folder ${folders})
     endforeach()
   endforeach()
 endforeach()
+# Inside core/io the readers and writers sit below the dispatcher that chooses them: only
+# mesh_io.cpp includes mesh_io.hpp; the others share the types of mesh_io_types.hpp.
+file(GLOB io_files ${IMPL_DIR}/core/io/*.cpp ${IMPL_DIR}/core/io/*.hpp)
+foreach(file ${io_files})
+  get_filename_component(name ${file} NAME)
+  if(NOT name MATCHES "^mesh_io\\.(cpp|hpp)$")
+    file(STRINGS ${file} dispatcher REGEX "^#include \"core/io/mesh_io\\.hpp\"")
+    if(dispatcher)
+      message(FATAL_ERROR "${file}: includes the dispatcher core/io/mesh_io.hpp; readers and writers "
+                          "include core/io/mesh_io_types.hpp")
+    endif()
+  endif()
+endforeach()

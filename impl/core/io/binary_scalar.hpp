@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include "core/io/mesh_io.hpp"
+#include "core/io/mesh_io_types.hpp"
 
 namespace hxs {
 

@@ -3,16 +3,14 @@
 
 #include <cmath>
 #include <cstring>
-#include <map>
 #include <utility>
 #include <vector>
 
 #include "core/error.hpp"
 #include "core/mesh_limits.hpp"
 #include "core/io/binary_scalar.hpp"
-#include "core/io/keep_hex_cell_entries.hpp"
+#include "core/io/hex_cell_filter.hpp"
 #include "core/io/text_scanner.hpp"
-#include "core/io/unstructured_cell_types.hpp"
 
 namespace hxs {
 namespace {
@@ -532,65 +530,27 @@ ReadResult LegacyVtkParser::assemble() {
     s_.fail_at(cell_data_.header, "CELL_DATA declares " + std::to_string(cell_data_.count) + " values but there are " +
                                       std::to_string(num_cells) + " cells");
 
-  std::vector<int64_t> hexes;
-  std::vector<char> is_hex(static_cast<size_t>(num_cells), 0);
-  std::map<int64_t, int64_t> skipped;
-  int64_t voxels = 0;
-  int64_t type10 = 0;
-  hexes.reserve(static_cast<size_t>(8 * num_cells));
+  HexCellFilter cells(HexCellFilter::Layout::Legacy, options_.accept_hex_as_cell_type_10);
   for (int64_t c = 0; c < num_cells; ++c) {
-    const int64_t type = types_[static_cast<size_t>(c)];
     const int64_t begin = offsets_[static_cast<size_t>(c)];
     const int64_t k = offsets_[static_cast<size_t>(c) + 1] - begin;
-    if (!vtk_cell::name(type))
-      s_.fail_at(locate(types_section_, c), "cell " + std::to_string(c) + " has unknown cell type " + std::to_string(type));
-    const int expected = vtk_cell::nodes(type);
-    const bool hex_as_tetra = type == vtk_cell::kTetra && k == 8;
-    if (hex_as_tetra && !options_.accept_hex_as_cell_type_10)
-      s_.fail_at(locate(types_section_, c),
-                 "cell " + std::to_string(c) +
-                     " has 8 ids under cell type 10 (VTK_TETRA, 4 ids); some writers store hexahedra this way. "
-                     "To read such cells as hexahedra set ReadOptions::accept_hex_as_cell_type_10 "
-                     "(hxs_read_options.accept_hex_as_cell_type_10, CLI flag --accept-cell-type-10)");
-    if (!hex_as_tetra && expected >= 0 && k != expected)
-      s_.fail_at(locate(types_section_, c), "cell " + std::to_string(c) + " of " + vtk_cell::describe(type) + " has " +
-                                                std::to_string(k) + " ids; that type has " + std::to_string(expected));
-    // Polyhedron records interleave face sizes with ids, so only other types are range checked.
-    if (type != 42) {
-      for (int64_t j = 0; j < k; ++j) {
-        const int64_t v = connectivity_[static_cast<size_t>(begin + j)];
-        if (v < 0 || v >= nv) {
-          const int64_t token = new_layout_ ? begin + j : begin + c + 1 + j;
-          s_.fail_at(locate(cells_section_, token), "cell " + std::to_string(c) + " uses vertex " + std::to_string(v) +
-                                                        " of " + std::to_string(nv));
-        }
-      }
-    }
-    if (type == vtk_cell::kHexahedron || hex_as_tetra) {
-      for (int j = 0; j < 8; ++j) hexes.push_back(connectivity_[static_cast<size_t>(begin + j)]);
-      is_hex[static_cast<size_t>(c)] = 1;
-      if (hex_as_tetra) ++type10;
-    } else if (type == vtk_cell::kVoxel) {
-      for (int j = 0; j < 8; ++j) hexes.push_back(connectivity_[static_cast<size_t>(begin + vtk_cell::kVoxelToHex[j])]);
-      is_hex[static_cast<size_t>(c)] = 1;
-      ++voxels;
-    } else {
-      ++skipped[type];
-    }
+    const auto problem = cells.add(c, types_[static_cast<size_t>(c)], connectivity_.data() + begin, k, nv);
+    if (!problem) continue;
+    if (problem->part != HexCellFilter::Part::Vertex) s_.fail_at(locate(types_section_, c), problem->message);
+    const int64_t token = new_layout_ ? begin + problem->id_index : begin + c + 1 + problem->id_index;
+    s_.fail_at(locate(cells_section_, token), problem->message);
   }
 
   ReadResult out = std::move(result_);
   out.format = MeshFormat::VtkLegacy;
-  const int64_t num_hexes = static_cast<int64_t>(hexes.size() / 8);
   for (RawArray& raw : arrays_) {
-    DataArray& a = raw.array;
-    if (num_hexes != num_cells) keep_hex_cell_entries(is_hex, a);
-    out.arrays.push_back(std::move(a));
+    cells.keep_hex_entries(raw.array);
+    out.arrays.push_back(std::move(raw.array));
   }
   if (ignored_lookup_tables_ > 0)
     out.notes.push_back("ignored " + std::to_string(ignored_lookup_tables_) + " stand-alone lookup table(s)");
-  vtk_cell::append_hex_cell_notes(skipped, voxels, type10, num_hexes, out.notes);
-  out.mesh = HexMesh(std::move(points_), std::move(hexes));
+  cells.append_notes(out.notes);
+  out.mesh = HexMesh(std::move(points_), cells.take_hexes());
   return out;
 }
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/io/mesh_io.hpp"
+#include "core/io/mesh_io_types.hpp"
 
 namespace hxs {
 

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
-#include <map>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -13,9 +12,8 @@
 #include "core/mesh_limits.hpp"
 #include "core/io/base64_reader.hpp"
 #include "core/io/binary_scalar.hpp"
-#include "core/io/keep_hex_cell_entries.hpp"
+#include "core/io/hex_cell_filter.hpp"
 #include "core/io/text_scanner.hpp"
-#include "core/io/unstructured_cell_types.hpp"
 #include "core/io/vtu_document.hpp"
 #include "core/io/zlib_inflate.hpp"
 
@@ -254,7 +252,8 @@ const VtuArray* find_named(const std::vector<VtuArray>& arrays, const char* name
 
 class VtuAssembler {
  public:
-  explicit VtuAssembler(const Context& c) : c_(c) {}
+  explicit VtuAssembler(const Context& c)
+      : c_(c), cells_(HexCellFilter::Layout::Xml, c.options.accept_hex_as_cell_type_10) {}
 
   void add_piece(size_t index, const VtuPiece& p);
   ReadResult finish();
@@ -269,10 +268,7 @@ class VtuAssembler {
 
   const Context& c_;
   std::vector<double> xyz_;
-  std::vector<int64_t> hexes_;
-  std::vector<char> is_hex_;
-  std::map<int64_t, int64_t> skipped_;
-  int64_t voxels_ = 0, type10_ = 0;
+  HexCellFilter cells_;
   // Arrays of piece 0 define the set; later pieces must have the same ones.
   std::vector<DataArray> point_arrays_, cell_arrays_;
   std::vector<std::string> notes_;
@@ -318,39 +314,16 @@ void VtuAssembler::add_cells(const VtuPiece& p) {
   }
   // The last offset is the connectivity size: known before the connectivity is read.
   const std::vector<int64_t> ids = con_dec.values<int64_t>(offsets.back());
-  const int64_t cell_base = static_cast<int64_t>(is_hex_.size());
-  const int64_t nv = p.num_points;
+  const int64_t cell_base = cells_.num_cells();
   for (int64_t c = 0; c < p.num_cells; ++c) {
-    const int64_t type = types[static_cast<size_t>(c)];
     const int64_t begin = c == 0 ? 0 : offsets[static_cast<size_t>(c) - 1];
     const int64_t k = offsets[static_cast<size_t>(c)] - begin;
-    const std::string cell = "cell " + std::to_string(cell_base + c);
-    if (!vtk_cell::name(type)) types_dec.fail(cell + " has unknown cell type " + std::to_string(type));
-    const bool hex_as_tetra = type == vtk_cell::kTetra && k == 8;
-    if (hex_as_tetra && !c_.options.accept_hex_as_cell_type_10)
-      types_dec.fail(cell + " has 8 ids under cell type 10 (VTK_TETRA, 4 ids); some writers store hexahedra this way. "
-                            "To read such cells as hexahedra set ReadOptions::accept_hex_as_cell_type_10 "
-                            "(hxs_read_options.accept_hex_as_cell_type_10, CLI flag --accept-cell-type-10)");
-    const int expected = vtk_cell::nodes(type);
-    if (!hex_as_tetra && expected >= 0 && k != expected)
-      offsets_dec.fail(cell + " of " + vtk_cell::describe(type) + " has " + std::to_string(k) + " ids; that type has " +
-                       std::to_string(expected));
-    for (int64_t j = 0; j < k; ++j) {
-      const int64_t v = ids[static_cast<size_t>(begin + j)];
-      if (v < 0 || v >= nv) con_dec.fail(cell + " uses vertex " + std::to_string(v) + " of " + std::to_string(nv));
-    }
-    char hex = 1;
-    if (type == vtk_cell::kHexahedron || hex_as_tetra) {
-      for (int j = 0; j < 8; ++j) hexes_.push_back(point_base_ + ids[static_cast<size_t>(begin + j)]);
-      if (hex_as_tetra) ++type10_;
-    } else if (type == vtk_cell::kVoxel) {
-      for (int j = 0; j < 8; ++j) hexes_.push_back(point_base_ + ids[static_cast<size_t>(begin + vtk_cell::kVoxelToHex[j])]);
-      ++voxels_;
-    } else {
-      hex = 0;
-      ++skipped_[type];
-    }
-    is_hex_.push_back(hex);
+    const auto problem = cells_.add(cell_base + c, types[static_cast<size_t>(c)], ids.data() + begin, k, p.num_points,
+                                    point_base_);
+    if (!problem) continue;
+    if (problem->part == HexCellFilter::Part::Type) types_dec.fail(problem->message);
+    if (problem->part == HexCellFilter::Part::Count) offsets_dec.fail(problem->message);
+    con_dec.fail(problem->message);
   }
 }
 
@@ -406,17 +379,15 @@ ReadResult VtuAssembler::finish() {
   ReadResult out;
   out.format = MeshFormat::Vtu;
   out.notes = std::move(notes_);
-  const int64_t num_cells = static_cast<int64_t>(is_hex_.size());
-  const int64_t num_hexes = static_cast<int64_t>(hexes_.size() / 8);
   for (std::vector<DataArray>* list : {&point_arrays_, &cell_arrays_})
     for (DataArray& d : *list) {
-      if (d.on_cells && num_hexes != num_cells) keep_hex_cell_entries(is_hex_, d);
+      cells_.keep_hex_entries(d);
       out.arrays.push_back(std::move(d));
     }
   if (c_.doc.field_arrays > 0)
     out.notes.push_back("ignored " + std::to_string(c_.doc.field_arrays) + " dataset field array(s)");
-  vtk_cell::append_hex_cell_notes(skipped_, voxels_, type10_, num_hexes, out.notes);
-  out.mesh = HexMesh(std::move(xyz_), std::move(hexes_));
+  cells_.append_notes(out.notes);
+  out.mesh = HexMesh(std::move(xyz_), cells_.take_hexes());
   return out;
 }
 

@@ -100,16 +100,4 @@ std::string describe(int64_t type) {
   return "type " + std::to_string(type) + " (" + (n ? n : "unknown") + ")";
 }
 
-void append_hex_cell_notes(const std::map<int64_t, int64_t>& skipped, int64_t voxels, int64_t type10,
-                           int64_t num_hexes, std::vector<std::string>& notes) {
-  for (const auto& [type, count] : skipped)
-    notes.push_back("skipped " + std::to_string(count) + " cells of " + describe(type));
-  if (voxels > 0)
-    notes.push_back("read " + std::to_string(voxels) + " cells of type 11 (voxel) as hexahedra, corners reordered");
-  if (type10 > 0)
-    notes.push_back("read " + std::to_string(type10) +
-                    " cells of type 10 (tetra) with 8 ids as hexahedra (accept_hex_as_cell_type_10)");
-  if (num_hexes == 0) notes.push_back("the file has no hexahedra: the mesh is empty");
-}
-
 }  // namespace hxs::vtk_cell

@@ -1,12 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The cell type codes of VTK's file formats (legacy .vtk and XML .vtu), with their names and
-// node counts, so readers can check each cell and say what they skipped. Codes and counts are
+// node counts, so readers can check each cell and say what they skipped (hex_cell_filter.hpp). Codes and counts are
 // those of VTK's vtkCellType.h (VTK 9.1).
 #pragma once
 #include <cstdint>
-#include <map>
 #include <string>
-#include <vector>
 
 namespace hxs::vtk_cell {
 
@@ -26,10 +24,5 @@ std::string describe(int64_t type);
 /// VTK_VOXEL numbers its corners like a pixel stack (0 1 3 2 / 4 5 7 6); voxel corner
 /// kVoxelToHex[k] is hexahedron corner k.
 inline constexpr int kVoxelToHex[8] = {0, 1, 3, 2, 4, 5, 7, 6};
-
-/// The notes the VTK readers give about cells: skipped ones per type ("skipped 3 cells of
-/// type 9 (quad)"), voxels and 8-id type-10 cells read as hexahedra, and an empty mesh.
-void append_hex_cell_notes(const std::map<int64_t, int64_t>& skipped, int64_t voxels, int64_t type10,
-                           int64_t num_hexes, std::vector<std::string>& notes);
 
 }  // namespace hxs::vtk_cell

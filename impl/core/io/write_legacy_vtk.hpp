@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/hex_mesh.hpp"
-#include "core/io/mesh_io.hpp"
+#include "core/io/mesh_io_types.hpp"
 
 namespace hxs {
 
