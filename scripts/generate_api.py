@@ -259,7 +259,13 @@ def c_function(api, fn, module):
 
 
 def c_struct(api, s):
-    out = c_comment_block(s.doc)
+    doc = s.doc
+    for v in [v for v in versions_of(s) if translated(s, v)]:
+        arrays = ", ".join("%s[%s]" % (f.name, n) for f, n in fields_in(s, v) if n != f.count)
+        text = ("Release %s's struct, whose arrays were shorter (%s), is accepted too: the call fills "
+                "its fields, each array cut to its old length." % (v, arrays))
+        doc += "\n" + "\n".join(textwrap.wrap(text, 92))
+    out = c_comment_block(doc)
     out.append("typedef struct %s {" % s.name)
     for f in s.fields:
         decl = "  %s %s%s;" % (f.ctype, f.name, "[%s]" % f.count if f.count is not None else "")
@@ -500,8 +506,14 @@ def f_shift_columns(var, width, ids):
     return ["      %s(%d, :) = %s(%d, :) + 1" % (var, c + 1, var, c + 1) for c in ids]
 
 
-def f_wrapper(api, fn):
-    """The public Fortran procedure of one C function."""
+def f_has_options(fn):
+    return fn.returns == "status" and any(a.kind == "options" for a in fn.args)
+
+
+def f_wrapper(api, fn, variant=None):
+    """The public Fortran procedure of one C function. A function with options gets two,
+    variant "with_options" (the options in their C position, stat last) and "defaults"
+    (no options argument: NULL), joined under the C name by a generic interface."""
     counts = count_args(fn)
     dummies, decls, pre, call, post, locals_ = [], [], [], [], [], []
     for a in fn.args:
@@ -574,11 +586,12 @@ def f_wrapper(api, fn):
             locals_ += ["integer(c_size_t) :: required", "integer(c_size_t) :: capacity",
                         "character(kind=c_char), allocatable, target :: buffer(:)"]
         elif k == "options":
+            if variant == "defaults":
+                call.append("c_null_ptr")
+                continue
             dummies.append(n)
-            decls.append("type(%s), intent(in), optional, target :: %s" % (a.struct, n))
-            locals_.append("type(c_ptr) :: %s_p" % n)
-            pre += ["    %s_p = c_null_ptr" % n, "    if (present(%s)) %s_p = c_loc(%s)" % (n, n, n)]
-            call.append("%s_p" % n)
+            decls.append("type(%s), intent(in), target :: %s" % (a.struct, n))
+            call.append("c_loc(%s)" % n)
         elif k == "report":
             dummies.append(n); decls.append("type(%s), intent(inout) :: %s" % (a.struct, n)); call.append(n)
             for f in api.structs[a.struct].fields:
@@ -591,9 +604,7 @@ def f_wrapper(api, fn):
     if fn.returns == "status":
         dummies.append("stat")
         decls.append("integer(c_int32_t), intent(out) :: stat")
-    # Optional options go last, after stat, so calls without them need no keywords.
-    opts = [a.name for a in fn.args if a.kind == "options"]
-    dummies = [d for d in dummies if d not in opts] + opts
+    proc = fn.name + ("_" + variant if variant else "")
     body = []
     copy = next((a for a in fn.args if a.kind == "copy"), None)
     text = next((a for a in fn.args if a.kind == "text_out"), None)
@@ -637,13 +648,16 @@ def f_wrapper(api, fn):
     elif fn.returns == "string":
         body += f_continue("    r = from_c_string(%s)" % render(call))
     if fn.returns in ("status", "void"):
-        head = "  subroutine %s(%s)" % (fn.name, ", ".join(dummies))
-        end = "  end subroutine %s" % fn.name
+        head = "  subroutine %s(%s)" % (proc, ", ".join(dummies))
+        end = "  end subroutine %s" % proc
     else:
-        head = "  function %s(%s) result(r)" % (fn.name, ", ".join(dummies))
+        head = "  function %s(%s) result(r)" % (proc, ", ".join(dummies))
         decls.append("integer(c_int32_t) :: r" if fn.returns == "int32" else "character(len=:), allocatable :: r")
-        end = "  end function %s" % fn.name
-    out = f_lines(fn.doc.split("\n")[0], "  !> ")
+        end = "  end function %s" % proc
+    summary = fn.doc.split("\n")[0]
+    if variant == "defaults":
+        summary = "%s: without options (all defaults)." % fn.name
+    out = f_lines(summary, "  !> ")
     out += f_continue(head)
     out += ["    " + d for d in decls]
     out += ["    " + l for l in dict.fromkeys(locals_)]
@@ -721,8 +735,10 @@ def gen_fortran(api, header, modules):
            "!>   the program.",
            "!> - Bulk results are allocatable arrays the wrapper sizes: (width, n), the C layout;",
            "!>   text results are allocatable strings.",
-           "!> - Options are the optional last argument (absent = defaults), after stat; initialise",
-           "!>   them with the matching hxs_*_init subroutine, then edit fields.",
+           "!> - A call with options has two forms under one generic name: with the options argument",
+           "!>   where C has it (inputs first, stat still last) and without it (all defaults), e.g.",
+           "!>   hxs_mesh_read(path, options, mesh, stat) and hxs_mesh_read(path, mesh, stat).",
+           "!>   Initialise options with the matching hxs_*_init subroutine, then edit fields.",
            "module %s" % name, "  use, intrinsic :: iso_c_binding"]
     if header != "hexstruct":
         out.append("  use hexstruct")
@@ -757,6 +773,11 @@ def gen_fortran(api, header, modules):
         publics.append("hxs_c_string")
     for k in range(0, len(publics), 2):
         out.append("  public :: " + ", ".join(publics[k:k + 2]))
+    for f in fns:
+        if f.fortran and f_has_options(f):
+            out += ["", "  interface %s" % f.name,
+                    "    module procedure %s_with_options, %s_defaults" % (f.name, f.name),
+                    "  end interface %s" % f.name]
     out += ["", "  interface"]
     for f in fns:
         out += f_raw_interface(api, f)
@@ -771,7 +792,9 @@ def gen_fortran(api, header, modules):
         helpers = helpers[:helpers.index("  !> A static C string by pointer")]
     out.append(helpers)
     for f in fns:
-        if f.fortran:
+        if f.fortran and f_has_options(f):
+            out += f_wrapper(api, f, "with_options") + f_wrapper(api, f, "defaults")
+        elif f.fortran:
             out += f_wrapper(api, f)
     out.append("end module %s" % name)
     return "\n".join(out) + "\n"
@@ -870,9 +893,12 @@ def check(status):
         raise HexstructError(status, library().hxs_last_error().decode("utf-8", "replace"))
 
 
+def _dtype(ctype, np):
+    return {ctypes.c_double: np.float64, ctypes.c_int32: np.int32}.get(ctype, np.int64)
+
+
 def _array_in(values, ctype, width, np):
-    dtype = np.float64 if ctype is ctypes.c_double else np.int64
-    a = np.ascontiguousarray(values, dtype=dtype)
+    a = np.ascontiguousarray(values, dtype=_dtype(ctype, np))
     if a.size % width:
         raise ValueError("array of %d values is not a multiple of %d" % (a.size, width))
     return a, a.size // width
@@ -881,8 +907,7 @@ def _array_in(values, ctype, width, np):
 def _copy(f, args, ctype, width, np):
     required = ctypes.c_int64(0)
     check(f(*args, None, 0, ctypes.byref(required)))
-    dtype = np.float64 if ctype is ctypes.c_double else np.int64
-    out = np.empty(required.value, dtype=dtype)
+    out = np.empty(required.value, dtype=_dtype(ctype, np))
     if required.value:
         check(f(*args, out.ctypes.data_as(ctypes.POINTER(ctype)), required.value, ctypes.byref(required)))
     return out.reshape(-1, width) if width > 1 else out
@@ -908,6 +933,32 @@ def _struct_arg(value, cls):
         value = s
     return ctypes.cast(ctypes.pointer(value), ctypes.c_void_p)
 '''
+
+
+def py_function_params(api, fn):
+    """The Python parameters of py_function(fn), in order."""
+    counts = count_args(fn)
+    params = []
+    for a in fn.args:
+        if a.kind in ("handle", "pointer", "text", "array_in", "fixed_in", "struct_out"):
+            params.append(a.name)
+        elif a.kind == "value" and a.name not in counts:
+            params.append(a.name)
+        elif a.kind == "options":
+            params.append("%s=None" % a.name)
+    return params
+
+
+def py_function_results(fn):
+    """What py_function(fn) returns, in order: ("handle", subject) for a new handle, else a
+    kind name."""
+    out = []
+    for a in fn.args:
+        if a.kind == "handle_out":
+            out.append(("handle", a.handle))
+        elif a.kind in ("count", "scalar_out", "static_text_out", "fixed_out", "copy", "text_out", "report"):
+            out.append(a.kind)
+    return out
 
 
 def py_function(api, fn, module):
@@ -1035,9 +1086,116 @@ def gen_python(api):
     out.append("")
     for f in api.functions:
         out += py_function(api, f, api.module_of[id(f)])
+    out += py_handle_classes(api)
     while out[-1] == "":
         out.pop()
     return "\n".join(out) + "\n"
+
+
+PY_HANDLE_BASE = '''
+# ---- The calls on each handle as methods ------------------------------------------------------
+# hexstruct.py's classes (Mesh, Structure, ...) derive from these and add only what is not
+# one C call (options from keywords, dicts, ragged lists); they register themselves in
+# HANDLE_CLASSES so that calls returning a new handle return an object of that class.
+
+HANDLE_CLASSES = {}
+
+
+def _wrap(subject, handle):
+    cls = HANDLE_CLASSES.get(subject)
+    return cls(handle) if cls else handle
+
+
+def _raw(value):
+    """A handle argument: an object of a handle class or a raw c_void_p value."""
+    return value._handle if isinstance(value, HandleBase) else value
+
+
+class HandleBase:
+    """Owns one library handle: closed explicitly, by `with`, or when collected."""
+
+    _subject = None  # "mesh", "structure", ...: names hxs_<subject>_destroy
+
+    def __init__(self, handle):
+        self._handle = handle
+
+    def close(self):
+        if self._handle:
+            globals()["%s_destroy" % self._subject](self._handle)
+            self._handle = None
+
+    def __del__(self):
+        self.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+'''
+
+
+def py_method_name(fn, subject):
+    """hxs_structure_copy_hex_ijk -> hex_ijk; hxs_mesh_get_bounding_box -> bounding_box."""
+    name = fn.name[len("hxs_%s_" % subject):]
+    for prefix in ("copy_", "get_"):
+        if name.startswith(prefix):
+            return name[len(prefix):]
+    return name
+
+
+def py_handle_classes(api):
+    """Per handle a class of methods, one per function named hxs_<handle>_* that takes the
+    handle first (destroy excepted): counts without arguments are properties; handle
+    arguments accept objects; new handles come back as objects of the registered class."""
+    out = PY_HANDLE_BASE.split("\n") + [""]
+    for subject in api.handles:
+        methods = []
+        for fn in api.functions:
+            if not fn.name.startswith("hxs_%s_" % subject) or not fn.args:
+                continue
+            first = fn.args[0]
+            if first.kind != "handle" or first.handle != subject or first.mutable and fn.returns == "void":
+                continue
+            params = py_function_params(api, fn)[1:]
+            name = py_method_name(fn, subject)
+            call = "%s(%s)" % (fn.name[4:], ", ".join(["self._handle"] + [
+                "_raw(%s)" % p if p in [a.name for a in fn.args if a.kind == "handle"] else p.split("=")[0]
+                for p in params]))
+            doc = " ".join(fn.doc.split("\n")).replace('"""', "'''").replace("\\", "\\\\")
+            outs = py_function_results(fn)
+            if name.startswith("num_") and not params and outs == ["count"]:
+                doc = doc.replace('"', "'")
+                methods += ["    %s = property(lambda self: %s," % (name, call)]
+                lines = textwrap.wrap(doc, 100 - 30)
+                methods += ['                  doc="%s"' % lines[0] if len(lines) == 1 else
+                            '                  doc="%s "' % lines[0]]
+                methods += ['                      "%s%s"' % (l, "" if i == len(lines) - 2 else " ")
+                            for i, l in enumerate(lines[1:])]
+                methods[-1] += ")"
+                methods.append("")
+                continue
+            lines = textwrap.wrap(doc, 92)
+            methods += ["    def %s(%s):" % (name, ", ".join(["self"] + params))]
+            methods += ['        """' + lines[0] + ('"""' if len(lines) == 1 else "")]
+            if len(lines) > 1:
+                methods += ["        " + l for l in lines[1:]]
+                methods[-1] += '"""'
+            wrapped = [("_wrap(%r, r[%d])" % (k[1], i) if isinstance(k, tuple) else "r[%d]" % i)
+                       for i, k in enumerate(outs)]
+            if len(outs) == 1 and isinstance(outs[0], tuple):
+                methods.append("        return _wrap(%r, %s)" % (outs[0][1], call))
+            elif any(isinstance(k, tuple) for k in outs):
+                methods += ["        r = %s" % call, "        return (%s)" % ", ".join(wrapped)]
+            else:
+                methods.append("        return %s" % call)
+            methods.append("")
+        cls = "".join(w.capitalize() for w in subject.split("_")) + "Calls"
+        out += ["", "class %s(HandleBase):" % cls,
+                '    """The calls on a hxs_%s_t as methods (hxs_%s_, copy_ and get_ dropped)."""' % (subject, subject),
+                "", '    _subject = "%s"' % subject, ""] + methods
+    return out + [""]
+
 
 
 # ---- layout checks ---------------------------------------------------------------------------
@@ -1094,6 +1252,8 @@ class CArgs:
 
     def build(self):
         v = self.variant
+        full = len(v) > 2 and v[2] == "full"  # ("nan", name, "full"): with a buffer that fits
+        v = v[:2]
         for a in self.fn.args:
             k, n = a.kind, a.name
             if k == "handle":
@@ -1115,6 +1275,8 @@ class CArgs:
                 if v == ("bad", n):
                     self.call.append("(%s)%s" % (a.ctype, "9999" if self.api.is_enum(a.ctype) else "((hxs_id)1 << 40)"
                                                  if a.ctype == "hxs_id" else "999999"))
+                elif v == ("nan", n):
+                    self.call.append("(double)NAN")
                 elif a.test is not None:
                     self.call.append(a.test)
                 elif self.api.is_enum(a.ctype):
@@ -1122,9 +1284,17 @@ class CArgs:
                 else:
                     self.call.append("0")
             elif k == "text":
-                self.call.append("NULL" if v == ("null", n) else (a.test or '"api_args.tmp"'))
+                if v == ("missing", n):
+                    test = a.test or '"api_args.tmp"'
+                    ext = test[test.rfind("."):].rstrip('"') if "." in test else ""
+                    where = "/no-such-file" if a.file == "read" else "/no-such-folder/file"
+                    self.call.append('HXS_TEST_OUTPUT_DIR "%s%s"' % (where, ext))
+                else:
+                    self.call.append("NULL" if v == ("null", n) else (a.test or '"api_args.tmp"'))
             elif k in ("array_in", "fixed_in"):
                 pool = "api_doubles" if a.ctype == "double" else "api_ids"
+                if v == ("nan", n):
+                    pool = "api_nans"
                 self.call.append("NULL" if v == ("null", n) else pool)
             elif k in ("count", "scalar_out", "static_text_out", "fixed_out"):
                 t = {"static_text_out": "const char*"}.get(k, getattr(a, "ctype", "double"))
@@ -1139,7 +1309,7 @@ class CArgs:
                 self.decls.append("hxs_id required = -7;")
                 if v == ("null", n):
                     self.call += ["NULL", "0", "NULL"]
-                elif v[0] in ("small", "full"):
+                elif v[0] in ("small", "full") or full:
                     self.call += ["buffer", "capacity", "&required"]
                 else:
                     self.call += ["NULL", "0", "&required"]
@@ -1148,7 +1318,7 @@ class CArgs:
                 self.decls.append("size_t required = 0;")
                 if v == ("null", n):
                     self.call += ["NULL", "0", "NULL"]
-                elif v[0] in ("small", "full"):
+                elif v[0] in ("small", "full") or full:
                     self.call += ["buffer", "(size_t)capacity", "&required"]
                 else:
                     self.call += ["NULL", "0", "&required"]
@@ -1160,6 +1330,9 @@ class CArgs:
                     self.call.append("&" + n)
                 elif v == ("sizebig", n):
                     self.decls.append("%s.struct_size = sizeof(%s) + 64;" % (n, a.struct))
+                    self.call.append("&" + n)
+                elif v == ("cancel", n):
+                    self.decls.append("%s.progress = api_cancel;" % n)
                     self.call.append("&" + n)
                 else:
                     self.call.append("NULL")
@@ -1192,6 +1365,13 @@ def c_test_variants(api, fn):
             out += [(("size0", n), "HXS_ERROR_VERSION_MISMATCH"), (("sizebig", n), "HXS_ERROR_VERSION_MISMATCH")]
         if k == "value" and (api.is_enum(a.ctype) or a.index):
             out.append((("bad", n), "HXS_ERROR_OUT_OF_RANGE"))
+        if k in ("value", "array_in", "fixed_in") and getattr(a, "nan", None):
+            out.append((("nan", n), "HXS_OK" if a.nan == "OK" else "HXS_ERROR_" + a.nan))
+        if k == "text" and a.file:
+            out.append((("missing", n), "HXS_ERROR_IO"))
+        if k == "options" and a.cancel is not False and any(
+                f.name == "progress" for f in api.structs[a.struct].fields):
+            out.append((("cancel", n), "HXS_ERROR_CANCELLED"))
         if k in ("copy", "text_out"):
             out.append((("small", n), "HXS_ERROR_BUFFER_TOO_SMALL"))
     return out
@@ -1200,16 +1380,22 @@ def c_test_variants(api, fn):
 def gen_args_test(api, header, mods):
     out = [generated_line("/* %s */", "tests"), "/* SPDX-License-Identifier: BSD-3-Clause */",
            "/* Per-function argument tests from the API description: NULL and stale handles, NULL",
-           " * outputs, unknown enum values and indices, struct_size 0 and too large, and the size",
-           " * query / too-small buffer protocol (status, required size, buffer untouched). */",
-           "#include <setjmp.h>", "#include <stdarg.h>", "#include <stddef.h>", "#include <stdint.h>",
-           "#include <stdlib.h>", "#include <string.h>", "", "#include <cmocka.h>", ""]
+           " * outputs, unknown enum values and indices, struct_size 0 and too large, the size",
+           " * query / too-small buffer protocol (status, required size, buffer untouched), NaN",
+           " * inputs, a progress callback that cancels (no output) and missing files or folders. */",
+           "#include <math.h>", "#include <setjmp.h>", "#include <stdarg.h>", "#include <stddef.h>",
+           "#include <stdint.h>", "#include <stdlib.h>", "#include <string.h>", "", "#include <cmocka.h>", ""]
     out += ['#include "hexstruct/%s.h"' % h for h in sorted({"hexstruct", header})]
     out += ["",
             "/* Bytes that look like a destroyed handle (its magic tag cleared). */",
             "static uint64_t stale_bytes[64];",
             "static double api_doubles[256];",
+            "static double api_nans[256];",
             "static hxs_id api_ids[256];",
+            "",
+            "/* A progress callback that cancels at its first call. */",
+            "static int32_t api_cancel(double fraction, const char* stage, void* user_data) {",
+            "  (void)fraction;", "  (void)stage;", "  (void)user_data;", "  return 1;", "}",
             "",
             "static struct {"]
     for h in api.handles:
@@ -1218,6 +1404,7 @@ def gen_args_test(api, header, mods):
             "static int setup(void** state) {",
             "  (void)state;",
             "  memset(&fx, 0, sizeof fx);",
+            "  for (size_t k = 0; k < sizeof api_nans / sizeof api_nans[0]; ++k) api_nans[k] = NAN;",
             '  if (hxs_mesh_read(HXS_TEST_DATA_DIR "/examples/grid_2x2x2.vtk", NULL, &fx.mesh) != HXS_OK) return -1;',
             "  if (hxs_structure_extract(fx.mesh, NULL, &fx.structure) != HXS_OK) return -1;",
             "#if HXS_EXPECT_SURFACES",
@@ -1250,6 +1437,29 @@ def gen_args_test(api, header, mods):
                     out.append("  (void)%s;" % var)
             for h in sorted(set(handles)):
                 out.append("  if (!fx.%s) skip();" % h)
+            copy_out = next((a for a in fn.args if a.kind in ("copy", "text_out")), None)
+            if variant[0] in ("nan", "cancel") and copy_out:
+                # A size query computes nothing: the input must be refused (or the call
+                # cancelled) when the values are asked for, with the buffer left untouched.
+                q = CArgs(api, fn, ("query", copy_out.name))
+                ca = CArgs(api, fn, variant + ("full",))
+                elem = "char" if copy_out.kind == "text_out" else copy_out.ctype
+                out += ["  {", "    hxs_id capacity;", "    size_t k;",
+                        "    assert_int_equal(%s, HXS_OK);" % q.expr(),
+                        "    capacity = (hxs_id)required;",
+                        "    buffer = (%s*)malloc(((size_t)required + 1) * sizeof(%s));" % (elem, elem),
+                        "    assert_non_null(buffer);",
+                        "    memset(buffer, 0x5a, ((size_t)required + 1) * sizeof(%s));" % elem,
+                        "    status = %s;" % ca.expr(),
+                        "    assert_int_equal(status, %s);" % expected]
+                if expected != "HXS_OK":
+                    out += ["    for (k = 0; k < ((size_t)required + 1) * sizeof(%s); ++k)" % elem,
+                            "      assert_int_equal(((unsigned char*)buffer)[k], 0x5a);",
+                            "    assert_true(hxs_last_error()[0] != '\\0');"]
+                else:
+                    out.append("    (void)k;")
+                out += ["    free(buffer);", "  }", "}", ""]
+                continue
             if variant[0] in ("small", "full"):
                 copy = next(a for a in fn.args if a.kind in ("copy", "text_out") and a.name == variant[1])
                 q = CArgs(api, fn, ("query", copy.name))
@@ -1274,7 +1484,8 @@ def gen_args_test(api, header, mods):
                 continue
             out.append("  status = %s;" % ca.expr())
             out.append("  assert_int_equal(status, %s);" % expected)
-            out.append("  assert_true(hxs_last_error()[0] != '\\0');")
+            if expected != "HXS_OK":
+                out.append("  assert_true(hxs_last_error()[0] != '\\0');")
             out += ["  " + x for x in ca.after]
             out += ["}", ""]
     out += ["int main(void) {", "  const struct CMUnitTest tests[] = {"]
@@ -1286,13 +1497,50 @@ def gen_args_test(api, header, mods):
 # ---- capi/src: struct defaults and shipped sizes ------------------------------------------
 
 def versions_of(s):
-    """The releases whose layout of struct s differs: each release that added a field."""
-    vs = sorted({f.since for f in s.fields if f.name != "struct_size"} | {s.since}, key=lambda v: tuple(map(int, v.split("."))))
-    return [v for v in vs if tuple(map(int, v.split("."))) >= tuple(map(int, s.since.split(".")))]
+    """The releases whose layout of struct s differs: each release that added a field or
+    after which an array changed its length."""
+    vs = {f.since for f in s.fields if f.name != "struct_size"} | {s.since}
+    for f in s.fields:
+        vs |= set(f.shipped_counts)
+    vs = sorted(vs, key=ver)
+    # An array longer today than in the latest listed release: today's layout is the next one.
+    if translated(s, vs[-1]):
+        vs.append("%d.%d" % (ver(vs[-1])[0], ver(vs[-1])[1] + 1))
+    return [v for v in vs if ver(v) >= ver(s.since)]
 
 
 def ver(v):
     return tuple(map(int, v.split(".")))
+
+
+def count_in(f, v):
+    """The array length of field f in release v (None for scalars)."""
+    older = [k for k in f.shipped_counts if ver(k) >= ver(v)]
+    return f.shipped_counts[min(older, key=ver)] if older else f.count
+
+
+def fields_in(s, v):
+    """(field, array length) of struct s as release v laid it out."""
+    return [(f, count_in(f, v)) for f in s.fields if ver(f.since) <= ver(v)]
+
+
+def translated(s, v):
+    """True when release v's struct is not a prefix of today's (an array was longer or shorter)."""
+    return any(n != f.count for f, n in fields_in(s, v))
+
+
+def old_layouts(s):
+    """The releases whose struct s a caller may hold and that need a mirror: every earlier
+    release for options/report structs; for plain structs (elements of a caller's array,
+    sized by the version of the struct that points at them) every earlier layout."""
+    return versions_of(s)[:-1]
+
+
+def c_mirror(s, v, name, indent=""):
+    out = ["%sstruct %s {" % (indent, name)]
+    for f, n in fields_in(s, v):
+        out.append("%s  %s %s%s;" % (indent, f.ctype, f.name, "[%s]" % n if n is not None else ""))
+    return out
 
 
 def gen_capi_structs(api, header, mods):
@@ -1313,10 +1561,23 @@ def gen_capi_structs(api, header, mods):
     if header == "hexstruct":
         out += ["struct ShippedSize {", "  const char* version;", "  size_t size;", "};", ""]
     for st in header_structs(api, mods):
+        # Older layouts that are not a prefix of today's (and every older plain struct, whose
+        # stride in a caller's array is its whole size) get a mirror <name>_<major>_<minor>.
+        for v in old_layouts(st):
+            if st.role == "plain" or translated(st, v):
+                mirror = "%s_%s" % (st.name, v.replace(".", "_"))
+                out.append("// %s as release %s laid it out." % (st.name, v))
+                out += c_mirror(st, v, mirror)
+                out += ["};", ""]
         if st.role not in ("options", "report"):
             continue
         entries = []
         for v in versions_of(st):
+            if translated(st, v):
+                if st.role != "report":
+                    raise SystemExit("%s: shipped_counts are supported for report structs only" % st.name)
+                entries.append("{\"%s\", sizeof(%s_%s)}" % (v, st.name, v.replace(".", "_")))
+                continue
             last = [f for f in st.fields if ver(f.since) <= ver(v)][-1]
             entries.append("{\"%s\", HXS_SIZE_THROUGH(%s, %s)}" % (v, st.name, last.name))
         out.append("inline const ShippedSize* shipped_sizes(const %s*, size_t* count) {" % st.name)
@@ -1325,6 +1586,29 @@ def gen_capi_structs(api, header, mods):
         out.append("  return sizes;")
         out.append("}")
         out.append("")
+        olds = [v for v in versions_of(st) if translated(st, v)]
+        if olds:
+            out.append("// A caller holding an older %s of another layout gets each field it knows," % st.name)
+            out.append("// arrays cut to their old length. False when the caller's struct is today's prefix.")
+            out.append("inline bool write_older_layout(%s* report, const %s& full) {" % (st.name, st.name))
+            for v in olds:
+                mirror = "%s_%s" % (st.name, v.replace(".", "_"))
+                out.append("  if (report->struct_size == sizeof(%s)) {" % mirror)
+                out.append("    %s old;" % mirror)
+                out.append("    old.struct_size = report->struct_size;")
+                for f, n in fields_in(st, v):
+                    if f.name == "struct_size":
+                        continue
+                    if n is None:
+                        out.append("    old.%s = full.%s;" % (f.name, f.name))
+                    else:
+                        out.append("    std::memcpy(old.%s, full.%s, sizeof old.%s);" % (f.name, f.name, f.name))
+                out.append("    std::memcpy(static_cast<void*>(report), &old, sizeof old);")
+                out.append("    return true;")
+                out.append("  }")
+            out.append("  return false;")
+            out.append("}")
+            out.append("")
     out += ["}  // namespace hxs::capi", ""]
     return "\n".join(out) + "\n"
 
@@ -1354,20 +1638,17 @@ def gen_capi_init(api, header, mods):
 def gen_old_structs(api, header, mods):
     """Each options/report struct as every earlier release shipped it (tests of old callers)."""
     out = [generated_line("/* %s */", "tests"), "/* SPDX-License-Identifier: BSD-3-Clause */",
-           "/* The options and report structs as older releases shipped them, <name>_<major>_<minor>,",
-           " * so tests can build callers against a shorter, older struct. */",
+           "/* The options, report and array-element structs as older releases shipped them,",
+           " * <name>_<major>_<minor>, so tests can build callers against an older struct. */",
            "#ifndef HEXSTRUCT_API_OLD_STRUCTS_%s_H" % header.upper(), "#define HEXSTRUCT_API_OLD_STRUCTS_%s_H" % header.upper(), ""]
     out.append('#include "hexstruct/%s.h"' % header)
     out.append("")
     for st in header_structs(api, mods):
-        if st.role not in ("options", "report"):
+        if st.role not in ("options", "report", "plain"):
             continue
-        for v in versions_of(st)[:-1]:
+        for v in old_layouts(st):
             name = "%s_%s" % (st.name, v.replace(".", "_"))
-            out.append("typedef struct %s {" % name)
-            for f in st.fields:
-                if ver(f.since) <= ver(v):
-                    out.append("  %s %s%s;" % (f.ctype, f.name, "[%s]" % f.count if f.count is not None else ""))
+            out += ["typedef " + line if i == 0 else line for i, line in enumerate(c_mirror(st, v, name))]
             out.append("} %s;" % name)
             out.append("")
     out.append("#endif")

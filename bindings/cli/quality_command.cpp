@@ -140,7 +140,8 @@ int run_quality(const Args& args) {
     std::vector<hxs_metric_info> infos;
     std::vector<hxs_data_array> arrays;
     for (hxs_metric m : shown) infos.push_back(metric_info(m));
-    for (size_t k = 0; k < shown.size(); ++k) arrays.push_back({infos[k].name, 1, 1, r.num_hexes, values(shown[k])});
+    for (size_t k = 0; k < shown.size(); ++k)
+      arrays.push_back({infos[k].name, 1, 1, r.num_hexes, values(shown[k]), HXS_DATA_FLOAT64, nullptr, nullptr});
     hxs_write_options wo;
     hxs_write_options_init(&wo);
     wo.arrays = arrays.data();

@@ -50,8 +50,9 @@ void write_outputs(const hxs_mesh_t* mesh, const hxs_structure_t* s, const std::
   std::vector<double> comp_values(comp.begin(), comp.end()), ijk_values(ijk.begin(), ijk.end());
   hxs_id num_hexes = 0;
   check(hxs_mesh_num_hexes(mesh, &num_hexes), "counting");
-  hxs_data_array arrays[2] = {{"component_id", 1, 1, num_hexes, comp_values.data()},
-                              {"ijk", 1, 3, num_hexes, ijk_values.data()}};
+  hxs_data_array arrays[2] = {
+      {"component_id", 1, 1, num_hexes, comp_values.data(), HXS_DATA_FLOAT64, nullptr, nullptr},
+      {"ijk", 1, 3, num_hexes, ijk_values.data(), HXS_DATA_FLOAT64, nullptr, nullptr}};
   hxs_write_options wo;
   hxs_write_options_init(&wo);
   wo.arrays = arrays;

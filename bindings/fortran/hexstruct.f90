@@ -12,8 +12,10 @@
 !>   the program.
 !> - Bulk results are allocatable arrays the wrapper sizes: (width, n), the C layout;
 !>   text results are allocatable strings.
-!> - Options are the optional last argument (absent = defaults), after stat; initialise
-!>   them with the matching hxs_*_init subroutine, then edit fields.
+!> - A call with options has two forms under one generic name: with the options argument
+!>   where C has it (inputs first, stat still last) and without it (all defaults), e.g.
+!>   hxs_mesh_read(path, options, mesh, stat) and hxs_mesh_read(path, mesh, stat).
+!>   Initialise options with the matching hxs_*_init subroutine, then edit fields.
 module hexstruct
   use, intrinsic :: iso_c_binding
   implicit none
@@ -70,6 +72,11 @@ module hexstruct
     integer(c_int32_t) :: keep_arrays = 0
   end type hxs_read_options
 
+  ! How the values of a data array are typed; integer arrays are written with an integer
+  integer(c_int32_t), parameter, public :: HXS_DATA_FLOAT64 = 0
+  integer(c_int32_t), parameter, public :: HXS_DATA_INT32 = 1
+  integer(c_int32_t), parameter, public :: HXS_DATA_INT64 = 2
+
   !> Mirrors hxs_data_array.
   type, public, bind(C) :: hxs_data_array
     type(c_ptr) :: name = c_null_ptr
@@ -77,6 +84,9 @@ module hexstruct
     integer(c_int32_t) :: components = 0
     integer(c_int64_t) :: num_entries = 0
     type(c_ptr) :: values = c_null_ptr
+    integer(c_int32_t) :: type = 0
+    type(c_ptr) :: int32_values = c_null_ptr
+    type(c_ptr) :: int64_values = c_null_ptr
   end type hxs_data_array
 
   !> Mirrors hxs_write_options.
@@ -525,6 +535,7 @@ module hexstruct
   public :: hxs_mesh_copy_boundary_quads, hxs_mesh_get_bounding_box
   public :: hxs_mesh_copy_read_notes, hxs_mesh_num_arrays
   public :: hxs_mesh_get_array_info, hxs_mesh_copy_array
+  public :: hxs_mesh_get_array_type, hxs_mesh_copy_array_int64
   public :: hxs_validation_report_init, hxs_mesh_validate
   public :: hxs_mesh_copy_problems, hxs_problem_string
   public :: hxs_surface_read, hxs_surface_num_vertices
@@ -582,6 +593,74 @@ module hexstruct
   public :: hxs_align, hxs_simplify_options_init
   public :: hxs_simplify_report_init, hxs_simplify
   public :: hxs_c_string
+
+  interface hxs_mesh_read
+    module procedure hxs_mesh_read_with_options, hxs_mesh_read_defaults
+  end interface hxs_mesh_read
+
+  interface hxs_mesh_write
+    module procedure hxs_mesh_write_with_options, hxs_mesh_write_defaults
+  end interface hxs_mesh_write
+
+  interface hxs_quality_evaluate
+    module procedure hxs_quality_evaluate_with_options, hxs_quality_evaluate_defaults
+  end interface hxs_quality_evaluate
+
+  interface hxs_quality_copy_per_hex
+    module procedure hxs_quality_copy_per_hex_with_options, hxs_quality_copy_per_hex_defaults
+  end interface hxs_quality_copy_per_hex
+
+  interface hxs_quality_copy_per_hex_all
+    module procedure hxs_quality_copy_per_hex_all_with_options, hxs_quality_copy_per_hex_all_defaults
+  end interface hxs_quality_copy_per_hex_all
+
+  interface hxs_structure_extract
+    module procedure hxs_structure_extract_with_options, hxs_structure_extract_defaults
+  end interface hxs_structure_extract
+
+  interface hxs_mesh_create_from
+    module procedure hxs_mesh_create_from_with_options, hxs_mesh_create_from_defaults
+  end interface hxs_mesh_create_from
+
+  interface hxs_dataset_generate
+    module procedure hxs_dataset_generate_with_options, hxs_dataset_generate_defaults
+  end interface hxs_dataset_generate
+
+  interface hxs_study_num_columns
+    module procedure hxs_study_num_columns_with_options, hxs_study_num_columns_defaults
+  end interface hxs_study_num_columns
+
+  interface hxs_study_column_key
+    module procedure hxs_study_column_key_with_options, hxs_study_column_key_defaults
+  end interface hxs_study_column_key
+
+  interface hxs_dataset_evaluate
+    module procedure hxs_dataset_evaluate_with_options, hxs_dataset_evaluate_defaults
+  end interface hxs_dataset_evaluate
+
+  interface hxs_mesh_fem_eigenvalues
+    module procedure hxs_mesh_fem_eigenvalues_with_options, hxs_mesh_fem_eigenvalues_defaults
+  end interface hxs_mesh_fem_eigenvalues
+
+  interface hxs_study_create
+    module procedure hxs_study_create_with_options, hxs_study_create_defaults
+  end interface hxs_study_create
+
+  interface hxs_optimize
+    module procedure hxs_optimize_with_options, hxs_optimize_defaults
+  end interface hxs_optimize
+
+  interface hxs_remesh
+    module procedure hxs_remesh_with_options, hxs_remesh_defaults
+  end interface hxs_remesh
+
+  interface hxs_align
+    module procedure hxs_align_with_options, hxs_align_defaults
+  end interface hxs_align
+
+  interface hxs_simplify
+    module procedure hxs_simplify_with_options, hxs_simplify_defaults
+  end interface hxs_simplify
 
   interface
     function c_hxs_version() bind(C, name="hxs_version") result(r)
@@ -741,6 +820,23 @@ module hexstruct
     end function
     function c_hxs_mesh_copy_array(mesh, index, out_values, capacity, out_required) bind(C, &
       name="hxs_mesh_copy_array") result(r)
+      import
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), value :: index
+      type(c_ptr), value :: out_values
+      integer(c_int64_t), value :: capacity
+      integer(c_int64_t), intent(out) :: out_required
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_mesh_get_array_type(mesh, index, out_type) bind(C, name="hxs_mesh_get_array_type") result(r)
+      import
+      type(c_ptr), value :: mesh
+      integer(c_int64_t), value :: index
+      integer(c_int32_t), intent(out) :: out_type
+      integer(c_int32_t) :: r
+    end function
+    function c_hxs_mesh_copy_array_int64(mesh, index, out_values, capacity, out_required) bind(C, &
+      name="hxs_mesh_copy_array_int64") result(r)
       import
       type(c_ptr), value :: mesh
       integer(c_int64_t), value :: index
@@ -1733,16 +1829,21 @@ contains
   end subroutine hxs_read_options_init
 
   !> Read a hex mesh; the format is detected from the content, then the extension, unless the
-  subroutine hxs_mesh_read(path, out_mesh, stat, options)
+  subroutine hxs_mesh_read_with_options(path, options, out_mesh, stat)
     character(len=*), intent(in) :: path
-    type(hxs_read_options), intent(in), optional, target :: options
+    type(hxs_read_options), intent(in), target :: options
     type(hxs_mesh), intent(out) :: out_mesh
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_mesh_read(trim(path) // c_null_char, options_p, out_mesh%p)
-  end subroutine hxs_mesh_read
+    stat = c_hxs_mesh_read(trim(path) // c_null_char, c_loc(options), out_mesh%p)
+  end subroutine hxs_mesh_read_with_options
+
+  !> hxs_mesh_read: without options (all defaults).
+  subroutine hxs_mesh_read_defaults(path, out_mesh, stat)
+    character(len=*), intent(in) :: path
+    type(hxs_mesh), intent(out) :: out_mesh
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_mesh_read(trim(path) // c_null_char, c_null_ptr, out_mesh%p)
+  end subroutine hxs_mesh_read_defaults
 
   !> Set struct_size and every default. NULL is a no-op.
   subroutine hxs_write_options_init(options)
@@ -1751,16 +1852,21 @@ contains
   end subroutine hxs_write_options_init
 
   !> Write a mesh atomically (temporary file beside the target, then rename). Links are followed
-  subroutine hxs_mesh_write(mesh, path, stat, options)
+  subroutine hxs_mesh_write_with_options(mesh, path, options, stat)
     type(hxs_mesh), intent(in) :: mesh
     character(len=*), intent(in) :: path
-    type(hxs_write_options), intent(in), optional, target :: options
+    type(hxs_write_options), intent(in), target :: options
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_mesh_write(mesh%p, trim(path) // c_null_char, options_p)
-  end subroutine hxs_mesh_write
+    stat = c_hxs_mesh_write(mesh%p, trim(path) // c_null_char, c_loc(options))
+  end subroutine hxs_mesh_write_with_options
+
+  !> hxs_mesh_write: without options (all defaults).
+  subroutine hxs_mesh_write_defaults(mesh, path, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    character(len=*), intent(in) :: path
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_mesh_write(mesh%p, trim(path) // c_null_char, c_null_ptr)
+  end subroutine hxs_mesh_write_defaults
 
   !> Destroy a mesh. NULL is a no-op.
   subroutine hxs_mesh_destroy(mesh)
@@ -1921,7 +2027,7 @@ contains
     out_name = from_c_string(out_name_p)
   end subroutine hxs_mesh_get_array_info
 
-  !> Copy a data array read with the mesh: entries*components doubles.
+  !> Copy a data array read with the mesh: entries*components doubles
   subroutine hxs_mesh_copy_array(mesh, index, out_values, stat)
     type(hxs_mesh), intent(in) :: mesh
     integer(c_int64_t), intent(in) :: index
@@ -1939,6 +2045,35 @@ contains
     stat = c_hxs_mesh_copy_array(mesh%p, index - 1, c_loc(out_values(1)), capacity, required)
     if (stat /= HXS_OK) return
   end subroutine hxs_mesh_copy_array
+
+  !> The type of a data array read with the mesh: HXS_DATA_INT32 or HXS_DATA_INT64 for the integer
+  subroutine hxs_mesh_get_array_type(mesh, index, out_type, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int64_t), intent(in) :: index
+    integer(c_int32_t), intent(out) :: out_type
+    integer(c_int32_t), intent(out) :: stat
+    out_type = 0
+    stat = c_hxs_mesh_get_array_type(mesh%p, index - 1, out_type)
+  end subroutine hxs_mesh_get_array_type
+
+  !> Copy an integer data array read with the mesh: entries*components
+  subroutine hxs_mesh_copy_array_int64(mesh, index, out_values, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int64_t), intent(in) :: index
+    integer(c_int64_t), allocatable, target, intent(out) :: out_values(:)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
+    allocate(out_values(0))
+    stat = c_hxs_mesh_copy_array_int64(mesh%p, index - 1, c_null_ptr, 0_c_int64_t, required)
+    if (stat /= HXS_OK) return
+    deallocate(out_values)
+    allocate(out_values(required))
+    if (required == 0) return
+    capacity = required
+    stat = c_hxs_mesh_copy_array_int64(mesh%p, index - 1, c_loc(out_values(1)), capacity, required)
+    if (stat /= HXS_OK) return
+  end subroutine hxs_mesh_copy_array_int64
 
   !> Set struct_size; zero the rest. NULL is a no-op.
   subroutine hxs_validation_report_init(report)
@@ -2095,64 +2230,103 @@ contains
   end subroutine hxs_quality_report_init
 
   !> Evaluate all metrics on every hex and summarise them.
-  subroutine hxs_quality_evaluate(mesh, report, stat, options)
+  subroutine hxs_quality_evaluate_with_options(mesh, options, report, stat)
     type(hxs_mesh), intent(in) :: mesh
-    type(hxs_quality_options), intent(in), optional, target :: options
+    type(hxs_quality_options), intent(in), target :: options
     type(hxs_quality_report), intent(inout) :: report
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_quality_evaluate(mesh%p, options_p, report)
+    stat = c_hxs_quality_evaluate(mesh%p, c_loc(options), report)
     if (stat == HXS_OK) report%min_hex = report%min_hex + 1
     if (stat == HXS_OK) report%max_hex = report%max_hex + 1
     if (stat == HXS_OK) report%statistic_hex = report%statistic_hex + 1
-  end subroutine hxs_quality_evaluate
+  end subroutine hxs_quality_evaluate_with_options
+
+  !> hxs_quality_evaluate: without options (all defaults).
+  subroutine hxs_quality_evaluate_defaults(mesh, report, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_quality_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_quality_evaluate(mesh%p, c_null_ptr, report)
+    if (stat == HXS_OK) report%min_hex = report%min_hex + 1
+    if (stat == HXS_OK) report%max_hex = report%max_hex + 1
+    if (stat == HXS_OK) report%statistic_hex = report%statistic_hex + 1
+  end subroutine hxs_quality_evaluate_defaults
 
   !> Copy one metric of every hex: num_hexes doubles, in hex order.
-  subroutine hxs_quality_copy_per_hex(mesh, metric, out_values, stat, options)
+  subroutine hxs_quality_copy_per_hex_with_options(mesh, metric, options, out_values, stat)
     type(hxs_mesh), intent(in) :: mesh
     integer(c_int32_t), intent(in) :: metric
-    type(hxs_quality_options), intent(in), optional, target :: options
+    type(hxs_quality_options), intent(in), target :: options
     real(c_double), allocatable, target, intent(out) :: out_values(:)
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
     integer(c_int64_t) :: required
     integer(c_int64_t) :: capacity
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
     allocate(out_values(0))
-    stat = c_hxs_quality_copy_per_hex(mesh%p, metric - 1, options_p, c_null_ptr, 0_c_int64_t, required)
+    stat = c_hxs_quality_copy_per_hex(mesh%p, metric - 1, c_loc(options), c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_values)
     allocate(out_values(required))
     if (required == 0) return
     capacity = required
-    stat = c_hxs_quality_copy_per_hex(mesh%p, metric - 1, options_p, c_loc(out_values(1)), capacity, required)
+    stat = c_hxs_quality_copy_per_hex(mesh%p, metric - 1, c_loc(options), c_loc(out_values(1)), capacity, required)
     if (stat /= HXS_OK) return
-  end subroutine hxs_quality_copy_per_hex
+  end subroutine hxs_quality_copy_per_hex_with_options
+
+  !> hxs_quality_copy_per_hex: without options (all defaults).
+  subroutine hxs_quality_copy_per_hex_defaults(mesh, metric, out_values, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int32_t), intent(in) :: metric
+    real(c_double), allocatable, target, intent(out) :: out_values(:)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
+    allocate(out_values(0))
+    stat = c_hxs_quality_copy_per_hex(mesh%p, metric - 1, c_null_ptr, c_null_ptr, 0_c_int64_t, required)
+    if (stat /= HXS_OK) return
+    deallocate(out_values)
+    allocate(out_values(required))
+    if (required == 0) return
+    capacity = required
+    stat = c_hxs_quality_copy_per_hex(mesh%p, metric - 1, c_null_ptr, c_loc(out_values(1)), capacity, required)
+    if (stat /= HXS_OK) return
+  end subroutine hxs_quality_copy_per_hex_defaults
 
   !> Copy all metrics of every hex: HXS_METRIC_COUNT*num_hexes doubles, metric-major (the value
-  subroutine hxs_quality_copy_per_hex_all(mesh, out_values, stat, options)
+  subroutine hxs_quality_copy_per_hex_all_with_options(mesh, options, out_values, stat)
     type(hxs_mesh), intent(in) :: mesh
-    type(hxs_quality_options), intent(in), optional, target :: options
+    type(hxs_quality_options), intent(in), target :: options
     real(c_double), allocatable, target, intent(out) :: out_values(:)
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
     integer(c_int64_t) :: required
     integer(c_int64_t) :: capacity
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
     allocate(out_values(0))
-    stat = c_hxs_quality_copy_per_hex_all(mesh%p, options_p, c_null_ptr, 0_c_int64_t, required)
+    stat = c_hxs_quality_copy_per_hex_all(mesh%p, c_loc(options), c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_values)
     allocate(out_values(required))
     if (required == 0) return
     capacity = required
-    stat = c_hxs_quality_copy_per_hex_all(mesh%p, options_p, c_loc(out_values(1)), capacity, required)
+    stat = c_hxs_quality_copy_per_hex_all(mesh%p, c_loc(options), c_loc(out_values(1)), capacity, required)
     if (stat /= HXS_OK) return
-  end subroutine hxs_quality_copy_per_hex_all
+  end subroutine hxs_quality_copy_per_hex_all_with_options
+
+  !> hxs_quality_copy_per_hex_all: without options (all defaults).
+  subroutine hxs_quality_copy_per_hex_all_defaults(mesh, out_values, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    real(c_double), allocatable, target, intent(out) :: out_values(:)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
+    allocate(out_values(0))
+    stat = c_hxs_quality_copy_per_hex_all(mesh%p, c_null_ptr, c_null_ptr, 0_c_int64_t, required)
+    if (stat /= HXS_OK) return
+    deallocate(out_values)
+    allocate(out_values(required))
+    if (required == 0) return
+    capacity = required
+    stat = c_hxs_quality_copy_per_hex_all(mesh%p, c_null_ptr, c_loc(out_values(1)), capacity, required)
+    if (stat /= HXS_OK) return
+  end subroutine hxs_quality_copy_per_hex_all_defaults
 
   !> All metrics of one hexahedron given by its corners, no mesh needed.
   subroutine hxs_quality_hex_metrics(corners, reference_volume, out_values, stat)
@@ -2171,16 +2345,21 @@ contains
   end subroutine hxs_structure_options_init
 
   !> Extract the singularity graph, base-complex, sheets and chords of a mesh.
-  subroutine hxs_structure_extract(mesh, out_structure, stat, options)
+  subroutine hxs_structure_extract_with_options(mesh, options, out_structure, stat)
     type(hxs_mesh), intent(in) :: mesh
-    type(hxs_structure_options), intent(in), optional, target :: options
+    type(hxs_structure_options), intent(in), target :: options
     type(hxs_structure), intent(out) :: out_structure
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_structure_extract(mesh%p, options_p, out_structure%p)
-  end subroutine hxs_structure_extract
+    stat = c_hxs_structure_extract(mesh%p, c_loc(options), out_structure%p)
+  end subroutine hxs_structure_extract_with_options
+
+  !> hxs_structure_extract: without options (all defaults).
+  subroutine hxs_structure_extract_defaults(mesh, out_structure, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_structure), intent(out) :: out_structure
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_structure_extract(mesh%p, c_null_ptr, out_structure%p)
+  end subroutine hxs_structure_extract_defaults
 
   !> Destroy a structure. NULL is a no-op.
   subroutine hxs_structure_destroy(structure)
@@ -2954,15 +3133,19 @@ contains
   end subroutine hxs_mesh_arrays_init
 
   !> Create a mesh from solver arrays, converting ids and coordinates in one pass into the
-  subroutine hxs_mesh_create_from(out_mesh, stat, arrays)
-    type(hxs_mesh_arrays), intent(in), optional, target :: arrays
+  subroutine hxs_mesh_create_from_with_options(arrays, out_mesh, stat)
+    type(hxs_mesh_arrays), intent(in), target :: arrays
     type(hxs_mesh), intent(out) :: out_mesh
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: arrays_p
-    arrays_p = c_null_ptr
-    if (present(arrays)) arrays_p = c_loc(arrays)
-    stat = c_hxs_mesh_create_from(arrays_p, out_mesh%p)
-  end subroutine hxs_mesh_create_from
+    stat = c_hxs_mesh_create_from(c_loc(arrays), out_mesh%p)
+  end subroutine hxs_mesh_create_from_with_options
+
+  !> hxs_mesh_create_from: without options (all defaults).
+  subroutine hxs_mesh_create_from_defaults(out_mesh, stat)
+    type(hxs_mesh), intent(out) :: out_mesh
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_mesh_create_from(c_null_ptr, out_mesh%p)
+  end subroutine hxs_mesh_create_from_defaults
 
   !> Copy component `component`'s hexes in lattice order: ni*nj*nk hex ids, i fastest (dims from
   subroutine hxs_structure_copy_lattice_hexes(structure, component, out_hexes, stat)
@@ -3066,16 +3249,21 @@ contains
   end subroutine hxs_dataset_options_init
 
   !> Make the perturbed dataset of a mesh (Algorithm 4).
-  subroutine hxs_dataset_generate(mesh, out_dataset, stat, options)
+  subroutine hxs_dataset_generate_with_options(mesh, options, out_dataset, stat)
     type(hxs_mesh), intent(in) :: mesh
-    type(hxs_dataset_options), intent(in), optional, target :: options
+    type(hxs_dataset_options), intent(in), target :: options
     type(hxs_dataset), intent(out) :: out_dataset
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_dataset_generate(mesh%p, options_p, out_dataset%p)
-  end subroutine hxs_dataset_generate
+    stat = c_hxs_dataset_generate(mesh%p, c_loc(options), out_dataset%p)
+  end subroutine hxs_dataset_generate_with_options
+
+  !> hxs_dataset_generate: without options (all defaults).
+  subroutine hxs_dataset_generate_defaults(mesh, out_dataset, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_dataset), intent(out) :: out_dataset
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_dataset_generate(mesh%p, c_null_ptr, out_dataset%p)
+  end subroutine hxs_dataset_generate_defaults
 
   !> Destroy a dataset. NULL is a no-op.
   subroutine hxs_dataset_destroy(dataset)
@@ -3152,71 +3340,110 @@ contains
   end subroutine hxs_study_options_init
 
   !> The number of columns of the data matrix: 38 + 2 per application.
-  subroutine hxs_study_num_columns(out_count, stat, options)
-    type(hxs_study_options), intent(in), optional, target :: options
+  subroutine hxs_study_num_columns_with_options(options, out_count, stat)
+    type(hxs_study_options), intent(in), target :: options
     integer(c_int64_t), intent(out) :: out_count
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
     out_count = 0
-    stat = c_hxs_study_num_columns(options_p, out_count)
-  end subroutine hxs_study_num_columns
+    stat = c_hxs_study_num_columns(c_loc(options), out_count)
+  end subroutine hxs_study_num_columns_with_options
+
+  !> hxs_study_num_columns: without options (all defaults).
+  subroutine hxs_study_num_columns_defaults(out_count, stat)
+    integer(c_int64_t), intent(out) :: out_count
+    integer(c_int32_t), intent(out) :: stat
+    out_count = 0
+    stat = c_hxs_study_num_columns(c_null_ptr, out_count)
+  end subroutine hxs_study_num_columns_defaults
 
   !> The key of a column: the statistic keys of Table 3.1 ("min_scaled_jacobian", ...), then
-  subroutine hxs_study_column_key(column, out_key, stat, options)
+  subroutine hxs_study_column_key_with_options(column, options, out_key, stat)
     integer(c_int64_t), intent(in) :: column
-    type(hxs_study_options), intent(in), optional, target :: options
+    type(hxs_study_options), intent(in), target :: options
     character(len=:), allocatable, intent(out) :: out_key
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
     type(c_ptr) :: out_key_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
     out_key_p = c_null_ptr
-    stat = c_hxs_study_column_key(column, options_p, out_key_p)
+    stat = c_hxs_study_column_key(column, c_loc(options), out_key_p)
     out_key = from_c_string(out_key_p)
-  end subroutine hxs_study_column_key
+  end subroutine hxs_study_column_key_with_options
+
+  !> hxs_study_column_key: without options (all defaults).
+  subroutine hxs_study_column_key_defaults(column, out_key, stat)
+    integer(c_int64_t), intent(in) :: column
+    character(len=:), allocatable, intent(out) :: out_key
+    integer(c_int32_t), intent(out) :: stat
+    type(c_ptr) :: out_key_p
+    out_key_p = c_null_ptr
+    stat = c_hxs_study_column_key(column, c_null_ptr, out_key_p)
+    out_key = from_c_string(out_key_p)
+  end subroutine hxs_study_column_key_defaults
 
   !> Rows first .. first+count-1 of the data matrix of a dataset, row-major (count *
-  subroutine hxs_dataset_evaluate(dataset, first, count, out_values, stat, options)
+  subroutine hxs_dataset_evaluate_with_options(dataset, first, count, options, out_values, stat)
     type(hxs_dataset), intent(in) :: dataset
     integer(c_int64_t), intent(in) :: first
     integer(c_int64_t), intent(in) :: count
-    type(hxs_study_options), intent(in), optional, target :: options
+    type(hxs_study_options), intent(in), target :: options
     real(c_double), allocatable, target, intent(out) :: out_values(:)
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
     integer(c_int64_t) :: required
     integer(c_int64_t) :: capacity
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
     allocate(out_values(0))
-    stat = c_hxs_dataset_evaluate(dataset%p, first, count, options_p, c_null_ptr, 0_c_int64_t, required)
+    stat = c_hxs_dataset_evaluate(dataset%p, first, count, c_loc(options), c_null_ptr, 0_c_int64_t, required)
     if (stat /= HXS_OK) return
     deallocate(out_values)
     allocate(out_values(required))
     if (required == 0) return
     capacity = required
-    stat = c_hxs_dataset_evaluate(dataset%p, first, count, options_p, c_loc(out_values(1)), capacity, required)
+    stat = c_hxs_dataset_evaluate(dataset%p, first, count, c_loc(options), c_loc(out_values(1)), capacity, required)
     if (stat /= HXS_OK) return
-  end subroutine hxs_dataset_evaluate
+  end subroutine hxs_dataset_evaluate_with_options
+
+  !> hxs_dataset_evaluate: without options (all defaults).
+  subroutine hxs_dataset_evaluate_defaults(dataset, first, count, out_values, stat)
+    type(hxs_dataset), intent(in) :: dataset
+    integer(c_int64_t), intent(in) :: first
+    integer(c_int64_t), intent(in) :: count
+    real(c_double), allocatable, target, intent(out) :: out_values(:)
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t) :: required
+    integer(c_int64_t) :: capacity
+    allocate(out_values(0))
+    stat = c_hxs_dataset_evaluate(dataset%p, first, count, c_null_ptr, c_null_ptr, 0_c_int64_t, required)
+    if (stat /= HXS_OK) return
+    deallocate(out_values)
+    allocate(out_values(required))
+    if (required == 0) return
+    capacity = required
+    stat = c_hxs_dataset_evaluate(dataset%p, first, count, c_null_ptr, c_loc(out_values(1)), capacity, required)
+    if (stat /= HXS_OK) return
+  end subroutine hxs_dataset_evaluate_defaults
 
   !> The smallest non-trivial and the largest eigenvalue of one application's FEM system on a mesh
-  subroutine hxs_mesh_fem_eigenvalues(mesh, application, out_smallest, out_largest, stat, options)
+  subroutine hxs_mesh_fem_eigenvalues_with_options(mesh, application, options, out_smallest, out_largest, stat)
     type(hxs_mesh), intent(in) :: mesh
     integer(c_int32_t), intent(in) :: application
-    type(hxs_study_options), intent(in), optional, target :: options
+    type(hxs_study_options), intent(in), target :: options
     real(c_double), intent(out) :: out_smallest
     real(c_double), intent(out) :: out_largest
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
     out_smallest = 0
     out_largest = 0
-    stat = c_hxs_mesh_fem_eigenvalues(mesh%p, application, options_p, out_smallest, out_largest)
-  end subroutine hxs_mesh_fem_eigenvalues
+    stat = c_hxs_mesh_fem_eigenvalues(mesh%p, application, c_loc(options), out_smallest, out_largest)
+  end subroutine hxs_mesh_fem_eigenvalues_with_options
+
+  !> hxs_mesh_fem_eigenvalues: without options (all defaults).
+  subroutine hxs_mesh_fem_eigenvalues_defaults(mesh, application, out_smallest, out_largest, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    integer(c_int32_t), intent(in) :: application
+    real(c_double), intent(out) :: out_smallest
+    real(c_double), intent(out) :: out_largest
+    integer(c_int32_t), intent(out) :: stat
+    out_smallest = 0
+    out_largest = 0
+    stat = c_hxs_mesh_fem_eigenvalues(mesh%p, application, c_null_ptr, out_smallest, out_largest)
+  end subroutine hxs_mesh_fem_eigenvalues_defaults
 
   !> Pearson correlation matrix (Eq. 7.1-7.2) of the columns of a row-major matrix of num_values =
   subroutine hxs_correlation_matrix(values, num_columns, out_matrix, stat)
@@ -3262,16 +3489,21 @@ contains
   end subroutine hxs_ward_clustering
 
   !> A study collecting the data matrices of one or more models.
-  subroutine hxs_study_create(k, out_study, stat, options)
+  subroutine hxs_study_create_with_options(k, options, out_study, stat)
     integer(c_int32_t), intent(in) :: k
-    type(hxs_study_options), intent(in), optional, target :: options
+    type(hxs_study_options), intent(in), target :: options
     type(hxs_study), intent(out) :: out_study
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_study_create(k, options_p, out_study%p)
-  end subroutine hxs_study_create
+    stat = c_hxs_study_create(k, c_loc(options), out_study%p)
+  end subroutine hxs_study_create_with_options
+
+  !> hxs_study_create: without options (all defaults).
+  subroutine hxs_study_create_defaults(k, out_study, stat)
+    integer(c_int32_t), intent(in) :: k
+    type(hxs_study), intent(out) :: out_study
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_study_create(k, c_null_ptr, out_study%p)
+  end subroutine hxs_study_create_defaults
 
   !> Destroy a study. NULL is a no-op.
   subroutine hxs_study_destroy(study)
@@ -3354,17 +3586,23 @@ contains
   end subroutine hxs_optimize_report_init
 
   !> Untangle and improve a hex mesh, its boundary kept on its own surface.
-  subroutine hxs_optimize(mesh, out_mesh, report, stat, options)
+  subroutine hxs_optimize_with_options(mesh, options, out_mesh, report, stat)
     type(hxs_mesh), intent(in) :: mesh
-    type(hxs_optimize_options), intent(in), optional, target :: options
+    type(hxs_optimize_options), intent(in), target :: options
     type(hxs_mesh), intent(out) :: out_mesh
     type(hxs_optimize_report), intent(inout) :: report
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_optimize(mesh%p, options_p, out_mesh%p, report)
-  end subroutine hxs_optimize
+    stat = c_hxs_optimize(mesh%p, c_loc(options), out_mesh%p, report)
+  end subroutine hxs_optimize_with_options
+
+  !> hxs_optimize: without options (all defaults).
+  subroutine hxs_optimize_defaults(mesh, out_mesh, report, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_mesh), intent(out) :: out_mesh
+    type(hxs_optimize_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_optimize(mesh%p, c_null_ptr, out_mesh%p, report)
+  end subroutine hxs_optimize_defaults
 
   !> Set struct_size and every default. NULL is a no-op.
   subroutine hxs_remesh_options_init(options)
@@ -3379,17 +3617,23 @@ contains
   end subroutine hxs_remesh_report_init
 
   !> Change a structured mesh's resolution, keeping its base-complex (dissertation 5.3).
-  subroutine hxs_remesh(mesh, out_mesh, report, stat, options)
+  subroutine hxs_remesh_with_options(mesh, options, out_mesh, report, stat)
     type(hxs_mesh), intent(in) :: mesh
-    type(hxs_remesh_options), intent(in), optional, target :: options
+    type(hxs_remesh_options), intent(in), target :: options
     type(hxs_mesh), intent(out) :: out_mesh
     type(hxs_remesh_report), intent(inout) :: report
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_remesh(mesh%p, options_p, out_mesh%p, report)
-  end subroutine hxs_remesh
+    stat = c_hxs_remesh(mesh%p, c_loc(options), out_mesh%p, report)
+  end subroutine hxs_remesh_with_options
+
+  !> hxs_remesh: without options (all defaults).
+  subroutine hxs_remesh_defaults(mesh, out_mesh, report, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_mesh), intent(out) :: out_mesh
+    type(hxs_remesh_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_remesh(mesh%p, c_null_ptr, out_mesh%p, report)
+  end subroutine hxs_remesh_defaults
 
   !> Set struct_size and every default. NULL is a no-op.
   subroutine hxs_align_options_init(options)
@@ -3404,17 +3648,23 @@ contains
   end subroutine hxs_align_report_init
 
   !> Align a hex mesh's singularities: fewer base-complex components, the same singularity graph
-  subroutine hxs_align(mesh, out_mesh, report, stat, options)
+  subroutine hxs_align_with_options(mesh, options, out_mesh, report, stat)
     type(hxs_mesh), intent(in) :: mesh
-    type(hxs_align_options), intent(in), optional, target :: options
+    type(hxs_align_options), intent(in), target :: options
     type(hxs_mesh), intent(out) :: out_mesh
     type(hxs_align_report), intent(inout) :: report
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_align(mesh%p, options_p, out_mesh%p, report)
-  end subroutine hxs_align
+    stat = c_hxs_align(mesh%p, c_loc(options), out_mesh%p, report)
+  end subroutine hxs_align_with_options
+
+  !> hxs_align: without options (all defaults).
+  subroutine hxs_align_defaults(mesh, out_mesh, report, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_mesh), intent(out) :: out_mesh
+    type(hxs_align_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_align(mesh%p, c_null_ptr, out_mesh%p, report)
+  end subroutine hxs_align_defaults
 
   !> Set struct_size and every default. NULL is a no-op.
   subroutine hxs_simplify_options_init(options)
@@ -3429,16 +3679,22 @@ contains
   end subroutine hxs_simplify_report_init
 
   !> Simplify a hex mesh's base-complex by collapsing sheets and chords (dissertation ch. 6).
-  subroutine hxs_simplify(mesh, out_mesh, report, stat, options)
+  subroutine hxs_simplify_with_options(mesh, options, out_mesh, report, stat)
     type(hxs_mesh), intent(in) :: mesh
-    type(hxs_simplify_options), intent(in), optional, target :: options
+    type(hxs_simplify_options), intent(in), target :: options
     type(hxs_mesh), intent(out) :: out_mesh
     type(hxs_simplify_report), intent(inout) :: report
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_simplify(mesh%p, options_p, out_mesh%p, report)
-  end subroutine hxs_simplify
+    stat = c_hxs_simplify(mesh%p, c_loc(options), out_mesh%p, report)
+  end subroutine hxs_simplify_with_options
+
+  !> hxs_simplify: without options (all defaults).
+  subroutine hxs_simplify_defaults(mesh, out_mesh, report, stat)
+    type(hxs_mesh), intent(in) :: mesh
+    type(hxs_mesh), intent(out) :: out_mesh
+    type(hxs_simplify_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_simplify(mesh%p, c_null_ptr, out_mesh%p, report)
+  end subroutine hxs_simplify_defaults
 
 end module hexstruct

@@ -12,8 +12,10 @@
 !>   the program.
 !> - Bulk results are allocatable arrays the wrapper sizes: (width, n), the C layout;
 !>   text results are allocatable strings.
-!> - Options are the optional last argument (absent = defaults), after stat; initialise
-!>   them with the matching hxs_*_init subroutine, then edit fields.
+!> - A call with options has two forms under one generic name: with the options argument
+!>   where C has it (inputs first, stat still last) and without it (all defaults), e.g.
+!>   hxs_mesh_read(path, options, mesh, stat) and hxs_mesh_read(path, mesh, stat).
+!>   Initialise options with the matching hxs_*_init subroutine, then edit fields.
 module hexstruct_generate
   use, intrinsic :: iso_c_binding
   use hexstruct
@@ -87,6 +89,14 @@ module hexstruct_generate
 
   public :: hxs_generate_options_init, hxs_generate_report_init
   public :: hxs_generate_sweep, hxs_generate_sweep_arrays
+
+  interface hxs_generate_sweep
+    module procedure hxs_generate_sweep_with_options, hxs_generate_sweep_defaults
+  end interface hxs_generate_sweep
+
+  interface hxs_generate_sweep_arrays
+    module procedure hxs_generate_sweep_arrays_with_options, hxs_generate_sweep_arrays_defaults
+  end interface hxs_generate_sweep_arrays
 
   interface
     subroutine c_hxs_generate_options_init(options) bind(C, name="hxs_generate_options_init")
@@ -189,28 +199,33 @@ contains
   end subroutine hxs_generate_report_init
 
   !> Sweep-mesh the volume inside a closed triangle surface.
-  subroutine hxs_generate_sweep(surface, out_mesh, report, stat, options)
+  subroutine hxs_generate_sweep_with_options(surface, options, out_mesh, report, stat)
     type(hxs_surface), intent(in) :: surface
-    type(hxs_generate_options), intent(in), optional, target :: options
+    type(hxs_generate_options), intent(in), target :: options
     type(hxs_mesh), intent(out) :: out_mesh
     type(hxs_generate_report), intent(inout) :: report
     integer(c_int32_t), intent(out) :: stat
-    type(c_ptr) :: options_p
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
-    stat = c_hxs_generate_sweep(surface%p, options_p, out_mesh%p, report)
-  end subroutine hxs_generate_sweep
+    stat = c_hxs_generate_sweep(surface%p, c_loc(options), out_mesh%p, report)
+  end subroutine hxs_generate_sweep_with_options
+
+  !> hxs_generate_sweep: without options (all defaults).
+  subroutine hxs_generate_sweep_defaults(surface, out_mesh, report, stat)
+    type(hxs_surface), intent(in) :: surface
+    type(hxs_mesh), intent(out) :: out_mesh
+    type(hxs_generate_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    stat = c_hxs_generate_sweep(surface%p, c_null_ptr, out_mesh%p, report)
+  end subroutine hxs_generate_sweep_defaults
 
   !> hxs_generate_sweep() on caller arrays, which are copied.
-  subroutine hxs_generate_sweep_arrays(coordinates, triangles, out_mesh, report, stat, options)
+  subroutine hxs_generate_sweep_arrays_with_options(coordinates, triangles, options, out_mesh, report, stat)
     real(c_double), intent(in), contiguous :: coordinates(:, :)
     integer(c_int64_t), intent(in), contiguous :: triangles(:, :)
-    type(hxs_generate_options), intent(in), optional, target :: options
+    type(hxs_generate_options), intent(in), target :: options
     type(hxs_mesh), intent(out) :: out_mesh
     type(hxs_generate_report), intent(inout) :: report
     integer(c_int32_t), intent(out) :: stat
     integer(c_int64_t), allocatable :: triangles_c(:, :)
-    type(c_ptr) :: options_p
     if (size(coordinates, 1) /= 3) then
       stat = c_hxs_set_error(HXS_ERROR_INVALID_ARGUMENT, "hxs_generate_sweep_arrays: coordinates has shape (" // &
         int_text(size(coordinates, 1)) // ", " // int_text(size(coordinates, 2)) // "), expected (3, n)" // c_null_char)
@@ -222,10 +237,31 @@ contains
       return
     end if
     triangles_c = triangles - 1
-    options_p = c_null_ptr
-    if (present(options)) options_p = c_loc(options)
     stat = c_hxs_generate_sweep_arrays(coordinates, int(size(coordinates, 2), c_int64_t), triangles_c, &
-      int(size(triangles, 2), c_int64_t), options_p, out_mesh%p, report)
-  end subroutine hxs_generate_sweep_arrays
+      int(size(triangles, 2), c_int64_t), c_loc(options), out_mesh%p, report)
+  end subroutine hxs_generate_sweep_arrays_with_options
+
+  !> hxs_generate_sweep_arrays: without options (all defaults).
+  subroutine hxs_generate_sweep_arrays_defaults(coordinates, triangles, out_mesh, report, stat)
+    real(c_double), intent(in), contiguous :: coordinates(:, :)
+    integer(c_int64_t), intent(in), contiguous :: triangles(:, :)
+    type(hxs_mesh), intent(out) :: out_mesh
+    type(hxs_generate_report), intent(inout) :: report
+    integer(c_int32_t), intent(out) :: stat
+    integer(c_int64_t), allocatable :: triangles_c(:, :)
+    if (size(coordinates, 1) /= 3) then
+      stat = c_hxs_set_error(HXS_ERROR_INVALID_ARGUMENT, "hxs_generate_sweep_arrays: coordinates has shape (" // &
+        int_text(size(coordinates, 1)) // ", " // int_text(size(coordinates, 2)) // "), expected (3, n)" // c_null_char)
+      return
+    end if
+    if (size(triangles, 1) /= 3) then
+      stat = c_hxs_set_error(HXS_ERROR_INVALID_ARGUMENT, "hxs_generate_sweep_arrays: triangles has shape (" // &
+        int_text(size(triangles, 1)) // ", " // int_text(size(triangles, 2)) // "), expected (3, n)" // c_null_char)
+      return
+    end if
+    triangles_c = triangles - 1
+    stat = c_hxs_generate_sweep_arrays(coordinates, int(size(coordinates, 2), c_int64_t), triangles_c, &
+      int(size(triangles, 2), c_int64_t), c_null_ptr, out_mesh%p, report)
+  end subroutine hxs_generate_sweep_arrays_defaults
 
 end module hexstruct_generate

@@ -6,7 +6,9 @@ The shared library is found through $HEXSTRUCT_LIBRARY, else next to this file (
 Ids are 0-based as in C; arrays go in and come out as NumPy arrays ((n, width) for rows of
 several values). Failures raise HexstructError carrying the status code and the library's
 message. Every C function is also available, one to one, in hexstruct_capi (generated from
-the API description); this module adds classes that own their handles.
+the API description), and so is every call on a handle as a method of MeshCalls,
+StructureCalls, ... (generated too); the classes here derive from those and add only what is
+not one C call: options from keywords, reports as dicts, ragged lists, typed arrays.
 
     import hexstruct
     mesh = hexstruct.Mesh.read("part.vtk")
@@ -32,6 +34,11 @@ for _name in dir(capi):
     if _name.startswith("HXS_") and isinstance(getattr(capi, _name), int):
         globals()[_name[4:]] = getattr(capi, _name)
 METRICS = {n[len("HXS_METRIC_"):].lower(): v for n, v in capi.ENUMS["hxs_metric"].items() if not n.endswith("_COUNT")}
+# NumPy integer types written as integer arrays; everything else as doubles.
+_DATA_TYPES = {np.int8: (capi.HXS_DATA_INT32, np.int32), np.int16: (capi.HXS_DATA_INT32, np.int32),
+               np.int32: (capi.HXS_DATA_INT32, np.int32), np.uint8: (capi.HXS_DATA_INT32, np.int32),
+               np.uint16: (capi.HXS_DATA_INT32, np.int32), np.int64: (capi.HXS_DATA_INT64, np.int64),
+               np.uint32: (capi.HXS_DATA_INT64, np.int64)}
 
 
 def version():
@@ -94,36 +101,8 @@ def has_feature(feature):
     return bool(capi.has_feature(feature))
 
 
-class _Handle:
-    """Owns one library handle: closed explicitly, by `with`, or when collected."""
-
-    _subject = None  # "mesh", "structure", "surface": names hxs_<subject>_destroy and _num_*
-
-    def __init__(self, handle):
-        self._handle = handle
-
-    def close(self):
-        if self._handle:
-            getattr(capi, "%s_destroy" % self._subject)(self._handle)
-            self._handle = None
-
-    def __del__(self):
-        self.close()
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-
-    def _count(self, name):
-        return getattr(capi, "%s_num_%s" % (self._subject, name))(self._handle)
-
-
-class Mesh(_Handle):
+class Mesh(capi.MeshCalls):
     """An immutable hex mesh (vertex coordinates, hexes in VTK_HEXAHEDRON order)."""
-
-    _subject = "mesh"
 
     @classmethod
     def create(cls, coordinates, hexes):
@@ -140,16 +119,21 @@ class Mesh(_Handle):
 
     def write(self, path, format=None, binary=False, point_data=None, cell_data=None):
         """Write the mesh; point_data/cell_data map names to arrays of one entry (row) per
-        vertex/hex (legacy .vtk and .vtu only)."""
+        vertex/hex (legacy .vtk and .vtu; Exodus as variables). Integer NumPy arrays are
+        written as integers (int32 or int64), others as doubles."""
         arrays, keep = [], []
         for on_cells, data in ((0, point_data or {}), (1, cell_data or {})):
             for name, values in data.items():
-                a = np.ascontiguousarray(values, dtype=np.float64)
+                a = np.asarray(values)
+                kind, dtype = _DATA_TYPES.get(a.dtype.type, (capi.HXS_DATA_FLOAT64, np.float64))
+                a = np.ascontiguousarray(a, dtype=dtype)
                 entries = a.shape[0] if a.ndim else 1
-                components = a.size // entries if entries else 1
                 keep.append((name.encode(), a))
-                arrays.append(capi.hxs_data_array(keep[-1][0], on_cells, components, entries,
-                                                  a.ctypes.data))
+                d = capi.hxs_data_array(name=keep[-1][0], on_cells=on_cells, num_entries=entries, type=kind,
+                                        components=a.size // entries if entries else 1)
+                field = {capi.HXS_DATA_INT32: "int32_values", capi.HXS_DATA_INT64: "int64_values"}.get(kind, "values")
+                setattr(d, field, a.ctypes.data)
+                arrays.append(d)
         options = capi.hxs_write_options()
         capi.write_options_init(options)
         options.binary = int(binary)
@@ -161,38 +145,14 @@ class Mesh(_Handle):
             options.num_arrays = len(arrays)
         capi.mesh_write(self._handle, path, options)
 
-    num_vertices = property(lambda self: self._count("vertices"))
-    num_hexes = property(lambda self: self._count("hexes"))
-    num_edges = property(lambda self: self._count("edges"))
-    num_quads = property(lambda self: self._count("quads"))
-    num_boundary_quads = property(lambda self: self._count("boundary_quads"))
-
-    def vertices(self):
-        """(num_vertices, 3) coordinates."""
-        return capi.mesh_copy_vertices(self._handle)
-
-    def hexes(self):
-        """(num_hexes, 8) vertex ids, VTK_HEXAHEDRON order."""
-        return capi.mesh_copy_hexes(self._handle)
-
-    def boundary_quads(self):
-        """(num_boundary_quads, 4) vertex ids, counter-clockwise seen from outside."""
-        return capi.mesh_copy_boundary_quads(self._handle)
-
-    def bounding_box(self):
-        """[xmin, ymin, zmin, xmax, ymax, zmax]."""
-        return capi.mesh_get_bounding_box(self._handle)
-
-    def read_notes(self):
-        """What the reader noted about the file, one note per line."""
-        return capi.mesh_copy_read_notes(self._handle)
-
     def arrays(self):
-        """The data arrays read with the mesh: {name: (on_cells, (entries, components) array)}."""
+        """The data arrays read with the mesh: {name: (on_cells, (entries, components) array)};
+        integer arrays (VTK integer types, MEDIT refs) come back as int64 arrays."""
         out = {}
-        for k in range(capi.mesh_num_arrays(self._handle)):
-            name, on_cells, components = capi.mesh_get_array_info(self._handle, k)
-            out[name] = (bool(on_cells), capi.mesh_copy_array(self._handle, k).reshape(-1, components))
+        for k in range(self.num_arrays):
+            name, on_cells, components = self.array_info(k)
+            values = self.array_int64(k) if self.array_type(k) != capi.HXS_DATA_FLOAT64 else self.array(k)
+            out[name] = (bool(on_cells), values.reshape(-1, components))
         return out
 
     def quality(self, threads=0, progress=None, reference_volume=None):
@@ -278,68 +238,29 @@ class Mesh(_Handle):
         return out
 
 
-class Surface(_Handle):
+class Surface(capi.SurfaceCalls):
     """A triangle surface read from OFF, OBJ, STL or PLY (the input of generation)."""
-
-    _subject = "surface"
 
     @classmethod
     def read(cls, path):
         return cls(capi.surface_read(path))
-
-    num_vertices = property(lambda self: self._count("vertices"))
-    num_triangles = property(lambda self: self._count("triangles"))
-
-    def vertices(self):
-        """(num_vertices, 3) coordinates."""
-        return capi.surface_copy_vertices(self._handle)
-
-    def triangles(self):
-        """(num_triangles, 3) vertex ids."""
-        return capi.surface_copy_triangles(self._handle)
 
 
 def _ragged(offsets, values):
     return [values[offsets[k]:offsets[k + 1]] for k in range(len(offsets) - 1)]
 
 
-class Structure(_Handle):
+class Structure(capi.StructureCalls):
     """The global structure of a mesh (hxs_structure_t): singularity graph, base-complex
     (nodes, edges, patches, components as structured blocks), sheets and chords.
 
     Ids are 0-based and HXS_ID_INVALID stays -1, as in C. Immutable; owns its data and
     outlives the mesh (only the write methods need the mesh again)."""
 
-    _subject = "structure"
-
     @classmethod
     def extract(cls, mesh, progress=None):
         """progress(fraction, stage) may return True to cancel (HexstructError, status 12)."""
         return cls(capi.structure_extract(mesh._handle, _progress_options(capi.hxs_structure_options, progress)))
-
-    def _copy(self, name, *args):
-        return getattr(capi, "structure_copy_" + name)(self._handle, *args)
-
-    num_singular_edges = property(lambda self: self._count("singular_edges"))
-    num_singular_nodes = property(lambda self: self._count("singular_nodes"))
-    num_nodes = property(lambda self: self._count("nodes"))
-    num_edges = property(lambda self: self._count("edges"))
-    num_patches = property(lambda self: self._count("patches"))
-    num_components = property(lambda self: self._count("components"))
-    num_sheets = property(lambda self: self._count("sheets"))
-    num_chords = property(lambda self: self._count("chords"))
-    num_degenerate_components = property(lambda self: self._count("degenerate_components"))
-
-    def num_singular_edges_of_valence(self, valence):
-        return capi.structure_num_singular_edges_of_valence(self._handle, valence)
-
-    def singular_edge_values(self):
-        """(num_singular_edges, 3): valence, boundary (0/1), closed (0/1)."""
-        return self._copy("singular_edge_values")
-
-    def singular_edge_nodes(self):
-        """(num_singular_edges, 2): start and end singular node (-1 for a loop without node)."""
-        return self._copy("singular_edge_nodes")
 
     def singular_edges_by_valence(self):
         """{valence: number of singular edges}, valences ascending."""
@@ -349,98 +270,15 @@ class Structure(_Handle):
 
     def singular_edge_chains(self):
         """The mesh vertices of each singular edge (closed ones repeat their first vertex)."""
-        return _ragged(self._copy("singular_edge_offsets"), self._copy("singular_edge_vertices"))
-
-    def singular_nodes(self):
-        """The mesh vertex of each singular node."""
-        return self._copy("singular_nodes")
-
-    def nodes(self):
-        """The mesh vertex of each base-complex node."""
-        return self._copy("nodes")
-
-    def edge_nodes(self):
-        """(num_edges, 2): start and end node of each base-complex edge."""
-        return self._copy("edge_nodes")
-
-    def edge_singular_edges(self):
-        """The singular edge each base-complex edge lies on, -1 if regular."""
-        return self._copy("edge_singular_edges")
-
-    def edge_boundary(self):
-        """1 for base-complex edges on the boundary, else 0."""
-        return self._copy("edge_boundary")
+        return _ragged(self.singular_edge_offsets(), self.singular_edge_vertices())
 
     def edge_chains(self):
         """The mesh vertices of each base-complex edge, from its start to its end node."""
-        return _ragged(self._copy("edge_offsets"), self._copy("edge_vertices"))
-
-    def patch_nodes(self):
-        """(num_patches, 4) corner nodes in cyclic order (-1 for a degenerate patch)."""
-        return self._copy("patch_nodes")
-
-    def patch_components(self):
-        """(num_patches, 2) components; the second is -1 on the boundary."""
-        return self._copy("patch_components")
-
-    def hex_components(self):
-        """The component of every hex."""
-        return self._copy("hex_components")
-
-    def hex_ijk(self):
-        """(num_hexes, 3): (i, j, k) of every hex inside its block; -1 in degenerate components."""
-        return self._copy("hex_ijk")
-
-    def component_dims(self):
-        """(num_components, 3): (ni, nj, nk); 0 for a degenerate component."""
-        return self._copy("component_dims")
-
-    def component_corners(self):
-        """(num_components, 8) corner mesh vertices in VTK_HEXAHEDRON order (-1 if degenerate)."""
-        return self._copy("component_corners")
-
-    def degenerate_components(self):
-        return self._copy("degenerate_components")
-
-    def problems(self):
-        """Why components or patches are degenerate, one line each; "" if none."""
-        return self._copy("problems")
-
-    def sheets(self):
-        """(num_sheets, 2): closed, configuration bits."""
-        return self._copy("sheets")
-
-    def chords(self):
-        """(num_chords, 2): closed, configuration bits."""
-        return self._copy("chords")
-
-    def sheet_members(self, sheet, kind):
-        """One part (MEMBER_*) of a sheet, ids ascending."""
-        return self._copy("sheet_members", sheet, kind)
-
-    def chord_members(self, chord, kind):
-        """One part (MEMBER_*) of a chord, ids ascending."""
-        return self._copy("chord_members", chord, kind)
-
-    def edge_sheets(self):
-        """The sheet of every base-complex edge."""
-        return self._copy("edge_sheets")
-
-    def patch_chords(self):
-        """The chord of every patch."""
-        return self._copy("patch_chords")
-
-    def write_singular_edges(self, mesh, path):
-        """Legacy VTK polylines of the singular edges; mesh is the one extracted from."""
-        capi.structure_write_singular_edges(self._handle, mesh._handle, path)
-
-    def write_wireframe(self, mesh, path):
-        """Legacy VTK polylines of the base-complex edges."""
-        capi.structure_write_wireframe(self._handle, mesh._handle, path)
+        return _ragged(self.edge_offsets(), self.edge_vertices())
 
     def summary(self):
         """The counts under the keys of `hexstruct structure --json` (without file and hexes),
-        from hxs_structure_get_summary."""
+        from hxs_structure_get_summary (whose struct StructureCalls.summary returns)."""
         s = capi.structure_get_summary(self._handle)
         out = {"components": s.num_components, "patches": s.num_patches, "edges": s.num_edges,
                "nodes": s.num_nodes, "singular_edges": s.num_singular_edges,
@@ -453,3 +291,7 @@ class Structure(_Handle):
         out["degenerate_components"] = s.num_degenerate_components
         out["problems"] = self.problems()
         return out
+
+
+# Calls that return a new handle return an object of these classes.
+capi.HANDLE_CLASSES.update(mesh=Mesh, structure=Structure, surface=Surface)

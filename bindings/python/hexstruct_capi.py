@@ -42,6 +42,10 @@ HXS_FORMAT_EXODUS = 6
 HXS_FORMAT_CGNS = 7
 HXS_FORMAT_ABAQUS = 8
 ENUMS['hxs_format'] = {'HXS_FORMAT_AUTO': 0, 'HXS_FORMAT_VTK_LEGACY': 1, 'HXS_FORMAT_VTU': 2, 'HXS_FORMAT_MEDIT': 3, 'HXS_FORMAT_OVM': 4, 'HXS_FORMAT_GMSH': 5, 'HXS_FORMAT_EXODUS': 6, 'HXS_FORMAT_CGNS': 7, 'HXS_FORMAT_ABAQUS': 8}
+HXS_DATA_FLOAT64 = 0
+HXS_DATA_INT32 = 1
+HXS_DATA_INT64 = 2
+ENUMS['hxs_data_type'] = {'HXS_DATA_FLOAT64': 0, 'HXS_DATA_INT32': 1, 'HXS_DATA_INT64': 2}
 HXS_PROBLEM_DEGENERATE_HEX = 0
 HXS_PROBLEM_INVERTED_HEX = 1
 HXS_PROBLEM_DUPLICATE_HEX = 2
@@ -129,7 +133,8 @@ class hxs_read_options(ctypes.Structure):
 class hxs_data_array(ctypes.Structure):
     """Mirrors the C struct hxs_data_array."""
     _fields_ = [('name', ctypes.c_char_p), ('on_cells', ctypes.c_int32), ('components', ctypes.c_int32),
-                ('num_entries', ctypes.c_int64), ('values', ctypes.c_void_p)]
+                ('num_entries', ctypes.c_int64), ('values', ctypes.c_void_p), ('type', ctypes.c_int32),
+                ('int32_values', ctypes.c_void_p), ('int64_values', ctypes.c_void_p)]
 
 
 class hxs_write_options(ctypes.Structure):
@@ -394,6 +399,8 @@ PROTOTYPES = {
     'hxs_mesh_num_arrays': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_mesh_get_array_info': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.POINTER(ctypes.c_char_p), ctypes.POINTER(ctypes.c_int32), ctypes.POINTER(ctypes.c_int32)]),
     'hxs_mesh_copy_array': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.POINTER(ctypes.c_double), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
+    'hxs_mesh_get_array_type': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.POINTER(ctypes.c_int32)]),
+    'hxs_mesh_copy_array_int64': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int64, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
     'hxs_validation_report_init': ('hexstruct', None, [ctypes.POINTER(hxs_validation_report)]),
     'hxs_mesh_validate': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.POINTER(hxs_validation_report)]),
     'hxs_mesh_copy_problems': ('hexstruct', ctypes.c_int32, [ctypes.c_void_p, ctypes.c_int32, ctypes.POINTER(ctypes.c_int64), ctypes.c_int64, ctypes.POINTER(ctypes.c_int64)]),
@@ -559,9 +566,12 @@ def check(status):
         raise HexstructError(status, library().hxs_last_error().decode("utf-8", "replace"))
 
 
+def _dtype(ctype, np):
+    return {ctypes.c_double: np.float64, ctypes.c_int32: np.int32}.get(ctype, np.int64)
+
+
 def _array_in(values, ctype, width, np):
-    dtype = np.float64 if ctype is ctypes.c_double else np.int64
-    a = np.ascontiguousarray(values, dtype=dtype)
+    a = np.ascontiguousarray(values, dtype=_dtype(ctype, np))
     if a.size % width:
         raise ValueError("array of %d values is not a multiple of %d" % (a.size, width))
     return a, a.size // width
@@ -570,8 +580,7 @@ def _array_in(values, ctype, width, np):
 def _copy(f, args, ctype, width, np):
     required = ctypes.c_int64(0)
     check(f(*args, None, 0, ctypes.byref(required)))
-    dtype = np.float64 if ctype is ctypes.c_double else np.int64
-    out = np.empty(required.value, dtype=dtype)
+    out = np.empty(required.value, dtype=_dtype(ctype, np))
     if required.value:
         check(f(*args, out.ctypes.data_as(ctypes.POINTER(ctype)), required.value, ctypes.byref(required)))
     return out.reshape(-1, width) if width > 1 else out
@@ -760,9 +769,23 @@ def mesh_get_array_info(mesh, index):
 
 
 def mesh_copy_array(mesh, index):
-    """Copy a data array read with the mesh: entries*components doubles."""
+    """Copy a data array read with the mesh: entries*components doubles"""
     import numpy as np
     out_values = _copy(library('hexstruct').hxs_mesh_copy_array, (mesh, index,), ctypes.c_double, 1, np)
+    return out_values
+
+
+def mesh_get_array_type(mesh, index):
+    """The type of a data array read with the mesh: HXS_DATA_INT32 or HXS_DATA_INT64 for the integer"""
+    out_type = ctypes.c_int32()
+    check(library('hexstruct').hxs_mesh_get_array_type(mesh, index, ctypes.byref(out_type)))
+    return out_type.value
+
+
+def mesh_copy_array_int64(mesh, index):
+    """Copy an integer data array read with the mesh: entries*components"""
+    import numpy as np
+    out_values = _copy(library('hexstruct').hxs_mesh_copy_array_int64, (mesh, index,), ctypes.c_int64, 1, np)
     return out_values
 
 
@@ -1555,3 +1578,453 @@ def generate_sweep_arrays(coordinates, triangles, options=None):
     generate_report_init(report)
     check(library('hexstruct_generate').hxs_generate_sweep_arrays(coordinates_a.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), coordinates_n, triangles_a.ctypes.data_as(ctypes.POINTER(ctypes.c_int64)), triangles_n, _struct_arg(options, hxs_generate_options), ctypes.byref(out_mesh), ctypes.byref(report)))
     return (out_mesh.value, report)
+
+
+
+# ---- The calls on each handle as methods ------------------------------------------------------
+# hexstruct.py's classes (Mesh, Structure, ...) derive from these and add only what is not
+# one C call (options from keywords, dicts, ragged lists); they register themselves in
+# HANDLE_CLASSES so that calls returning a new handle return an object of that class.
+
+HANDLE_CLASSES = {}
+
+
+def _wrap(subject, handle):
+    cls = HANDLE_CLASSES.get(subject)
+    return cls(handle) if cls else handle
+
+
+def _raw(value):
+    """A handle argument: an object of a handle class or a raw c_void_p value."""
+    return value._handle if isinstance(value, HandleBase) else value
+
+
+class HandleBase:
+    """Owns one library handle: closed explicitly, by `with`, or when collected."""
+
+    _subject = None  # "mesh", "structure", ...: names hxs_<subject>_destroy
+
+    def __init__(self, handle):
+        self._handle = handle
+
+    def close(self):
+        if self._handle:
+            globals()["%s_destroy" % self._subject](self._handle)
+            self._handle = None
+
+    def __del__(self):
+        self.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+
+class MeshCalls(HandleBase):
+    """The calls on a hxs_mesh_t as methods (hxs_mesh_, copy_ and get_ dropped)."""
+
+    _subject = "mesh"
+
+    def write(self, path, options=None):
+        """Write a mesh atomically (temporary file beside the target, then rename). Links are followed
+        (the link's final target is replaced); a target that is not a regular file is refused."""
+        return mesh_write(self._handle, path, options)
+
+    num_vertices = property(lambda self: mesh_num_vertices(self._handle),
+                  doc="Number of vertices.")
+
+    num_hexes = property(lambda self: mesh_num_hexes(self._handle),
+                  doc="Number of hexes.")
+
+    num_edges = property(lambda self: mesh_num_edges(self._handle),
+                  doc="Number of edges (unique edges; topology is built on first use).")
+
+    num_quads = property(lambda self: mesh_num_quads(self._handle),
+                  doc="Number of quads (unique quads; topology is built on first use).")
+
+    num_boundary_quads = property(lambda self: mesh_num_boundary_quads(self._handle),
+                  doc="Number of boundary quads (quads in exactly one hex).")
+
+    def vertices(self):
+        """Copy the coordinates: 3*num_vertices doubles, xyz interleaved."""
+        return mesh_copy_vertices(self._handle)
+
+    def hexes(self):
+        """Copy hex connectivity: 8*num_hexes vertex ids, VTK_HEXAHEDRON order."""
+        return mesh_copy_hexes(self._handle)
+
+    def boundary_quads(self):
+        """Copy the boundary quads: 4 vertex ids each, counter-clockwise seen from outside the volume."""
+        return mesh_copy_boundary_quads(self._handle)
+
+    def bounding_box(self):
+        """Axis-aligned bounding box {xmin, ymin, zmin, xmax, ymax, zmax}; all zero for an empty mesh."""
+        return mesh_get_bounding_box(self._handle)
+
+    def read_notes(self):
+        """What the reader noted about the file (skipped sections etc.), one note per line; "" for
+        meshes not read from a file."""
+        return mesh_copy_read_notes(self._handle)
+
+    num_arrays = property(lambda self: mesh_num_arrays(self._handle),
+                  doc="Number of data arrays read with the mesh (point and cell data of VTK "
+                      "files).")
+
+    def array_info(self, index):
+        """Name, association and width of a data array read with the mesh."""
+        return mesh_get_array_info(self._handle, index)
+
+    def array(self, index):
+        """Copy a data array read with the mesh: entries*components doubles (integer arrays too: their
+        values are exact in a double)."""
+        return mesh_copy_array(self._handle, index)
+
+    def array_type(self, index):
+        """The type of a data array read with the mesh: HXS_DATA_INT32 or HXS_DATA_INT64 for the
+        integer arrays of legacy VTK and VTU files (and MEDIT references, block ids), else
+        HXS_DATA_FLOAT64."""
+        return mesh_get_array_type(self._handle, index)
+
+    def array_int64(self, index):
+        """Copy an integer data array read with the mesh: entries*components int64_t values."""
+        return mesh_copy_array_int64(self._handle, index)
+
+    def validate(self):
+        """Validate the mesh (computed once per handle, then cached)."""
+        return mesh_validate(self._handle)
+
+    def problems(self, kind):
+        """Copy the ids of one kind of problem, ascending."""
+        return mesh_copy_problems(self._handle, kind)
+
+    def boundary_faces(self):
+        """Copy the boundary as (owning hex, local face) pairs: 2*num_boundary_quads values, in the
+        order of hxs_mesh_copy_boundary_quads (pair q is boundary quad q)."""
+        return mesh_copy_boundary_faces(self._handle)
+
+    def num_sets(self, kind):
+        """Number of sets of one kind."""
+        return mesh_num_sets(self._handle, kind)
+
+    def set_info(self, kind, index):
+        """Id, name and size (entries: vertices, sides or hexes) of one set."""
+        return mesh_get_set_info(self._handle, kind, index)
+
+    def node_set(self, index):
+        """Copy node set `index`: its vertex ids."""
+        return mesh_copy_node_set(self._handle, index)
+
+    def side_set(self, index):
+        """Copy side set `index`: (hex id, local face) pairs."""
+        return mesh_copy_side_set(self._handle, index)
+
+    def element_block(self, index):
+        """Copy element block `index`: its hex ids, ascending."""
+        return mesh_copy_element_block(self._handle, index)
+
+    def with_node_set(self, id, name, vertices):
+        """A new mesh: `mesh` plus a node set (replacing one with the same id)."""
+        return _wrap('mesh', mesh_with_node_set(self._handle, id, name, vertices))
+
+    def with_side_set(self, id, name, hexes, faces):
+        """A new mesh: `mesh` plus a side set (replacing one with the same id)."""
+        return _wrap('mesh', mesh_with_side_set(self._handle, id, name, hexes, faces))
+
+    def with_element_block(self, id, name, hexes):
+        """A new mesh: `mesh` plus an element block (replacing one with the same id)."""
+        return _wrap('mesh', mesh_with_element_block(self._handle, id, name, hexes))
+
+    def with_blocks_from_labels(self, labels, id_offset, name_prefix):
+        """A new mesh whose element blocks come from one label per hex (a component id from
+        hxs_structure_copy_hex_components, a material id): one block per distinct label, block id =
+        label + id_offset (must be >= 1; labels are 0-based in C, 1-based in Fortran), name =
+        name_prefix followed by the label. Replaces the mesh's blocks; other sets are kept."""
+        return _wrap('mesh', mesh_with_blocks_from_labels(self._handle, labels, id_offset, name_prefix))
+
+    def fem_eigenvalues(self, application, options=None):
+        """The smallest non-trivial and the largest eigenvalue of one application's FEM system on a
+        mesh (the plain Rayleigh quotient x'Ax/x'x, as the dissertation; null spaces removed).
+        options->applications and threads are ignored."""
+        return mesh_fem_eigenvalues(self._handle, application, options)
+
+
+class SurfaceCalls(HandleBase):
+    """The calls on a hxs_surface_t as methods (hxs_surface_, copy_ and get_ dropped)."""
+
+    _subject = "surface"
+
+    num_vertices = property(lambda self: surface_num_vertices(self._handle),
+                  doc="Number of vertices.")
+
+    num_triangles = property(lambda self: surface_num_triangles(self._handle),
+                  doc="Number of triangles.")
+
+    def vertices(self):
+        """Copy the coordinates: 3*num_vertices doubles, xyz interleaved."""
+        return surface_copy_vertices(self._handle)
+
+    def triangles(self):
+        """Copy the triangles: 3*num_triangles vertex ids."""
+        return surface_copy_triangles(self._handle)
+
+
+class StructureCalls(HandleBase):
+    """The calls on a hxs_structure_t as methods (hxs_structure_, copy_ and get_ dropped)."""
+
+    _subject = "structure"
+
+    num_singular_edges = property(lambda self: structure_num_singular_edges(self._handle),
+                  doc="Number of singular edges of the singularity graph.")
+
+    num_singular_nodes = property(lambda self: structure_num_singular_nodes(self._handle),
+                  doc="Number of singular nodes of the singularity graph.")
+
+    num_nodes = property(lambda self: structure_num_nodes(self._handle),
+                  doc="Number of base-complex nodes.")
+
+    num_edges = property(lambda self: structure_num_edges(self._handle),
+                  doc="Number of base-complex edges.")
+
+    num_patches = property(lambda self: structure_num_patches(self._handle),
+                  doc="Number of base-complex patches.")
+
+    num_components = property(lambda self: structure_num_components(self._handle),
+                  doc="Number of base-complex components (|BC|, the structure's complexity).")
+
+    num_sheets = property(lambda self: structure_num_sheets(self._handle),
+                  doc="Number of base-complex sheets.")
+
+    num_chords = property(lambda self: structure_num_chords(self._handle),
+                  doc="Number of base-complex chords.")
+
+    num_degenerate_components = property(lambda self: structure_num_degenerate_components(self._handle),
+                  doc="Number of components that are not topological cubes.")
+
+    def summary(self):
+        """All counts of a structure."""
+        return structure_get_summary(self._handle)
+
+    def num_singular_edges_of_valence(self, valence):
+        """Number of singular edges of a valence (interior and boundary ones together)."""
+        return structure_num_singular_edges_of_valence(self._handle, valence)
+
+    def singular_edge_values(self):
+        """Copy the singular edges' values: 3 each: valence, boundary (0/1), closed (0/1)."""
+        return structure_copy_singular_edge_values(self._handle)
+
+    def singular_edge_nodes(self):
+        """Copy the singular edges' end nodes: 2 singular node ids each, start and end (HXS_ID_INVALID
+        for a loop without node; a loop through one node has it at both ends)."""
+        return structure_copy_singular_edge_nodes(self._handle)
+
+    def singular_edge_offsets(self):
+        """The singular edges as vertex chains (ragged): num_singular_edges+1 offsets; edge s has the
+        mesh vertices offsets[s] .. offsets[s+1]-1 of hxs_structure_copy_singular_edge_vertices(),
+        k+1 vertices for k mesh edges, the first repeated at the end of a closed edge."""
+        return structure_copy_singular_edge_offsets(self._handle)
+
+    def singular_edge_vertices(self):
+        """The mesh vertices of the singular edges' chains, see
+        hxs_structure_copy_singular_edge_offsets()."""
+        return structure_copy_singular_edge_vertices(self._handle)
+
+    def singular_nodes(self):
+        """Copy the mesh vertex of every singular node (num_singular_nodes values)."""
+        return structure_copy_singular_nodes(self._handle)
+
+    def nodes(self):
+        """Copy the mesh vertex of every base-complex node (num_nodes values)."""
+        return structure_copy_nodes(self._handle)
+
+    def edge_nodes(self):
+        """Copy the base-complex edges' end nodes: 2 node ids each, start and end."""
+        return structure_copy_edge_nodes(self._handle)
+
+    def edge_singular_edges(self):
+        """Copy the singular edge every base-complex edge lies on (num_edges ids; HXS_ID_INVALID if
+        regular)."""
+        return structure_copy_edge_singular_edges(self._handle)
+
+    def edge_boundary(self):
+        """Copy whether each base-complex edge is on the boundary (num_edges 0/1 values)."""
+        return structure_copy_edge_boundary(self._handle)
+
+    def edge_offsets(self):
+        """The base-complex edges as vertex chains (ragged), as the singular-edge pair: num_edges+1
+        offsets into hxs_structure_copy_edge_vertices()."""
+        return structure_copy_edge_offsets(self._handle)
+
+    def edge_vertices(self):
+        """The mesh vertices of each base-complex edge's chain, from its start node to its end node."""
+        return structure_copy_edge_vertices(self._handle)
+
+    def patch_nodes(self):
+        """Copy the patches' corners: 4 node ids each in cyclic order (HXS_ID_INVALID for a degenerate
+        patch)."""
+        return structure_copy_patch_nodes(self._handle)
+
+    def patch_components(self):
+        """Copy the patches' components: 2 component ids each (the second HXS_ID_INVALID on the
+        boundary)."""
+        return structure_copy_patch_components(self._handle)
+
+    def hex_components(self):
+        """Copy the component of every hex (num_hexes values)."""
+        return structure_copy_hex_components(self._handle)
+
+    def hex_ijk(self):
+        """Copy every hex's (i,j,k) inside its component's block: 3*num_hexes values, 0 <= i < ni etc.;
+        -1 -1 -1 for hexes of degenerate components."""
+        return structure_copy_hex_ijk(self._handle)
+
+    def component_dims(self):
+        """Copy every component's block dimensions (ni, nj, nk): 3*num_components values, 0 0 0 for a
+        degenerate component."""
+        return structure_copy_component_dims(self._handle)
+
+    def component_corners(self):
+        """Copy every component's 8 corner vertices (mesh vertex ids) in VTK_HEXAHEDRON order: corner 0
+        at block position (0,0,0), 1 at (ni,0,0), 2 at (ni,nj,0), 3 at (0,nj,0), 4..7 the same at
+        nk. 8*num_components values, HXS_ID_INVALID for a degenerate component."""
+        return structure_copy_component_corners(self._handle)
+
+    def degenerate_components(self):
+        """Copy the ids of the degenerate components (not topological cubes), ascending."""
+        return structure_copy_degenerate_components(self._handle)
+
+    def problems(self):
+        """Why components or patches are degenerate, one line each ("component 7 (12 hexes) is not a
+        topological cube: ..."); "" if none."""
+        return structure_copy_problems(self._handle)
+
+    def sheets(self):
+        """Copy the sheets: 2 values each: closed (0/1: no middle edge on the boundary) and the
+        hxs_configuration bits."""
+        return structure_copy_sheets(self._handle)
+
+    def chords(self):
+        """Copy the chords: 2 values each: closed (0/1: no middle patch on the boundary) and the
+        hxs_configuration bits."""
+        return structure_copy_chords(self._handle)
+
+    def sheet_members(self, sheet, kind):
+        """Copy one part of a sheet (ids ascending)."""
+        return structure_copy_sheet_members(self._handle, sheet, kind)
+
+    def chord_members(self, chord, kind):
+        """Copy one part of a chord (ids ascending)."""
+        return structure_copy_chord_members(self._handle, chord, kind)
+
+    def edge_sheets(self):
+        """Copy the sheet of every base-complex edge (num_edges values; each edge is in exactly one
+        sheet's middle edges)."""
+        return structure_copy_edge_sheets(self._handle)
+
+    def patch_chords(self):
+        """Copy the chord of every patch (num_patches values; each patch is in exactly one chord's
+        middle patches)."""
+        return structure_copy_patch_chords(self._handle)
+
+    def write_singular_edges(self, mesh, path):
+        """Write the singular edges as legacy VTK polylines (ASCII) for viewing, atomically. Cell data:
+        valence, boundary, closed, singular_edge."""
+        return structure_write_singular_edges(self._handle, _raw(mesh), path)
+
+    def write_wireframe(self, mesh, path):
+        """Write the base-complex wireframe (one polyline per base-complex edge) as legacy VTK,
+        atomically. Cell data: valence (components around), singular_valence (0 if regular), sheet,
+        boundary, edge."""
+        return structure_write_wireframe(self._handle, _raw(mesh), path)
+
+    def lattice_hexes(self, component):
+        """Copy component `component`'s hexes in lattice order: ni*nj*nk hex ids, i fastest (dims from
+        hxs_structure_copy_component_dims)."""
+        return structure_copy_lattice_hexes(self._handle, component)
+
+    def lattice_vertices(self, mesh, component):
+        """Copy component `component`'s vertices in lattice order: (ni+1)(nj+1)(nk+1) vertex ids,
+        vertex (i,j,k) at index i + (ni+1)(j + (nj+1)k)."""
+        return structure_copy_lattice_vertices(self._handle, _raw(mesh), component)
+
+    def num_block_interfaces(self, mesh):
+        """Number of block interfaces: patches between two non-degenerate components."""
+        return structure_num_block_interfaces(self._handle, _raw(mesh))
+
+    def block_interfaces(self, mesh):
+        """Copy the block interfaces, HXS_BLOCK_INTERFACE_VALUES per interface: patch, block a, block b
+        (component ids), side of a, side of b (0..5 = -i, +i, -j, +j, -k, +k), a's vertex index
+        range begin (i, j, k) and end (inclusive), b's begin and end, and the CGNS transform t[3]
+        (a's axis d runs along b's axis |t[d]|-1, sign = direction: b = begin_b + T (x - begin_a)).
+        Ids and positions are 1-based in Fortran, sides and the transform are not."""
+        return structure_copy_block_interfaces(self._handle, _raw(mesh))
+
+    def write_blocks(self, mesh, path):
+        """Write the block lattices: .vtm (VTK multiblock of structured grids, one .vts per block in
+        "<path without .vtm>_blocks/", point data vertex_id, cell data hex_id) or .cgns (one
+        structured zone per block, interfaces as 1-to-1 connections; needs HXS_FEATURE_CGNS).
+        Degenerate components are left out."""
+        return structure_write_blocks(self._handle, _raw(mesh), path)
+
+
+class DatasetCalls(HandleBase):
+    """The calls on a hxs_dataset_t as methods (hxs_dataset_, copy_ and get_ dropped)."""
+
+    _subject = "dataset"
+
+    num_samples = property(lambda self: dataset_num_samples(self._handle),
+                  doc="Number of samples (Hmin and Have).")
+
+    num_minimum_samples = property(lambda self: dataset_num_minimum_samples(self._handle),
+                  doc="Number of Hmin samples (ids 0 .. count-1; the Have ones follow).")
+
+    def sample(self, sample):
+        """What one sample aimed at."""
+        return dataset_get_sample(self._handle, sample)
+
+    def sample_coordinates(self, sample):
+        """Copy one sample's coordinates: 3*num_vertices doubles, xyz interleaved (its connectivity is
+        the input mesh's)."""
+        return dataset_copy_sample_coordinates(self._handle, sample)
+
+    def write(self, path):
+        """Write the dataset as one file, atomically: a text header ("hexstruct-dataset 1", then
+        "vertices V", "hexes H", "samples S", S lines "level statistic sub_range parent", then the
+        line "binary"), followed by 8*H little-endian int64 vertex ids (VTK_HEXAHEDRON order) and
+        S*3*V little-endian float64 coordinates, sample after sample (numpy.fromfile reads them)."""
+        return dataset_write(self._handle, path)
+
+    def evaluate(self, first, count, options=None):
+        """Rows first .. first+count-1 of the data matrix of a dataset, row-major (count *
+        hxs_study_num_columns() doubles). An eigenvalue whose solver did not converge is NaN.
+        Computed before anything is written."""
+        return dataset_evaluate(self._handle, first, count, options)
+
+
+class StudyCalls(HandleBase):
+    """The calls on a hxs_study_t as methods (hxs_study_, copy_ and get_ dropped)."""
+
+    _subject = "study"
+
+    def add_model(self, name, num_hexes, num_minimum_samples, values):
+        """Add one model: its name (file stem in the outputs), hex count, Hmin count and data matrix
+        (num_values = samples * hxs_study_num_columns() values of hxs_dataset_evaluate(), copied).
+        Rows with a NaN are left out of the correlation. Discards an earlier analysis."""
+        return study_add_model(self._handle, name, num_hexes, num_minimum_samples, values)
+
+    def correlation(self):
+        """Copy the averaged correlation matrix (num_columns^2 doubles, row-major), analysing first if
+        needed."""
+        return study_copy_correlation(self._handle)
+
+    def groups(self):
+        """Copy the Ward group of every column (num_columns ids 0..k-1)."""
+        return study_copy_groups(self._handle)
+
+    def write(self, folder, seconds):
+        """Write the analysis into an existing folder: summary.json (samples, models, metrics,
+        applications, correlation, clusters, rankings, findings, seconds), report.md, CSV tables and
+        SVG pictures, each file atomically."""
+        return study_write(self._handle, folder, seconds)

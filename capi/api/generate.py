@@ -135,6 +135,7 @@ function("hxs_generate_sweep_arrays", "hxs_generate_sweep() on caller arrays, wh
           ArrayIn("hxs_id", "triangles", 3, "num_triangles", ids=True,
                   doc="vertex ids, counter-clockwise seen from outside"),
           Value("hxs_id", "num_triangles", ">= 0"),
-          Options("hxs_generate_options"), HandleOut("mesh"), Report("hxs_generate_report")],
+          # The generated tests' arrays (all zeros) are refused before any progress is reported.
+          Options("hxs_generate_options", cancel=False), HandleOut("mesh"), Report("hxs_generate_report")],
          statuses=SWEEP_STATUSES, ownership="the caller destroys *out_mesh with hxs_mesh_destroy",
          threads="any", since="0.2")

@@ -77,11 +77,15 @@ def struct(name, doc, fields, role="options", since="0.1"):
     return _add(Item("struct", name=name, doc=doc, fields=fields, role=role, since=since))
 
 
-def field(ctype, name, doc, default=None, count=None, ids=False, since="0.1"):
+def field(ctype, name, doc, default=None, count=None, ids=False, since="0.1", shipped_counts=None):
     """A struct field. count: a fixed array length (an int or a constant's name). ids=True:
     its values are ids, 1-based in Fortran (shifted by the wrappers that return the struct).
-    since: the release that added it; fields are appended only."""
-    return Item("field", ctype=ctype, name=name, doc=doc, default=default, count=count, ids=ids, since=since)
+    since: the release that added it; fields are appended only. shipped_counts: the array
+    lengths older releases had, {"0.1": 10} meaning "10 up to release 0.1" (the report
+    arrays that were sized by enum counts before they became fixed capacities); the library
+    then accepts the older struct too and translates (report structs only)."""
+    return Item("field", ctype=ctype, name=name, doc=doc, default=default, count=count, ids=ids, since=since,
+                shipped_counts=shipped_counts or {})
 
 
 # ---- functions -----------------------------------------------------------------------------
@@ -120,29 +124,33 @@ def HandleOut(handle, name=None, doc=""):
     return Arg("handle_out", name or "out_" + handle, doc or "the new %s, NULL on failure" % handle, handle=handle)
 
 
-def Value(ctype, name, doc="", index=None, test=None):
+def Value(ctype, name, doc="", index=None, test=None, nan=None):
     """A scalar input passed by value (hxs_id, int32_t, double, or an enum typedef).
     index="hexes", "arrays", ...: a 0-based index into that set (1-based in Fortran);
     an out-of-range value is HXS_ERROR_OUT_OF_RANGE. test: the C expression the generated
-    tests pass (default: 0, or the enum's first value)."""
-    return Arg("value", name, doc, ctype=ctype, index=index, test=test)
+    tests pass (default: 0, or the enum's first value). nan: for a double, the status a NaN
+    gives ("INVALID_ARGUMENT", or "OK" for pure arithmetic); the generated tests pass one."""
+    return Arg("value", name, doc, ctype=ctype, index=index, test=test, nan=nan)
 
 
-def Text(name, doc="", test=None):
-    """A UTF-8, NUL-terminated input string `const char*`; NULL -> HXS_ERROR_INVALID_ARGUMENT."""
-    return Arg("text", name, doc, test=test)
+def Text(name, doc="", test=None, file=None):
+    """A UTF-8, NUL-terminated input string `const char*`; NULL -> HXS_ERROR_INVALID_ARGUMENT.
+    file="read": a file the call reads (a missing one -> HXS_ERROR_IO); file="write": a file
+    or folder it writes (one in a missing folder -> HXS_ERROR_IO). The generated tests try it."""
+    return Arg("text", name, doc, test=test, file=file)
 
 
-def ArrayIn(ctype, name, width, count, doc="", ids=False):
+def ArrayIn(ctype, name, width, count, doc="", ids=False, nan=None):
     """An input array `const <ctype>* <name>` of width*<count> values, <count> being a later
     Value argument (hxs_id). ids=True: the values are ids (1-based in Fortran). Fortran takes
-    a (width, n) array and passes n; Python any array reshapeable to (n, width)."""
-    return Arg("array_in", name, doc, ctype=ctype, width=width, count=count, ids=ids)
+    a (width, n) array and passes n; Python any array reshapeable to (n, width). nan: for
+    doubles, the status NaN values give (see Value)."""
+    return Arg("array_in", name, doc, ctype=ctype, width=width, count=count, ids=ids, nan=nan)
 
 
-def FixedIn(ctype, name, length, doc=""):
-    """An input array of a fixed length (24 corner coordinates)."""
-    return Arg("fixed_in", name, doc, ctype=ctype, length=length)
+def FixedIn(ctype, name, length, doc="", nan=None):
+    """An input array of a fixed length (24 corner coordinates); nan as for ArrayIn."""
+    return Arg("fixed_in", name, doc, ctype=ctype, length=length, nan=nan)
 
 
 def Count(name="out_count", doc="the count"):
@@ -180,10 +188,13 @@ def TextOut(name="out_text", doc=""):
     return Arg("text_out", name, doc)
 
 
-def Options(struct, name="options", doc=""):
+def Options(struct, name="options", doc="", cancel=None):
     """A nullable options struct `const <struct>* options`: NULL = all defaults; a
-    struct_size no release has shipped -> HXS_ERROR_VERSION_MISMATCH."""
-    return Arg("options", name, doc or "NULL = defaults; else initialised by %s_init()" % struct, struct=struct)
+    struct_size no release has shipped -> HXS_ERROR_VERSION_MISMATCH. When the struct has a
+    `progress` callback the generated tests pass one that cancels (HXS_ERROR_CANCELLED, no
+    output); cancel=False (with the reason in a comment) where the call never reports progress."""
+    return Arg("options", name, doc or "NULL = defaults; else initialised by %s_init()" % struct, struct=struct,
+               cancel=cancel)
 
 
 def Report(struct, name="report", doc=""):

@@ -26,7 +26,8 @@ enum("hxs_format", "File formats.", [
 ])
 
 function("hxs_mesh_create", "Create a mesh from caller arrays, which are copied.", [
-    ArrayIn("double", "coordinates", 3, "num_vertices", "3*num_vertices doubles (xyz); finite values only"),
+    ArrayIn("double", "coordinates", 3, "num_vertices", "3*num_vertices doubles (xyz); finite values only",
+            nan="INVALID_MESH"),
     Value("hxs_id", "num_vertices", ">= 0", test="8"),
     ArrayIn("hxs_id", "hexes", 8, "num_hexes", "8*num_hexes vertex ids, VTK_HEXAHEDRON order", ids=True),
     Value("hxs_id", "num_hexes", ">= 0", test="1"),
@@ -51,7 +52,7 @@ function("hxs_mesh_read",
          "options fix it. Cells other than hexes are skipped and reported in the read notes; the\n"
          "readers are strict and bounded (declared sizes are checked against the file size before\n"
          "allocating).", [
-             Text("path", "UTF-8 file name", test="HXS_TEST_DATA_DIR \"/examples/grid_2x2x2.vtk\""),
+             Text("path", "UTF-8 file name", test="HXS_TEST_DATA_DIR \"/examples/grid_2x2x2.vtk\"", file="read"),
              Options("hxs_read_options"),
              HandleOut("mesh"),
          ], statuses=[("OUT_OF_RANGE", "unknown options->format"), ("IO", "cannot open or read"),
@@ -63,12 +64,28 @@ function("hxs_mesh_read",
                        "than 2^31-1 vertices or hexes"), ("OUT_OF_MEMORY", "")],
          ownership="the caller destroys *out_mesh", threads="any", since="0.2")
 
-struct("hxs_data_array", "A named data array to write beside a mesh.", [
+enum("hxs_data_type", "How the values of a data array are typed; integer arrays are written with an integer\n"
+     "type where the format has one (legacy VTK, VTU) and as doubles elsewhere (Exodus variables).", [
+    ("HXS_DATA_FLOAT64", 0, "doubles: hxs_data_array.values"),
+    ("HXS_DATA_INT32", 1, "int32_t: hxs_data_array.int32_values"),
+    ("HXS_DATA_INT64", 2, "int64_t: hxs_data_array.int64_values, |value| <= 2^53"),
+])
+
+struct("hxs_data_array",
+       "A named data array to write beside a mesh. An element of the caller's array options.arrays:\n"
+       "its layout is that of the release whose hxs_write_options the caller holds (struct_size), so\n"
+       "a 0.1 caller's arrays (no num_entries, doubles only) are read as 0.1 laid them out. A zeroed\n"
+       "struct's type is HXS_DATA_FLOAT64.", [
     field("const char*", "name", "UTF-8; legacy VTK escapes whitespace as %XX"),
     field("int32_t", "on_cells", "1: one entry per hex; 0: one entry per vertex"),
     field("int32_t", "components", "values per entry, 1..9"),
-    field("hxs_id", "num_entries", "entries: must be the mesh's hexes (on_cells 1) or vertices (0)"),
-    field("const double*", "values", "num_entries * components doubles"),
+    field("hxs_id", "num_entries", "entries: must be the mesh's hexes (on_cells 1) or vertices (0)",
+          since="0.2"),
+    field("const double*", "values", "num_entries * components doubles (HXS_DATA_FLOAT64)"),
+    field("hxs_data_type", "type", "which of values, int32_values, int64_values holds the data;\n"
+          "HXS_DATA_FLOAT64 (0) by default", since="0.2"),
+    field("const int32_t*", "int32_values", "num_entries * components values (HXS_DATA_INT32)", since="0.2"),
+    field("const int64_t*", "int64_values", "num_entries * components values (HXS_DATA_INT64)", since="0.2"),
 ], role="plain")
 
 struct("hxs_write_options", "Options for hxs_mesh_write().", [
@@ -89,7 +106,7 @@ function("hxs_mesh_write",
          "(the link's final target is replaced); a target that is not a regular file is refused.", [
     Handle("mesh"),
     Text("path", "UTF-8 file name; the extension picks the format with HXS_FORMAT_AUTO",
-         test="HXS_TEST_OUTPUT_DIR \"/api_args.vtk\""),
+         test="HXS_TEST_OUTPUT_DIR \"/api_args.vtk\"", file="write"),
     Options("hxs_write_options"),
 ], statuses=[("INVALID_ARGUMENT", "NULL path, unknown extension, an array whose num_entries is not\n"
               "the mesh's number of hexes or vertices"), ("OUT_OF_RANGE", "unknown options->format"),
@@ -131,8 +148,23 @@ function("hxs_mesh_get_array_info", "Name, association and width of a data array
     ScalarOut("int32_t", "out_on_cells", "1: one entry per hex; 0: per vertex"),
     ScalarOut("int32_t", "out_components", "values per entry"),
 ], tests=False)
-function("hxs_mesh_copy_array", "Copy a data array read with the mesh: entries*components doubles.", [
+function("hxs_mesh_copy_array", "Copy a data array read with the mesh: entries*components doubles\n"
+         "(integer arrays too: their values are exact in a double).", [
     Handle("mesh"),
     Value("hxs_id", "index", "0 <= index < hxs_mesh_num_arrays()", index="arrays"),
     Copy("double", "out_values"),
 ], tests=False)
+function("hxs_mesh_get_array_type",
+         "The type of a data array read with the mesh: HXS_DATA_INT32 or HXS_DATA_INT64 for the integer\n"
+         "arrays of legacy VTK and VTU files (and MEDIT references, block ids), else HXS_DATA_FLOAT64.", [
+    Handle("mesh"),
+    Value("hxs_id", "index", "0 <= index < hxs_mesh_num_arrays()", index="arrays"),
+    ScalarOut("hxs_data_type", "out_type", "an HXS_DATA_* type"),
+], tests=False, since="0.2")
+function("hxs_mesh_copy_array_int64", "Copy an integer data array read with the mesh: entries*components\n"
+         "int64_t values.", [
+    Handle("mesh"),
+    Value("hxs_id", "index", "0 <= index < hxs_mesh_num_arrays()", index="arrays"),
+    Copy("int64_t", "out_values"),
+], statuses=[("INVALID_ARGUMENT", "the array is HXS_DATA_FLOAT64 (use hxs_mesh_copy_array)")],
+   tests=False, since="0.2")

@@ -117,6 +117,11 @@ struct("hxs_quality_options", "Options of the mesh evaluations.", [
           "before its large allocations", default="0", since="0.2"),
 ])
 
+# The report's arrays: fixed capacities since 0.2; 0.1 sized them by the counts of the day
+# (HXS_METRIC_COUNT 19, HXS_STATISTIC_COUNT 38), and its struct is still accepted.
+PER_METRIC = dict(count="HXS_METRIC_CAPACITY", shipped_counts={"0.1": 19})
+PER_STATISTIC = dict(count="HXS_STATISTIC_CAPACITY", shipped_counts={"0.1": 38})
+
 struct("hxs_quality_report",
        "The quality report: per metric its extremes, the first hexes attaining them and its\n"
        "average, and the 38 statistics of Table 3.1. Set struct_size (hxs_quality_report_init)\n"
@@ -125,19 +130,19 @@ struct("hxs_quality_report",
        "are 0 and all ids HXS_ID_INVALID.", [
            field("hxs_id", "num_hexes", ""),
            field("double", "reference_volume", "of the size metrics"),
-           field("double", "min", "indexed by hxs_metric", count="HXS_METRIC_CAPACITY"),
-           field("double", "max", "", count="HXS_METRIC_CAPACITY"),
-           field("double", "mean", "", count="HXS_METRIC_CAPACITY"),
-           field("hxs_id", "min_hex", "first hex with the minimum", count="HXS_METRIC_CAPACITY", ids=True),
-           field("hxs_id", "max_hex", "first hex with the maximum", count="HXS_METRIC_CAPACITY", ids=True),
+           field("double", "min", "indexed by hxs_metric", **PER_METRIC),
+           field("double", "max", "", **PER_METRIC),
+           field("double", "mean", "", **PER_METRIC),
+           field("hxs_id", "min_hex", "first hex with the minimum", **PER_METRIC, ids=True),
+           field("hxs_id", "max_hex", "first hex with the maximum", **PER_METRIC, ids=True),
            field("hxs_id", "num_degenerate",
                  "Hexes whose value is a degenerate-element outcome: Verdict's +-1e30 sentinel or clamp, a\n"
                  "non-finite value, or for the two aspect Frobenius metrics a 1e30 corner hidden in the\n"
                  "maximum/mean (a corner Jacobian <= 1e-30). Shape and shear of such hexes are 0, which is\n"
-                 "not counted.", count="HXS_METRIC_CAPACITY"),
-           field("double", "statistics", "Table 3.1, see HXS_STATISTIC_COUNT", count="HXS_STATISTIC_CAPACITY"),
+                 "not counted.", **PER_METRIC),
+           field("double", "statistics", "Table 3.1, see HXS_STATISTIC_COUNT", **PER_STATISTIC),
            field("hxs_id", "statistic_hex", "the hex attaining it; HXS_ID_INVALID for averages",
-                 count="HXS_STATISTIC_CAPACITY", ids=True),
+                 **PER_STATISTIC, ids=True),
        ], role="report")
 
 function("hxs_quality_evaluate", "Evaluate all metrics on every hex and summarise them.",
@@ -156,8 +161,11 @@ function("hxs_quality_copy_per_hex_all",
              Handle("mesh"), Options("hxs_quality_options"), Copy("double", "out_values"),
          ], statuses=[("INVALID_ARGUMENT", "negative threads"), ("CANCELLED", "nothing written"),
                       ("OUT_OF_MEMORY", "")], since="0.2")
-function("hxs_quality_hex_metrics", "All metrics of one hexahedron given by its corners, no mesh needed.", [
-    FixedIn("double", "corners", 24, "the 8 corners' xyz in VTK_HEXAHEDRON order"),
-    Value("double", "reference_volume", "of the size metrics (0 makes them 0, as in Verdict)", test="1.0"),
+function("hxs_quality_hex_metrics", "All metrics of one hexahedron given by its corners, no mesh needed.\n"
+         "Pure arithmetic, as Verdict's functions: NaN or infinite inputs are not refused; the values\n"
+         "follow from IEEE arithmetic (mostly NaN).", [
+    FixedIn("double", "corners", 24, "the 8 corners' xyz in VTK_HEXAHEDRON order", nan="OK"),
+    Value("double", "reference_volume", "of the size metrics (0 makes them 0, as in Verdict)", test="1.0",
+          nan="OK"),
     FixedOut("double", "out_values", "HXS_METRIC_COUNT", "indexed by hxs_metric"),
 ], threads="any")

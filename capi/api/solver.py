@@ -181,6 +181,7 @@ function("hxs_structure_write_blocks",
          "Degenerate components are left out.", [
              Handle("structure"),
              Handle("mesh", doc="the mesh the structure was extracted from"),
-             Text("path", "UTF-8 file name ending in .vtm or .cgns", test="HXS_TEST_OUTPUT_DIR \"/api_args.vtm\""),
+             Text("path", "UTF-8 file name ending in .vtm or .cgns", test="HXS_TEST_OUTPUT_DIR \"/api_args.vtm\"",
+                  file="write"),
          ], statuses=[("INVALID_ARGUMENT", "another extension, another mesh"), ("UNSUPPORTED", ".cgns without CGNS"),
                       ("IO", "")], since="0.2")

@@ -197,5 +197,5 @@ for what, doc in [("singular_edges", "Write the singular edges as legacy VTK pol
     function("hxs_structure_write_" + what, doc, [
         Handle("structure"),
         Handle("mesh", doc="the mesh the structure was extracted from (for the coordinates)"),
-        Text("path", "UTF-8 file name", test="HXS_TEST_OUTPUT_DIR \"/api_args_structure.vtk\""),
+        Text("path", "UTF-8 file name", test="HXS_TEST_OUTPUT_DIR \"/api_args_structure.vtk\"", file="write"),
     ], statuses=[("INVALID_ARGUMENT", "NULL path, another mesh"), ("IO", "")])

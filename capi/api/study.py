@@ -77,7 +77,7 @@ function("hxs_dataset_write",
          "\"vertices V\", \"hexes H\", \"samples S\", S lines \"level statistic sub_range parent\", then the\n"
          "line \"binary\"), followed by 8*H little-endian int64 vertex ids (VTK_HEXAHEDRON order) and\n"
          "S*3*V little-endian float64 coordinates, sample after sample (numpy.fromfile reads them).",
-         [Handle("dataset"), Text("path")], statuses=[("IO", "the file could not be written")])
+         [Handle("dataset"), Text("path", file="write")], statuses=[("IO", "the file could not be written")])
 
 struct("hxs_study_options", "Options of the FEM eigenvalues and the sample evaluation.", [
     field("const char*", "applications", "comma-separated \"elasticity,poisson,stokes\" in column order; NULL\n"
@@ -97,11 +97,13 @@ struct("hxs_study_options", "Options of the FEM eigenvalues and the sample evalu
 
 APPS = [("INVALID_ARGUMENT", "an unknown or repeated application, an option out of range")]
 function("hxs_study_num_columns", "The number of columns of the data matrix: 38 + 2 per application.",
-         [Options("hxs_study_options"), Count()], statuses=APPS, threads="any")
+         # Only the applications matter here: nothing runs, so nothing reports progress.
+         [Options("hxs_study_options", cancel=False), Count()], statuses=APPS, threads="any")
 function("hxs_study_column_key",
          "The key of a column: the statistic keys of Table 3.1 (\"min_scaled_jacobian\", ...), then\n"
          "\"max_eigen_<app>\", \"min_eigen_<app>\" per application.",
-         [Value("hxs_id", "column", "0 <= column < hxs_study_num_columns()"), Options("hxs_study_options"),
+         [Value("hxs_id", "column", "0 <= column < hxs_study_num_columns()"),
+          Options("hxs_study_options", cancel=False),  # a lookup: no progress
           StaticTextOut("out_key", "a static string")], statuses=APPS + [("OUT_OF_RANGE", "column")], threads="any")
 function("hxs_dataset_evaluate",
          "Rows first .. first+count-1 of the data matrix of a dataset, row-major (count *\n"
@@ -126,7 +128,8 @@ function("hxs_correlation_matrix",
          "Pearson correlation matrix (Eq. 7.1-7.2) of the columns of a row-major matrix of num_values =\n"
          "num_samples * num_columns values: num_columns^2 doubles. A constant column has r = 0 with\n"
          "every other.",
-         [ArrayIn("double", "values", 1, "num_values"), Value("hxs_id", "num_values", "samples * columns", test="2"),
+         [ArrayIn("double", "values", 1, "num_values", nan="INVALID_ARGUMENT"),
+          Value("hxs_id", "num_values", "samples * columns", test="2"),
           Value("hxs_id", "num_columns", ">= 1, divides num_values", test="1"), Copy("double", "out_matrix")],
          statuses=[("INVALID_ARGUMENT", "fewer than 2 samples, num_columns not dividing num_values, a value not finite")],
          threads="any")
@@ -134,13 +137,16 @@ function("hxs_ward_clustering",
          "Ward agglomerative clustering (Lance-Williams update, Eq. 7.3-7.4) of the rows of a row-major\n"
          "feature matrix of num_values = num_rows * num_columns values (for the study: |C|), cut into k\n"
          "groups: num_rows group ids 0..k-1, numbered in order of their first row.",
-         [ArrayIn("double", "features", 1, "num_values"), Value("hxs_id", "num_values", "rows * columns", test="2"),
+         [ArrayIn("double", "features", 1, "num_values", nan="INVALID_ARGUMENT"),
+          Value("hxs_id", "num_values", "rows * columns", test="2"),
           Value("hxs_id", "num_columns", ">= 1, divides num_values", test="1"),
           Value("int32_t", "k", "groups, 1..num_rows", test="1"), Copy("int32_t", "out_groups")],
          statuses=[("INVALID_ARGUMENT", "no rows, k outside 1..num_rows, a value not finite")], threads="any")
 function("hxs_study_create", "A study collecting the data matrices of one or more models.",
          [Value("int32_t", "k", "Ward groups, 1..num_columns", test="8"),
-          Options("hxs_study_options", doc="the applications fix the columns; NULL = defaults"), HandleOut("study")],
+          # The callback is kept for the analysis (hxs_study_copy_correlation); creating runs nothing.
+          Options("hxs_study_options", doc="the applications fix the columns; NULL = defaults", cancel=False),
+          HandleOut("study")],
          statuses=APPS + [("INVALID_ARGUMENT", "k out of range")],
          ownership="the caller destroys *out_study with hxs_study_destroy")
 function("hxs_study_destroy", "Destroy a study. NULL is a no-op.", [Handle("study", mutable=True)],
@@ -167,6 +173,6 @@ function("hxs_study_write",
          "Write the analysis into an existing folder: summary.json (samples, models, metrics,\n"
          "applications, correlation, clusters, rankings, findings, seconds), report.md, CSV tables and\n"
          "SVG pictures, each file atomically.",
-         [Handle("study", mutable=True), Text("folder"), Value("double", "seconds", "the run time to record")],
+         [Handle("study", mutable=True), Text("folder", file="write"), Value("double", "seconds", "the run time to record")],
          statuses=[("INVALID_ARGUMENT", "no model, or a model with fewer than 2 usable samples"), ("IO", "")],
          threads="none on this handle")

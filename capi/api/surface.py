@@ -11,7 +11,7 @@ section("Triangle surfaces (input of generation)",
 handle("surface", "A triangle surface; destroy with hxs_surface_destroy.")
 
 function("hxs_surface_read", "Read a triangle surface (OFF, OBJ, STL, PLY; polygons are refused).", [
-    Text("path", "UTF-8 file name", test="HXS_TEST_DATA_DIR \"/cube.off\""),
+    Text("path", "UTF-8 file name", test="HXS_TEST_DATA_DIR \"/cube.off\"", file="read"),
     HandleOut("surface"),
 ], statuses=[("IO", ""), ("FORMAT", "malformed, truncated, polygons, NaN/Inf, ids out of range: the\n"
                        "message names file and line (or byte)"), ("UNSUPPORTED", "binary OFF")],

@@ -30,7 +30,8 @@ enum(None, "The capacity of hxs_validation_report.num_problems, fixed forever: k
 struct("hxs_validation_report", "The validation report. Set struct_size (hxs_validation_report_init) before the call.", [
     field("int32_t", "valid", "1: valid_for_structure and no inverted or degenerate hex"),
     field("int32_t", "topology_checked", "0 when a hex repeats a vertex: topological checks skipped"),
-    field("hxs_id", "num_problems", "indexed by hxs_problem", count="HXS_PROBLEM_CAPACITY"),
+    field("hxs_id", "num_problems", "indexed by hxs_problem", count="HXS_PROBLEM_CAPACITY",
+          shipped_counts={"0.1": 10}),
     field("hxs_id", "num_vertices", ""),
     field("hxs_id", "num_edges", ""),
     field("hxs_id", "num_quads", ""),

@@ -25,16 +25,69 @@ inline const ShippedSize* shipped_sizes(const hxs_read_options*, size_t* count) 
   return sizes;
 }
 
+// hxs_data_array as release 0.1 laid it out.
+struct hxs_data_array_0_1 {
+  const char* name;
+  int32_t on_cells;
+  int32_t components;
+  const double* values;
+};
+
 inline const ShippedSize* shipped_sizes(const hxs_write_options*, size_t* count) {
   static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_write_options, num_arrays)}, {"0.2", HXS_SIZE_THROUGH(hxs_write_options, gmsh_version)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
 }
 
+// hxs_validation_report as release 0.1 laid it out.
+struct hxs_validation_report_0_1 {
+  size_t struct_size;
+  int32_t valid;
+  int32_t topology_checked;
+  hxs_id num_problems[10];
+  hxs_id num_vertices;
+  hxs_id num_edges;
+  hxs_id num_quads;
+  hxs_id num_hexes;
+  hxs_id num_boundary_vertices;
+  hxs_id num_boundary_edges;
+  hxs_id num_boundary_quads;
+  hxs_id euler_volume;
+  hxs_id euler_boundary;
+  hxs_id boundary_components;
+  hxs_id genus;
+};
+
 inline const ShippedSize* shipped_sizes(const hxs_validation_report*, size_t* count) {
-  static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_validation_report, genus)}, {"0.2", HXS_SIZE_THROUGH(hxs_validation_report, valid_for_structure)}};
+  static const ShippedSize sizes[] = {{"0.1", sizeof(hxs_validation_report_0_1)}, {"0.2", HXS_SIZE_THROUGH(hxs_validation_report, valid_for_structure)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
+}
+
+// A caller holding an older hxs_validation_report of another layout gets each field it knows,
+// arrays cut to their old length. False when the caller's struct is today's prefix.
+inline bool write_older_layout(hxs_validation_report* report, const hxs_validation_report& full) {
+  if (report->struct_size == sizeof(hxs_validation_report_0_1)) {
+    hxs_validation_report_0_1 old;
+    old.struct_size = report->struct_size;
+    old.valid = full.valid;
+    old.topology_checked = full.topology_checked;
+    std::memcpy(old.num_problems, full.num_problems, sizeof old.num_problems);
+    old.num_vertices = full.num_vertices;
+    old.num_edges = full.num_edges;
+    old.num_quads = full.num_quads;
+    old.num_hexes = full.num_hexes;
+    old.num_boundary_vertices = full.num_boundary_vertices;
+    old.num_boundary_edges = full.num_boundary_edges;
+    old.num_boundary_quads = full.num_boundary_quads;
+    old.euler_volume = full.euler_volume;
+    old.euler_boundary = full.euler_boundary;
+    old.boundary_components = full.boundary_components;
+    old.genus = full.genus;
+    std::memcpy(static_cast<void*>(report), &old, sizeof old);
+    return true;
+  }
+  return false;
 }
 
 inline const ShippedSize* shipped_sizes(const hxs_metric_info*, size_t* count) {
@@ -55,10 +108,47 @@ inline const ShippedSize* shipped_sizes(const hxs_quality_options*, size_t* coun
   return sizes;
 }
 
+// hxs_quality_report as release 0.1 laid it out.
+struct hxs_quality_report_0_1 {
+  size_t struct_size;
+  hxs_id num_hexes;
+  double reference_volume;
+  double min[19];
+  double max[19];
+  double mean[19];
+  hxs_id min_hex[19];
+  hxs_id max_hex[19];
+  hxs_id num_degenerate[19];
+  double statistics[38];
+  hxs_id statistic_hex[38];
+};
+
 inline const ShippedSize* shipped_sizes(const hxs_quality_report*, size_t* count) {
-  static const ShippedSize sizes[] = {{"0.1", HXS_SIZE_THROUGH(hxs_quality_report, statistic_hex)}};
+  static const ShippedSize sizes[] = {{"0.1", sizeof(hxs_quality_report_0_1)}, {"0.2", HXS_SIZE_THROUGH(hxs_quality_report, statistic_hex)}};
   *count = sizeof sizes / sizeof sizes[0];
   return sizes;
+}
+
+// A caller holding an older hxs_quality_report of another layout gets each field it knows,
+// arrays cut to their old length. False when the caller's struct is today's prefix.
+inline bool write_older_layout(hxs_quality_report* report, const hxs_quality_report& full) {
+  if (report->struct_size == sizeof(hxs_quality_report_0_1)) {
+    hxs_quality_report_0_1 old;
+    old.struct_size = report->struct_size;
+    old.num_hexes = full.num_hexes;
+    old.reference_volume = full.reference_volume;
+    std::memcpy(old.min, full.min, sizeof old.min);
+    std::memcpy(old.max, full.max, sizeof old.max);
+    std::memcpy(old.mean, full.mean, sizeof old.mean);
+    std::memcpy(old.min_hex, full.min_hex, sizeof old.min_hex);
+    std::memcpy(old.max_hex, full.max_hex, sizeof old.max_hex);
+    std::memcpy(old.num_degenerate, full.num_degenerate, sizeof old.num_degenerate);
+    std::memcpy(old.statistics, full.statistics, sizeof old.statistics);
+    std::memcpy(old.statistic_hex, full.statistic_hex, sizeof old.statistic_hex);
+    std::memcpy(static_cast<void*>(report), &old, sizeof old);
+    return true;
+  }
+  return false;
 }
 
 inline const ShippedSize* shipped_sizes(const hxs_structure_options*, size_t* count) {

@@ -85,6 +85,18 @@ void check_struct_size(const T* given, const char* name) {
                                             "; this library accepts " + known + " (call the _init function first)");
 }
 
+/// The release whose size the caller's struct has ("0.1", "0.2", ...); nullptr for NULL or
+/// a size no release shipped.
+template <class T>
+const char* shipped_version(const T* given) {
+  if (!given) return nullptr;
+  size_t count = 0;
+  const ShippedSize* sizes = shipped_sizes(given, &count);
+  for (size_t i = 0; i < count; ++i)
+    if (given->struct_size == sizes[i].size) return sizes[i].version;
+  return nullptr;
+}
+
 /// Options structs: the caller's fields inside struct_size over the defaults of the matching
 /// _init function, so an older caller's shorter struct gets defaults for the newer fields.
 /// NULL = all defaults.
@@ -106,10 +118,19 @@ void check_report(const Report* report, const char* name) {
   check_struct_size(report, name);
 }
 
+/// Reports whose older layouts are all prefixes of today's have no translation
+/// (api_structs.hpp declares the ones that do).
+template <class Report>
+bool write_older_layout(Report*, const Report&) {
+  return false;
+}
+
 /// Writes `full` into the caller's report, only its struct_size bytes (an older caller's
-/// shorter struct gets the fields it knows); struct_size itself is left as the caller set it.
+/// shorter struct gets the fields it knows; one whose arrays were shorter gets them cut, by
+/// write_older_layout); struct_size itself is left as the caller set it.
 template <class Report>
 void write_report(Report* report, const Report& full) {
+  if (write_older_layout(report, full)) return;
   const size_t size = report->struct_size;
   std::memcpy(static_cast<void*>(report), &full, size);
   report->struct_size = size;

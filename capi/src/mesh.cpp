@@ -11,6 +11,11 @@ using hxs::ErrorCode;
 using hxs::capi::fail;
 using hxs::capi::require;
 
+static_assert(HXS_DATA_FLOAT64 == static_cast<int>(hxs::DataType::Float64) &&
+                  HXS_DATA_INT32 == static_cast<int>(hxs::DataType::Int32) &&
+                  HXS_DATA_INT64 == static_cast<int>(hxs::DataType::Int64),
+              "data types");
+
 namespace {
 
 hxs::MeshFormat to_format(hxs_format f) {
@@ -19,26 +24,74 @@ hxs::MeshFormat to_format(hxs_format f) {
   return static_cast<hxs::MeshFormat>(f);
 }
 
-std::vector<hxs::DataArray> to_arrays(const hxs_write_options& o, const hxs::HexMesh& mesh) {
+// 0.1 callers' hxs_data_array (api_structs.hpp) has no num_entries and holds doubles: it is
+// read as it was then, trusting the count as 0.1 did. Today's array says its entries and type.
+hxs_data_array from_0_1(const hxs::capi::hxs_data_array_0_1& a, const hxs::HexMesh& mesh) {
+  hxs_data_array out{};
+  out.name = a.name;
+  out.on_cells = a.on_cells;
+  out.components = a.components;
+  out.num_entries = a.on_cells ? mesh.num_hexes() : mesh.num_vertices();
+  out.values = a.values;
+  out.type = HXS_DATA_FLOAT64;
+  return out;
+}
+
+template <class T>
+void assign_integers(const T* values, size_t count, const char* name, std::vector<double>& out) {
+  require(values, name);
+  constexpr int64_t kExact = int64_t(1) << 53;  // integers beyond lose digits in a double
+  out.resize(count);
+  for (size_t i = 0; i < count; ++i) {
+    const int64_t v = values[i];
+    if (v > kExact || v < -kExact)
+      fail(ErrorCode::InvalidArgument, std::string(name) + "[" + std::to_string(i) + "] = " + std::to_string(v) +
+                                           " is beyond 2^53, which arrays keep exactly");
+    out[i] = static_cast<double>(v);
+  }
+}
+
+hxs::DataArray to_array(const hxs_data_array& a, const hxs::HexMesh& mesh) {
+  require(a.name, "array name");
+  if (a.components < 1 || a.components > 9)
+    fail(ErrorCode::InvalidArgument, std::string("array ") + a.name + " has " + std::to_string(a.components) +
+                                         " components; 1..9 are allowed");
+  const int64_t entries = a.on_cells ? mesh.num_hexes() : mesh.num_vertices();
+  if (a.num_entries != entries)
+    fail(ErrorCode::InvalidArgument, std::string("array ") + a.name + " has " + std::to_string(a.num_entries) +
+                                         " entries; the mesh has " + std::to_string(entries) +
+                                         (a.on_cells ? " hexes" : " vertices"));
+  hxs::DataArray out;
+  out.name = a.name;
+  out.on_cells = a.on_cells != 0;
+  out.components = a.components;
+  const size_t count = static_cast<size_t>(entries) * static_cast<size_t>(a.components);
+  if (a.type == HXS_DATA_FLOAT64) {
+    require(a.values, "array values");
+    out.values.assign(a.values, a.values + count);
+  } else if (a.type == HXS_DATA_INT32) {
+    out.type = hxs::DataType::Int32;
+    assign_integers(a.int32_values, count, "array int32_values", out.values);
+  } else if (a.type == HXS_DATA_INT64) {
+    out.type = hxs::DataType::Int64;
+    assign_integers(a.int64_values, count, "array int64_values", out.values);
+  } else {
+    fail(ErrorCode::OutOfRange, std::string("array ") + a.name + " has unknown type " + std::to_string(a.type));
+  }
+  return out;
+}
+
+/// caller_version: the release of the caller's hxs_write_options, which fixes the layout of
+/// the hxs_data_array elements it points at.
+std::vector<hxs::DataArray> to_arrays(const hxs_write_options& o, const char* caller_version,
+                                      const hxs::HexMesh& mesh) {
   const size_t n = hxs::capi::checked_count(o.num_arrays, "options.num_arrays");
   if (n > 0) require(o.arrays, "options.arrays");
-  std::vector<hxs::DataArray> out(n);
+  const bool layout_0_1 = caller_version && std::string(caller_version) == "0.1";
+  std::vector<hxs::DataArray> out;
   for (size_t i = 0; i < n; ++i) {
-    const hxs_data_array& a = o.arrays[i];
-    require(a.name, "array name");
-    require(a.values, "array values");
-    if (a.components < 1 || a.components > 9)
-      fail(ErrorCode::InvalidArgument, std::string("array ") + a.name + " has " + std::to_string(a.components) +
-                                           " components; 1..9 are allowed");
-    const int64_t entries = a.on_cells ? mesh.num_hexes() : mesh.num_vertices();
-    if (a.num_entries != entries)
-      fail(ErrorCode::InvalidArgument, std::string("array ") + a.name + " has " + std::to_string(a.num_entries) +
-                                           " entries; the mesh has " + std::to_string(entries) +
-                                           (a.on_cells ? " hexes" : " vertices"));
-    out[i].name = a.name;
-    out[i].on_cells = a.on_cells != 0;
-    out[i].components = a.components;
-    out[i].values.assign(a.values, a.values + static_cast<size_t>(entries) * static_cast<size_t>(a.components));
+    const auto* old = reinterpret_cast<const hxs::capi::hxs_data_array_0_1*>(o.arrays);
+    out.push_back(to_array(layout_0_1 ? from_0_1(old[i], mesh) : o.arrays[i], mesh));
   }
   return out;
 }
@@ -90,7 +143,7 @@ hxs_status hxs_mesh_write(const hxs_mesh_t* mesh, const char* path, const hxs_wr
     hxs::WriteOptions wo;
     wo.format = to_format(o.format);
     wo.binary = o.binary != 0;
-    wo.arrays = to_arrays(o, m.mesh);
+    wo.arrays = to_arrays(o, hxs::capi::shipped_version(options), m.mesh);
     if (o.keep_read_arrays) wo.arrays.insert(wo.arrays.end(), m.arrays.begin(), m.arrays.end());
     wo.sets = m.sets;
     wo.gmsh_version = o.gmsh_version;
@@ -225,6 +278,24 @@ hxs_status hxs_mesh_copy_array(const hxs_mesh_t* mesh, hxs_id index, double* out
                                hxs_id* out_required) {
   return hxs::capi::guarded([&] {
     const hxs::DataArray& a = array_at(hxs::capi::deref(mesh), index);
+    hxs::capi::copy_out(a.values.data(), a.values.size(), out_values, capacity, out_required);
+  });
+}
+
+hxs_status hxs_mesh_get_array_type(const hxs_mesh_t* mesh, hxs_id index, hxs_data_type* out_type) {
+  return hxs::capi::guarded([&] {
+    const auto& m = hxs::capi::deref(mesh);
+    require(out_type, "out_type");
+    *out_type = static_cast<hxs_data_type>(array_at(m, index).type);  // same values (hxs::DataType)
+  });
+}
+
+hxs_status hxs_mesh_copy_array_int64(const hxs_mesh_t* mesh, hxs_id index, int64_t* out_values, hxs_id capacity,
+                                     hxs_id* out_required) {
+  return hxs::capi::guarded([&] {
+    const hxs::DataArray& a = array_at(hxs::capi::deref(mesh), index);
+    if (a.type == hxs::DataType::Float64)
+      fail(ErrorCode::InvalidArgument, "array " + a.name + " holds doubles; hxs_mesh_copy_array copies them");
     hxs::capi::copy_out(a.values.data(), a.values.size(), out_values, capacity, out_required);
   });
 }

@@ -244,7 +244,11 @@ hxs_status hxs_mesh_fem_eigenvalues(const hxs_mesh_t* mesh, hxs_fem_application 
       fail(ErrorCode::OutOfRange, "unknown FEM application " + std::to_string(application));
     s.budget.require(fem_estimate(m.num_vertices(), m.num_hexes(), {static_cast<hxs::FemApplication>(application)}),
                      "the FEM eigenvalues");
+    // The eigen-solvers take no callback: progress is checked before and after the solve, so
+    // a cancelling callback stops the call (HXS_ERROR_CANCELLED, nothing written) at the start.
+    s.evaluation.progress.report(0.0, "FEM eigenvalues");
     const hxs::FemEigenvalues e = hxs::fem_eigenvalues(m, static_cast<hxs::FemApplication>(application), s.evaluation.fem);
+    s.evaluation.progress.report(1.0, "FEM eigenvalues");
     *out_smallest = e.smallest;
     *out_largest = e.largest;
   });

@@ -67,10 +67,10 @@ program structure_info
   options%progress = c_funloc(count_and_cancel)
   options%user_data = c_loc(progress)
   progress = progress_state(0, 1)
-  call hxs_structure_extract(mesh, s, stat, options)
+  call hxs_structure_extract(mesh, options, s, stat)
   if (stat /= HXS_ERROR_CANCELLED .or. c_associated(s%p)) call fail('cancelling progress', stat)
   progress = progress_state(0, 0)
-  call hxs_structure_extract(mesh, s, stat, options)
+  call hxs_structure_extract(mesh, options, s, stat)
   if (stat /= HXS_OK) call fail('extracting the structure of '//trim(path), stat)
   if (progress%calls < 1) call fail('no valid progress reported', stat)
 

@@ -21,6 +21,9 @@ int main(void) {
   FIELD(hxs_data_array, components);
   FIELD(hxs_data_array, num_entries);
   FIELD(hxs_data_array, values);
+  FIELD(hxs_data_array, type);
+  FIELD(hxs_data_array, int32_values);
+  FIELD(hxs_data_array, int64_values);
   printf("%s - 0 %zu\n", "hxs_write_options", sizeof(hxs_write_options));
   FIELD(hxs_write_options, struct_size);
   FIELD(hxs_write_options, format);

@@ -64,6 +64,18 @@ program api_layout
     transfer(c_loc(v_hxs_data_array%values), 0_c_intptr_t) - &
     transfer(c_loc(v_hxs_data_array), 0_c_intptr_t), &
     c_sizeof(v_hxs_data_array%values)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_data_array", "type", &
+    transfer(c_loc(v_hxs_data_array%type), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_data_array), 0_c_intptr_t), &
+    c_sizeof(v_hxs_data_array%type)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_data_array", "int32_values", &
+    transfer(c_loc(v_hxs_data_array%int32_values), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_data_array), 0_c_intptr_t), &
+    c_sizeof(v_hxs_data_array%int32_values)
+  print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_data_array", "int64_values", &
+    transfer(c_loc(v_hxs_data_array%int64_values), 0_c_intptr_t) - &
+    transfer(c_loc(v_hxs_data_array), 0_c_intptr_t), &
+    c_sizeof(v_hxs_data_array%int64_values)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_write_options", "-", 0, c_sizeof(v_hxs_write_options)
   print "(a, 1x, a, 1x, i0, 1x, i0)", "hxs_write_options", "struct_size", &
     transfer(c_loc(v_hxs_write_options%struct_size), 0_c_intptr_t) - &

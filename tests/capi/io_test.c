@@ -72,6 +72,7 @@ static void test_write_and_read_back_with_arrays(void** state) {
   int found = 0;
   const char* path = HXS_TEST_OUTPUT_DIR "/io_test_arrays.vtk";
   (void)state;
+  memset(arrays, 0, sizeof arrays); /* type and later fields: their defaults */
   for (i = 0; i < 36; ++i) point_values[i] = (double)i / 7.0;
   arrays[0].name = "component";
   arrays[0].on_cells = 1;
@@ -146,6 +147,7 @@ static void test_write_refuses_arrays_of_the_wrong_length(void** state) {
   short_cells[0] = 2.0;
   remove(path);
   hxs_write_options_init(&options);
+  memset(&array, 0, sizeof array);
   options.arrays = &array;
   options.num_arrays = 1;
   /* A 3-value point array for 12 vertices: one entry of 3 components. */
@@ -168,6 +170,103 @@ static void test_write_refuses_arrays_of_the_wrong_length(void** state) {
   assert_null(fopen(path, "r"));
   free(short_points);
   free(short_cells);
+  hxs_mesh_destroy(mesh);
+}
+
+/* Integer point and cell data written from C come back as integers where the format types its
+ * arrays (legacy VTK ASCII and binary, VTU), and with their values (as doubles) in Exodus,
+ * whose variables are real. */
+static void test_integer_arrays_keep_their_type(void** state) {
+  static const char* const paths[] = {HXS_TEST_OUTPUT_DIR "/io_int.vtk", HXS_TEST_OUTPUT_DIR "/io_int_binary.vtk",
+                                      HXS_TEST_OUTPUT_DIR "/io_int.vtu", HXS_TEST_OUTPUT_DIR "/io_int.exo"};
+  hxs_mesh_t* mesh = hxs_test_grid(2, 1, 1); /* 12 vertices, 2 hexes */
+  int32_t material[2] = {7, -3};
+  int64_t node_ids[12 * 2];
+  hxs_data_array arrays[2];
+  hxs_write_options options;
+  size_t k;
+  hxs_id i;
+  (void)state;
+  for (i = 0; i < 24; ++i) node_ids[i] = (int64_t)1 << 40 | i; /* beyond int32 */
+  memset(arrays, 0, sizeof arrays);
+  arrays[0].name = "material";
+  arrays[0].on_cells = 1;
+  arrays[0].components = 1;
+  arrays[0].num_entries = 2;
+  arrays[0].type = HXS_DATA_INT32;
+  arrays[0].int32_values = material;
+  arrays[1].name = "global_id";
+  arrays[1].on_cells = 0;
+  arrays[1].components = 2;
+  arrays[1].num_entries = 12;
+  arrays[1].type = HXS_DATA_INT64;
+  arrays[1].int64_values = node_ids;
+  for (k = 0; k < sizeof paths / sizeof paths[0]; ++k) {
+    const int exodus = strstr(paths[k], ".exo") != NULL;
+    hxs_mesh_t* back = NULL;
+    hxs_id n = 0, found = 0;
+    if ((strstr(paths[k], ".vtu") && !hxs_has_feature(HXS_FEATURE_VTU)) ||
+        (exodus && !hxs_has_feature(HXS_FEATURE_EXODUS)))
+      continue;
+    hxs_write_options_init(&options);
+    options.binary = strstr(paths[k], "binary") != NULL;
+    options.arrays = arrays;
+    options.num_arrays = 2;
+    assert_status(hxs_mesh_write(mesh, paths[k], &options), HXS_OK);
+    assert_status(hxs_mesh_read(paths[k], NULL, &back), HXS_OK);
+    assert_status(hxs_mesh_num_arrays(back, &n), HXS_OK);
+    for (i = 0; i < n; ++i) {
+      const char* name = NULL;
+      int32_t on_cells = -1, components = -1;
+      hxs_data_type type = -1;
+      int64_t ints[24];
+      double reals[24];
+      hxs_id required = 0, j;
+      assert_status(hxs_mesh_get_array_info(back, i, &name, &on_cells, &components), HXS_OK);
+      assert_status(hxs_mesh_get_array_type(back, i, &type), HXS_OK);
+      if (strcmp(name, "material") == 0) {
+        assert_int_equal(type, exodus ? HXS_DATA_FLOAT64 : HXS_DATA_INT32);
+        assert_status(hxs_mesh_copy_array(back, i, reals, 24, &required), HXS_OK);
+        assert_int_equal(required, 2);
+        assert_double_near(reals[0], 7.0, 0, 0);
+        assert_double_near(reals[1], -3.0, 0, 0);
+        if (!exodus) {
+          assert_status(hxs_mesh_copy_array_int64(back, i, ints, 24, &required), HXS_OK);
+          assert_int_equal(ints[1], -3);
+        } else {
+          assert_status(hxs_mesh_copy_array_int64(back, i, ints, 24, &required), HXS_ERROR_INVALID_ARGUMENT);
+        }
+        ++found;
+      } else if (!exodus && strcmp(name, "global_id") == 0) {
+        assert_int_equal(type, HXS_DATA_INT64);
+        assert_int_equal(components, 2);
+        assert_status(hxs_mesh_copy_array_int64(back, i, ints, 24, &required), HXS_OK);
+        assert_int_equal(required, 24);
+        for (j = 0; j < 24; ++j) assert_true(ints[j] == node_ids[j]);
+        ++found;
+      } else if (exodus && strcmp(name, "global_id_1") == 0) {
+        assert_status(hxs_mesh_copy_array(back, i, reals, 24, &required), HXS_OK);
+        assert_int_equal(required, 12);
+        for (j = 0; j < 12; ++j) assert_double_near(reals[j], (double)node_ids[2 * j + 1], 0, 0);
+        ++found;
+      }
+    }
+    assert_int_equal(found, 2);
+    hxs_mesh_destroy(back);
+  }
+  /* An unknown type, a missing integer pointer and an int64 beyond 2^53 are refused. */
+  hxs_write_options_init(&options);
+  options.arrays = arrays;
+  options.num_arrays = 1;
+  arrays[0].type = 3;
+  assert_status(hxs_mesh_write(mesh, paths[0], &options), HXS_ERROR_OUT_OF_RANGE);
+  arrays[0].type = HXS_DATA_INT64;
+  assert_status(hxs_mesh_write(mesh, paths[0], &options), HXS_ERROR_INVALID_ARGUMENT);
+  assert_non_null(strstr(hxs_last_error(), "int64_values"));
+  node_ids[1] = ((int64_t)1 << 53) + 1;
+  arrays[0].int64_values = node_ids;
+  assert_status(hxs_mesh_write(mesh, paths[0], &options), HXS_ERROR_INVALID_ARGUMENT);
+  assert_non_null(strstr(hxs_last_error(), "2^53"));
   hxs_mesh_destroy(mesh);
 }
 
@@ -296,6 +395,7 @@ int main(void) {
       cmocka_unit_test(test_read_bad_arguments_and_files),
       cmocka_unit_test(test_write_and_read_back_with_arrays),
     cmocka_unit_test(test_write_refuses_arrays_of_the_wrong_length),
+      cmocka_unit_test(test_integer_arrays_keep_their_type),
       cmocka_unit_test(test_write_every_format),
       cmocka_unit_test(test_write_bad_arguments),
       cmocka_unit_test(test_read_notes_report_skipped_sections),

@@ -113,6 +113,53 @@ def test_data_arrays_round_trip(tmp_path):
     assert e.value.status == hexstruct.ERROR_OUT_OF_RANGE
 
 
+def test_integer_arrays_keep_their_type(tmp_path):
+    xyz, hexes = grid(2, 1, 1)
+    labels = np.array([7, -3], dtype=np.int32)
+    ids = (np.arange(12, dtype=np.int64) + (1 << 40)).reshape(12, 1)
+    for name in ("ints.vtk", "ints.vtu"):
+        if name.endswith(".vtu") and not hexstruct.has_feature(hexstruct.FEATURE_VTU):
+            continue
+        path = str(tmp_path / name)
+        with hexstruct.Mesh.create(xyz, hexes) as mesh:
+            mesh.write(path, point_data={"global_id": ids}, cell_data={"material": labels, "weight": [0.5, 1.5]})
+        with hexstruct.Mesh.read(path) as back:
+            arrays = back.arrays()
+            types = {back.array_info(k)[0]: back.array_type(k) for k in range(back.num_arrays)}
+            assert types == {"global_id": hexstruct.DATA_INT64, "material": hexstruct.DATA_INT32,
+                             "weight": hexstruct.DATA_FLOAT64}
+            assert arrays["material"][1].dtype == np.int64 and arrays["material"][1].ravel().tolist() == [7, -3]
+            assert (arrays["global_id"][1] == ids).all()
+            assert arrays["weight"][1].dtype == np.float64
+
+
+def test_int32_copies_are_int32():
+    # Ward groups are int32_t in C; the buffer used to be int64, so half the values were garbage.
+    groups = capi.ward_clustering(np.array([0.0, 0.1, 5.0, 5.1, 0.05]), 1, 2)
+    assert groups.dtype == np.int32
+    assert groups.tolist() == [0, 0, 1, 1, 0]
+
+
+def test_every_call_on_a_handle_is_a_method():
+    """The mechanical methods are generated (hexstruct_capi.MeshCalls, ...): every function
+    hxs_<subject>_* taking that handle first is a method or property of the class."""
+    classes = {"mesh": hexstruct.Mesh, "structure": hexstruct.Structure, "surface": hexstruct.Surface}
+    for fname in capi.PROTOTYPES:
+        for subject, cls in classes.items():
+            if fname.startswith("hxs_%s_" % subject) and not fname.endswith("_destroy"):
+                name = fname[len("hxs_%s_" % subject):]
+                for prefix in ("copy_", "get_"):
+                    name = name[len(prefix):] if name.startswith(prefix) else name
+                if fname in ("hxs_mesh_create", "hxs_mesh_create_from", "hxs_mesh_read", "hxs_mesh_arrays_init",
+                             "hxs_surface_read", "hxs_structure_extract") or fname.endswith("_init"):
+                    continue  # constructors: class methods or functions, no handle yet
+                assert hasattr(cls, name), "%s.%s (%s)" % (cls.__name__, name, fname)
+    with hexstruct.Mesh.create(*grid(2, 1, 1)) as mesh:
+        labelled = mesh.with_blocks_from_labels(np.array([0, 1]), 1, "part_")
+        assert isinstance(labelled, hexstruct.Mesh) and labelled.num_sets(hexstruct.SET_ELEMENT_BLOCK) == 2
+        labelled.close()
+
+
 @pytest.mark.skipif(not hexstruct.has_feature(hexstruct.FEATURE_SURFACES), reason="built without OpenMesh")
 def test_surfaces():
     with hexstruct.Surface.read(os.path.join(DATA, "cube.off")) as s:

@@ -230,13 +230,30 @@ HXS_API void hxs_read_options_init(hxs_read_options* options);
  *  Ownership: the caller destroys *out_mesh. Thread safety: any. Since: 0.2 */
 HXS_API hxs_status hxs_mesh_read(const char* path, const hxs_read_options* options, hxs_mesh_t** out_mesh);
 
-/** A named data array to write beside a mesh. */
+/** How the values of a data array are typed; integer arrays are written with an integer
+ *  type where the format has one (legacy VTK, VTU) and as doubles elsewhere (Exodus variables). */
+typedef int32_t hxs_data_type;
+enum {
+  HXS_DATA_FLOAT64 = 0, /* doubles: hxs_data_array.values */
+  HXS_DATA_INT32 = 1, /* int32_t: hxs_data_array.int32_values */
+  HXS_DATA_INT64 = 2 /* int64_t: hxs_data_array.int64_values, |value| <= 2^53 */
+};
+
+/** A named data array to write beside a mesh. An element of the caller's array options.arrays:
+ *  its layout is that of the release whose hxs_write_options the caller holds (struct_size), so
+ *  a 0.1 caller's arrays (no num_entries, doubles only) are read as 0.1 laid them out. A zeroed
+ *  struct's type is HXS_DATA_FLOAT64. */
 typedef struct hxs_data_array {
   const char* name; /* UTF-8; legacy VTK escapes whitespace as %XX */
   int32_t on_cells; /* 1: one entry per hex; 0: one entry per vertex */
   int32_t components; /* values per entry, 1..9 */
-  hxs_id num_entries; /* entries: must be the mesh's hexes (on_cells 1) or vertices (0) */
-  const double* values; /* num_entries * components doubles */
+  hxs_id num_entries; /* entries: must be the mesh's hexes (on_cells 1) or vertices (0) (since 0.2) */
+  const double* values; /* num_entries * components doubles (HXS_DATA_FLOAT64) */
+  /* which of values, int32_values, int64_values holds the data;
+   * HXS_DATA_FLOAT64 (0) by default (since 0.2) */
+  hxs_data_type type;
+  const int32_t* int32_values; /* num_entries * components values (HXS_DATA_INT32) (since 0.2) */
+  const int64_t* int64_values; /* num_entries * components values (HXS_DATA_INT64) (since 0.2) */
 } hxs_data_array;
 
 /** Options for hxs_mesh_write(). */
@@ -400,7 +417,8 @@ HXS_API hxs_status hxs_mesh_num_arrays(const hxs_mesh_t* mesh, hxs_id* out_count
 HXS_API hxs_status hxs_mesh_get_array_info(const hxs_mesh_t* mesh, hxs_id index, const char** out_name,
                                            int32_t* out_on_cells, int32_t* out_components);
 
-/** Copy a data array read with the mesh: entries*components doubles.
+/** Copy a data array read with the mesh: entries*components doubles
+ *  (integer arrays too: their values are exact in a double).
  *  @param[in] mesh  a mesh handle
  *  @param[in] index  0 <= index < hxs_mesh_num_arrays()
  *  @param[out] out_values  n values, or NULL to query *out_required only
@@ -412,6 +430,31 @@ HXS_API hxs_status hxs_mesh_get_array_info(const hxs_mesh_t* mesh, hxs_id index,
  *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.1 */
 HXS_API hxs_status hxs_mesh_copy_array(const hxs_mesh_t* mesh, hxs_id index, double* out_values, hxs_id capacity,
                                        hxs_id* out_required);
+
+/** The type of a data array read with the mesh: HXS_DATA_INT32 or HXS_DATA_INT64 for the integer
+ *  arrays of legacy VTK and VTU files (and MEDIT references, block ids), else HXS_DATA_FLOAT64.
+ *  @param[in] mesh  a mesh handle
+ *  @param[in] index  0 <= index < hxs_mesh_num_arrays()
+ *  @param[out] out_type  an HXS_DATA_* type
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (NULL out_type), HXS_ERROR_INVALID_HANDLE (NULL
+ *          or stale mesh), HXS_ERROR_OUT_OF_RANGE (index out of range)
+ *  Ownership: nothing is retained. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_mesh_get_array_type(const hxs_mesh_t* mesh, hxs_id index, hxs_data_type* out_type);
+
+/** Copy an integer data array read with the mesh: entries*components
+ *  int64_t values.
+ *  @param[in] mesh  a mesh handle
+ *  @param[in] index  0 <= index < hxs_mesh_num_arrays()
+ *  @param[out] out_values  n values, or NULL to query *out_required only
+ *  @param[in] capacity  values available in out_values
+ *  @param[out] out_required  the number of values (may be NULL when out_values is not)
+ *  @return HXS_OK, HXS_ERROR_INVALID_ARGUMENT (out_values and out_required both NULL; the array
+ *          is HXS_DATA_FLOAT64 (use hxs_mesh_copy_array)), HXS_ERROR_INVALID_HANDLE (NULL or
+ *          stale mesh), HXS_ERROR_OUT_OF_RANGE (index out of range), HXS_ERROR_BUFFER_TOO_SMALL
+ *          (capacity below *out_required; nothing written)
+ *  Ownership: the caller owns the buffers. Thread safety: per handle. Since: 0.2 */
+HXS_API hxs_status hxs_mesh_copy_array_int64(const hxs_mesh_t* mesh, hxs_id index, int64_t* out_values,
+                                             hxs_id capacity, hxs_id* out_required);
 
 /* ======================================================================================
  * Validation
@@ -441,7 +484,9 @@ enum {
  *  yet) are counted only through hxs_mesh_copy_problems(); unused entries are 0. */
 enum { HXS_PROBLEM_CAPACITY = 16 };
 
-/** The validation report. Set struct_size (hxs_validation_report_init) before the call. */
+/** The validation report. Set struct_size (hxs_validation_report_init) before the call.
+ *  Release 0.1's struct, whose arrays were shorter (num_problems[10]), is accepted too: the
+ *  call fills its fields, each array cut to its old length. */
 typedef struct hxs_validation_report {
   size_t struct_size; /* set by hxs_validation_report_init() */
   int32_t valid; /* 1: valid_for_structure and no inverted or degenerate hex */
@@ -728,7 +773,10 @@ HXS_API void hxs_quality_options_init(hxs_quality_options* options);
  *  average, and the 38 statistics of Table 3.1. Set struct_size (hxs_quality_report_init)
  *  before the call. Minima and maxima skip NaN values (a hex collapsed to a point has NaN
  *  dimension and distortion), averages include every hex. For a mesh without hexes all values
- *  are 0 and all ids HXS_ID_INVALID. */
+ *  are 0 and all ids HXS_ID_INVALID.
+ *  Release 0.1's struct, whose arrays were shorter (min[19], max[19], mean[19], min_hex[19],
+ *  max_hex[19], num_degenerate[19], statistics[38], statistic_hex[38]), is accepted too: the
+ *  call fills its fields, each array cut to its old length. */
 typedef struct hxs_quality_report {
   size_t struct_size; /* set by hxs_quality_report_init() */
   hxs_id num_hexes;
@@ -799,6 +847,8 @@ HXS_API hxs_status hxs_quality_copy_per_hex_all(const hxs_mesh_t* mesh, const hx
                                                 double* out_values, hxs_id capacity, hxs_id* out_required);
 
 /** All metrics of one hexahedron given by its corners, no mesh needed.
+ *  Pure arithmetic, as Verdict's functions: NaN or infinite inputs are not refused; the values
+ *  follow from IEEE arithmetic (mostly NaN).
  *  @param[in] corners  the 8 corners' xyz in VTK_HEXAHEDRON order
  *  @param[in] reference_volume  of the size metrics (0 makes them 0, as in Verdict)
  *  @param[out] out_values  indexed by hxs_metric

@@ -105,7 +105,7 @@ contains
       arrays%hexes32 = c_loc(hexes)
     end if
     arrays%id_base = 1
-    call hxs_mesh_create_from(beam, stat, arrays)
+    call hxs_mesh_create_from(arrays, beam, stat)
     call check(stat, 'creating the beam')
     call hxs_quality_report_init(rep)
     call hxs_quality_evaluate(beam, rep, stat)
