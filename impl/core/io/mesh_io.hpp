@@ -19,7 +19,7 @@
 //   .vtu  VTK XML unstructured grid (read_vtu.hpp; writing needs the VTK part,
 //         Error(Unsupported) without it); point and cell data are read and written.
 //   .mesh MEDIT ASCII (Vertices, Hexahedra, End; other sections skipped with a note). No data
-//         arrays are written; vertex/hex references are read as "ref" arrays when non-zero.
+//         arrays are written; vertex/hex references are read as Int32 "ref" arrays when non-zero.
 //   .ovm  OpenVolumeMesh ASCII. No data arrays are read or written.
 //   .msh  Gmsh ASCII 2.2 / 4.1 (gmsh_io.hpp): physical groups as sets.
 //   .exo/.e Exodus II (exodus_mesh_io.hpp, needs libexodusii): blocks, sets, variables.

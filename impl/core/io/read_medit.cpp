@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <vector>
@@ -174,6 +175,10 @@ ReadResult read_medit(const std::string& file, std::string_view bytes) {
     a.name = "ref";
     a.on_cells = on_cells;
     a.components = 1;
+    // References are integers: written to VTK files as int (or 64-bit when one needs it).
+    a.type = DataType::Int32;
+    for (const int64_t r : refs)
+      if (r > INT32_MAX || r < INT32_MIN) a.type = DataType::Int64;
     a.values.assign(refs.begin(), refs.end());
     out.arrays.push_back(std::move(a));
   };

@@ -8,7 +8,8 @@
 // standard sections (Edges, Triangles, Tetrahedra, Prisms, Pyramids, Corners, Ridges, Required*, Normals, Tangents,
 // NormalAt*, TangentAt*, P2/Q2 elements) are read, checked to be numbers and skipped; the
 // notes say what was skipped and how many. Vertex and hex references are returned as
-// arrays named "ref" (point and cell) when any is non-zero. Unknown sections, a missing
+// integer (Int32, Int64 if one needs it) arrays named "ref" (point and cell) when any is
+// non-zero. Unknown sections, a missing
 // End, ids outside 1..#vertices, NaN/Inf coordinates, counts that cannot fit in the file and
 // stray tokens throw Error(Format, "file:line: problem").
 #pragma once

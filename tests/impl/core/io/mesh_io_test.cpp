@@ -129,6 +129,7 @@ TEST(MeshIo, MeditRefsBecomeArrays) {
       found = true;
       EXPECT_EQ(static_cast<int64_t>(a.values.size()), r.mesh.num_vertices());
       EXPECT_EQ(a.values[0], -1);
+      EXPECT_EQ(a.type, DataType::Int32) << "references are integers and stay so in VTK files";
     }
   EXPECT_TRUE(found);
 }
