@@ -32,6 +32,12 @@ add_test(NAME example_spline_fit_ellipsoid COMMAND example_spline_fit
   ${PROJECT_SOURCE_DIR}/tests/data/examples/ellipsoid.mesh ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(example_spline_fit_ellipsoid PROPERTIES PASS_REGULAR_EXPRESSION
   "patches 7 hexes 6816\nmax_fit_error [0-9.e+-]+ relative [0-9.]+e-0[3-9]")
+# Simplified first (hxs_simplify): the ellipsoid's 7 blocks become one patch; one tricubic volume
+# then fits within 2 % of the diagonal (the 7 patches: 0.16 %): fewer patches, coarser fit.
+add_test(NAME example_spline_fit_ellipsoid_simplified COMMAND example_spline_fit
+  ${PROJECT_SOURCE_DIR}/tests/data/examples/ellipsoid.mesh ${CMAKE_CURRENT_BINARY_DIR} simplify)
+set_tests_properties(example_spline_fit_ellipsoid_simplified PROPERTIES PASS_REGULAR_EXPRESSION
+  "simplified components 7 -> 1 [^\n]*\nblock 0 [^\n]*\npatches 1 hexes [0-9]+\nmax_fit_error [0-9.e+-]+ relative 1\\.[0-9]+e-02")
 if(HXS_HAVE_FORTRAN)
   add_executable(example_fortran_mesh_info fortran/mesh_info.f90)
   target_link_libraries(example_fortran_mesh_info PRIVATE hexstruct::fortran)

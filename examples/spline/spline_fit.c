@@ -8,8 +8,10 @@
  * maximum fit error at the lattice nodes per block and #patches vs #hexes, and writes each
  * control net as a legacy VTK structured grid.
  *
- * usage: spline_fit [MESH OUT_DIR]   without arguments: a 12^3 grid under a cubic polynomial
- *                                    map, which a cubic spline reproduces exactly (error ~ 0).
+ * usage: spline_fit [MESH OUT_DIR [simplify]]
+ *   without arguments: a 12^3 grid under a cubic polynomial map, which a cubic spline
+ *   reproduces exactly (error ~ 0); with "simplify", the mesh's base-complex is first
+ *   simplified (hxs_simplify, defaults) so that fewer, larger blocks become fewer patches.
  */
 #include <hexstruct/hexstruct.h>
 #include <math.h>
@@ -193,6 +195,16 @@ int main(int argc, char** argv) {
   int patches = 0;
   if (argc > 1) CHECK(hxs_mesh_read(argv[1], NULL, &mesh));
   else mesh = polynomial_grid();
+  if (argc > 3 && strcmp(argv[3], "simplify") == 0) {
+    hxs_simplify_report report;
+    hxs_mesh_t* simpler = NULL;
+    hxs_simplify_report_init(&report);
+    CHECK(hxs_simplify(mesh, NULL, &simpler, &report));
+    printf("simplified components %lld -> %lld min_scaled_jacobian %.3f\n", (long long)report.components_before,
+           (long long)report.components_after, report.min_scaled_jacobian);
+    hxs_mesh_destroy(mesh);
+    mesh = simpler;
+  }
   CHECK(hxs_mesh_num_hexes(mesh, &nh));
   CHECK(hxs_mesh_num_vertices(mesh, &nv));
   CHECK(hxs_mesh_get_bounding_box(mesh, box));
