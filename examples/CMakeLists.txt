@@ -12,11 +12,16 @@ target_link_libraries(example_c_poisson PRIVATE hexstruct::hexstruct m)
 target_compile_options(example_c_poisson PRIVATE -Wall -Wextra -pedantic)
 add_test(NAME example_c_poisson COMMAND example_c_poisson)
 set_tests_properties(example_c_poisson PROPERTIES PASS_REGULAR_EXPRESSION "second-order L2 convergence ok")
-# These two need the shared real meshes (their pass/fail expectations would hide a missing file).
+# These need the shared real meshes (their pass/fail expectations would hide a missing file).
 if(EXISTS ${HXS_SHARED_DATA_DIR}/MANIFEST.md)
   add_test(NAME example_c_poisson_sphere COMMAND example_c_poisson
     ${HXS_SHARED_DATA_DIR}/hex/pz_hexalab_copies/sphere_small_inner.vtk)
   set_tests_properties(example_c_poisson_sphere PROPERTIES PASS_REGULAR_EXPRESSION "relative_l2_error [0-9.]+e-0[2-9]")
+  # The same sphere re-parameterised by hxs_remesh at 8x its hexes: the error falls about 4x.
+  add_test(NAME example_c_poisson_sphere_remeshed COMMAND example_c_poisson
+    ${HXS_SHARED_DATA_DIR}/hex/pz_hexalab_copies/sphere_small_inner.vtk remesh)
+  set_tests_properties(example_c_poisson_sphere_remeshed PROPERTIES PASS_REGULAR_EXPRESSION
+    "remeshed hexes [0-9]+ l2_error [0-9.e+-]+ ratio (3\\.[5-9]|4\\.[0-4])")
   add_test(NAME example_c_poisson_refuses_inverted COMMAND example_c_poisson
     ${HXS_SHARED_DATA_DIR}/hex/livesu2015_edgecone/block_in.mesh)
   set_tests_properties(example_c_poisson_refuses_inverted PROPERTIES WILL_FAIL TRUE)

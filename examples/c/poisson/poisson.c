@@ -9,6 +9,9 @@
  *                         u = sin(pi x) sin(pi y) sin(pi z); prints the L2 errors and their
  *                         ratios, which approach 4 (second order) for trilinear elements.
  *        with MESH: solves for u = x^2 + y^2 - 2 z^2 (harmonic, so f = 0) on the file's mesh.
+ *        poisson MESH remesh: also on the mesh re-parameterised by hxs_remesh at 8 times its
+ *                         hex count (edges about halved, the structure kept); prints both
+ *                         errors and their ratio (about 4 for second order).
  */
 #include <hexstruct/hexstruct.h>
 #include <math.h>
@@ -336,9 +339,25 @@ int main(int argc, char** argv) {
     g_smooth = 0;
     CHECK(hxs_mesh_read(argv[1], NULL, &mesh));
     e = solve(mesh, 1);
-    hxs_mesh_destroy(mesh);
     if (e < 0) return 2;
     printf("l2_error %.3e relative_l2_error %.3e\n", e, e / g_norm);
+    if (argc > 2 && strcmp(argv[2], "remesh") == 0) {
+      hxs_remesh_options options;
+      hxs_remesh_report report;
+      hxs_mesh_t* finer = NULL;
+      hxs_id hexes = 0;
+      double e_fine;
+      CHECK(hxs_mesh_num_hexes(mesh, &hexes));
+      hxs_remesh_options_init(&options);
+      options.target_hexes = 8 * hexes;
+      hxs_remesh_report_init(&report);
+      CHECK(hxs_remesh(mesh, &options, &finer, &report));
+      e_fine = solve(finer, 1);
+      hxs_mesh_destroy(finer);
+      if (e_fine < 0) return 2;
+      printf("remeshed hexes %lld l2_error %.3e ratio %.2f\n", (long long)report.hexes, e_fine, e / e_fine);
+    }
+    hxs_mesh_destroy(mesh);
     return 0;
   }
   {
