@@ -43,6 +43,11 @@ add_test(NAME example_spline_fit_ellipsoid_simplified COMMAND example_spline_fit
   ${PROJECT_SOURCE_DIR}/tests/data/examples/ellipsoid.mesh ${CMAKE_CURRENT_BINARY_DIR} simplify)
 set_tests_properties(example_spline_fit_ellipsoid_simplified PROPERTIES PASS_REGULAR_EXPRESSION
   "simplified components 7 -> 1 [^\n]*\nblock 0 [^\n]*\npatches 1 hexes [0-9]+\nmax_fit_error [0-9.e+-]+ relative 1\\.[0-9]+e-02")
+# Aligned first (hxs_align): the misaligned lens's 7 blocks become its aligned twin's 4 patches.
+add_test(NAME example_spline_fit_lens_aligned COMMAND example_spline_fit
+  ${PROJECT_SOURCE_DIR}/tests/data/examples/misaligned_lens.vtk ${CMAKE_CURRENT_BINARY_DIR} align)
+set_tests_properties(example_spline_fit_lens_aligned PROPERTIES PASS_REGULAR_EXPRESSION
+  "aligned components 7 -> 4 .*patches 4 hexes [0-9]+\nmax_fit_error [0-9.e+-]+ relative [0-9.]+e-0[2-9]")
 if(HXS_HAVE_FORTRAN)
   add_executable(example_fortran_mesh_info fortran/mesh_info.f90)
   target_link_libraries(example_fortran_mesh_info PRIVATE hexstruct::fortran)

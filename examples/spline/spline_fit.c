@@ -8,10 +8,12 @@
  * maximum fit error at the lattice nodes per block and #patches vs #hexes, and writes each
  * control net as a legacy VTK structured grid.
  *
- * usage: spline_fit [MESH OUT_DIR [simplify]]
+ * usage: spline_fit [MESH OUT_DIR [simplify | align]]
  *   without arguments: a 12^3 grid under a cubic polynomial map, which a cubic spline
- *   reproduces exactly (error ~ 0); with "simplify", the mesh's base-complex is first
- *   simplified (hxs_simplify, defaults) so that fewer, larger blocks become fewer patches.
+ *   reproduces exactly (error ~ 0); with "simplify" the mesh's base-complex is first
+ *   simplified (hxs_simplify), with "align" its misaligned singularities first aligned
+ *   (hxs_align, singularity graph kept), both with defaults, so that fewer, larger blocks
+ *   become fewer patches.
  */
 #include <hexstruct/hexstruct.h>
 #include <math.h>
@@ -204,6 +206,15 @@ int main(int argc, char** argv) {
            (long long)report.components_after, report.min_scaled_jacobian);
     hxs_mesh_destroy(mesh);
     mesh = simpler;
+  } else if (argc > 3 && strcmp(argv[3], "align") == 0) {
+    hxs_align_report report;
+    hxs_mesh_t* aligned = NULL;
+    hxs_align_report_init(&report);
+    CHECK(hxs_align(mesh, NULL, &aligned, &report));
+    printf("aligned components %lld -> %lld min_scaled_jacobian %.3f\n", (long long)report.components_before,
+           (long long)report.components_after, report.min_scaled_jacobian);
+    hxs_mesh_destroy(mesh);
+    mesh = aligned;
   }
   CHECK(hxs_mesh_num_hexes(mesh, &nh));
   CHECK(hxs_mesh_num_vertices(mesh, &nv));
