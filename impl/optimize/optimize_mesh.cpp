@@ -456,7 +456,6 @@ class ConstrainedOptimiser {
   double eps_ = 1.0;
   double boundary_weight_ = kBoundaryWeight;
   double last_round_energy_ = 0;
-  int64_t evaluations_ = 0;  // regularisation, carried from untangling into the polish
 };
 
 void check_options(const OptimizeOptions& options) {
