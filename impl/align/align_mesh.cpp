@@ -15,11 +15,8 @@ namespace hxs {
 AlignResult align_mesh(const HexMesh& mesh, const AlignOptions& options) {
   // Far from unit size: in exactly rescaled coordinates (core/unit_scale.hpp), then back; every
   // reported length is relative.
-  if (const int e = unit_scale_exponent(mesh); e != 0) {
-    AlignResult r = align_mesh(scale_by_power_of_two(mesh, e), options);
-    r.mesh = scale_by_power_of_two(r.mesh, -e);
-    return r;
-  }
+  if (const int e = unit_scale_exponent(mesh); e != 0)
+    return with_mesh_scaled_back(align_mesh(scale_by_power_of_two(mesh, e), options), e);
   const auto start = std::chrono::steady_clock::now();
   if (options.remesh.target_hexes < 0) throw Error(ErrorCode::InvalidArgument, "the target element count must not be negative");
   if (options.remesh.threads < 0) throw Error(ErrorCode::InvalidArgument, "threads must not be negative");

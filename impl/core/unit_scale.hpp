@@ -28,4 +28,12 @@ std::vector<double> scale_by_power_of_two(std::vector<double> values, int expone
 /// The mesh with its coordinates times 2^exponent, the same hexes.
 HexMesh scale_by_power_of_two(const HexMesh& mesh, int exponent);
 
+/// An operation's result computed on a mesh scaled by 2^exponent, with its `mesh` scaled back
+/// (its reported lengths being relative, nothing else changes).
+template <class Result>
+Result with_mesh_scaled_back(Result result, int exponent) {
+  result.mesh = scale_by_power_of_two(result.mesh, -exponent);
+  return result;
+}
+
 }  // namespace hxs

@@ -482,11 +482,8 @@ OptimizeReport measure_mesh(const HexMesh& mesh, const SurfaceModel& surface, in
 OptimizeResult optimize_mesh(const HexMesh& mesh, const OptimizeOptions& options) {
   // A mesh far from unit size (1e300, 1e-160) is optimised in exactly rescaled coordinates
   // (core/unit_scale.hpp): every reported quantity is relative, and the result scales back.
-  if (const int e = unit_scale_exponent(mesh); e != 0) {
-    OptimizeResult r = optimize_mesh(scale_by_power_of_two(mesh, e), options);
-    r.mesh = scale_by_power_of_two(r.mesh, -e);
-    return r;
-  }
+  if (const int e = unit_scale_exponent(mesh); e != 0)
+    return with_mesh_scaled_back(optimize_mesh(scale_by_power_of_two(mesh, e), options), e);
   check_options(options);
   require_optimisable(mesh);
   SurfaceModelOptions so;

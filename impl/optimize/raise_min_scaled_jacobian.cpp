@@ -84,7 +84,7 @@ void raise_min_scaled_jacobian(std::vector<double>& x, const std::vector<int64_t
     return q;
   };
 
-  const std::vector<double> initial = x;
+  const std::vector<double> initial = options.max_boundary_slide > 0 ? x : std::vector<double>();
   auto within_slide = [&](int64_t v, const Point3& p, double size) {
     if (options.max_boundary_slide <= 0 || roles[v] == SurfaceRole::Interior) return true;
     const Point3 d = sub(p, {initial[3 * v], initial[3 * v + 1], initial[3 * v + 2]});

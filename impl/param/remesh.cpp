@@ -16,11 +16,8 @@ namespace hxs {
 
 RemeshResult remesh(const HexMesh& mesh, const RemeshOptions& options) {
   // Far from unit size: in exactly rescaled coordinates (core/unit_scale.hpp), then back.
-  if (const int e = unit_scale_exponent(mesh); e != 0) {
-    RemeshResult r = remesh(scale_by_power_of_two(mesh, e), options);
-    r.mesh = scale_by_power_of_two(r.mesh, -e);
-    return r;
-  }
+  if (const int e = unit_scale_exponent(mesh); e != 0)
+    return with_mesh_scaled_back(remesh(scale_by_power_of_two(mesh, e), options), e);
   const auto start = std::chrono::steady_clock::now();
   if (options.target_hexes < 0) throw Error(ErrorCode::InvalidArgument, "the target element count must not be negative");
   if (mesh.num_hexes() == 0) throw Error(ErrorCode::InvalidMesh, "the mesh has no hexes");

@@ -10,9 +10,9 @@
 #include <utility>
 
 #include "core/error.hpp"
-#include "core/unit_scale.hpp"
 #include "core/hex_reference.hpp"
 #include "core/hex_topology.hpp"
+#include "core/unit_scale.hpp"
 #include "core/validate_mesh.hpp"
 #include "param/carry_boundary_constraints.hpp"
 #include "param/fit_boundary_to_surface.hpp"
@@ -266,11 +266,8 @@ class Sequence {
 SimplifyResult simplify_mesh(const HexMesh& mesh, const SimplifyOptions& options) {
   // Far from unit size: in exactly rescaled coordinates (core/unit_scale.hpp), then back; every
   // reported length is relative.
-  if (const int e = unit_scale_exponent(mesh); e != 0) {
-    SimplifyResult r = simplify_mesh(scale_by_power_of_two(mesh, e), options);
-    r.mesh = scale_by_power_of_two(r.mesh, -e);
-    return r;
-  }
+  if (const int e = unit_scale_exponent(mesh); e != 0)
+    return with_mesh_scaled_back(simplify_mesh(scale_by_power_of_two(mesh, e), options), e);
   const Clock::time_point start = Clock::now();
   if (!(options.min_scaled_jacobian >= -1 && options.min_scaled_jacobian < 1))
     throw Error(ErrorCode::InvalidArgument, "the minimum scaled Jacobian must lie in [-1, 1)");
