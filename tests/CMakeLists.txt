@@ -4,6 +4,15 @@ include(GoogleTest)
 
 # impl: GoogleTest, one executable per impl folder (tests/impl/<folder>/*_test.cpp).
 file(GLOB HXS_IMPL_TEST_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/impl/*)
+# A configuration built only to show that the optional parts switch off (scripts/test's
+# core-only stage) needs not compile every algorithm's tests a second time: it names the impl
+# folders whose tests it builds, and leaves out the robustness suite. Empty: all of them.
+set(HXS_IMPL_TEST_FOLDERS "" CACHE STRING "impl test folders to build (;-list), empty for all")
+if(HXS_IMPL_TEST_FOLDERS)
+  string(REPLACE ";" "|" folders_regex "${HXS_IMPL_TEST_FOLDERS}")
+  list(FILTER HXS_IMPL_TEST_DIRS INCLUDE REGEX "/(${folders_regex})$")
+  message(STATUS "  impl tests built only for: ${HXS_IMPL_TEST_FOLDERS}; no robustness suite")
+endif()
 file(GLOB HXS_FIXTURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/*.cpp)
 add_library(hxs_fixtures STATIC ${HXS_FIXTURE_SOURCES})
 target_include_directories(hxs_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -82,7 +91,9 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/capi/CMakeLists.txt)
   add_subdirectory(capi)
 endif()
-add_subdirectory(robustness)
+if(NOT HXS_IMPL_TEST_FOLDERS)
+  add_subdirectory(robustness)
+endif()
 # The Python binding needs NumPy (Debian python3-numpy) and its tests pytest (python3-pytest):
 # when the first python3 found lacks them (a pyenv shim, say), the system interpreter they are
 # packaged for is used. HXS_PYTHON is empty when there is none.

@@ -24,6 +24,43 @@ double squared(const Point3& a, const Point3& b) {
   return dot(d, d);
 }
 
+double angle_between(const Point3& a, const Point3& b) {
+  const double l = std::sqrt(dot(a, a) * dot(b, b));
+  return l > 0 ? std::acos(std::clamp(dot(a, b) / l, -1.0, 1.0)) : 0.0;
+}
+
+/// A boundary edge with one of its faces; sorted, an edge's two faces are neighbours.
+struct EdgeFace {
+  int64_t a, b, face;
+  bool operator<(const EdgeFace& o) const { return a != o.a ? a < o.a : (b != o.b ? b < o.b : face < o.face); }
+};
+
+/// Keeps the sharp quad edges that are creases: the bend between the faces beyond the two
+/// quads of the edge (across their opposite sides) is at most 1/min_share times the edge's own.
+/// A narrow chamfer (two creases one quad apart, half the bend each) stays; a bend spread
+/// evenly over three or more quads is, at this resolution, a curved surface.
+void keep_creases(const std::vector<int64_t>& quads, const std::vector<Point3>& normals,
+                  const std::vector<EdgeFace>& edge_faces, double min_share,
+                  std::vector<std::pair<int64_t, int64_t>>& sharp) {
+  auto face_beyond = [&](int64_t f, int64_t a, int64_t b) {
+    const int64_t* v = &quads[static_cast<size_t>(4 * f)];
+    int k = 0;
+    while (k < 3 && !((v[k] == a && v[(k + 1) % 4] == b) || (v[k] == b && v[(k + 1) % 4] == a))) ++k;
+    const int64_t c = v[(k + 2) % 4], d = v[(k + 3) % 4];
+    auto it = std::lower_bound(edge_faces.begin(), edge_faces.end(), EdgeFace{std::min(c, d), std::max(c, d), -1});
+    return it->face != f ? it->face : std::next(it)->face;  // the boundary is closed and manifold here
+  };
+  std::vector<std::pair<int64_t, int64_t>> kept;
+  for (const auto& e : sharp) {
+    auto it = std::lower_bound(edge_faces.begin(), edge_faces.end(), EdgeFace{e.first, e.second, -1});
+    const int64_t f1 = it->face, f2 = std::next(it)->face;
+    const double own = angle_between(normals[f1], normals[f2]);
+    const double across = angle_between(normals[face_beyond(f1, e.first, e.second)], normals[face_beyond(f2, e.first, e.second)]);
+    if (own >= min_share * across) kept.push_back(e);
+  }
+  sharp.swap(kept);
+}
+
 }  // namespace
 
 SurfaceModel SurfaceModel::from_hex_boundary(const HexMesh& mesh, const SurfaceModelOptions& options) {
@@ -78,10 +115,6 @@ void SurfaceModel::build(std::vector<double> coordinates, const std::vector<int6
                                         sub(at(coordinates_, v[2]), at(coordinates_, v[0])));
   }
   // Edges with their faces: sorted (a, b, face) triples.
-  struct EdgeFace {
-    int64_t a, b, face;
-    bool operator<(const EdgeFace& o) const { return a != o.a ? a < o.a : (b != o.b ? b < o.b : face < o.face); }
-  };
   std::vector<EdgeFace> edge_faces;
   edge_faces.reserve(faces.size());
   for (int64_t f = 0; f < nf; ++f)
@@ -107,6 +140,8 @@ void SurfaceModel::build(std::vector<double> coordinates, const std::vector<int6
     }
     i = j;
   }
+  if (face_size == 4 && options.min_crease_share > 0 && !sharp.empty())
+    keep_creases(faces, normals, edge_faces, options.min_crease_share, sharp);
 
   // Roles: boundary vertices slide on the surface; one with 2 sharp edges on a curve; with 1
   // or 3+ it is a corner.

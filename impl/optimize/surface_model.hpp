@@ -21,6 +21,11 @@ struct SurfaceModelOptions {
   /// A boundary edge is sharp when the normals of its two faces differ by more than this
   /// (degrees, in (0, 180)); default 35.
   double feature_angle_degrees = 35.0;
+  /// Quad surfaces only: the share of the bend across an edge and the two faces beyond its
+  /// neighbours that the edge must carry to be sharp. A crease carries all of it; a smooth
+  /// surface sampled by coarse quads bends evenly, about a third per edge (the bone's 94
+  /// edges over 35° are such bends), and a cylinder's wall has no feature. 0: the angle alone.
+  double min_crease_share = 0.45;
   /// false: no features at all (every boundary vertex slides on the surface).
   bool detect_features = true;
 };
