@@ -2,7 +2,9 @@
 // `hexstruct structure FILE [--json] [--out FILE.vtk]`: singularity graph and base-complex
 // counts, sheets and chords; --out writes the hexes with their component and (i,j,k), the
 // singular edges and the base-complex wireframe for viewing.
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <iostream>
 #include <map>
 #include <string>
@@ -47,12 +49,18 @@ std::string beside(const std::string& path, const std::string& suffix) {
 void write_outputs(const hxs_mesh_t* mesh, const hxs_structure_t* s, const std::string& out) {
   const std::vector<hxs_id> comp = copy_all(s, hxs_structure_copy_hex_components, "components");
   const std::vector<hxs_id> ijk = copy_all(s, hxs_structure_copy_hex_ijk, "ijk");
-  std::vector<double> comp_values(comp.begin(), comp.end()), ijk_values(ijk.begin(), ijk.end());
   hxs_id num_hexes = 0;
   check(hxs_mesh_num_hexes(mesh, &num_hexes), "counting");
+  // Integer arrays (VTK "int", ParaView's categorical colouring); ids past int32 as int64.
+  const bool fit32 = std::all_of(comp.begin(), comp.end(), [](hxs_id v) { return v <= INT32_MAX; }) &&
+                     std::all_of(ijk.begin(), ijk.end(), [](hxs_id v) { return v <= INT32_MAX; });
+  const std::vector<int32_t> comp32(fit32 ? comp.begin() : comp.end(), comp.end()),
+      ijk32(fit32 ? ijk.begin() : ijk.end(), ijk.end());
+  const std::vector<int64_t> comp64(comp.begin(), comp.end()), ijk64(ijk.begin(), ijk.end());
+  const hxs_data_type type = fit32 ? HXS_DATA_INT32 : HXS_DATA_INT64;
   hxs_data_array arrays[2] = {
-      {"component_id", 1, 1, num_hexes, comp_values.data(), HXS_DATA_FLOAT64, nullptr, nullptr},
-      {"ijk", 1, 3, num_hexes, ijk_values.data(), HXS_DATA_FLOAT64, nullptr, nullptr}};
+      {"component_id", 1, 1, num_hexes, nullptr, type, comp32.data(), comp64.data()},
+      {"ijk", 1, 3, num_hexes, nullptr, type, ijk32.data(), ijk64.data()}};
   hxs_write_options wo;
   hxs_write_options_init(&wo);
   wo.arrays = arrays;

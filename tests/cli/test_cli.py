@@ -175,3 +175,23 @@ class Convert(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class StructureOut(unittest.TestCase):
+    def test_component_ids_and_ijk_are_integer_cell_arrays(self):
+        src = os.path.join(EXAMPLES, "ellipsoid.mesh")
+        structure = json.loads(run("structure", "--json", src).stdout)
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "blocks.vtk")
+            r = run("structure", "--quiet", src, "--out", out)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            text = open(out, encoding="ascii").read()
+            headers = re.findall(r"\n(SCALARS component_id \w+ 1|ijk 3 \d+ \w+)\n", text)
+            self.assertEqual(len(headers), 2, "array headers not found")
+            self.assertEqual(headers[0], "SCALARS component_id int 1")
+            self.assertRegex(headers[1], r"^ijk 3 \d+ int$")
+            hexes = int(re.search(r"\nCELL_DATA (\d+)", text).group(1))
+            ids = text.split("\nSCALARS component_id int 1\n")[1].split("\n", 1)[1].split()[:hexes]
+            self.assertEqual(len(set(int(v) for v in ids)), structure["components"])
+            for name in ("blocks_singular.vtk", "blocks_wireframe.vtk"):
+                self.assertTrue(os.path.exists(os.path.join(tmp, name)), name)
