@@ -28,7 +28,6 @@ namespace hxs {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr int kExtraOptimizeRounds = 3;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -396,17 +395,6 @@ SimplifyResult simplify_mesh(const HexMesh& mesh, const SimplifyOptions& options
     const OptimizeReport laid = optimised.report;
     if (index > 0 || !passes(optimised)) {
       OptimizeResult improved = optimize_mesh(state.mesh, model, state.constraints, oo);
-      // A candidate the budget left with a few inverted hexes, near the surface, gets more
-      // rounds from where it stopped while they keep lowering that count.
-      const int64_t few = std::max<int64_t>(8, state.mesh.num_hexes() / 100);
-      for (int round = 0; round < kExtraOptimizeRounds && !passes(improved) && improved.report.inverted > 0 &&
-                          improved.report.inverted <= few &&
-                          improved.report.hausdorff_relative <= 1.5 * options.max_boundary_distance;
-           ++round) {
-        OptimizeResult more = optimize_mesh(improved.mesh, model, state.constraints, oo);
-        if (more.report.inverted >= improved.report.inverted && !passes(more)) break;
-        improved = std::move(more);
-      }
       if (passes(improved) || !passes(optimised)) optimised = std::move(improved);
     }
     SimplifyCandidate c;
