@@ -43,6 +43,7 @@ constexpr double kCoverageTolerance = 0.05;
 // local edge lengths at most: free sliding took simplify's bone candidates from 0.4–0.9 % of
 // the diagonal to 0.9–1.2 % by uncovering the surface.
 constexpr double kPolishSlide = 0.1;
+constexpr double kPolishOffSurface = 0.25;
 
 struct SjStats {
   double min = 0, avg = 0;
@@ -229,6 +230,9 @@ class ConstrainedOptimiser {
     if (options_.time_limit_seconds <= 0 || seconds() < options_.time_limit_seconds) {
       RaiseMinOptions ro;
       ro.progress = options_.progress.slice(0.9, 0.95);  // its own fractions, after the phases above
+      // With a distance bound, hexes still inverted may have their surface vertices leave the
+      // surface by a quarter of it.
+      ro.max_off_surface = kPolishOffSurface * options_.polish_max_distance * surface_.diagonal();
       std::vector<double> polished = out;
       raise_min_scaled_jacobian(polished, mesh_.hexes(), roles_, curves_, surface_, ro);
       if (options_.polish_max_distance > 0 &&

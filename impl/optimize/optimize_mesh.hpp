@@ -34,6 +34,8 @@ struct OptimizeOptions {
   /// When > 0: if the final min-SJ polish (which slides boundary vertices along the surface)
   /// would take the boundary distance past this (relative to the diagonal), it is redone with
   /// boundary vertices of untangled hexes kept within a tenth of an edge of where they were.
+  /// Surface vertices of hexes the polish finds still inverted may leave the surface by up to
+  /// a quarter of this distance (RaiseMinOptions::max_off_surface).
   double polish_max_distance = 0;
   Progress progress;
 };

@@ -77,9 +77,17 @@ void raise_min_scaled_jacobian(std::vector<double>& x, const std::vector<int64_t
     }
     return n ? s / n : 0.0;
   };
+  // Off-surface moves (max_off_surface) for the vertex being moved, decided per vertex.
+  bool off_surface = false;
   auto place = [&](int64_t v, const Point3& p) {
     Point3 q = p;
-    if (roles[v] == SurfaceRole::Surface) q = surface.project_to_surface(p);
+    if (roles[v] == SurfaceRole::Surface && off_surface) {
+      const Point3 s = surface.project_to_surface(p);
+      const Point3 d = sub(p, s);
+      const double l = std::sqrt(dot(d, d));
+      if (l > options.max_off_surface) q = {s[0] + d[0] * options.max_off_surface / l, s[1] + d[1] * options.max_off_surface / l,
+                                             s[2] + d[2] * options.max_off_surface / l};
+    } else if (roles[v] == SurfaceRole::Surface) q = surface.project_to_surface(p);
     else if (roles[v] == SurfaceRole::Curve) q = surface.project_to_curve(curves[v], p);
     return q;
   };
@@ -150,6 +158,8 @@ void raise_min_scaled_jacobian(std::vector<double>& x, const std::vector<int64_t
         }
       }
       double best = local_min(v);
+      off_surface = roles[v] == SurfaceRole::Surface && options.max_off_surface > 0 && best <= 0;
+      if (off_surface) dirs[ndirs++] = cross(dirs[0], dirs[1]);  // the normal
       const Point3 start = point(v);
       Point3 at = start;
       const double size = local_size(v);

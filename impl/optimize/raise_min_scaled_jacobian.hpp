@@ -20,6 +20,11 @@ struct RaiseMinOptions {
   /// lengths of where it was when the polish began (untangling moves are not limited): sliding
   /// keeps every vertex on the surface, but a vertex sliding off a bump leaves it uncovered.
   double max_boundary_slide = 0;
+  /// When > 0 (a distance, in the coordinates' units): a surface vertex of a hex that is still
+  /// inverted may also move along the normal and leave the surface by up to this much. A hex
+  /// pinned inverted by its surface vertices (simplify's re-laid candidates: one boundary quad,
+  /// SJ −0.02) is freed at a bounded cost in boundary distance.
+  double max_off_surface = 0;
   Progress progress;
 };
 

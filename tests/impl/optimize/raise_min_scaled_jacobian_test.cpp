@@ -80,5 +80,37 @@ TEST(RaiseMinScaledJacobian, BoundarySlideIsBoundedWhenAsked) {
   }
 }
 
+// A cube folded at its edge x = z = 1: that edge lies on the plane x + z = 1 with the top and
+// side quads, so the hex is flat there; pushed a little further in, it is inverted. Every
+// vertex is a surface vertex of the folded shape, and sliding on the surface keeps the fold:
+// only a move off the surface (max_off_surface) untangles the hex.
+TEST(RaiseMinScaledJacobian, OffSurfaceMovesFreeAHexTheSurfacePinsInverted) {
+  const HexMesh cube = fixtures::unit_cube();
+  std::vector<double> folded = cube.coordinates();
+  std::vector<int64_t> fold;
+  for (size_t v = 0; v < folded.size() / 3; ++v)
+    if (folded[3 * v] == 1.0 && folded[3 * v + 2] == 1.0) folded[3 * v] = folded[3 * v + 2] = 0.5, fold.push_back(static_cast<int64_t>(v));
+  ASSERT_EQ(fold.size(), 2u);
+  SurfaceModelOptions plain;
+  plain.detect_features = false;
+  const SurfaceModel surface = SurfaceModel::from_hex_boundary(HexMesh(folded, cube.hexes()), plain);
+  std::vector<double> inverted = folded;
+  for (int64_t v : fold) inverted[3 * v] -= 0.02, inverted[3 * v + 2] -= 0.02;  // into the volume
+  const std::vector<SurfaceRole> roles(8, SurfaceRole::Surface);
+  const std::vector<int32_t> curves(8, -1);
+  ASSERT_LT(min_sj(inverted, cube), 0.0);
+  RaiseMinOptions on_surface;
+  std::vector<double> slid = inverted;
+  raise_min_scaled_jacobian(slid, cube.hexes(), roles, curves, surface, on_surface);
+  EXPECT_LE(min_sj(slid, cube), 1e-9);
+  RaiseMinOptions off;
+  off.max_off_surface = 0.05;
+  std::vector<double> freed = inverted;
+  raise_min_scaled_jacobian(freed, cube.hexes(), roles, curves, surface, off);
+  EXPECT_GT(min_sj(freed, cube), 0.0);
+  for (size_t v = 0; v < 8; ++v)
+    EXPECT_LE(surface.distance({freed[3 * v], freed[3 * v + 1], freed[3 * v + 2]}), 0.05 + 1e-12) << "vertex " << v;
+}
+
 }  // namespace
 }  // namespace hxs
