@@ -117,17 +117,23 @@ struct FemEigenModel::Impl {
       problem.apply_m = [&m](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y.noalias() = m * x; };
       problem.solve_m = [&mass_factor](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y = mass_factor->solve(x); };
     }
+    // LOBPCG preconditions its whole block at once: one sweep of the factor per 8 columns.
     if (app == FemApplication::Stokes) {  // (L ⊗ I₃ + δI)⁻¹ through its scalar block
-      problem.precondition = [&factor](const Eigen::VectorXd& x, Eigen::VectorXd& y) {
-        y.resize(x.size());
-        const Eigen::Index n = x.size() / 3;
-        for (int c = 0; c < 3; ++c) {
-          const Eigen::VectorXd part = factor.solve(Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<3>>(x.data() + c, n));
-          Eigen::Map<Eigen::VectorXd, 0, Eigen::InnerStride<3>>(y.data() + c, n) = part;
-        }
+      problem.precondition_block = [&factor](const Eigen::MatrixXd& x, Eigen::MatrixXd& y) {
+        // The three components of every column side by side: 3·cols right-hand sides of L.
+        const Eigen::Index n = x.rows() / 3, k = x.cols();
+        Eigen::MatrixXd parts(n, 3 * k);
+        for (Eigen::Index j = 0; j < k; ++j)
+          for (int c = 0; c < 3; ++c)
+            parts.col(3 * j + c) = Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<3>>(x.col(j).data() + c, n);
+        const Eigen::MatrixXd solved = factor.solve_block(parts);
+        y.resize(x.rows(), k);
+        for (Eigen::Index j = 0; j < k; ++j)
+          for (int c = 0; c < 3; ++c)
+            Eigen::Map<Eigen::VectorXd, 0, Eigen::InnerStride<3>>(y.col(j).data() + c, n) = solved.col(3 * j + c);
       };
     } else {
-      problem.precondition = [&factor](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y = factor.solve(x); };
+      problem.precondition_block = [&factor](const Eigen::MatrixXd& x, Eigen::MatrixXd& y) { y = factor.solve_block(x); };
     }
     switch (app) {
       case FemApplication::Elasticity:
@@ -148,6 +154,10 @@ struct FemEigenModel::Impl {
       // Eq. 7.5: d* = (I − Bᵀ(BBᵀ)⁻¹B) d, the closest vector to d with B d* = 0.
       problem.constrain = [&b, &bbt](Eigen::VectorXd& x) {
         const Eigen::VectorXd lambda = bbt->solve(b * x);
+        x.noalias() -= b.transpose() * lambda;
+      };
+      problem.constrain_block = [&b, &bbt](Eigen::MatrixXd& x) {
+        const Eigen::MatrixXd lambda = bbt->solve_block(b * x);
         x.noalias() -= b.transpose() * lambda;
       };
     }

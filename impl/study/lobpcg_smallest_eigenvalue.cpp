@@ -42,11 +42,35 @@ class Solver {
     return y;
   }
   // Onto the admissible subspace: the constraint kernel, then M-orthogonal to the null space
-  // (which lies inside the kernel, so the second step keeps the first).
-  void admit(Eigen::VectorXd& x) const {
-    if (p_.constrain) p_.constrain(x);
+  // (which lies inside the kernel, so the second step keeps the first). Column by column.
+  void admit(Eigen::MatrixXd& x) const {
+    constrain(x);
     for (int pass = 0; pass < 2; ++pass)
       if (basis_.cols() > 0) x -= basis_ * (m_basis_.transpose() * x);
+  }
+  void constrain(Eigen::MatrixXd& x) const {
+    if (p_.constrain_block) {
+      p_.constrain_block(x);
+    } else if (p_.constrain) {
+      for (Eigen::Index j = 0; j < x.cols(); ++j) {
+        Eigen::VectorXd v = x.col(j);
+        p_.constrain(v);
+        x.col(j) = v;
+      }
+    }
+  }
+  Eigen::MatrixXd precondition(const Eigen::MatrixXd& r) const {
+    Eigen::MatrixXd z(r.rows(), r.cols());
+    if (p_.precondition_block) {
+      p_.precondition_block(r, z);
+      return z;
+    }
+    Eigen::VectorXd zj(r.rows());
+    for (Eigen::Index j = 0; j < r.cols(); ++j) {
+      p_.precondition(r.col(j), zj);
+      z.col(j) = zj;
+    }
+    return z;
   }
 
  private:
@@ -88,7 +112,7 @@ bool rayleigh_ritz(const Eigen::MatrixXd& s, const Eigen::MatrixXd& as, const Ei
 
 EigenEstimate lobpcg_smallest_eigenvalue(const SymmetricEigenproblem& problem, const EigenSolverOptions& options) {
   const Eigen::Index n = problem.size;
-  if (n < 1 || !problem.apply_a || !problem.precondition)
+  if (n < 1 || !problem.apply_a || (!problem.precondition && !problem.precondition_block))
     throw Error(ErrorCode::InvalidArgument, "LOBPCG needs a problem of at least one unknown with A and a preconditioner");
   if (problem.apply_m && problem.constrain)
     throw Error(ErrorCode::Unsupported, "LOBPCG: a constraint projection with a mass matrix");
@@ -113,9 +137,9 @@ EigenEstimate lobpcg_smallest_eigenvalue(const SymmetricEigenproblem& problem, c
         v[i] = static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0) - 0.5;
       }
     }
-    solver.admit(v);
     x.col(j) = v;
   }
+  solver.admit(x);
   auto apply_all = [&](const Eigen::MatrixXd& v, bool mass) {
     Eigen::MatrixXd out(n, v.cols());
     for (Eigen::Index j = 0; j < v.cols(); ++j) out.col(j) = mass ? solver.apply_m(v.col(j)) : solver.apply_a(v.col(j));
@@ -130,19 +154,12 @@ EigenEstimate lobpcg_smallest_eigenvalue(const SymmetricEigenproblem& problem, c
   x = x * coefficients, ax = ax * coefficients, mx = mx * coefficients;
   double residual = 0;
   for (int it = 1; it <= options.max_iterations; ++it) {
-    Eigen::MatrixXd w(n, b);
-    for (Eigen::Index j = 0; j < b; ++j) {
-      Eigen::VectorXd r = ax.col(j) - theta[j] * mx.col(j);
-      if (problem.constrain) problem.constrain(r);
-      if (j == 0) {
-        residual = r.norm() / std::max(1e-300, std::abs(theta[0]) * mx.col(0).norm());
-        if (residual <= options.tolerance) return {theta[0], it, x};
-      }
-      Eigen::VectorXd z(n);
-      problem.precondition(r, z);
-      solver.admit(z);
-      w.col(j) = z;
-    }
+    Eigen::MatrixXd r = ax - mx * theta.asDiagonal();
+    solver.constrain(r);
+    residual = r.col(0).norm() / std::max(1e-300, std::abs(theta[0]) * mx.col(0).norm());
+    if (residual <= options.tolerance) return {theta[0], it, x};
+    Eigen::MatrixXd w = solver.precondition(r);
+    solver.admit(w);
     const Eigen::MatrixXd aw = apply_all(w, false), mw = apply_all(w, true);
     const Eigen::Index cols = p.cols() == b ? 3 * b : 2 * b;
     Eigen::MatrixXd s(n, cols), as(n, cols), ms(n, cols);
@@ -157,11 +174,7 @@ EigenEstimate lobpcg_smallest_eigenvalue(const SymmetricEigenproblem& problem, c
     p = s.rightCols(cols - b) * tail, ap = as.rightCols(cols - b) * tail, mp = ms.rightCols(cols - b) * tail;
     x = s * coefficients, ax = as * coefficients, mx = ms * coefficients;
     if (it % 16 == 0) {  // against round-off drift: re-admit x and recompute its products
-      for (Eigen::Index j = 0; j < b; ++j) {
-        Eigen::VectorXd v = x.col(j);
-        solver.admit(v);
-        x.col(j) = v;
-      }
+      solver.admit(x);
       ax = apply_all(x, false), mx = apply_all(x, true);
       if (!rayleigh_ritz(x, ax, mx, b, theta, coefficients)) break;
       x = x * coefficients, ax = ax * coefficients, mx = mx * coefficients;

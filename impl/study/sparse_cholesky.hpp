@@ -43,6 +43,11 @@ class SparseCholesky {
   int64_t size() const;
   /// x = matrix⁻¹ b. Const and free of workspace, so one factor may serve many threads at once.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  /// X = matrix⁻¹ B for every column of B at once: the triangular sweeps stream the factor once
+  /// per 8 columns instead of once per column (the solves are memory-bound: 4 columns of
+  /// big_buddy.mesh's elasticity cost about as much as 1.5 single solves). Each column's result
+  /// has the same bits as solve() of that column alone, whatever the other columns.
+  Eigen::MatrixXd solve_block(const Eigen::MatrixXd& b) const;
 
  private:
   void factor(const Eigen::SparseMatrix<double>& permuted);

@@ -94,6 +94,41 @@ TEST(Lobpcg, StartsFromTheGivenVectors) {
   EXPECT_THROW(lobpcg_smallest_eigenvalue(p, o), Error);
 }
 
+TEST(Lobpcg, BlockMapsGiveWhatTheirColumnMapsGive) {
+  // A = diag(0, 1, ..., n-1) with null space e_0 and the constraint x_{n-1} = 0, preconditioned
+  // by a diagonal (A + I)⁻¹: the block maps and the column maps give the same iterations.
+  const int n = 60;
+  SymmetricEigenproblem p;
+  p.size = n;
+  p.apply_a = [](const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+    y = x;
+    for (int i = 0; i < x.size(); ++i) y[i] *= 0.5 + 0.25 * i * i / 7.0 - (i == 0 ? 0.5 : 0.0);
+  };
+  auto column = [](const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+    y = x;
+    for (int i = 0; i < x.size(); ++i) y[i] /= 1.0 + 0.25 * i * i / 7.0;
+  };
+  p.precondition = column;
+  p.constrain = [](Eigen::VectorXd& x) { x[x.size() - 1] = 0.0; };
+  p.null_space = Eigen::MatrixXd::Identity(n, 1);
+  EigenSolverOptions o;
+  o.block_size = 3;
+  const EigenEstimate by_column = lobpcg_smallest_eigenvalue(p, o);
+  EXPECT_NEAR(by_column.value, 0.5 + 0.25 / 7.0, 1e-9);
+  p.precondition = nullptr;
+  p.precondition_block = [column](const Eigen::MatrixXd& x, Eigen::MatrixXd& y) {
+    y.resize(x.rows(), x.cols());
+    Eigen::VectorXd out;
+    for (Eigen::Index j = 0; j < x.cols(); ++j) column(x.col(j), out), y.col(j) = out;
+  };
+  p.constrain_block = [](Eigen::MatrixXd& x) { x.row(x.rows() - 1).setZero(); };
+  const EigenEstimate by_block = lobpcg_smallest_eigenvalue(p, o);
+  EXPECT_EQ(by_block.value, by_column.value);
+  EXPECT_EQ(by_block.iterations, by_column.iterations);
+  p.precondition_block = nullptr;
+  EXPECT_THROW(lobpcg_smallest_eigenvalue(p, o), Error);  // no preconditioner at all
+}
+
 #endif
 
 TEST(SparseCholesky, KeptOrderingGivesTheSameFactor) {
@@ -124,6 +159,19 @@ TEST(SparseCholesky, KeptOrderingGivesTheSameFactor) {
   indefinite.coeffRef(3, 3) = -10.0;
   EXPECT_THROW(SparseCholesky{indefinite}, Error);
   EXPECT_THROW(SparseCholesky(a, SparseCholesky::Ordering(n - 1)), Error);
+  // Many right-hand sides at once (11: one sweep of 8 columns, one of 3): each column has the
+  // bits of its own solve and solves the system.
+  Eigen::MatrixXd many(n, 11);
+  for (int j = 0; j < 11; ++j) many.col(j) = Eigen::VectorXd::LinSpaced(n, -1.0 - j, 2.0 + 0.5 * j).array().sin();
+  const Eigen::MatrixXd xs = own.solve_block(many);
+  ASSERT_EQ(xs.rows(), n);
+  ASSERT_EQ(xs.cols(), 11);
+  for (int j = 0; j < 11; ++j) {
+    EXPECT_EQ(Eigen::VectorXd(xs.col(j)), own.solve(Eigen::VectorXd(many.col(j)))) << "column " << j;
+    EXPECT_LE((a * xs.col(j) - many.col(j)).norm(), 1e-13 * many.col(j).norm()) << "column " << j;
+  }
+  EXPECT_EQ(own.solve_block(Eigen::MatrixXd(n, 0)).cols(), 0);
+  EXPECT_THROW(own.solve_block(Eigen::MatrixXd(n + 1, 2)), Error);
 }
 
 }  // namespace
