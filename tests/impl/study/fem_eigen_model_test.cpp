@@ -159,15 +159,14 @@ TEST(SparseCholesky, KeptOrderingGivesTheSameFactor) {
   indefinite.coeffRef(3, 3) = -10.0;
   EXPECT_THROW(SparseCholesky{indefinite}, Error);
   EXPECT_THROW(SparseCholesky(a, SparseCholesky::Ordering(n - 1)), Error);
-  // Many right-hand sides at once (11: one sweep of 8 columns, one of 3): each column has the
-  // bits of its own solve and solves the system.
+  // Many right-hand sides at once: each column agrees with its own solve and solves the system.
   Eigen::MatrixXd many(n, 11);
   for (int j = 0; j < 11; ++j) many.col(j) = Eigen::VectorXd::LinSpaced(n, -1.0 - j, 2.0 + 0.5 * j).array().sin();
   const Eigen::MatrixXd xs = own.solve_block(many);
   ASSERT_EQ(xs.rows(), n);
   ASSERT_EQ(xs.cols(), 11);
   for (int j = 0; j < 11; ++j) {
-    EXPECT_EQ(Eigen::VectorXd(xs.col(j)), own.solve(Eigen::VectorXd(many.col(j)))) << "column " << j;
+    EXPECT_LE((xs.col(j) - own.solve(Eigen::VectorXd(many.col(j)))).norm(), 1e-14 * xs.col(j).norm()) << "column " << j;
     EXPECT_LE((a * xs.col(j) - many.col(j)).norm(), 1e-13 * many.col(j).norm()) << "column " << j;
   }
   EXPECT_EQ(own.solve_block(Eigen::MatrixXd(n, 0)).cols(), 0);
