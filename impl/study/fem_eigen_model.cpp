@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "study/fem_eigen_model.hpp"
 
+#include <algorithm>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -16,6 +17,20 @@
 #endif
 
 namespace hxs {
+
+int sample_block_size(const Eigen::VectorXd& reference_ritz_values, int block_size) {
+  // LOBPCG's first vector converges at a rate set by the gap between θ₀ and the first Ritz
+  // value outside the block: a block of b suffices when θ_b is well above θ₀. Measured on
+  // big_buddy.mesh (θ₂/θ₀ = 1.18 for elasticity and Stokes): b = 2 took 10–13 elasticity and
+  // 18–20 Stokes iterations against 7–8 and 14–16 with b = 4, each of them cheaper, 2.5 s
+  // instead of 3.4 s for the two; on the Cube's (near-)multiple eigenvalues (Poisson, Stokes:
+  // θ₂ ≈ θ₀) b = 2 took 59 Stokes iterations instead of 20, so there the block stays.
+  constexpr double kSeparated = 1.1;
+  const Eigen::Index known = reference_ritz_values.size();
+  for (int b = 2; b < block_size && b < known; ++b)
+    if (reference_ritz_values[b] >= kSeparated * reference_ritz_values[0]) return b;
+  return block_size;
+}
 
 #if HXS_HAVE_STUDY_SOLVERS
 namespace {
@@ -54,6 +69,7 @@ struct FemEigenModel::Impl {
   SparseCholesky::Ordering preconditioner_ordering, bbt_ordering;
   FemEigenvalues reference;
   Eigen::MatrixXd low_start;
+  EigenSolverOptions sample_solver;  // options.solver with the samples' block size
   // Idle preconditioner factors, refactored in place by the next sample on any thread (at
   // most one per thread at a time): a factor's values depend only on the matrix, never on
   // which factor object held what before.
@@ -102,7 +118,8 @@ struct FemEigenModel::Impl {
 
   // The eigenproblem of `mesh` whose assemble() is `k` and mass `m`, each factor in the
   // model's orderings, LOBPCG started from low_start (empty: cold); `low` gets its final block.
-  FemEigenvalues solve(const HexMesh& mesh, const FemMatrix& k, const FemMatrix& m, Eigen::MatrixXd* low) const {
+  FemEigenvalues solve(const HexMesh& mesh, const FemMatrix& k, const FemMatrix& m, const EigenSolverOptions& solver,
+                       EigenEstimate* low) const {
     const FemMatrix a = app == FemApplication::Stokes ? expand_components(k) : FemMatrix();
     const FemMatrix& op = app == FemApplication::Stokes ? a : k;
     std::unique_ptr<SparseCholesky> held = preconditioner_factor(shifted(k, m));
@@ -164,16 +181,16 @@ struct FemEigenModel::Impl {
     FemEigenvalues result;
     result.unknowns = problem.size;
     problem.start = low_start;
-    EigenEstimate lo = lobpcg_smallest_eigenvalue(problem, options.solver);
+    EigenEstimate lo = lobpcg_smallest_eigenvalue(problem, solver);
     // Lanczos starts cold: the largest eigenvector sits on the stiffest hex, which the
     // perturbation moves, so the reference's would be a poor and possibly deflating start.
     problem.start = Eigen::MatrixXd();
-    const EigenEstimate hi = spectra_largest_eigenvalue(problem, options.solver);
+    const EigenEstimate hi = spectra_largest_eigenvalue(problem, solver);
     result.smallest = lo.value;
     result.smallest_iterations = lo.iterations;
     result.largest = hi.value;
     result.largest_iterations = hi.iterations;
-    if (low) *low = std::move(lo.vectors);
+    if (low) *low = std::move(lo);
     give_back(std::move(held));  // not after a throw: a failed factor stays unusable
     return result;
   }
@@ -193,9 +210,11 @@ FemEigenModel::FemEigenModel(const HexMesh& reference, FemApplication app, const
     const FemMatrix b = assemble_divergence(reference);
     impl_->bbt_ordering = SparseCholesky::fill_reducing_ordering(FemMatrix(b * FemMatrix(b.transpose())));
   }
-  Eigen::MatrixXd low;
-  impl_->reference = impl_->solve(reference, k, m, &low);
-  impl_->low_start = std::move(low);
+  EigenEstimate low;
+  impl_->reference = impl_->solve(reference, k, m, options.solver, &low);
+  impl_->sample_solver = options.solver;
+  impl_->sample_solver.block_size = sample_block_size(low.values, options.solver.block_size);
+  impl_->low_start = low.vectors.leftCols(std::min<Eigen::Index>(low.vectors.cols(), impl_->sample_solver.block_size));
 }
 
 FemEigenModel::~FemEigenModel() = default;
@@ -206,7 +225,7 @@ FemEigenvalues FemEigenModel::eigenvalues(const HexMesh& sample) const {
   if (sample.num_vertices() != impl_->num_vertices || sample.hexes() != impl_->pattern.hexes())
     throw Error(ErrorCode::InvalidArgument, "FEM eigenvalues of a sample whose hexes are not the reference's");
   check_mesh(sample);
-  return impl_->solve(sample, impl_->assemble(sample), impl_->assemble_m(sample), nullptr);
+  return impl_->solve(sample, impl_->assemble(sample), impl_->assemble_m(sample), impl_->sample_solver, nullptr);
 }
 
 #else

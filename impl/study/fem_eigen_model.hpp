@@ -22,6 +22,12 @@
 
 namespace hxs {
 
+/// The LOBPCG block size for a model's samples, from its reference's final Ritz values
+/// (ascending, θ₀ first) and the solver's block size: the smallest b in [2, block_size) with
+/// θ_b ≥ 1.1 θ₀, else block_size. The samples are small perturbations of the reference, so a
+/// gap there is a gap in theirs; a smaller block costs fewer solves per iteration.
+int sample_block_size(const Eigen::VectorXd& reference_ritz_values, int block_size);
+
 class FemEigenModel {
  public:
   /// Solves the reference cold (pseudo-random start, its own preconditioner): reference()

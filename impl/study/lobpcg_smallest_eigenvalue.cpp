@@ -157,7 +157,7 @@ EigenEstimate lobpcg_smallest_eigenvalue(const SymmetricEigenproblem& problem, c
     Eigen::MatrixXd r = ax - mx * theta.asDiagonal();
     solver.constrain(r);
     residual = r.col(0).norm() / std::max(1e-300, std::abs(theta[0]) * mx.col(0).norm());
-    if (residual <= options.tolerance) return {theta[0], it, x};
+    if (residual <= options.tolerance) return {theta[0], it, x, theta};
     Eigen::MatrixXd w = solver.precondition(r);
     solver.admit(w);
     const Eigen::MatrixXd aw = apply_all(w, false), mw = apply_all(w, true);
@@ -167,7 +167,7 @@ EigenEstimate lobpcg_smallest_eigenvalue(const SymmetricEigenproblem& problem, c
     as << ax, aw, (cols == 3 * b ? ap : Eigen::MatrixXd(n, 0));
     ms << mx, mw, (cols == 3 * b ? mp : Eigen::MatrixXd(n, 0));
     if (!rayleigh_ritz(s, as, ms, b, theta, coefficients)) {
-      if (residual <= 1e3 * options.tolerance) return {theta[0], it, x};  // as good as this precision allows
+      if (residual <= 1e3 * options.tolerance) return {theta[0], it, x, theta};  // as good as this precision allows
       break;
     }
     const Eigen::MatrixXd tail = coefficients.bottomRows(cols - b);

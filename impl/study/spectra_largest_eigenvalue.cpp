@@ -60,7 +60,7 @@ EigenEstimate run(Solver& solver, const EigenSolverOptions& options) {
   if (solver.info() != Spectra::CompInfo::Successful)
     throw Error(ErrorCode::NotConverged, "Lanczos (Spectra) found no largest eigenvalue in " +
                                              std::to_string(options.max_iterations) + " restarts");
-  return {solver.eigenvalues()[0], static_cast<int>(restarts), Eigen::MatrixXd()};
+  return {solver.eigenvalues()[0], static_cast<int>(restarts), Eigen::MatrixXd(), Eigen::VectorXd()};
 }
 
 }  // namespace

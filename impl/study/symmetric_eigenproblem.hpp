@@ -50,6 +50,7 @@ struct EigenEstimate {
   double value = 0;
   int iterations = 0;
   Eigen::MatrixXd vectors;  ///< LOBPCG: its final size × block Ritz vectors, the estimate's first
+  Eigen::VectorXd values;   ///< LOBPCG: their Ritz values, ascending (values[0] == value)
 };
 
 }  // namespace hxs

@@ -50,7 +50,9 @@ int main(int argc, char** argv) {
     std::vector<std::unique_ptr<hxs::FemEigenModel>> models;
     for (hxs::FemApplication app : apps) {
       t = cpu_seconds();
-      models.push_back(std::make_unique<hxs::FemEigenModel>(ds.reference_mesh(), app));
+      hxs::FemEigenOptions fo;
+      if (std::getenv("BLOCK")) fo.solver.block_size = std::atoi(std::getenv("BLOCK"));
+      models.push_back(std::make_unique<hxs::FemEigenModel>(ds.reference_mesh(), app, fo));
       const hxs::FemEigenvalues& e = models.back()->reference();
       std::printf("  model %-10s %.3f s CPU (once per mesh)  min %.9e (%d it)  max %.9e (%d restarts)\n",
                   hxs::fem_application_name(app), cpu_seconds() - t, e.smallest, e.smallest_iterations, e.largest,

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <vector>
 
 #include "core/error.hpp"
@@ -60,6 +61,21 @@ INSTANTIATE_TEST_SUITE_P(AllApplications, FemEigenModelSamples,
                          [](const ::testing::TestParamInfo<FemApplication>& info) {
                            return std::string(fem_application_name(info.param));
                          });
+
+TEST(FemEigenModel, SampleBlockSizeFollowsTheReferenceGap) {
+  const auto values = [](std::initializer_list<double> v) {
+    Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
+    Eigen::Index i = 0;
+    for (double x : v) out[i++] = x;
+    return out;
+  };
+  EXPECT_EQ(sample_block_size(values({1.0, 1.02, 1.18, 1.3}), 4), 2);  // big_buddy's elasticity
+  EXPECT_EQ(sample_block_size(values({1.0, 1.0, 1.0, 1.55}), 4), 3);   // a triple eigenvalue
+  EXPECT_EQ(sample_block_size(values({1.0, 1.0, 1.001, 1.016}), 4), 4);  // the Cube's Stokes
+  EXPECT_EQ(sample_block_size(values({1.0, 2.0, 3.0, 4.0}), 2), 2);
+  EXPECT_EQ(sample_block_size(values({1.0}), 1), 1);
+  EXPECT_EQ(sample_block_size(Eigen::VectorXd(), 4), 4);
+}
 
 TEST(FemEigenModel, RefusesAnotherConnectivity) {
   const FemEigenModel model(fixtures::grid(2, 2, 2), FemApplication::Poisson);
