@@ -3,11 +3,14 @@
 // depends on the connectivity alone, or changes little between samples, is built once from a
 // reference mesh (the unperturbed input) and reused for every sample:
 //  - the sparsity pattern and element-to-value maps of A (FemPattern): no triplets per sample;
-//  - the fill-reducing orderings of LOBPCG's preconditioner A + δM and of Stokes' BBᵀ (AMD
-//    costs a quarter of the elasticity factorisation on big_buddy.mesh);
+//  - the fill-reducing orderings of LOBPCG's preconditioner A + δM and of Stokes' BBᵀ, with
+//    the supernodal symbolic analysis of the preconditioner (pooled factors are refactored in
+//    place; on big_buddy.mesh AMD alone takes 0.7 s, the numeric elasticity factor 0.5 s);
 //  - LOBPCG's start block: the reference's converged Ritz vectors (a warm start: 7–8
 //    iterations instead of 12 for elasticity, 5 instead of 9 for Poisson, 14–16 instead of 30
-//    for Stokes on big_buddy.mesh's samples).
+//    for Stokes on big_buddy.mesh's samples), and the samples' block size from the
+//    reference's Ritz values (sample_block_size: 2 instead of 4 on big_buddy.mesh, where
+//    θ₂ ≥ 1.1 θ₀: 10–13 elasticity and 18–20 Stokes iterations, but each much cheaper).
 // Each sample still factors its own A + δM and BBᵀ: the reference's A + δI as a fixed
 // preconditioner was measured too, and took 54 LOBPCG iterations for elasticity instead of 8
 // (the perturbation changes element stiffnesses several-fold), costing more than the factor.

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A sparse Cholesky factorisation of a symmetric positive definite matrix: Eigen's simplicial
-// LLᵀ with an AMD fill-reducing ordering (MPL-2.0). It replaced SuiteSparse CHOLMOD, whose
-// Supernodal module is GPL-2+, so that libhexstruct links no copyleft code; measured on the
-// 56,853-row elasticity matrix of big_buddy.mesh it factors as fast as CHOLMOD's supernodal
-// LLᵀ with Debian's reference BLAS (4.1 s vs 4.9 s) and solves as fast (0.07 s), and on the
-// 15,232-row BBᵀ of Stokes as fast as CHOLMOD's simplicial one (0.11 s vs 0.12 s). It uses no
-// BLAS, so its bits do not depend on the machine's BLAS or thread count.
+// A sparse Cholesky factorisation of a symmetric positive definite matrix: supernodal and
+// multifrontal, on Eigen's dense kernels (MPL-2.0), with an AMD fill-reducing ordering
+// (Eigen's). It replaced Eigen's simplicial LLᵀ, which had replaced SuiteSparse CHOLMOD (whose
+// Supernodal module is GPL-2+, so that libhexstruct links no copyleft code). Measured on the
+// 56,853-row elasticity matrix of big_buddy.mesh (load 5–6 on 2 cores): 0.46–0.52 s per
+// numeric factorisation against 1.5–2.1 s for Eigen's simplicial LLᵀ (and 4.9 s for CHOLMOD
+// supernodal with Debian's reference BLAS), one solve 0.032 s against 0.046 s, four at once
+// 0.063 s. METIS's nested dissection (Apache-2.0) was tried on the same matrix: 11 % more
+// fill and 24 % more flops than AMD, so AMD stays. No BLAS and no threads: the bits depend on
+// the inputs only.
 #pragma once
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -20,7 +23,7 @@ class SparseCholesky {
 
   /// AMD's fill-reducing ordering of `matrix`'s pattern (square; lower triangle read). It
   /// depends on the pattern only, so matrices sharing one (the study's samples) compute it once:
-  /// it is a quarter of the cost of factoring big_buddy.mesh's elasticity matrix.
+  /// on big_buddy.mesh's elasticity matrix it costs more than a numeric factorisation.
   static Ordering fill_reducing_ordering(const Eigen::SparseMatrix<double>& matrix);
 
   /// Factorises `matrix` (square, symmetric; only its lower triangle is read) in its own
@@ -34,8 +37,9 @@ class SparseCholesky {
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;
 
-  /// Factors `matrix` anew in this factor's memory: it must have the pattern of the matrix this
-  /// factor was built from (the symbolic analysis is kept). Fresh factors of big_buddy.mesh's
+  /// Factors `matrix` anew in this factor's memory: it must have the pattern (the same index
+  /// arrays once compressed) of the matrix this factor was built from, whose symbolic
+  /// analysis is kept (Error(InvalidArgument) otherwise). Fresh factors of big_buddy.mesh's
   /// elasticity matrix spent 15 % of a sample's time page-faulting their memory in. Throws as
   /// the constructor; after a throw the factor is unusable.
   void refactor(const Eigen::SparseMatrix<double>& matrix);
@@ -43,14 +47,13 @@ class SparseCholesky {
   int64_t size() const;
   /// x = matrix⁻¹ b. Const and free of workspace, so one factor may serve many threads at once.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
-  /// X = matrix⁻¹ B for every column of B at once: the triangular sweeps stream the factor once
-  /// per 8 columns instead of once per column (the solves are memory-bound: 4 columns of
-  /// big_buddy.mesh's elasticity cost about as much as 1.5 single solves). Each column's result
-  /// has the same bits as solve() of that column alone, whatever the other columns.
+  /// X = matrix⁻¹ B for every column of B at once: the supernodal sweeps stream the factor once
+  /// per block instead of once per column (the solves are memory-bound: 4 columns of
+  /// big_buddy.mesh's elasticity cost 2 single solves). Each column agrees with solve() of it
+  /// alone to round-off (the dense products differ with the block's width).
   Eigen::MatrixXd solve_block(const Eigen::MatrixXd& b) const;
 
  private:
-  void factor(const Eigen::SparseMatrix<double>& permuted);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

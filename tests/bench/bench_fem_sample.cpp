@@ -5,6 +5,7 @@
 // with "cold", as fem_eigenvalues() alone (the relative difference is printed). The samples
 // are the first Have samples of an α = β = 1 dataset.
 //   bench_fem_sample MESH [samples] [apps] [cold]
+// BLOCK=b in the environment sets the LOBPCG block size (the samples' is chosen from it).
 #include <chrono>
 #include <cmath>
 #include <memory>

@@ -17,7 +17,10 @@
 #include "fixtures/mesh_fixtures.hpp"
 #include "study/lobpcg_smallest_eigenvalue.hpp"
 #include "study/perturbed_dataset.hpp"
+#include "study/hex_fem_operators.hpp"
 #include "study/sparse_cholesky.hpp"
+
+#include <Eigen/SparseCholesky>
 
 namespace hxs {
 namespace {
@@ -187,6 +190,38 @@ TEST(SparseCholesky, KeptOrderingGivesTheSameFactor) {
   }
   EXPECT_EQ(own.solve_block(Eigen::MatrixXd(n, 0)).cols(), 0);
   EXPECT_THROW(own.solve_block(Eigen::MatrixXd(n + 1, 2)), Error);
+}
+
+TEST(SparseCholesky, SupernodalFactorOfAnElasticityMatrixSolvesAsEigensSimplicial) {
+  // A jittered 5×4×3 grid's elasticity matrix plus a small shift (as LOBPCG's preconditioner):
+  // fronts of many widths, children merging into parents. Against Eigen's simplicial LLᵀ.
+  const HexMesh mesh = fixtures::grid(5, 4, 3, 0.2, 11);
+  const FemMatrix k = assemble_elasticity(mesh, LameParameters{0.8, 1.3});
+  FemMatrix identity(k.rows(), k.rows());
+  identity.setIdentity();
+  const FemMatrix a = k + 1e-6 * identity;
+  const Eigen::SimplicialLLT<FemMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> reference(a);
+  ASSERT_EQ(reference.info(), Eigen::Success);
+  SparseCholesky factor(a);
+  Eigen::MatrixXd b(a.rows(), 5);
+  for (Eigen::Index j = 0; j < b.cols(); ++j)
+    for (Eigen::Index i = 0; i < b.rows(); ++i) b(i, j) = std::cos(0.37 * static_cast<double>(i) + 1.3 * j);
+  const Eigen::MatrixXd x = factor.solve_block(b);
+  for (Eigen::Index j = 0; j < b.cols(); ++j) {
+    const Eigen::VectorXd expected = reference.solve(Eigen::VectorXd(b.col(j)));
+    EXPECT_LE((x.col(j) - expected).norm(), 1e-8 * expected.norm()) << "column " << j;  // cond ≈ 1e7
+    EXPECT_LE((a * x.col(j) - b.col(j)).norm(), 1e-10 * b.col(j).norm()) << "column " << j;
+  }
+  // Refactored with other values: the fresh factor's solution; another pattern is refused.
+  const FemMatrix other = assemble_elasticity(fixtures::grid(5, 4, 3, 0.2, 12), LameParameters{0.8, 1.3}) + 1e-6 * identity;
+  factor.refactor(other);
+  const Eigen::VectorXd y = factor.solve(Eigen::VectorXd(b.col(0)));
+  EXPECT_LE((other * y - b.col(0)).norm(), 1e-10 * b.col(0).norm());
+  EXPECT_EQ(y, SparseCholesky(other).solve(Eigen::VectorXd(b.col(0))));
+  FemMatrix pruned = a;
+  pruned.prune([](Eigen::Index i, Eigen::Index j, double) { return !(i == 3 && j == 0) && !(i == 0 && j == 3); });
+  ASSERT_LT(pruned.nonZeros(), a.nonZeros());
+  EXPECT_THROW(factor.refactor(pruned), Error);
 }
 
 }  // namespace
