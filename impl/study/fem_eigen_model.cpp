@@ -39,10 +39,26 @@ double mean_diagonal(const FemMatrix& m) {
   return m.rows() > 0 ? m.diagonal().sum() / static_cast<double>(m.rows()) : 0.0;
 }
 
+// a + δI, in a copy of a's storage when its diagonal is in its pattern (FemPattern's always
+// is): the values of the sparse sum a + δ·I, without forming it (which took 0.5 s of
+// big_buddy.mesh's elasticity matrix, as long as its numeric factorisation).
 FemMatrix plus_identity(const FemMatrix& a, double delta) {
-  FemMatrix identity(a.rows(), a.rows());
-  identity.setIdentity();
-  return a + delta * identity;
+  FemMatrix out = a;
+  out.makeCompressed();
+  const int* outer = out.outerIndexPtr();
+  const int* inner = out.innerIndexPtr();
+  double* values = out.valuePtr();
+  for (Eigen::Index j = 0; j < out.cols(); ++j) {
+    const int* end = inner + outer[j + 1];
+    const int* diagonal = std::lower_bound(inner + outer[j], end, static_cast<int>(j));
+    if (diagonal == end || *diagonal != j) {  // not in the pattern: the general sum
+      FemMatrix identity(a.rows(), a.rows());
+      identity.setIdentity();
+      return a + delta * identity;
+    }
+    values[diagonal - inner] += delta;
+  }
+  return out;
 }
 
 void check_mesh(const HexMesh& mesh) {
