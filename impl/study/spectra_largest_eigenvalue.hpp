@@ -2,7 +2,8 @@
 // The largest eigenvalue of a SymmetricEigenproblem by implicitly restarted Lanczos (Spectra:
 // SymEigsSolver, or SymGEigsSolver in regular-inverse mode with a mass matrix). With a
 // constraint the operator is P A P (P the constraint projection), whose extra eigenvalues on
-// the constraint's range are 0 and so never the largest.
+// the constraint's range are 0 and so never the largest; started in P's range, Lanczos
+// applies it as P A (one projection per product).
 #pragma once
 
 #include "study/symmetric_eigenproblem.hpp"
