@@ -77,7 +77,8 @@ std::vector<int> postorder(const std::vector<int>& parent) {
 // the fundamental supernodes — runs of columns j, j+1, … where j+1 is j's parent and L's
 // column j+1 has the structure of column j less j — with their row sets. The numeric
 // factorisation visits the supernodes children first: each assembles its frontal matrix
-// from A and its children's update matrices (extend-add), factors its diagonal block with a
+// from A and its children's update matrices (extend-add; they wait on a stack, in memory
+// kept for every refactor, as does the frontal matrix), factors its diagonal block with a
 // dense LLᵀ, solves for the block below and forms its own update matrix with a dense
 // symmetric rank-k update (Eigen's blocked dense kernels: most of the flops of a 3D mesh's
 // factor are in the few large separator fronts, where they run several times faster than a
@@ -94,6 +95,12 @@ struct SparseCholesky::Impl {
   std::vector<int> child_begin, children;  // the supernodal elimination tree, children lists
   std::vector<int64_t> value_begin;   // its dense block (rows × columns, column-major)
   std::vector<double> values;
+  // Workspace of the numeric factorisation, kept for refactor() (fresh memory per factor cost
+  // page faults): the largest frontal matrix, and the update matrices not yet assembled into
+  // their parent's front, as a stack (the supernodes are postordered, so a supernode's
+  // children's updates are the top of the stack when it is reached).
+  std::vector<double> front_buffer, update_stack;
+  std::vector<int64_t> update_offset;
 
   int num_supernodes() const { return static_cast<int>(first.size()) - 1; }
 
@@ -189,6 +196,25 @@ void SparseCholesky::Impl::analyse(const Matrix& matrix, const Ordering& orderin
     child_begin.push_back(static_cast<int>(children.size()));
   }
   values.assign(static_cast<size_t>(value_begin.back()), 0.0);
+  size_t largest = 0;
+  int64_t top = 0, peak = 0;
+  update_offset.assign(ns, -1);
+  std::vector<int> pending;  // the supernodes whose updates are on the stack, bottom first
+  for (int s = 0; s < ns; ++s) {
+    const int64_t m = row_begin[s + 1] - row_begin[s], below = m - (first[s + 1] - first[s]);
+    largest = std::max(largest, static_cast<size_t>(m));
+    const int num_children = child_begin[s + 1] - child_begin[s];
+    if (num_children > static_cast<int>(pending.size()) ||
+        !std::equal(children.begin() + child_begin[s], children.begin() + child_begin[s + 1],
+                    pending.end() - num_children))
+      throw Error(ErrorCode::Internal, "sparse Cholesky: supernode " + std::to_string(s) +
+                                           "'s children are not the top of the update stack");
+    if (num_children > 0) top = update_offset[children[child_begin[s]]];
+    pending.resize(pending.size() - static_cast<size_t>(num_children));
+    if (below > 0) update_offset[s] = top, top += below * below, peak = std::max(peak, top), pending.push_back(s);
+  }
+  front_buffer.assign(largest * largest, 0.0);
+  update_stack.assign(static_cast<size_t>(peak), 0.0);
 }
 
 void SparseCholesky::Impl::factor(const Matrix& matrix) {
@@ -200,26 +226,26 @@ void SparseCholesky::Impl::factor(const Matrix& matrix) {
     throw Error(ErrorCode::InvalidArgument, "sparse Cholesky refactor of a matrix with another sparsity pattern");
   const double* a = matrix.valuePtr();
   const int ns = num_supernodes();
-  std::vector<Eigen::MatrixXd> update(ns);  // children's update matrices not yet assembled
   std::vector<int> position(static_cast<size_t>(n));
   for (int s = 0; s < ns; ++s) {
     const int f = first[s], width = first[s + 1] - f;
     const int* r = rows.data() + row_begin[s];
     const int m = row_begin[s + 1] - row_begin[s];
     for (int k = 0; k < m; ++k) position[r[k]] = k;
-    Eigen::MatrixXd front = Eigen::MatrixXd::Zero(m, m);  // its lower triangle
+    // The frontal matrix: only its lower triangle is zeroed, assembled, factored and read.
+    Eigen::Map<Eigen::MatrixXd> front(front_buffer.data(), m, m);
+    for (int k = 0; k < m; ++k) std::fill(&front(k, k), &front(0, k) + m, 0.0);
     for (int j = f; j < f + width; ++j)
       for (int q = lower_outer[j]; q < lower_outer[j + 1]; ++q) front(position[lower_inner[q]], j - f) += a[source[q]];
     for (int q = child_begin[s]; q < child_begin[s + 1]; ++q) {
       const int child = children[q];
       const int* cr = rows.data() + row_begin[child] + (first[child + 1] - first[child]);
-      Eigen::MatrixXd& u = update[child];
-      const Eigen::Index mu = u.rows();
+      const Eigen::Index mu = row_begin[child + 1] - row_begin[child] - (first[child + 1] - first[child]);
+      const Eigen::Map<const Eigen::MatrixXd> u(update_stack.data() + update_offset[child], mu, mu);
       for (Eigen::Index b = 0; b < mu; ++b) {
         double* column = &front(0, position[cr[b]]);
         for (Eigen::Index i = b; i < mu; ++i) column[position[cr[i]]] += u(i, b);
       }
-      u = Eigen::MatrixXd();
     }
     auto diagonal = front.topLeftCorner(width, width);
     const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(diagonal);
@@ -229,8 +255,10 @@ void SparseCholesky::Impl::factor(const Matrix& matrix) {
     if (m > width) {
       auto below = front.bottomLeftCorner(m - width, width);
       diagonal.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(below);
-      update[s] = front.bottomRightCorner(m - width, m - width);
-      update[s].selfadjointView<Eigen::Lower>().rankUpdate(below, -1.0);
+      // Onto the stack where its children's updates were (assembled above).
+      Eigen::Map<Eigen::MatrixXd> u(update_stack.data() + update_offset[s], m - width, m - width);
+      u = front.bottomRightCorner(m - width, m - width);
+      u.selfadjointView<Eigen::Lower>().rankUpdate(below, -1.0);
     }
     Eigen::Map<Eigen::MatrixXd>(values.data() + value_begin[s], m, width) = front.leftCols(width);
   }
