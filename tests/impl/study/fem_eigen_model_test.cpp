@@ -224,5 +224,24 @@ TEST(SparseCholesky, SupernodalFactorOfAnElasticityMatrixSolvesAsEigensSimplicia
   EXPECT_THROW(factor.refactor(pruned), Error);
 }
 
+TEST(SparseCholesky, ForestsDiagonalsAndOneRow) {
+  // Two disconnected dense-ish blocks and isolated diagonal entries: an elimination forest
+  // with several roots, supernodes of one column and wide ones.
+  const int n = 23;
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < n; ++i) t.emplace_back(i, i, 10.0 + i);
+  for (int block = 0; block < 2; ++block)
+    for (int i = 8 * block; i < 8 * block + 7; ++i)
+      for (int j = i + 1; j < 8 * block + 7; ++j) t.emplace_back(i, j, -0.5 - 0.01 * j), t.emplace_back(j, i, -0.5 - 0.01 * j);
+  FemMatrix a(n, n);
+  a.setFromTriplets(t.begin(), t.end());
+  const SparseCholesky factor(a);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1.0, -2.0);
+  EXPECT_LE((a * factor.solve(b) - b).norm(), 1e-14 * b.norm());
+  FemMatrix one(1, 1);
+  one.insert(0, 0) = 4.0;
+  EXPECT_DOUBLE_EQ(SparseCholesky(one).solve(Eigen::VectorXd::Constant(1, 2.0))[0], 0.5);
+}
+
 }  // namespace
 }  // namespace hxs
