@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "study/fem_eigen_model.hpp"
 
+#include <algorithm>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -17,6 +18,20 @@
 
 namespace hxs {
 
+int sample_block_size(const Eigen::VectorXd& reference_ritz_values, int block_size) {
+  // LOBPCG's first vector converges at a rate set by the gap between θ₀ and the first Ritz
+  // value outside the block: a block of b suffices when θ_b is well above θ₀. Measured on
+  // big_buddy.mesh (θ₂/θ₀ = 1.18 for elasticity and Stokes): b = 2 took 10–13 elasticity and
+  // 18–20 Stokes iterations against 7–8 and 14–16 with b = 4, each of them cheaper, 2.5 s
+  // instead of 3.4 s for the two; on the Cube's (near-)multiple eigenvalues (Poisson, Stokes:
+  // θ₂ ≈ θ₀) b = 2 took 59 Stokes iterations instead of 20, so there the block stays.
+  constexpr double kSeparated = 1.1;
+  const Eigen::Index known = reference_ritz_values.size();
+  for (int b = 2; b < block_size && b < known; ++b)
+    if (reference_ritz_values[b] >= kSeparated * reference_ritz_values[0]) return b;
+  return block_size;
+}
+
 #if HXS_HAVE_STUDY_SOLVERS
 namespace {
 
@@ -24,10 +39,26 @@ double mean_diagonal(const FemMatrix& m) {
   return m.rows() > 0 ? m.diagonal().sum() / static_cast<double>(m.rows()) : 0.0;
 }
 
+// a + δI, in a copy of a's storage when its diagonal is in its pattern (FemPattern's always
+// is): the values of the sparse sum a + δ·I, without forming it (which took 0.5 s of
+// big_buddy.mesh's elasticity matrix, as long as its numeric factorisation).
 FemMatrix plus_identity(const FemMatrix& a, double delta) {
-  FemMatrix identity(a.rows(), a.rows());
-  identity.setIdentity();
-  return a + delta * identity;
+  FemMatrix out = a;
+  out.makeCompressed();
+  const int* outer = out.outerIndexPtr();
+  const int* inner = out.innerIndexPtr();
+  double* values = out.valuePtr();
+  for (Eigen::Index j = 0; j < out.cols(); ++j) {
+    const int* end = inner + outer[j + 1];
+    const int* diagonal = std::lower_bound(inner + outer[j], end, static_cast<int>(j));
+    if (diagonal == end || *diagonal != j) {  // not in the pattern: the general sum
+      FemMatrix identity(a.rows(), a.rows());
+      identity.setIdentity();
+      return a + delta * identity;
+    }
+    values[diagonal - inner] += delta;
+  }
+  return out;
 }
 
 void check_mesh(const HexMesh& mesh) {
@@ -54,6 +85,7 @@ struct FemEigenModel::Impl {
   SparseCholesky::Ordering preconditioner_ordering, bbt_ordering;
   FemEigenvalues reference;
   Eigen::MatrixXd low_start;
+  EigenSolverOptions sample_solver;  // options.solver with the samples' block size
   // Idle preconditioner factors, refactored in place by the next sample on any thread (at
   // most one per thread at a time): a factor's values depend only on the matrix, never on
   // which factor object held what before.
@@ -102,7 +134,8 @@ struct FemEigenModel::Impl {
 
   // The eigenproblem of `mesh` whose assemble() is `k` and mass `m`, each factor in the
   // model's orderings, LOBPCG started from low_start (empty: cold); `low` gets its final block.
-  FemEigenvalues solve(const HexMesh& mesh, const FemMatrix& k, const FemMatrix& m, Eigen::MatrixXd* low) const {
+  FemEigenvalues solve(const HexMesh& mesh, const FemMatrix& k, const FemMatrix& m, const EigenSolverOptions& solver,
+                       EigenEstimate* low) const {
     const FemMatrix a = app == FemApplication::Stokes ? expand_components(k) : FemMatrix();
     const FemMatrix& op = app == FemApplication::Stokes ? a : k;
     std::unique_ptr<SparseCholesky> held = preconditioner_factor(shifted(k, m));
@@ -117,17 +150,23 @@ struct FemEigenModel::Impl {
       problem.apply_m = [&m](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y.noalias() = m * x; };
       problem.solve_m = [&mass_factor](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y = mass_factor->solve(x); };
     }
+    // LOBPCG preconditions its whole block at once: one sweep of the factor per 8 columns.
     if (app == FemApplication::Stokes) {  // (L ⊗ I₃ + δI)⁻¹ through its scalar block
-      problem.precondition = [&factor](const Eigen::VectorXd& x, Eigen::VectorXd& y) {
-        y.resize(x.size());
-        const Eigen::Index n = x.size() / 3;
-        for (int c = 0; c < 3; ++c) {
-          const Eigen::VectorXd part = factor.solve(Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<3>>(x.data() + c, n));
-          Eigen::Map<Eigen::VectorXd, 0, Eigen::InnerStride<3>>(y.data() + c, n) = part;
-        }
+      problem.precondition_block = [&factor](const Eigen::MatrixXd& x, Eigen::MatrixXd& y) {
+        // The three components of every column side by side: 3·cols right-hand sides of L.
+        const Eigen::Index n = x.rows() / 3, k = x.cols();
+        Eigen::MatrixXd parts(n, 3 * k);
+        for (Eigen::Index j = 0; j < k; ++j)
+          for (int c = 0; c < 3; ++c)
+            parts.col(3 * j + c) = Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<3>>(x.col(j).data() + c, n);
+        const Eigen::MatrixXd solved = factor.solve_block(parts);
+        y.resize(x.rows(), k);
+        for (Eigen::Index j = 0; j < k; ++j)
+          for (int c = 0; c < 3; ++c)
+            Eigen::Map<Eigen::VectorXd, 0, Eigen::InnerStride<3>>(y.col(j).data() + c, n) = solved.col(3 * j + c);
       };
     } else {
-      problem.precondition = [&factor](const Eigen::VectorXd& x, Eigen::VectorXd& y) { y = factor.solve(x); };
+      problem.precondition_block = [&factor](const Eigen::MatrixXd& x, Eigen::MatrixXd& y) { y = factor.solve_block(x); };
     }
     switch (app) {
       case FemApplication::Elasticity:
@@ -150,20 +189,24 @@ struct FemEigenModel::Impl {
         const Eigen::VectorXd lambda = bbt->solve(b * x);
         x.noalias() -= b.transpose() * lambda;
       };
+      problem.constrain_block = [&b, &bbt](Eigen::MatrixXd& x) {
+        const Eigen::MatrixXd lambda = bbt->solve_block(b * x);
+        x.noalias() -= b.transpose() * lambda;
+      };
     }
     FemEigenvalues result;
     result.unknowns = problem.size;
     problem.start = low_start;
-    EigenEstimate lo = lobpcg_smallest_eigenvalue(problem, options.solver);
+    EigenEstimate lo = lobpcg_smallest_eigenvalue(problem, solver);
     // Lanczos starts cold: the largest eigenvector sits on the stiffest hex, which the
     // perturbation moves, so the reference's would be a poor and possibly deflating start.
     problem.start = Eigen::MatrixXd();
-    const EigenEstimate hi = spectra_largest_eigenvalue(problem, options.solver);
+    const EigenEstimate hi = spectra_largest_eigenvalue(problem, solver);
     result.smallest = lo.value;
     result.smallest_iterations = lo.iterations;
     result.largest = hi.value;
     result.largest_iterations = hi.iterations;
-    if (low) *low = std::move(lo.vectors);
+    if (low) *low = std::move(lo);
     give_back(std::move(held));  // not after a throw: a failed factor stays unusable
     return result;
   }
@@ -183,9 +226,11 @@ FemEigenModel::FemEigenModel(const HexMesh& reference, FemApplication app, const
     const FemMatrix b = assemble_divergence(reference);
     impl_->bbt_ordering = SparseCholesky::fill_reducing_ordering(FemMatrix(b * FemMatrix(b.transpose())));
   }
-  Eigen::MatrixXd low;
-  impl_->reference = impl_->solve(reference, k, m, &low);
-  impl_->low_start = std::move(low);
+  EigenEstimate low;
+  impl_->reference = impl_->solve(reference, k, m, options.solver, &low);
+  impl_->sample_solver = options.solver;
+  impl_->sample_solver.block_size = sample_block_size(low.values, options.solver.block_size);
+  impl_->low_start = low.vectors.leftCols(std::min<Eigen::Index>(low.vectors.cols(), impl_->sample_solver.block_size));
 }
 
 FemEigenModel::~FemEigenModel() = default;
@@ -196,7 +241,7 @@ FemEigenvalues FemEigenModel::eigenvalues(const HexMesh& sample) const {
   if (sample.num_vertices() != impl_->num_vertices || sample.hexes() != impl_->pattern.hexes())
     throw Error(ErrorCode::InvalidArgument, "FEM eigenvalues of a sample whose hexes are not the reference's");
   check_mesh(sample);
-  return impl_->solve(sample, impl_->assemble(sample), impl_->assemble_m(sample), nullptr);
+  return impl_->solve(sample, impl_->assemble(sample), impl_->assemble_m(sample), impl_->sample_solver, nullptr);
 }
 
 #else
