@@ -99,12 +99,23 @@ SweptMesh assemble_swept_mesh(const SweepLayout& layout, const SurfaceTree& surf
       const bool cap = first_cap || last_cap;
       const bool sharp = (first_cap && r.first == 0 && layout.sharp_rim[0]) ||
                          (last_cap && r.first + 1 == static_cast<int64_t>(levels.size()) && layout.sharp_rim[1]);
+      // A smooth rim of those regions keeps its points on the rim (RimCurves).
+      const bool dirichlet = (first_cap && r.first == 0) || (last_cap && r.first + 1 == static_cast<int64_t>(levels.size()));
+      int32_t rim = -1;
+      if (dirichlet && !sharp) {
+        rim = static_cast<int32_t>(out.rims.loops.size());
+        std::vector<double> loop;
+        for (int64_t v : slice.boundary()) loop.insert(loop.end(), &slice.coordinates[3 * v], &slice.coordinates[3 * v] + 3);
+        out.rims.loops.push_back(std::move(loop));
+      }
       for (int64_t p = 0; p < m; ++p) {
         const auto x = map.point(square[2 * p], square[2 * p + 1]);
         out.coordinates.insert(out.coordinates.end(), x.begin(), x.end());
-        out.kinds.push_back(grid.on_boundary[p] && sharp ? SmoothKind::Fixed
-                            : grid.on_boundary[p] || cap ? SmoothKind::Surface
-                                                         : SmoothKind::Interior);
+        out.kinds.push_back(grid.on_boundary[p] && sharp        ? SmoothKind::Fixed
+                            : grid.on_boundary[p] && rim >= 0   ? SmoothKind::Rim
+                            : grid.on_boundary[p] || cap        ? SmoothKind::Surface
+                                                                : SmoothKind::Interior);
+        out.rims.of_vertex.push_back(grid.on_boundary[p] ? rim : -1);
       }
     }
     for (size_t k = 0; k + 1 < layers.size(); ++k)
@@ -163,6 +174,7 @@ SweptMesh assemble_swept_mesh(const SweepLayout& layout, const SurfaceTree& surf
         wall_at(jj, rho) = static_cast<int64_t>(out.kinds.size());
         out.coordinates.insert(out.coordinates.end(), {x.x(), x.y(), x.z()});
         out.kinds.push_back(rho == nr ? SmoothKind::Surface : SmoothKind::Interior);
+        out.rims.of_vertex.push_back(-1);
       }
     // Junction hexes: each part quad over (split) or under (merge) its image.
     for (int p = 0; p < 2; ++p) {

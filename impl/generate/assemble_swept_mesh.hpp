@@ -24,6 +24,7 @@ struct SweptMesh {
   std::vector<double> coordinates;  ///< #vertices × 3
   std::vector<int64_t> hexes;       ///< #hexes × 8
   std::vector<SmoothKind> kinds;    ///< per vertex
+  RimCurves rims;                   ///< the smooth rims of the u = 0 / u = 1 regions
   int64_t distance_field_layers = 0;
 };
 

@@ -402,7 +402,7 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
     smooth_end = smooth_end || (tube.start_junction < 0 && tube.slices.front().first != 0) ||
                  (tube.end_junction < 0 && tube.slices.back().first + 1 != static_cast<int64_t>(levels.size()));
   const bool pad = options.padding == 1 || (options.padding < 0 && smooth_end);
-  report.padded = improve_swept_mesh(coordinates, hexes, swept.kinds, surface, diagonal, pad, options);
+  report.padded = improve_swept_mesh(coordinates, hexes, swept.kinds, swept.rims, surface, diagonal, pad, options);
   report.seconds_smoothing = seconds_since(t0);
 
   // 7. Checks: valid manifold mesh, quality, structure, boundary distance.

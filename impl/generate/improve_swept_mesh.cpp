@@ -31,16 +31,21 @@ Quality quality(const std::vector<double>& coordinates, const std::vector<int64_
 }  // namespace
 
 bool improve_swept_mesh(std::vector<double>& coordinates, std::vector<int64_t>& hexes, std::vector<SmoothKind>& kinds,
-                        const TriangleSurface& surface, double diagonal, bool pad, const SweepOptions& options) {
+                        RimCurves& rims, const TriangleSurface& surface, double diagonal, bool pad, const SweepOptions& options) {
   const SurfaceTree tree(surface.coordinates, surface.triangles);
-  smooth_swept_mesh(coordinates, hexes, kinds, tree, options.smoothing_iterations);
+  // Boundary vertices of untangled hexes slide at most half an edge from where the sweep put
+  // them, in the smoothing and the polish (see smooth_swept_mesh.hpp).
+  double slide = 0.5;
+  const std::vector<double> swept = coordinates;
+  smooth_swept_mesh(coordinates, hexes, kinds, tree, options.smoothing_iterations, rims, slide, swept);
   if (pad) {
     // Half of the outer layer becomes the padding layer; smoothing then evens the two out.
     PaddedMesh padded = pad_boundary(HexMesh(coordinates, hexes), 0.4);
     coordinates = std::move(padded.coordinates);
     hexes = std::move(padded.hexes);
     kinds.resize(padded.copy_of.size(), SmoothKind::Interior);
-    smooth_swept_mesh(coordinates, hexes, kinds, tree, options.smoothing_iterations);
+    rims.of_vertex.resize(padded.copy_of.size(), -1);
+    smooth_swept_mesh(coordinates, hexes, kinds, tree, options.smoothing_iterations, rims, slide, swept);
   }
   if (quality(coordinates, hexes).min >= 0.5) return pad;
   // Roles for the optimiser: fixed rim vertices on the surface model's feature curve they lie on.
@@ -59,21 +64,31 @@ bool improve_swept_mesh(std::vector<double>& coordinates, std::vector<int64_t>& 
       if (d <= best) best = d, roles[v] = SurfaceRole::Curve, curves[v] = c;
     }
   }
+  RaiseMinOptions polish;
+  polish.max_boundary_slide = slide;
   // The cheap local polish first: it lifts the few worst hexes a sweep leaves (rims, caps).
-  raise_min_scaled_jacobian(coordinates, hexes, roles, curves, model, RaiseMinOptions{});
+  raise_min_scaled_jacobian(coordinates, hexes, roles, curves, model, polish);
   if (options.optimize_seconds <= 0 || options.optimize_iterations <= 0 || quality(coordinates, hexes).min >= 0.5) return pad;
   OptimizeOptions oo;
   oo.boundary = BoundaryMode::SurfaceFeatures;
   oo.max_iterations = static_cast<int>(options.optimize_iterations);
   oo.time_limit_seconds = options.optimize_seconds;
   oo.threads = options.threads;
-  const OptimizeResult optimized = optimize_mesh(HexMesh(coordinates, hexes), model, BoundaryConstraints{roles, curves}, oo);
+  oo.polish_max_distance = 0.5 * options.max_hausdorff_relative;  // its polish slides the boundary too
+  OptimizeResult optimized = optimize_mesh(HexMesh(coordinates, hexes), model, BoundaryConstraints{roles, curves}, oo);
+  // Untangling a tangled input runs without the surface coverage term (its folds would pull the
+  // mesh in), and the sliding boundary may bare a wide end: once untangled, a second pass with
+  // the term pulls the boundary back over the surface.
+  if (optimized.report.inverted_before > 0 && optimized.report.inverted == 0) {
+    OptimizeResult covered = optimize_mesh(optimized.mesh, model, BoundaryConstraints{roles, curves}, oo);
+    if (covered.report.inverted == 0) optimized = std::move(covered);
+  }
   // The optimiser may trade the minimum for the average and stop at its time limit before its
   // own polish: polish its result here, then keep it if its minimum is no worse, or if it is
   // still at least 0.3 and the average clearly better.
   if (optimized.report.inverted == 0) {
     std::vector<double> candidate = optimized.mesh.coordinates();
-    raise_min_scaled_jacobian(candidate, hexes, roles, curves, model, RaiseMinOptions{});
+    raise_min_scaled_jacobian(candidate, hexes, roles, curves, model, polish);
     const Quality now = quality(coordinates, hexes), next = quality(candidate, hexes);
     if (next.min >= now.min || (next.min >= std::min(now.min, 0.3) && next.avg > now.avg + 0.01))
       coordinates = std::move(candidate);

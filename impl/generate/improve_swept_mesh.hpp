@@ -3,7 +3,8 @@
 // on the surface, optional padding (pad_boundary) and smoothing again, the local minimum
 // scaled Jacobian polish (impl/optimize raise_min_scaled_jacobian), and where a corner is still
 // below 0.5 the project optimiser (foldover-free energy, boundary on the input surface, fixed
-// rims on their feature curves), whose result is kept only when it is at least as good.
+// rims on their feature curves; once more with its surface coverage term when it had to
+// untangle), whose result is kept only when it is at least as good.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -15,9 +16,9 @@
 namespace hxs {
 
 /// coordinates (#vertices × 3), hexes (#hexes × 8) and kinds (per vertex) are updated in place
-/// (padding adds vertices and hexes). `surface` is the input surface, `diagonal` its bounding
+/// (padding adds vertices and hexes; `rims` keeps its loops, the new vertices on none). `surface` is the input surface, `diagonal` its bounding
 /// box diagonal. Returns whether the mesh was padded.
 bool improve_swept_mesh(std::vector<double>& coordinates, std::vector<int64_t>& hexes, std::vector<SmoothKind>& kinds,
-                        const TriangleSurface& surface, double diagonal, bool pad, const SweepOptions& options);
+                        RimCurves& rims, const TriangleSurface& surface, double diagonal, bool pad, const SweepOptions& options);
 
 }  // namespace hxs

@@ -10,7 +10,9 @@
 
 #include "core/error.hpp"
 #include "core/validate_mesh.hpp"
+#include "core/hex_topology.hpp"
 #include "core/io/mesh_io.hpp"
+#include "generate/surface_tree.hpp"
 #include "fixtures/surface_fixtures.hpp"
 #include "impl/generate/branching_surfaces.hpp"
 
@@ -162,6 +164,48 @@ TEST(GenerateSweep, SharedTorusSplitsAndMerges) {
   expect_valid_close_mesh(r);
   EXPECT_EQ(r.report.junctions, 2);
   EXPECT_EQ(validate_mesh(r.mesh).genus, 1);
+}
+
+// §4.5's bunny design, the whole base to both ear tips, under the default 5 % distance limit.
+// The base region is wide and curved and its first layer thin: with its smooth rim free on the
+// surface, smoothing slid the rim and the cap across the base, the boundary cut the base's far
+// end (x ≈ -0.07) by 7 % of the diagonal and hexes inverted there (refused).
+TEST(GenerateSweep, SharedBunnyBaseToEarsCoversItsBase) {
+  TriangleSurface bunny;
+  if (!shared_surface("libigl_bunny.off", bunny)) GTEST_SKIP() << "shared data absent";
+  SweepOptions o;
+  o.edge_fraction = 0.01;
+  o.target_hexes = 4000;
+  o.minimum.use_plane = true, o.minimum.plane_point = {{0, 0.04, 0}}, o.minimum.plane_normal = {{0, -1, 0}};
+  o.maximum = cap_at(-0.0167, 0.1874, -0.0212, 0.008);
+  o.maximum.points.push_back({{-0.0616, 0.1711, -0.062}});
+  const SweepResult r = generate_sweep(bunny, o);
+  print_report(r.report, "bunny base to ears");
+  const ValidationReport v = validate_mesh(r.mesh);
+  EXPECT_TRUE(v.valid());
+  EXPECT_EQ(v.boundary_components, 1);
+  EXPECT_GT(r.report.min_scaled_jacobian, 0.2);
+  EXPECT_LT(r.report.hausdorff_relative, 0.05);
+  EXPECT_EQ(r.report.junctions, 1);
+  // Every surface vertex of the base region near the mesh's boundary.
+  const HexTopology& t = r.mesh.topology();
+  std::vector<int64_t> triangles;
+  for (const QuadId q : t.boundary_quads()) {
+    const auto c = t.quad_vertices(q);
+    triangles.insert(triangles.end(), {c[0].value(), c[1].value(), c[2].value(), c[0].value(), c[2].value(), c[3].value()});
+  }
+  const SurfaceTree boundary(r.mesh.coordinates(), triangles);
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (int64_t i = 0; i < bunny.num_vertices(); ++i)
+    for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], bunny.coordinates[3 * i + d]), hi[d] = std::max(hi[d], bunny.coordinates[3 * i + d]);
+  const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  double farthest = 0;
+  for (int64_t i = 0; i < bunny.num_vertices(); ++i) {
+    const Eigen::Vector3d p(bunny.coordinates[3 * i], bunny.coordinates[3 * i + 1], bunny.coordinates[3 * i + 2]);
+    if (p.y() <= 0.04) farthest = std::max(farthest, boundary.distance(p));
+  }
+  std::printf("base region to the mesh boundary: %.4f of the diagonal\n", farthest / diagonal);
+  EXPECT_LT(farthest / diagonal, 0.04);
 }
 
 TEST(GenerateSweep, ResolutionIsHonoured) {
