@@ -74,7 +74,6 @@ bool improve_swept_mesh(std::vector<double>& coordinates, std::vector<int64_t>& 
   oo.max_iterations = static_cast<int>(options.optimize_iterations);
   oo.time_limit_seconds = options.optimize_seconds;
   oo.threads = options.threads;
-  oo.polish_max_distance = 0.5 * options.max_hausdorff_relative;  // its polish slides the boundary too
   OptimizeResult optimized = optimize_mesh(HexMesh(coordinates, hexes), model, BoundaryConstraints{roles, curves}, oo);
   // Untangling a tangled input runs without the surface coverage term (its folds would pull the
   // mesh in), and the sliding boundary may bare a wide end: once untangled, a second pass with
