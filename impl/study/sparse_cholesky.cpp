@@ -314,6 +314,8 @@ Eigen::MatrixXd SparseCholesky::solve_block(const Eigen::MatrixXd& b) const {
   if (b.rows() != f.n)
     throw Error(ErrorCode::InvalidArgument, "sparse Cholesky solve with " + std::to_string(b.rows()) + " values for " +
                                                 std::to_string(f.n) + " rows");
+  // Nothing to solve; Eigen's triangular solves would bind references into an empty block.
+  if (b.cols() == 0 || f.n == 0) return Eigen::MatrixXd(b.rows(), b.cols());
   const int* order = f.p.indices().data();  // row i of b is row order[i] of the permuted system
   Eigen::MatrixXd w(b.rows(), b.cols());
   for (Eigen::Index i = 0; i < b.rows(); ++i) w.row(order[i]) = b.row(i);
