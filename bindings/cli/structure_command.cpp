@@ -54,13 +54,12 @@ void write_outputs(const hxs_mesh_t* mesh, const hxs_structure_t* s, const std::
   // Integer arrays (VTK "int", ParaView's categorical colouring); ids past int32 as int64.
   const bool fit32 = std::all_of(comp.begin(), comp.end(), [](hxs_id v) { return v <= INT32_MAX; }) &&
                      std::all_of(ijk.begin(), ijk.end(), [](hxs_id v) { return v <= INT32_MAX; });
-  const std::vector<int32_t> comp32(fit32 ? comp.begin() : comp.end(), comp.end()),
-      ijk32(fit32 ? ijk.begin() : ijk.end(), ijk.end());
-  const std::vector<int64_t> comp64(comp.begin(), comp.end()), ijk64(ijk.begin(), ijk.end());
+  std::vector<int32_t> comp32, ijk32;  // hxs_id is int64_t: the int64 arrays are comp and ijk
+  if (fit32) comp32.assign(comp.begin(), comp.end()), ijk32.assign(ijk.begin(), ijk.end());
   const hxs_data_type type = fit32 ? HXS_DATA_INT32 : HXS_DATA_INT64;
   hxs_data_array arrays[2] = {
-      {"component_id", 1, 1, num_hexes, nullptr, type, comp32.data(), comp64.data()},
-      {"ijk", 1, 3, num_hexes, nullptr, type, ijk32.data(), ijk64.data()}};
+      {"component_id", 1, 1, num_hexes, nullptr, type, comp32.data(), comp.data()},
+      {"ijk", 1, 3, num_hexes, nullptr, type, ijk32.data(), ijk.data()}};
   hxs_write_options wo;
   hxs_write_options_init(&wo);
   wo.arrays = arrays;

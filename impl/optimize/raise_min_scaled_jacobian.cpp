@@ -80,16 +80,16 @@ void raise_min_scaled_jacobian(std::vector<double>& x, const std::vector<int64_t
   // Off-surface moves (max_off_surface) for the vertex being moved, decided per vertex.
   bool off_surface = false;
   auto place = [&](int64_t v, const Point3& p) {
-    Point3 q = p;
-    if (roles[v] == SurfaceRole::Surface && off_surface) {
-      const Point3 s = surface.project_to_surface(p);
-      const Point3 d = sub(p, s);
-      const double l = std::sqrt(dot(d, d));
-      if (l > options.max_off_surface) q = {s[0] + d[0] * options.max_off_surface / l, s[1] + d[1] * options.max_off_surface / l,
-                                             s[2] + d[2] * options.max_off_surface / l};
-    } else if (roles[v] == SurfaceRole::Surface) q = surface.project_to_surface(p);
-    else if (roles[v] == SurfaceRole::Curve) q = surface.project_to_curve(curves[v], p);
-    return q;
+    if (roles[v] == SurfaceRole::Curve) return surface.project_to_curve(curves[v], p);
+    if (roles[v] != SurfaceRole::Surface) return p;
+    const Point3 s = surface.project_to_surface(p);
+    if (!off_surface) return s;
+    // At most max_off_surface from the surface, along the way back to it.
+    const Point3 d = sub(p, s);
+    const double l = std::sqrt(dot(d, d));
+    if (l <= options.max_off_surface) return p;
+    const double f = options.max_off_surface / l;
+    return Point3{s[0] + f * d[0], s[1] + f * d[1], s[2] + f * d[2]};
   };
 
   const std::vector<double> initial = options.max_boundary_slide > 0 ? x : std::vector<double>();
