@@ -129,6 +129,30 @@ BoundingVolumeTree::Hit BoundingVolumeTree::closest(const Point3& query, const C
   return best;
 }
 
+void BoundingVolumeTree::within(const Point3& query, double squared_radius, const ClosestPointFn& closest_point,
+                                std::vector<int64_t>& out) const {
+  if (nodes_.empty()) return;
+  const size_t first_out = out.size();
+  std::array<int64_t, 130> stack;  // depth ≤ log2(n) + 1, as in closest()
+  size_t top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[static_cast<size_t>(stack[--top])];
+    if (box_squared_distance(node.box, query) > squared_radius) continue;
+    if (node.left >= 0) {
+      stack[top++] = node.right;
+      stack[top++] = node.left;
+      continue;
+    }
+    for (int64_t k = node.first; k < node.first + node.count; ++k) {
+      const int64_t p = order_[static_cast<size_t>(k)];
+      Point3 c;
+      if (closest_point(p, query, c) <= squared_radius) out.push_back(p);
+    }
+  }
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first_out), out.end());
+}
+
 Point3 closest_point_on_triangle(const Point3& p, const Point3& a, const Point3& b, const Point3& c) {
   const Point3 ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
   const double d1 = dot(ab, ap), d2 = dot(ac, ap);

@@ -44,6 +44,9 @@ constexpr double kCoverageTolerance = 0.05;
 // the diagonal to 0.9–1.2 % by uncovering the surface.
 constexpr double kPolishSlide = 0.1;
 constexpr double kPolishOffSurface = 0.25;
+// Held vertices are projected by scanning the triangles near where they were (exact while they
+// stay within this many local sizes; L-BFGS steps are mostly far shorter).
+constexpr double kProjectionReach = 0.25;
 
 struct SjStats {
   double min = 0, avg = 0;
@@ -356,7 +359,7 @@ class ConstrainedOptimiser {
   // Projections run in parallel per vertex; sums are ordered, so thread-count independent.
   double penalty(const std::vector<double>& x, std::vector<double>& g) const {
     const int64_t n = static_cast<int64_t>(held_.size());
-    if (hints_.size() != held_.size()) hints_.assign(held_.size(), -1);  // the held set changed
+    if (nearby_.size() != held_.size()) nearby_.assign(held_.size(), {});  // the held set changed
     constexpr int64_t kChunk = 256;
     const int64_t chunks = (n + kChunk - 1) / kChunk;
     std::vector<double> partial(static_cast<size_t>(chunks), 0.0);
@@ -366,7 +369,8 @@ class ConstrainedOptimiser {
         const int64_t v = held_[static_cast<size_t>(k)];
         const Point3 p = {centre_[0] + unit_ * x[3 * v], centre_[1] + unit_ * x[3 * v + 1], centre_[2] + unit_ * x[3 * v + 2]};
         const Point3 q = roles_[v] == SurfaceRole::Curve ? surface_.project_to_curve(curves_[v], p)
-                                                         : surface_.project_to_surface(p, &hints_[static_cast<size_t>(k)]);
+                                                         : surface_.project_to_surface(p, nearby_[static_cast<size_t>(k)],
+                                                                                       kProjectionReach * unit_ * vertex_size_[v]);
         const double w = boundary_weight_ / (vertex_size_[v] * vertex_size_[v]);
         const double wp = kProximalWeight / (vertex_size_[v] * vertex_size_[v]);
         for (int a = 0; a < 3; ++a) {
@@ -450,7 +454,7 @@ class ConstrainedOptimiser {
   double unit_ = 1;
   std::vector<double> x_, vertex_size_, targets_, directions_, anchors_;
   std::vector<int64_t> held_;
-  mutable std::vector<int64_t> hints_;  // per held vertex: its last closest triangle (search hint)
+  mutable std::vector<SurfaceModel::NearbyTriangles> nearby_;  // per held vertex: triangles near it
   std::unique_ptr<HexFoldoverFreeEnergy> energy_;
   std::unique_ptr<SurfaceCoverage> coverage_;  // null when no boundary vertex slides
   std::vector<double> coverage_tolerance_, coverage_weight_;

@@ -277,6 +277,37 @@ Point3 SurfaceModel::project_to_surface(const Point3& p, int64_t* hint) const {
   return hit.primitive >= 0 ? hit.point : p;
 }
 
+Point3 SurfaceModel::project_to_surface(const Point3& p, NearbyTriangles& nearby, double reach) const {
+  auto closest_on = [this](int64_t t, const Point3& q, Point3& c) {
+    const int64_t* v = &triangles_[static_cast<size_t>(3 * t)];
+    c = closest_point_on_triangle(q, at(coordinates_, v[0]), at(coordinates_, v[1]), at(coordinates_, v[2]));
+    return squared(c, q);
+  };
+  if (!(nearby.reach >= 0 && squared(p, nearby.centre) <= nearby.reach * nearby.reach)) {
+    const auto hit = tree_.closest(p, closest_on, nearby.last);
+    if (hit.primitive < 0) return p;
+    nearby.centre = p;
+    nearby.reach = std::max(reach, 0.0);
+    nearby.last = hit.primitive;
+    nearby.triangles.clear();
+    // A relative margin so rounding in the distances cannot drop the triangle that is closest.
+    const double radius = (std::sqrt(hit.squared_distance) + 2.0 * nearby.reach) * (1.0 + 1e-9) + 1e-300;
+    tree_.within(p, radius * radius, closest_on, nearby.triangles);
+    return hit.point;
+  }
+  // The tree's tie rule: the smallest index among exactly equal distances.
+  double best = std::numeric_limits<double>::infinity();
+  int64_t best_t = -1;
+  Point3 best_point = p;
+  for (int64_t t : nearby.triangles) {
+    Point3 c;
+    const double d2 = closest_on(t, p, c);
+    if (d2 < best || (d2 == best && t < best_t)) best = d2, best_t = t, best_point = c;
+  }
+  nearby.last = best_t;
+  return best_point;
+}
+
 Point3 SurfaceModel::project_to_curve(int32_t curve, const Point3& p) const {
   if (curve < 0 || curve >= num_curves()) return project_to_surface(p);
   const auto& segments = curve_segments_[static_cast<size_t>(curve)];

@@ -63,6 +63,20 @@ class SurfaceModel {
   /// Closest point of the surface to p. With `hint` (in/out): the triangle found last time for
   /// this point, which speeds up the search; updated to this answer's triangle.
   Point3 project_to_surface(const Point3& p, int64_t* hint = nullptr) const;
+  /// For a point that moves in small steps (a vertex under optimisation): the triangles that
+  /// can hold its closest point while it stays within `reach` of `centre`.
+  struct NearbyTriangles {
+    Point3 centre{};
+    double reach = -1;  ///< < 0: not filled yet
+    int64_t last = -1;  ///< the last answer's triangle
+    std::vector<int64_t> triangles;
+  };
+  /// Exactly project_to_surface(p) (same point, same tie rule), found by scanning `nearby`
+  /// while p is within its reach; otherwise `nearby` is first refilled around p with `reach`.
+  /// The triangles kept are those within d + 2·reach of the centre, d its distance to the
+  /// surface: a point within reach of the centre is within d + reach of the old closest
+  /// triangle, so its own closest triangle is within d + 2·reach of the centre.
+  Point3 project_to_surface(const Point3& p, NearbyTriangles& nearby, double reach) const;
   /// Closest point of feature curve `curve` to p.
   Point3 project_to_curve(int32_t curve, const Point3& p) const;
   /// The closest point with the unit normal of the triangle it lies on (surface) or the unit

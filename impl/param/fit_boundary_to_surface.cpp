@@ -99,7 +99,9 @@ std::vector<double> fit_boundary_to_surface(const HexMesh& mesh, const BoundaryC
   if (moving.empty()) return x;
 
   SurfaceCoverage coverage(mesh, model, Point3{0, 0, 0}, 1.0);
-  std::vector<int64_t> hints(moving.size(), -1);
+  // Projections scan the triangles near a vertex's last position (exact within a quarter of
+  // its local size, the fit's steps are shorter).
+  std::vector<SurfaceModel::NearbyTriangles> nearby(moving.size());
   const double settled = 1e-5 * model.diagonal();
   std::vector<double> next = x;
   for (int it = 0; it < options.iterations; ++it) {
@@ -117,7 +119,7 @@ std::vector<double> fit_boundary_to_surface(const HexMesh& mesh, const BoundaryC
         for (int a = 0; a < 3; ++a) p[a] = (1 - options.smoothing) * p[a] + options.smoothing * mean[a];
       }
       p = c.roles[v] == SurfaceRole::Curve && c.curves[v] >= 0 ? model.project_to_curve(c.curves[v], p)
-                                                             : model.project_to_surface(p, &hints[k]);
+                                                             : model.project_to_surface(p, nearby[k], 0.25 * size[v] / count[v]);
       for (int a = 0; a < 3; ++a) {
         largest = std::max(largest, std::abs(p[a] - x[3 * v + a]));
         next[3 * v + a] = p[a];
