@@ -6,12 +6,32 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
 #include <vector>
 
 #include "fixtures/mesh_fixtures.hpp"
 
 namespace hxs {
 namespace {
+
+// Within 4 ulp of 1/cbrt over the whole normal range the energy meets (χ² from 1e-300 to 1e300),
+// and the library's cbrt outside it.
+TEST(InverseCubeRoot, MatchesTheLibraryCubeRootToAFewUlp) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> exponent(-300.0, 300.0);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double x = std::pow(10.0, exponent(rng));
+    const double expected = 1.0 / std::cbrt(x);
+    worst = std::max(worst, std::abs(inverse_cube_root(x) - expected) / expected);
+  }
+  EXPECT_LT(worst, 4 * std::numeric_limits<double>::epsilon());
+  EXPECT_EQ(inverse_cube_root(8.0), 0.5);
+  EXPECT_EQ(inverse_cube_root(0.0), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(inverse_cube_root(1e-310), 1.0 / std::cbrt(1e-310));
+  EXPECT_TRUE(std::isnan(inverse_cube_root(std::nan(""))));
+}
 
 TEST(HexFoldoverFreeEnergy, UnitCubeOfReferenceSizeOneIsAtTheMinimumValue) {
   const HexMesh cube = fixtures::unit_cube();
