@@ -33,6 +33,12 @@ constexpr double kBoundaryWeight = 100.0;
 constexpr double kProximalWeight = 4.0;
 constexpr double kTheta = 0.5;  // shape vs volume, as Garanzha et al.
 constexpr int kInnerIterations = 100;
+// A polishing round stops once its last kStallWindow iterations gained less than this share.
+constexpr int kStallWindow = 20;
+constexpr double kStallDecrease = 1e-5;
+// Each of the three stiffening rounds before the snap: enough to follow the stiffer springs
+// (rod remeshed to 50k hexes: min SJ 0.633 with 100, 0.660 with 30; the Livesu inputs alike).
+constexpr int kTightenIterations = 30;
 constexpr int kMaxRounds = 200;
 constexpr double kMinSigma = 0.3;
 // Coverage (SurfaceCoverage): a sample of the input surface farther than kCoverageTolerance
@@ -304,7 +310,9 @@ class ConstrainedOptimiser {
       boundary_weight_ *= 8.0;
       update_targets();
       restart_rounds();
+      round_limit_ = kTightenIterations;
       untangle_round(true, p0 + (p1 - p0) * k / 3.0);
+      round_limit_ = kInnerIterations;
     }
     boundary_weight_ = kBoundaryWeight;
   }
@@ -408,12 +416,23 @@ class ConstrainedOptimiser {
     RoundOutcome out;
     out.e_prev = evaluate(x_, scratch);
     LbfgsOptions lb;
-    lb.max_iterations = std::min(kInnerIterations, std::max(1, options_.max_iterations - static_cast<int>(iterations_)));
+    lb.max_iterations = std::min(round_limit_, std::max(1, options_.max_iterations - static_cast<int>(iterations_)));
     lb.gradient_tolerance = 1e-3;
     lb.relative_decrease = eps < 1e-9 ? 1e-9 : 1e-12;  // untangling rounds run to their bound
-    lb.after_iteration = [&](int it, double) {
+    // A polishing round (ε at its floor) also ends once its last kStallWindow iterations
+    // lowered the energy by less than kStallDecrease of it: at that rate the round could not
+    // reach the settle test's per-round 1e-4 anyway, and the next round (fresh targets) or the
+    // local min-SJ pass does more.
+    std::vector<double> history;
+    const bool polishing = eps < 1e-9;
+    lb.after_iteration = [&](int it, double f) {
       ++iterations_;
       if (it % 16 == 0) options_.progress.report(progress_at, "optimising");
+      if (polishing) {
+        history.push_back(f);
+        const size_t k = history.size();
+        if (k > static_cast<size_t>(kStallWindow) && history[k - 1 - kStallWindow] - f < kStallDecrease * std::abs(f)) return true;
+      }
       return out_of_budget();
     };
     minimize_lbfgs(evaluate, x_, lb);
@@ -464,6 +483,7 @@ class ConstrainedOptimiser {
   double eps_ = 1.0;
   double boundary_weight_ = kBoundaryWeight;
   double last_round_energy_ = 0;
+  int round_limit_ = kInnerIterations;  // L-BFGS iterations per round
 };
 
 void check_options(const OptimizeOptions& options) {
