@@ -50,6 +50,11 @@ constexpr double kCoverageTolerance = 0.05;
 // the diagonal to 0.9–1.2 % by uncovering the surface.
 constexpr double kPolishSlide = 0.1;
 constexpr double kPolishOffSurface = 0.25;
+// Surface vertices of hexes still below this scaled Jacobian may leave the surface by this
+// share of their edge length (RaiseMinOptions::lift_below): Livesu's dragon 0 -> 0.020, the
+// boundary distance unchanged to 4 digits (1.109 %), the other Livesu inputs unchanged.
+constexpr double kPolishLiftBelow = 0.15;
+constexpr double kPolishLiftShare = 0.1;
 // Held vertices are projected by scanning the triangles near where they were (exact while they
 // stay within this many local sizes; L-BFGS steps are mostly far shorter).
 constexpr double kProjectionReach = 0.25;
@@ -242,6 +247,8 @@ class ConstrainedOptimiser {
       // With a distance bound, hexes still inverted may have their surface vertices leave the
       // surface by a quarter of it.
       ro.max_off_surface = kPolishOffSurface * options_.polish_max_distance * surface_.diagonal();
+      ro.lift_below = kPolishLiftBelow;
+      ro.lift_share = kPolishLiftShare;
       std::vector<double> polished = out;
       raise_min_scaled_jacobian(polished, mesh_.hexes(), roles_, curves_, surface_, ro);
       if (options_.polish_max_distance > 0 &&

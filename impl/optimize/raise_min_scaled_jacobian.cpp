@@ -77,18 +77,19 @@ void raise_min_scaled_jacobian(std::vector<double>& x, const std::vector<int64_t
     }
     return n ? s / n : 0.0;
   };
-  // Off-surface moves (max_off_surface) for the vertex being moved, decided per vertex.
-  bool off_surface = false;
+  // How far the vertex being moved may leave the surface (max_off_surface, lift_share),
+  // decided per vertex; 0: it stays on the surface.
+  double off_limit = 0;
   auto place = [&](int64_t v, const Point3& p) {
     if (roles[v] == SurfaceRole::Curve) return surface.project_to_curve(curves[v], p);
     if (roles[v] != SurfaceRole::Surface) return p;
     const Point3 s = surface.project_to_surface(p);
-    if (!off_surface) return s;
-    // At most max_off_surface from the surface, along the way back to it.
+    if (!(off_limit > 0)) return s;
+    // At most off_limit from the surface, along the way back to it.
     const Point3 d = sub(p, s);
     const double l = std::sqrt(dot(d, d));
-    if (l <= options.max_off_surface) return p;
-    const double f = options.max_off_surface / l;
+    if (l <= off_limit) return p;
+    const double f = off_limit / l;
     return Point3{s[0] + f * d[0], s[1] + f * d[1], s[2] + f * d[2]};
   };
 
@@ -158,11 +159,15 @@ void raise_min_scaled_jacobian(std::vector<double>& x, const std::vector<int64_t
         }
       }
       double best = local_min(v);
-      off_surface = roles[v] == SurfaceRole::Surface && options.max_off_surface > 0 && best <= 0;
-      if (off_surface) dirs[ndirs++] = cross(dirs[0], dirs[1]);  // the normal
       const Point3 start = point(v);
       Point3 at = start;
       const double size = local_size(v);
+      off_limit = 0;
+      if (roles[v] == SurfaceRole::Surface) {
+        if (best <= 0) off_limit = options.max_off_surface;
+        else if (best < options.lift_below) off_limit = options.lift_share * size;
+      }
+      if (off_limit > 0) dirs[ndirs++] = cross(dirs[0], dirs[1]);  // the normal
       double step = 0.2 * size;
       const double min_step = 1e-3 * size;
       for (int tries = 0; tries < 16 && step > min_step; ++tries) {

@@ -25,6 +25,13 @@ struct RaiseMinOptions {
   /// pinned inverted by its surface vertices (simplify's re-laid candidates: one boundary quad,
   /// SJ −0.02) is freed at a bounded cost in boundary distance.
   double max_off_surface = 0;
+  /// When > 0: a surface vertex whose hexes' minimum is still below `lift_below` (but
+  /// positive) may leave the surface along the normal by up to `lift_share` of its local edge
+  /// length. A hex with three boundary quads on a smooth part of the surface has a corner
+  /// whose three edges all lie in the tangent plane (scaled Jacobian 0 while on the surface);
+  /// lifting that corner by a few percent of an edge gives it ≈ 2.6 × that share.
+  double lift_below = 0;
+  double lift_share = 0;
   Progress progress;
 };
 

@@ -112,5 +112,39 @@ TEST(RaiseMinScaledJacobian, OffSurfaceMovesFreeAHexTheSurfacePinsInverted) {
     EXPECT_LE(surface.distance({freed[3 * v], freed[3 * v + 1], freed[3 * v + 2]}), 0.05 + 1e-12) << "vertex " << v;
 }
 
+// A corner whose three edges lie (almost) in the surface's tangent plane, as at a hex with
+// three boundary quads on a smooth part of a surface: sliding cannot lift it, a bounded move
+// along the normal can. The other vertices are held (as corners), so only the apex can act.
+TEST(RaiseMinScaledJacobian, LiftingANearlyFlatSurfaceCornerRaisesItsMinimum) {
+  const HexMesh cube = fixtures::unit_cube();
+  std::vector<double> flat = cube.coordinates();
+  int64_t apex = -1;
+  for (size_t v = 0; v < flat.size() / 3; ++v)
+    if (flat[3 * v] == 1.0 && flat[3 * v + 1] == 1.0 && flat[3 * v + 2] == 1.0) apex = static_cast<int64_t>(v);
+  ASSERT_GE(apex, 0);
+  // Onto the plane x + y + z = 2 of its three neighbours, and a little beyond it.
+  for (int a = 0; a < 3; ++a) flat[3 * apex + a] = 2.0 / 3.0 + 0.004;
+  SurfaceModelOptions plain;
+  plain.detect_features = false;
+  const SurfaceModel surface = SurfaceModel::from_hex_boundary(HexMesh(flat, cube.hexes()), plain);
+  std::vector<SurfaceRole> roles(8, SurfaceRole::Corner);
+  roles[static_cast<size_t>(apex)] = SurfaceRole::Surface;
+  const std::vector<int32_t> curves(8, -1);
+  const double start = min_sj(flat, cube);
+  ASSERT_GT(start, 0.0);
+  ASSERT_LT(start, 0.05);
+  std::vector<double> slid = flat;
+  raise_min_scaled_jacobian(slid, cube.hexes(), roles, curves, surface, RaiseMinOptions());
+  RaiseMinOptions lift;
+  lift.lift_below = 0.15;
+  lift.lift_share = 0.1;
+  std::vector<double> lifted = flat;
+  raise_min_scaled_jacobian(lifted, cube.hexes(), roles, curves, surface, lift);
+  EXPECT_GT(min_sj(lifted, cube), min_sj(slid, cube) + 0.05) << "start " << start;
+  // Edges here are at most √2 long (the local size a vertex takes is its edges' mean ≤ √2).
+  for (size_t v = 0; v < 8; ++v)
+    EXPECT_LE(surface.distance({lifted[3 * v], lifted[3 * v + 1], lifted[3 * v + 2]}), 0.1 * std::sqrt(2.0) + 1e-12) << "vertex " << v;
+}
+
 }  // namespace
 }  // namespace hxs
