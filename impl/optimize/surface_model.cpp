@@ -289,20 +289,34 @@ Point3 SurfaceModel::project_to_surface(const Point3& p, NearbyTriangles& nearby
     nearby.centre = p;
     nearby.reach = std::max(reach, 0.0);
     nearby.last = hit.primitive;
-    nearby.triangles.clear();
     // A relative margin so rounding in the distances cannot drop the triangle that is closest.
     const double radius = (std::sqrt(hit.squared_distance) + 2.0 * nearby.reach) * (1.0 + 1e-9) + 1e-300;
-    tree_.within(p, radius * radius, closest_on, nearby.triangles);
+    std::vector<int64_t> found;
+    tree_.within(p, radius * radius, closest_on, found);
+    std::vector<std::pair<double, int64_t>> by_distance(found.size());
+    for (size_t k = 0; k < found.size(); ++k) {
+      Point3 c;
+      by_distance[k] = {std::sqrt(closest_on(found[k], p, c)), found[k]};
+    }
+    std::sort(by_distance.begin(), by_distance.end());
+    nearby.triangles.resize(found.size());
+    nearby.distances.resize(found.size());
+    for (size_t k = 0; k < found.size(); ++k) nearby.distances[k] = by_distance[k].first, nearby.triangles[k] = by_distance[k].second;
     return hit.point;
   }
-  // The tree's tie rule: the smallest index among exactly equal distances.
-  double best = std::numeric_limits<double>::infinity();
+  // The tree's tie rule: the smallest index among exactly equal distances. A triangle at
+  // distance D from the centre is at least D − offset from p; the margin keeps rounding from
+  // skipping one that ties.
+  const double offset = std::sqrt(squared(p, nearby.centre));
+  double best = std::numeric_limits<double>::infinity(), best_distance = best;
   int64_t best_t = -1;
   Point3 best_point = p;
-  for (int64_t t : nearby.triangles) {
+  for (size_t k = 0; k < nearby.triangles.size(); ++k) {
+    if (nearby.distances[k] - offset > best_distance * (1.0 + 1e-9) + 1e-300) break;
+    const int64_t t = nearby.triangles[k];
     Point3 c;
     const double d2 = closest_on(t, p, c);
-    if (d2 < best || (d2 == best && t < best_t)) best = d2, best_t = t, best_point = c;
+    if (d2 < best || (d2 == best && t < best_t)) best = d2, best_t = t, best_point = c, best_distance = std::sqrt(d2);
   }
   nearby.last = best_t;
   return best_point;

@@ -69,13 +69,16 @@ class SurfaceModel {
     Point3 centre{};
     double reach = -1;  ///< < 0: not filled yet
     int64_t last = -1;  ///< the last answer's triangle
-    std::vector<int64_t> triangles;
+    std::vector<int64_t> triangles;  ///< by increasing distance to the centre
+    std::vector<double> distances;   ///< each one's distance to the centre
   };
   /// Exactly project_to_surface(p) (same point, same tie rule), found by scanning `nearby`
   /// while p is within its reach; otherwise `nearby` is first refilled around p with `reach`.
   /// The triangles kept are those within d + 2·reach of the centre, d its distance to the
   /// surface: a point within reach of the centre is within d + reach of the old closest
-  /// triangle, so its own closest triangle is within d + 2·reach of the centre.
+  /// triangle, so its own closest triangle is within d + 2·reach of the centre. The scan runs
+  /// by distance to the centre and stops where that distance less p's offset from the centre
+  /// exceeds the best found (no later triangle can be closer).
   Point3 project_to_surface(const Point3& p, NearbyTriangles& nearby, double reach) const;
   /// Closest point of feature curve `curve` to p.
   Point3 project_to_curve(int32_t curve, const Point3& p) const;
