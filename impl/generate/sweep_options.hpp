@@ -78,6 +78,8 @@ struct SweepReport {
   bool padded = false;              ///< a padding layer was added
   int64_t medial_axis_slices = 0;   ///< slices cornered by the two-endpoint rule (§4.2.1), the
                                     ///< others by the PCA box
+  int64_t added_layers = 0;         ///< layers added where a bump between two layers would be cut
+                                    ///< off (rim_interpolation_gap above 0.5 % of the diagonal)
   int64_t distance_field_layers = 0;  ///< layers whose inner quad came from the distance field
                                       ///< (§4.2.3); the others used the uniform square layout
   // seconds per stage

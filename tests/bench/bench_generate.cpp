@@ -7,6 +7,8 @@
 //                       [--elements N] [--out DIR] [--no-distance-limit] [--verbose] [--analytic-only | --surfaces-only]
 //                       [name...]
 // (names filter the shapes by substring).
+#include <Eigen/Core>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +23,7 @@
 #include "core/io/mesh_io.hpp"
 #include "fixtures/surface_fixtures.hpp"
 #include "generate/generate_sweep.hpp"
+#include "generate/surface_tree.hpp"
 #include "impl/generate/branching_surfaces.hpp"
 
 namespace {
@@ -55,6 +58,37 @@ hxs::TriangleSurface hex_boundary(const std::string& path) {
     out.triangles.insert(out.triangles.end(), {a, b, d, a, d, e});
   }
   return out;
+}
+
+// --verbose: where the two-sided boundary distance comes from, the input vertices farthest from
+// the hex boundary and the hex boundary vertex farthest from the input.
+void print_farthest(const hxs::HexMesh& mesh, const hxs::TriangleSurface& surface) {
+  const hxs::HexTopology& topo = mesh.topology();
+  std::vector<int64_t> triangles;
+  for (const hxs::QuadId q : topo.boundary_quads()) {
+    const auto c = topo.quad_vertices(q);
+    triangles.insert(triangles.end(), {c[0].value(), c[1].value(), c[2].value(), c[0].value(), c[2].value(), c[3].value()});
+  }
+  const hxs::SurfaceTree hex_boundary(mesh.coordinates(), triangles);
+  const hxs::SurfaceTree input(surface.coordinates, surface.triangles);
+  std::vector<std::pair<double, int64_t>> far;
+  for (int64_t v = 0; v < surface.num_vertices(); ++v)
+    far.push_back({hex_boundary.distance(Eigen::Map<const Eigen::Vector3d>(&surface.coordinates[3 * v])), v});
+  std::sort(far.rbegin(), far.rend());
+  for (size_t i = 0; i < far.size() && i < 5; ++i) {
+    const double* p = &surface.coordinates[3 * far[i].second];
+    std::fprintf(stderr, "  input vertex (%.4f, %.4f, %.4f) %.4f from the hex boundary\n", p[0], p[1], p[2], far[i].first);
+  }
+  double worst = 0;
+  int64_t at = -1;
+  for (const hxs::VertexId v : topo.boundary_vertices()) {
+    const double d = input.distance(Eigen::Map<const Eigen::Vector3d>(&mesh.coordinates()[3 * v.value()]));
+    if (d > worst) worst = d, at = v.value();
+  }
+  if (at >= 0) {
+    const double* p = &mesh.coordinates()[3 * at];
+    std::fprintf(stderr, "  hex boundary vertex (%.4f, %.4f, %.4f) %.4f from the input\n", p[0], p[1], p[2], worst);
+  }
 }
 
 struct Shape {
@@ -92,12 +126,14 @@ void run(const Shape& shape, hxs::SweepOptions options, const std::string& out_d
     const hxs::SweepResult r = hxs::generate_sweep(surface, options, progress);
     const hxs::SweepReport& p = r.report;
     std::printf("| %s | %lld | %lld | %.3f / %.3f | %.4f | %.1f (%.1f / %.1f / %.1f / %.1f / %.1f / %.1f / %.1f) | %lld tets, %lld slices, "
-                "%lld saddles, %lld junctions%s |\n",
+                "%lld saddles, %lld junctions, %lld layers added%s |\n",
                 shape.name.c_str(), (long long)p.hexes, (long long)p.components, p.min_scaled_jacobian,
                 p.avg_scaled_jacobian, p.hausdorff_relative, p.seconds_total, p.seconds_tetrahedralize, p.seconds_harmonic,
                 p.seconds_slicing, p.seconds_corners, p.seconds_parameterize, p.seconds_smoothing, p.seconds_checks,
                 (long long)p.num_tets, (long long)p.num_slices, (long long)p.saddles.size(), (long long)p.junctions,
+                (long long)p.added_layers,
                 p.padded ? ", padded" : "");
+    if (verbose) print_farthest(r.mesh, surface);
     if (!out_dir.empty()) hxs::write_hex_mesh(out_dir + "/" + shape.name + ".vtk", r.mesh);
   } catch (const hxs::Error& e) {
     std::printf("| %s | refused (%d): %s |\n", shape.name.c_str(), static_cast<int>(e.code()), e.what());
