@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <map>
 #include <string>
 
@@ -39,10 +38,9 @@ namespace hxs {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-// Largest gap (fraction of the diagonal) allowed between a slice's rim and the ruled surface
-// joining the layers on either side of it: half the issue's 1 % boundary-distance goal, the
-// rest left to the facets and the smoothing.
-constexpr double kLayerGapFraction = 0.005;
+// Padding "auto" keeps an unpadded mesh whose minimum scaled Jacobian reaches this (issue 12's
+// goal); below it the mesh is padded.
+constexpr double kUnpaddedMinScaledJacobian = 0.2;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::string point_text(const std::array<double, 3>& p) {
@@ -140,41 +138,6 @@ std::vector<int64_t> choose_layers(const std::vector<double>& arc, int64_t nw) {
     if (best > 0 && (best >= n || target - arc[best - 1] < arc[best] - target)) --best;
     const int64_t low = k == 0 ? 0 : layer[k - 1] + 1, high = n - 1 - (nw - k);
     layer[k] = k == nw ? n - 1 : std::clamp(best, low, high);
-  }
-  return layer;
-}
-
-// More layers where the shape changes between two of them faster than the sweep moves: a bump
-// whose u barely changes (the bunny's tail) lies between two layer slices and the ruled hex
-// sides joining their rims cut it off. While a slice between two consecutive layers has its rim
-// farther than `tolerance` from that ruled surface (rim_interpolation_gap), the worst such slice
-// becomes a layer too, at most `max_extra` of them. Deterministic: the worst gap first, ties to
-// the lower slice.
-std::vector<int64_t> refine_layers(std::vector<int64_t> layer, const std::function<const Slice&(int64_t)>& slice,
-                                   double tolerance, int64_t max_extra) {
-  struct Gap {
-    double value = 0;
-    int64_t at = -1;
-  };
-  auto worst = [&](int64_t a, int64_t b) {
-    Gap g;
-    for (int64_t i = a + 1; i < b; ++i) {
-      const double d = rim_interpolation_gap(slice(a), slice(i), slice(b));
-      if (d > g.value) g.value = d, g.at = i;
-    }
-    return g;
-  };
-  std::vector<Gap> gaps;
-  for (size_t k = 0; k + 1 < layer.size(); ++k) gaps.push_back(worst(layer[k], layer[k + 1]));
-  for (int64_t extra = 0; extra < max_extra; ++extra) {
-    size_t k = 0;
-    for (size_t i = 1; i < gaps.size(); ++i)
-      if (gaps[i].value > gaps[k].value) k = i;
-    if (gaps.empty() || !(gaps[k].value > tolerance) || gaps[k].at < 0) break;
-    const int64_t at = gaps[k].at;
-    layer.insert(layer.begin() + static_cast<std::ptrdiff_t>(k) + 1, at);
-    gaps[k] = worst(layer[k], at);
-    gaps.insert(gaps.begin() + static_cast<std::ptrdiff_t>(k) + 1, worst(at, layer[k + 2]));
   }
   return layer;
 }
@@ -399,15 +362,8 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
       need = std::max(need, double(nw[t] + 1) / double(graph.tubes[t].slices.size()));
     if (need <= 1.0) {
       layout.layers.assign(static_cast<size_t>(nt), {});
-      for (int64_t t = 0; t < nt; ++t) {
-        const auto& refs = graph.tubes[t].slices;
-        const auto by_index = [&](int64_t i) -> const Slice& { return slice(refs[static_cast<size_t>(i)]); };
-        const std::vector<int64_t> chosen = choose_layers(sizes[t].arc, nw[t]);
-        const int64_t before = static_cast<int64_t>(chosen.size());
-        for (int64_t k : refine_layers(chosen, by_index, kLayerGapFraction * diagonal, nw[t]))
-          layout.layers[t].push_back(refs[k]);
-        report.added_layers += static_cast<int64_t>(layout.layers[t].size()) - before;
-      }
+      for (int64_t t = 0; t < nt; ++t)
+        for (int64_t k : choose_layers(sizes[t].arc, nw[t])) layout.layers[t].push_back(graph.tubes[t].slices[k]);
       report.resolution = {{layout.counts[0][0], layout.counts[0][1], nw[0]}};
       break;
     }
@@ -448,8 +404,24 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
   for (const SweepTube& tube : graph.tubes)
     smooth_end = smooth_end || (tube.start_junction < 0 && tube.slices.front().first != 0) ||
                  (tube.end_junction < 0 && tube.slices.back().first + 1 != static_cast<int64_t>(levels.size()));
-  const bool pad = options.padding == 1 || (options.padding < 0 && smooth_end);
-  report.padded = improve_swept_mesh(coordinates, hexes, swept.kinds, swept.rims, surface, diagonal, pad, options);
+  bool pad = options.padding == 1, done = false;
+  if (options.padding < 0 && smooth_end) {
+    // Padding puts a layer of components over every boundary patch of the base complex (the
+    // Y tube's 18 components become 50) and §4.4 pads only "if needed": first without it,
+    // kept when its minimum scaled Jacobian (the checks' measure) reaches the goal's 0.2.
+    std::vector<double> plain = coordinates;
+    std::vector<int64_t> plain_hexes = hexes;
+    std::vector<SmoothKind> plain_kinds = swept.kinds;
+    RimCurves plain_rims = swept.rims;
+    improve_swept_mesh(plain, plain_hexes, plain_kinds, plain_rims, surface, diagonal, false, options);
+    QualityOptions qo;
+    qo.threads = options.threads;
+    const double plain_min =
+        evaluate_mesh_quality(HexMesh(plain, plain_hexes), qo).summary(HexMetric::ScaledJacobian).min;
+    if (plain_min >= kUnpaddedMinScaledJacobian) coordinates = std::move(plain), hexes = std::move(plain_hexes), done = true;
+    else pad = true;
+  }
+  if (!done) report.padded = improve_swept_mesh(coordinates, hexes, swept.kinds, swept.rims, surface, diagonal, pad, options);
   report.seconds_smoothing = seconds_since(t0);
 
   // 7. Checks: valid manifold mesh, quality, structure, boundary distance.

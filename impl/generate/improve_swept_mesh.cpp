@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/hex_mesh.hpp"
+#include "generate/cover_surface.hpp"
 #include "generate/pad_boundary.hpp"
 #include "generate/surface_tree.hpp"
 #include "optimize/optimize_mesh.hpp"
@@ -28,11 +29,10 @@ Quality quality(const std::vector<double>& coordinates, const std::vector<int64_
   return q;
 }
 
-}  // namespace
-
-bool improve_swept_mesh(std::vector<double>& coordinates, std::vector<int64_t>& hexes, std::vector<SmoothKind>& kinds,
-                        RimCurves& rims, const TriangleSurface& surface, double diagonal, bool pad, const SweepOptions& options) {
-  const SurfaceTree tree(surface.coordinates, surface.triangles);
+// Smoothing, padding, polish and optimiser (see the header).
+bool improve_quality(std::vector<double>& coordinates, std::vector<int64_t>& hexes, std::vector<SmoothKind>& kinds,
+                     RimCurves& rims, const TriangleSurface& surface, const SurfaceTree& tree, double diagonal, bool pad,
+                     const SweepOptions& options) {
   // Boundary vertices of untangled hexes slide at most half an edge from where the sweep put
   // them, in the smoothing and the polish (see smooth_swept_mesh.hpp).
   double slide = 0.5;
@@ -93,6 +93,19 @@ bool improve_swept_mesh(std::vector<double>& coordinates, std::vector<int64_t>& 
       coordinates = std::move(candidate);
   }
   return pad;
+}
+
+}  // namespace
+
+bool improve_swept_mesh(std::vector<double>& coordinates, std::vector<int64_t>& hexes, std::vector<SmoothKind>& kinds,
+                        RimCurves& rims, const TriangleSurface& surface, double diagonal, bool pad, const SweepOptions& options) {
+  const SurfaceTree tree(surface.coordinates, surface.triangles);
+  const bool padded = improve_quality(coordinates, hexes, kinds, rims, surface, tree, diagonal, pad, options);
+  // Bumps between the grid points (cover_surface.hpp): missed by more than 0.4 % of the
+  // diagonal, below the 1 % goal with room for the facets between the moved vertices;
+  // no hex of a moved vertex drops below a corner scaled Jacobian of 0.3 that was above it.
+  cover_surface(coordinates, hexes, kinds, surface, tree, 0.004 * diagonal, 0.3, 8);
+  return padded;
 }
 
 }  // namespace hxs

@@ -10,25 +10,6 @@ namespace {
 
 Eigen::Vector3d point(const Slice& s, int64_t v) { return Eigen::Map<const Eigen::Vector3d>(&s.coordinates[3 * v]); }
 
-Eigen::Vector3d closest_on_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const double len2 = (b - a).squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
-  return a + t * (b - a);
-}
-
-// The point of s's (closed) rim nearest to p.
-Eigen::Vector3d closest_on_rim(const Slice& s, const Eigen::Vector3d& p) {
-  const auto& loop = s.boundary();
-  Eigen::Vector3d best = point(s, loop.front());
-  double best_d = 1e300;
-  for (size_t i = 0; i < loop.size(); ++i) {
-    const Eigen::Vector3d q = closest_on_segment(p, point(s, loop[i]), point(s, loop[(i + 1) % loop.size()]));
-    const double d = (q - p).squaredNorm();
-    if (d < best_d) best_d = d, best = q;
-  }
-  return best;
-}
-
 }  // namespace
 
 double slice_area(const Slice& s) {
@@ -74,17 +55,6 @@ double sweep_step(const Slice& a, const Slice& b) {
     rim += std::sqrt(best), ++count;
   }
   return std::min((slice_centroid(a) - slice_centroid(b)).norm(), count > 0 ? rim / double(count) : 0.0);
-}
-
-double rim_interpolation_gap(const Slice& a, const Slice& s, const Slice& b) {
-  const auto& loop = s.boundary();
-  const size_t stride = std::max<size_t>(1, loop.size() / 128);
-  double gap = 0;
-  for (size_t i = 0; i < loop.size(); i += stride) {
-    const Eigen::Vector3d p = point(s, loop[i]);
-    gap = std::max(gap, (closest_on_segment(p, closest_on_rim(a, p), closest_on_rim(b, p)) - p).norm());
-  }
-  return gap;
 }
 
 }  // namespace hxs

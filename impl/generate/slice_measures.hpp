@@ -20,10 +20,5 @@ std::array<double, 4> slice_side_lengths(const Slice& s, const std::array<int64_
 /// small end region the level sets are nested domes sharing almost one rim; measured by the
 /// centroid alone, layers there would pinch to nothing at the rim.
 double sweep_step(const Slice& a, const Slice& b);
-/// How far slice s's rim lies from the ruled surface that hexes stacked between slices a and b
-/// follow: the largest distance (over at most 128 rim points p of s) from p to the segment
-/// joining p's closest points on a's and b's rims. Small for a tube whose rims move steadily
-/// (the sagitta of its bend); about a protrusion's length when s crosses one that a and b miss.
-double rim_interpolation_gap(const Slice& a, const Slice& s, const Slice& b);
 
 }  // namespace hxs

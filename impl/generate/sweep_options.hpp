@@ -51,7 +51,8 @@ struct SweepOptions {
   double max_hausdorff_relative = 0.05;
   /// Padding (§4.4): one layer of hexes over the whole boundary, which moves the valence-1
   /// rim edges of the end regions inside. -1 (default) = where an end region's rim is smooth
-  /// (there the rim hexes are flat without it), 0 = never, 1 = always.
+  /// (there the rim hexes are flat without it) and the mesh without padding has a minimum
+  /// scaled Jacobian below 0.2 (padding adds components), 0 = never, 1 = always.
   int32_t padding = -1;
 };
 
@@ -78,8 +79,6 @@ struct SweepReport {
   bool padded = false;              ///< a padding layer was added
   int64_t medial_axis_slices = 0;   ///< slices cornered by the two-endpoint rule (§4.2.1), the
                                     ///< others by the PCA box
-  int64_t added_layers = 0;         ///< layers added where a bump between two layers would be cut
-                                    ///< off (rim_interpolation_gap above 0.5 % of the diagonal)
   int64_t distance_field_layers = 0;  ///< layers whose inner quad came from the distance field
                                       ///< (§4.2.3); the others used the uniform square layout
   // seconds per stage

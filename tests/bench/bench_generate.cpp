@@ -126,12 +126,11 @@ void run(const Shape& shape, hxs::SweepOptions options, const std::string& out_d
     const hxs::SweepResult r = hxs::generate_sweep(surface, options, progress);
     const hxs::SweepReport& p = r.report;
     std::printf("| %s | %lld | %lld | %.3f / %.3f | %.4f | %.1f (%.1f / %.1f / %.1f / %.1f / %.1f / %.1f / %.1f) | %lld tets, %lld slices, "
-                "%lld saddles, %lld junctions, %lld layers added%s |\n",
+                "%lld saddles, %lld junctions%s |\n",
                 shape.name.c_str(), (long long)p.hexes, (long long)p.components, p.min_scaled_jacobian,
                 p.avg_scaled_jacobian, p.hausdorff_relative, p.seconds_total, p.seconds_tetrahedralize, p.seconds_harmonic,
                 p.seconds_slicing, p.seconds_corners, p.seconds_parameterize, p.seconds_smoothing, p.seconds_checks,
                 (long long)p.num_tets, (long long)p.num_slices, (long long)p.saddles.size(), (long long)p.junctions,
-                (long long)p.added_layers,
                 p.padded ? ", padded" : "");
     if (verbose) print_farthest(r.mesh, surface);
     if (!out_dir.empty()) hxs::write_hex_mesh(out_dir + "/" + shape.name + ".vtk", r.mesh);
