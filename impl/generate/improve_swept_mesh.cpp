@@ -101,10 +101,13 @@ bool improve_swept_mesh(std::vector<double>& coordinates, std::vector<int64_t>& 
                         RimCurves& rims, const TriangleSurface& surface, double diagonal, bool pad, const SweepOptions& options) {
   const SurfaceTree tree(surface.coordinates, surface.triangles);
   const bool padded = improve_quality(coordinates, hexes, kinds, rims, surface, tree, diagonal, pad, options);
-  // Bumps between the grid points (cover_surface.hpp): missed by more than 0.4 % of the
-  // diagonal, below the 1 % goal with room for the facets between the moved vertices;
-  // no hex of a moved vertex drops below a corner scaled Jacobian of 0.3 that was above it.
-  cover_surface(coordinates, hexes, kinds, surface, tree, 0.004 * diagonal, 0.3, 8);
+  // Bumps between the grid points (cover_surface.hpp), only where the boundary misses the
+  // issue's 1 % goal: input points missed by more than 0.4 % of the diagonal pull a boundary
+  // vertex, whose hexes may give up quality down to a corner scaled Jacobian of 0.3 (the
+  // bunny's tail and paws). A mesh within the goal keeps its quality.
+  const double tolerance = 0.004 * diagonal;
+  if (cover_surface(coordinates, hexes, kinds, surface, tree, tolerance, 1.0, 0).before > 0.01 * diagonal)
+    cover_surface(coordinates, hexes, kinds, surface, tree, tolerance, 0.3, 8);
   return padded;
 }
 
