@@ -93,7 +93,8 @@ TEST(GenerateSweep, OpenTorusGivesFiveComponents) {
 
 TEST(GenerateSweep, YTubeSplitsOnceAtItsSaddle) {
   // A stem from z = -2.5 forking into two arms: one split (§4.3.1), three tubes, the wall
-  // between the arms; the rounded ends are padded.
+  // between the arms. The rounded ends' rims are smooth, but unpadded the minimum scaled
+  // Jacobian already reaches 0.2, so padding "auto" leaves it off (padded, 50 components).
   SweepOptions o;
   o.edge_fraction = 0.02;
   o.target_hexes = 3000;  // the CI budget: smoothing time grows with the hex count
@@ -105,11 +106,11 @@ TEST(GenerateSweep, YTubeSplitsOnceAtItsSaddle) {
   print_report(r.report, "y_tube");
   expect_valid_close_mesh(r);
   EXPECT_EQ(r.report.junctions, 1);
-  EXPECT_TRUE(r.report.padded);
+  EXPECT_FALSE(r.report.padded);
   EXPECT_EQ(validate_mesh(r.mesh).genus, 0);
-  // More than a single sweep's 5 components, far fewer than hexes.
+  // More than a single sweep's 5 components, no more than Table 4.1's bunny (one split, 18).
   EXPECT_GT(r.report.components, 5);
-  EXPECT_LT(r.report.components, 80);
+  EXPECT_LE(r.report.components, 18);
 }
 
 TEST(GenerateSweep, YTubeWithResolutionIsRefused) {
@@ -185,7 +186,9 @@ TEST(GenerateSweep, SharedBunnyBaseToEarsCoversItsBase) {
   EXPECT_TRUE(v.valid());
   EXPECT_EQ(v.boundary_components, 1);
   EXPECT_GT(r.report.min_scaled_jacobian, 0.2);
-  EXPECT_LT(r.report.hausdorff_relative, 0.05);
+  // The tail and the front paws' tips, bumps narrower than a cell, left it 3.2 % away before
+  // cover_surface pulled boundary vertices onto them (1.8 % here).
+  EXPECT_LT(r.report.hausdorff_relative, 0.025);
   EXPECT_EQ(r.report.junctions, 1);
   // Every surface vertex of the base region near the mesh's boundary.
   const HexTopology& t = r.mesh.topology();
@@ -205,7 +208,7 @@ TEST(GenerateSweep, SharedBunnyBaseToEarsCoversItsBase) {
     if (p.y() <= 0.04) farthest = std::max(farthest, boundary.distance(p));
   }
   std::printf("base region to the mesh boundary: %.4f of the diagonal\n", farthest / diagonal);
-  EXPECT_LT(farthest / diagonal, 0.04);
+  EXPECT_LT(farthest / diagonal, 0.02);  // 2.2 % before cover_surface
 }
 
 TEST(GenerateSweep, ResolutionIsHonoured) {
