@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <string>
 
@@ -419,18 +418,6 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
     qo.threads = options.threads;
     const double plain_min =
         evaluate_mesh_quality(HexMesh(plain, plain_hexes), qo).summary(HexMetric::ScaledJacobian).min;
-    if (std::getenv("HXS_DEBUG_PAD")) {
-      for (size_t h = 0; h < plain_hexes.size() / 8; ++h) {
-        const double q = min_corner_scaled_jacobian(plain, &plain_hexes[8 * h]);
-        if (q < 0.2) {
-          Eigen::Vector3d c = Eigen::Vector3d::Zero();
-          for (int k = 0; k < 8; ++k) c += Eigen::Map<const Eigen::Vector3d>(&plain[3 * plain_hexes[8 * h + k]]) / 8;
-          int nb = 0;
-          for (int k = 0; k < 8; ++k) nb += plain_kinds[plain_hexes[8 * h + k]] != SmoothKind::Interior;
-          std::fprintf(stderr, "bad hex %zu sj %.3f at (%.4f %.4f %.4f) boundary corners %d\n", h, q, c.x(), c.y(), c.z(), nb);
-        }
-      }
-    }
     if (plain_min >= kUnpaddedMinScaledJacobian) coordinates = std::move(plain), hexes = std::move(plain_hexes), done = true;
     else pad = true;
   }

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <set>
 #include <string>
 
 #include "core/error.hpp"
@@ -50,6 +52,55 @@ std::vector<int64_t> select_user(const TriangleSurface& s, const SweepExtremum& 
     if (chosen[i]) ids.push_back(i);
   if (ids.empty()) throw Error(ErrorCode::InvalidArgument, std::string(which) + " set selects no surface vertex");
   return ids;
+}
+
+// Whether the surface triangles whose three corners are chosen (the end region as
+// generate_sweep takes it) form one disk: edge-connected, Euler characteristic 1, one boundary
+// loop through vertices with two boundary edges each (no pinch).
+bool region_is_disk(const TriangleSurface& s, const std::vector<uint8_t>& chosen,
+                    const std::vector<std::vector<int64_t>>& vertex_triangles) {
+  const int64_t nt = s.num_triangles();
+  std::vector<int64_t> faces;
+  for (int64_t f = 0; f < nt; ++f)
+    if (chosen[s.triangles[3 * f]] && chosen[s.triangles[3 * f + 1]] && chosen[s.triangles[3 * f + 2]]) faces.push_back(f);
+  if (faces.empty()) return false;
+  std::map<std::pair<int64_t, int64_t>, int> edges;
+  std::map<int64_t, int> boundary_degree;
+  std::set<int64_t> vertices;
+  for (int64_t f : faces)
+    for (int k = 0; k < 3; ++k) {
+      const int64_t a = s.triangles[3 * f + k], b = s.triangles[3 * f + (k + 1) % 3];
+      ++edges[{std::min(a, b), std::max(a, b)}];
+      vertices.insert(a);
+    }
+  int64_t boundary_edges = 0;
+  for (const auto& [e, n] : edges)
+    if (n == 1) ++boundary_edges, ++boundary_degree[e.first], ++boundary_degree[e.second];
+  for (const auto& [v, d] : boundary_degree)
+    if (d != 2) return false;
+  if (static_cast<int64_t>(vertices.size()) - static_cast<int64_t>(edges.size()) + static_cast<int64_t>(faces.size()) != 1)
+    return false;
+  // Edge-connected, and the boundary vertices one cycle (as many as the boundary edges).
+  std::set<int64_t> in(faces.begin(), faces.end()), seen{faces.front()};
+  std::vector<int64_t> queue{faces.front()};
+  for (size_t q = 0; q < queue.size(); ++q)
+    for (int k = 0; k < 3; ++k) {
+      const int64_t a = s.triangles[3 * queue[q] + k], b = s.triangles[3 * queue[q] + (k + 1) % 3];
+      for (int64_t g : vertex_triangles[a]) {
+        const int64_t* h = &s.triangles[3 * g];
+        if (in.count(g) && !seen.count(g) && (h[0] == b || h[1] == b || h[2] == b)) seen.insert(g), queue.push_back(g);
+      }
+    }
+  if (queue.size() != faces.size() || boundary_edges < 3) return false;
+  std::map<int64_t, std::vector<int64_t>> next;
+  for (const auto& [e, n] : edges)
+    if (n == 1) next[e.first].push_back(e.second), next[e.second].push_back(e.first);
+  int64_t start = next.begin()->first, previous = -1, at = start, steps = 0;
+  do {
+    const int64_t to = next[at][0] != previous ? next[at][0] : next[at][1];
+    previous = at, at = to, ++steps;
+  } while (at != start && steps <= boundary_edges);
+  return steps == boundary_edges;
 }
 
 }  // namespace
@@ -115,12 +166,24 @@ ExtremaSets select_extrema(const TriangleSurface& s, const SweepOptions& options
         return static_cast<int64_t>(queue.size());
       };
       for (int k = 0; k < 6 && patch() < 4; ++k) band *= 2;
-      patch();
-      std::vector<uint8_t> chosen(static_cast<size_t>(nv), 0);
-      chosen[tip] = 1;
-      for (int64_t f = 0; f < nt; ++f)
-        if (in_patch[f])
+      std::vector<uint8_t> chosen;
+      auto choose = [&] {
+        chosen.assign(static_cast<size_t>(nv), 0);
+        chosen[tip] = 1;
+        for (int64_t f = 0; f < nt; ++f)
+          if (in_patch[f])
+            for (int k = 0; k < 3; ++k) chosen[s.triangles[3 * f + k]] = 1;
+      };
+      patch(), choose();
+      // The patch's vertices may still close triangles outside it that pinch or hole the region
+      // (a faceted tip, the quads of a hex mesh's boundary): narrower bands, then the star of
+      // the tip alone.
+      for (int k = 0; k < 6 && !region_is_disk(s, chosen, vertex_triangles); ++k) band *= 0.5, patch(), choose();
+      if (!region_is_disk(s, chosen, vertex_triangles)) {
+        chosen.assign(static_cast<size_t>(nv), 0);
+        for (int64_t f : vertex_triangles[tip])
           for (int k = 0; k < 3; ++k) chosen[s.triangles[3 * f + k]] = 1;
+      }
       auto& set = end == 0 ? sets.minimum : sets.maximum;
       for (int64_t i = 0; i < nv; ++i)
         if (chosen[i]) set.push_back(i);
@@ -133,6 +196,16 @@ ExtremaSets select_extrema(const TriangleSurface& s, const SweepOptions& options
     throw Error(ErrorCode::InvalidArgument, "vertex " + std::to_string(both.front()) +
                                                 " is in both the minimum and the maximum set; choose disjoint sets");
   return sets;
+}
+
+bool end_region_is_disk(const TriangleSurface& s, const std::vector<int64_t>& vertex_ids) {
+  std::vector<uint8_t> chosen(static_cast<size_t>(s.num_vertices()), 0);
+  for (int64_t v : vertex_ids)
+    if (v >= 0 && v < s.num_vertices()) chosen[v] = 1;
+  std::vector<std::vector<int64_t>> vertex_triangles(static_cast<size_t>(s.num_vertices()));
+  for (int64_t f = 0; f < s.num_triangles(); ++f)
+    for (int k = 0; k < 3; ++k) vertex_triangles[s.triangles[3 * f + k]].push_back(f);
+  return region_is_disk(s, chosen, vertex_triangles);
 }
 
 }  // namespace hxs

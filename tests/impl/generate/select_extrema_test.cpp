@@ -6,6 +6,12 @@
 #include <algorithm>
 #include <set>
 
+#include <fstream>
+#include <string>
+
+#include "core/hex_topology.hpp"
+#include "core/io/mesh_io.hpp"
+#include "fixtures/surface_fixtures.hpp"
 #include "impl/generate/branching_surfaces.hpp"
 
 namespace hxs {
@@ -40,6 +46,49 @@ TEST(SelectExtrema, DefaultEndIsOnePatchAroundTheExtremeVertex) {
       if (reached.count(v[0]) || reached.count(v[1]) || reached.count(v[2])) reached.insert({v[0], v[1], v[2]});
     }
   EXPECT_EQ(reached.size(), in.size());
+}
+
+// A cylinder's cap (z near its length) is a disk; a band around its middle is an annulus.
+TEST(SelectExtrema, EndRegionDiskTest) {
+  const TriangleSurface s = fixtures::cylinder(6.0);
+  std::vector<int64_t> cap, band;
+  for (int64_t v = 0; v < s.num_vertices(); ++v) {
+    const double z = s.coordinates[3 * v + 2];
+    if (z > 6.0 - 0.4) cap.push_back(v);
+    if (z > 2.5 && z < 3.5) band.push_back(v);
+  }
+  EXPECT_TRUE(end_region_is_disk(s, cap));
+  EXPECT_FALSE(end_region_is_disk(s, band));
+  EXPECT_FALSE(end_region_is_disk(s, {}));
+}
+
+// The boundary of the shared kitten hex mesh (quads split in two, as bench_generate takes it):
+// the band at one end of its principal axis closed triangles that pinched the region, which the
+// sweep refused ("not a disk, 0 boundary loops"); the default ends must be disks.
+TEST(SelectExtrema, DefaultEndsOfTheSharedKittenAreDisks) {
+  const std::string path = std::string(HXS_SHARED_DATA_DIR) + "/hex/pz_hexalab_copies/kitten.mesh";
+  if (!std::ifstream(path).good()) GTEST_SKIP() << "shared data absent";
+  const HexMesh mesh = read_hex_mesh(path).mesh;
+  const HexTopology& topology = mesh.topology();
+  std::vector<int64_t> index(static_cast<size_t>(mesh.num_vertices()), -1);
+  TriangleSurface s;
+  auto vertex = [&](VertexId v) {
+    int64_t& i = index[static_cast<size_t>(v.value())];
+    if (i < 0) {
+      i = s.num_vertices();
+      const double* p = &mesh.coordinates()[3 * static_cast<size_t>(v.value())];
+      s.coordinates.insert(s.coordinates.end(), p, p + 3);
+    }
+    return i;
+  };
+  for (const QuadId q : topology.boundary_quads()) {
+    const auto c = topology.quad_vertices(q);
+    const int64_t a = vertex(c[0]), b = vertex(c[1]), d = vertex(c[2]), e = vertex(c[3]);
+    s.triangles.insert(s.triangles.end(), {a, b, d, a, d, e});
+  }
+  const ExtremaSets sets = select_extrema(s, SweepOptions{});
+  EXPECT_TRUE(end_region_is_disk(s, sets.minimum));
+  EXPECT_TRUE(end_region_is_disk(s, sets.maximum));
 }
 
 }  // namespace
