@@ -48,6 +48,7 @@ CoverResult cover_surface(std::vector<double>& coordinates, const std::vector<in
   // Interior relaxation: the boundary held, the interior smoothed under the quality guard.
   std::vector<SmoothKind> held(kinds.size(), SmoothKind::Interior);
   for (int64_t v : boundary) held[v] = SmoothKind::Fixed;
+  std::vector<double> best = coordinates;
   for (int round = 0; round <= rounds; ++round) {
     std::vector<int64_t> triangles;
     std::vector<Eigen::Vector3d> normal(static_cast<size_t>(nv), Eigen::Vector3d::Zero());
@@ -79,7 +80,9 @@ CoverResult cover_surface(std::vector<double>& coordinates, const std::vector<in
       if (d > pull[best].first) pull[best] = {d, i};
     }
     if (round == 0) result.before = farthest;
-    result.after = farthest;
+    // A pulled vertex leaves a gap where it was, so the farthest miss can rise again between
+    // rounds: the best state measured is the result.
+    if (round == 0 || farthest < result.after) result.after = farthest, best = coordinates;
     if (round == rounds) break;
     int64_t moved = 0;
     for (int64_t b : boundary) {
@@ -101,6 +104,7 @@ CoverResult cover_surface(std::vector<double>& coordinates, const std::vector<in
     if (moved == 0) break;
     smooth_swept_mesh(coordinates, hexes, held, tree, 10);
   }
+  coordinates = std::move(best);
   return result;
 }
 

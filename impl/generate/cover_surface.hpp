@@ -6,7 +6,8 @@
 // keep boundary vertices near where the sweep put them, so nothing else brings one there.
 // Moves are shortened (down to 1/8) until the vertex's hexes keep a minimum corner scaled
 // Jacobian of at least min(their old minimum, `quality_floor`); the interior then relaxes by
-// the quality-guarded Laplacian smoothing and the next round may move further.
+// the quality-guarded Laplacian smoothing and the next round may move further. The round whose
+// farthest miss is smallest is kept.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -18,9 +19,9 @@
 namespace hxs {
 
 struct CoverResult {
-  int64_t moved = 0;       ///< boundary vertex moves kept, all rounds
+  int64_t moved = 0;       ///< boundary vertex moves made, all rounds
   double before = 0;       ///< largest input-vertex distance to the hex boundary, before
-  double after = 0;        ///< and after (absolute lengths)
+  double after = 0;        ///< and after (absolute lengths): the best round's, which is kept
 };
 
 /// coordinates (#vertices × 3) updated; hexes #hexes × 8; kinds per vertex (Fixed vertices

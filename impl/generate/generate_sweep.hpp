@@ -9,8 +9,10 @@
 // branches → integer cell counts per tube that agree at every junction → per layer slice the
 // five-patch grid through its mean-value square map, the inner quad from the boundary distance
 // field → hexes stacked along tubes and joined at junctions through saddle-patch walls →
-// Laplacian smoothing, padding where an end is smooth, the local min-SJ polish and the project
-// optimiser → checks. A sweep without junctions has five base-complex components (before padding).
+// Laplacian smoothing, padding where an end is smooth and the unpadded mesh's minimum scaled
+// Jacobian is below 0.2, the local min-SJ polish and the project optimiser → where the boundary
+// misses the input by more than 1 %, boundary vertices pulled onto the missed points
+// (cover_surface) → checks. A sweep without junctions has five base-complex components (before padding).
 #pragma once
 #include "core/hex_mesh.hpp"
 #include "core/progress.hpp"

@@ -4,7 +4,8 @@
 // scaled Jacobian polish (impl/optimize raise_min_scaled_jacobian), and where a corner is still
 // below 0.5 the project optimiser (foldover-free energy, boundary on the input surface, fixed
 // rims on their feature curves; once more with its surface coverage term when it had to
-// untangle), whose result is kept only when it is at least as good.
+// untangle), whose result is kept only when it is at least as good; last, where the boundary
+// misses the input by more than 1 % of the diagonal, cover_surface.
 #pragma once
 #include <cstdint>
 #include <vector>
