@@ -6,7 +6,8 @@
 // Usage: bench_generate [--edge F] [--interior F] [--padding -1|0|1] [--optimize S]
 //                       [--elements N] [--out DIR] [--no-distance-limit] [--verbose] [--analytic-only | --surfaces-only]
 //                       [name...]
-// (names filter the shapes by substring).
+// (names filter the shapes by substring; --verbose: stage starts and the input vertices farthest
+// from the hex boundary, on stderr).
 #include <Eigen/Core>
 #include <algorithm>
 #include <chrono>
