@@ -38,6 +38,9 @@ namespace hxs {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+// Padding "auto" keeps an unpadded mesh whose minimum scaled Jacobian reaches this (issue 12's
+// goal); below it the mesh is padded.
+constexpr double kUnpaddedMinScaledJacobian = 0.2;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 std::string point_text(const std::array<double, 3>& p) {
@@ -401,8 +404,24 @@ SweepResult generate_sweep(const TriangleSurface& input, const SweepOptions& opt
   for (const SweepTube& tube : graph.tubes)
     smooth_end = smooth_end || (tube.start_junction < 0 && tube.slices.front().first != 0) ||
                  (tube.end_junction < 0 && tube.slices.back().first + 1 != static_cast<int64_t>(levels.size()));
-  const bool pad = options.padding == 1 || (options.padding < 0 && smooth_end);
-  report.padded = improve_swept_mesh(coordinates, hexes, swept.kinds, swept.rims, surface, diagonal, pad, options);
+  bool pad = options.padding == 1, done = false;
+  if (options.padding < 0 && smooth_end) {
+    // Padding puts a layer of components over every boundary patch of the base complex (the
+    // Y tube's 18 components become 50) and §4.4 pads only "if needed": first without it,
+    // kept when its minimum scaled Jacobian (the checks' measure) reaches the goal's 0.2.
+    std::vector<double> plain = coordinates;
+    std::vector<int64_t> plain_hexes = hexes;
+    std::vector<SmoothKind> plain_kinds = swept.kinds;
+    RimCurves plain_rims = swept.rims;
+    improve_swept_mesh(plain, plain_hexes, plain_kinds, plain_rims, surface, diagonal, false, options);
+    QualityOptions qo;
+    qo.threads = options.threads;
+    const double plain_min =
+        evaluate_mesh_quality(HexMesh(plain, plain_hexes), qo).summary(HexMetric::ScaledJacobian).min;
+    if (plain_min >= kUnpaddedMinScaledJacobian) coordinates = std::move(plain), hexes = std::move(plain_hexes), done = true;
+    else pad = true;
+  }
+  if (!done) report.padded = improve_swept_mesh(coordinates, hexes, swept.kinds, swept.rims, surface, diagonal, pad, options);
   report.seconds_smoothing = seconds_since(t0);
 
   // 7. Checks: valid manifold mesh, quality, structure, boundary distance.

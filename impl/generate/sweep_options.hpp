@@ -51,7 +51,8 @@ struct SweepOptions {
   double max_hausdorff_relative = 0.05;
   /// Padding (§4.4): one layer of hexes over the whole boundary, which moves the valence-1
   /// rim edges of the end regions inside. -1 (default) = where an end region's rim is smooth
-  /// (there the rim hexes are flat without it), 0 = never, 1 = always.
+  /// (there the rim hexes are flat without it) and the mesh without padding has a minimum
+  /// scaled Jacobian below 0.2 (padding adds components), 0 = never, 1 = always.
   int32_t padding = -1;
 };
 
