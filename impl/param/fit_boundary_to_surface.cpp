@@ -5,6 +5,7 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.hpp"
 #include "core/hex_topology.hpp"
@@ -104,6 +105,11 @@ std::vector<double> fit_boundary_to_surface(const HexMesh& mesh, const BoundaryC
   std::vector<SurfaceModel::NearbyTriangles> nearby(moving.size());
   const double settled = 1e-5 * model.diagonal();
   std::vector<double> next = x;
+  // The largest move rarely settles: a few vertices keep trading places between a gap's pull
+  // and their neighbours' mean. Once it has not fallen by 1 % for `plateau_iterations`, the
+  // fit has done what it can.
+  double best_largest = std::numeric_limits<double>::infinity();
+  int since_best = 0;
   for (int it = 0; it < options.iterations; ++it) {
     coverage.update(x, tolerance, weight, options.threads);
     const std::vector<double> pull = coverage.pull(x);
@@ -128,6 +134,8 @@ std::vector<double> fit_boundary_to_surface(const HexMesh& mesh, const BoundaryC
     x.swap(next);
     next = x;
     if (largest < settled) break;
+    if (largest < 0.99 * best_largest) best_largest = largest, since_best = 0;
+    else if (options.plateau_iterations > 0 && ++since_best >= options.plateau_iterations) break;
   }
   extend_displacement(mesh, before, x);
   return x;

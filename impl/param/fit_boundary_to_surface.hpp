@@ -9,6 +9,10 @@ namespace hxs {
 
 struct SurfaceFitOptions {
   int iterations = 200;     ///< bound on the boundary iterations
+  /// Stop once the largest boundary move has not fallen by 1 % for this many iterations (0:
+  /// never). Measured with bench_simplify: the octree bone 2520 → 1131 components in 297 s
+  /// running all 200, 2520 → 1003 (min SJ 0.318) in 57 s with 25; bone, rod unchanged in count.
+  int plateau_iterations = 25;
   double smoothing = 0.1;   ///< share of each boundary step taken towards its neighbours' mean
   double tolerance = 0.05;  ///< surface samples closer than this many local edge lengths do not pull
   int threads = 0;
