@@ -12,10 +12,12 @@
 #include "core/error.hpp"
 #include "core/hex_topology.hpp"
 #include "core/unit_scale.hpp"
-#include "quality/evaluate_hex_metrics.hpp"
-#include "quality/evaluate_mesh_quality.hpp"
 #include "core/parallel_chunks.hpp"
+#include "quality/evaluate_hex_metrics.hpp"
+#include "quality/hex_metric_kernel.hpp"
+#include "quality/metric_scale.hpp"
 #include "quality/quality_statistic.hpp"
+#include "study/hex_statistics_tracker.hpp"
 
 namespace hxs {
 namespace {
@@ -61,12 +63,6 @@ double lower_bound_of(int statistic) {
   return hex_metric_info(quality_statistic_info(statistic).metric).table_bounds.lower;
 }
 
-Statistics statistics_of(const QualityReport& r) {
-  Statistics s;
-  for (int i = 0; i < kNumQualityStatistics; ++i) s[static_cast<size_t>(i)] = r.statistic(i);
-  return s;
-}
-
 struct Candidate {
   std::vector<double> coordinates;
   Statistics statistics;
@@ -74,7 +70,7 @@ struct Candidate {
 
 class Perturber {
  public:
-  Perturber(const HexMesh& mesh, const DatasetOptions& options) : mesh_(mesh), options_(options) {
+  Perturber(const HexMesh& mesh, const DatasetOptions& options) : mesh_(mesh), options_(options), base_tracker_(mesh) {
     const HexTopology& topo = mesh.topology();
     radius_.assign(static_cast<size_t>(mesh.num_vertices()), std::numeric_limits<double>::infinity());
     double total = 0;
@@ -89,18 +85,16 @@ class Perturber {
     if (!(mean_edge_ > 0.0)) throw Error(ErrorCode::InvalidArgument, "dataset: the mesh's mean edge length is 0");
     for (int64_t v = 0; v < mesh.num_vertices(); ++v)
       if (!topo.is_boundary_vertex(VertexId(v)) && topo.vertex_valence(VertexId(v)) > 0) interior_.push_back(v);
+    base_tracker_.reset(mesh.coordinates());
     // A statistic inside its Table 3.1 bounds on H0 must stay inside.
-    const Statistics s0 = statistics_of(evaluate(mesh.coordinates()));
+    const Statistics& s0 = base_tracker_.statistics();
     for (int i = 0; i < kNumQualityStatistics; ++i) guarded_[static_cast<size_t>(i)] = within_bounds(i, s0[static_cast<size_t>(i)]);
   }
 
   double mean_edge() const { return mean_edge_; }
 
-  QualityReport evaluate(const std::vector<double>& coordinates) const {
-    QualityOptions q;
-    q.threads = 1;
-    return evaluate_mesh_quality(HexMesh(coordinates, mesh_.hexes()), q);
-  }
+  /// The statistics of H0.
+  const Statistics& base_statistics() const { return base_tracker_.statistics(); }
 
   bool admissible(const Statistics& s) const {
     for (int i = 0; i < kNumQualityStatistics; ++i)
@@ -108,36 +102,56 @@ class Perturber {
     return true;
   }
 
-  // Level 1: the vertices of one random hex h_t, the same in every trial of the target.
+  // Level 1: the vertices of one random hex h_t, the same in every trial of the target. Only
+  // the hexes around h_t change, so the statistics are updated per hex (HexStatisticsTracker:
+  // the same bits as a full evaluation).
   std::optional<Candidate> aim_minimum(int statistic, double lo, double hi, Random& rng) const {
     std::vector<double> current = mesh_.coordinates();
+    HexStatisticsTracker tracker = base_tracker_;
     double s = options_.noise * mean_edge_;
     const HexId h(rng.below(mesh_.num_hexes()));  // one element h_t per target, as Algorithm 4
+    std::vector<int64_t> moved(8);
+    for (int a = 0; a < 8; ++a) moved[static_cast<size_t>(a)] = mesh_.hex_vertex(h, a).value();
     for (int trial = 0; trial < options_.max_trials; ++trial) {
       std::vector<double> cand = current;
-      for (int a = 0; a < 8; ++a) move(cand, mesh_.hex_vertex(h, a).value(), s, rng);
-      if (auto done = judge(statistic, lo, hi, std::move(cand), current, s)) return done;
+      for (int64_t v : moved) move(cand, v, s, rng);
+      tracker.update(cand, moved);
+      if (auto done = judge(statistic, lo, hi, std::move(cand), tracker, current, s)) return done;
     }
     return std::nullopt;
   }
 
   // Level 2: a random subset of the interior vertices; a move that would make one of the
-  // vertex's hexes inverted is taken back at once.
-  std::optional<Candidate> aim_average(const std::vector<double>& start, int statistic, double lo, double hi,
-                                       Random& rng) const {
+  // vertex's hexes inverted is taken back at once. `start` is the parent's tracker.
+  std::optional<Candidate> aim_average(const std::vector<double>& start, const HexStatisticsTracker& start_tracker,
+                                       int statistic, double lo, double hi, Random& rng) const {
     std::vector<double> current = start;
+    HexStatisticsTracker tracker = start_tracker;
     double s = options_.noise * mean_edge_;
+    std::vector<int64_t> moved;
     for (int trial = 0; trial < options_.max_trials; ++trial) {
       std::vector<double> cand = current;
+      moved.clear();
       for (int64_t v : interior_) {
         if (rng.uniform() >= options_.vertex_fraction) continue;
         const std::array<double, 3> before = {cand[3 * v], cand[3 * v + 1], cand[3 * v + 2]};
         move(cand, v, s, rng);
-        if (!hexes_positive(cand, v)) std::copy(before.begin(), before.end(), cand.begin() + 3 * v);
+        if (!hexes_positive(cand, v))
+          std::copy(before.begin(), before.end(), cand.begin() + 3 * v);
+        else
+          moved.push_back(v);
       }
-      if (auto done = judge(statistic, lo, hi, std::move(cand), current, s)) return done;
+      tracker.update(cand, moved);
+      if (auto done = judge(statistic, lo, hi, std::move(cand), tracker, current, s)) return done;
     }
     return std::nullopt;
+  }
+
+  // The tracker of coordinates `xyz` of this mesh (a level-2 parent's).
+  HexStatisticsTracker tracker_at(const std::vector<double>& xyz) const {
+    HexStatisticsTracker t(mesh_);
+    t.reset(xyz);
+    return t;
   }
 
  private:
@@ -151,12 +165,14 @@ class Perturber {
     return (strict ? value > b.lower : value >= b.lower) && value <= b.upper;
   }
 
-  // The trial's verdict (Algorithm 4): inside the sub-range → done; above → keep the mesh and
-  // double s; below or inadmissible → drop it and halve s.
+  // The trial's verdict (Algorithm 4) on the statistics `tracker` holds for `cand`: inside the
+  // sub-range → done; above → keep the mesh and double s; below or inadmissible → drop it
+  // (the tracker back to `current`) and halve s.
   std::optional<Candidate> judge(int statistic, double lo, double hi, std::vector<double> cand,
-                                 std::vector<double>& current, double& s) const {
-    const Statistics st = statistics_of(evaluate(cand));
+                                 HexStatisticsTracker& tracker, std::vector<double>& current, double& s) const {
+    const Statistics& st = tracker.statistics();
     if (!admissible(st)) {
+      tracker.revert();
       s *= 0.5;
       return std::nullopt;
     }
@@ -166,6 +182,7 @@ class Perturber {
       current = std::move(cand);
       s *= 2.0;
     } else {
+      tracker.revert();
       s *= 0.5;
     }
     return std::nullopt;
@@ -181,18 +198,42 @@ class Perturber {
     for (int c = 0; c < 3; ++c) xyz[3 * v + c] = x0[c] + scale * off[c];
   }
 
+  // Whether every hex of v has a scaled Jacobian in (0, 1.5] (Verdict's is in [-1, 1]; 1e30
+  // marks a hex with a zero-length edge): evaluate_hex_metrics()'s values, but up to 8 hexes
+  // per kernel call instead of one hex copied into all 8 lanes.
   bool hexes_positive(const std::vector<double>& xyz, int64_t v) const {
-    for (HexId h : mesh_.topology().vertex_hexes(VertexId(v))) {
+    const auto hexes = mesh_.topology().vertex_hexes(VertexId(v));
+    const double detw = verdict_reference_determinant(1.0);
+    HexCornerBlock block;
+    HexValueBlock out;
+    auto positive = [](double sj) { return sj > 0.0 && sj <= 1.5; };
+    int count = 0;
+    auto flush = [&] {
+      for (int l = count; l < kHexBlockLanes; ++l)  // unused lanes repeat lane 0
+        for (int c = 0; c < 8; ++c) block.x[c][l] = block.x[c][0], block.y[c][l] = block.y[c][0], block.z[c][l] = block.z[c][0];
+      evaluate_hex_block(block, detw, out);
+      bool ok = true;
+      for (int l = 0; l < count; ++l) ok = ok && positive(out.value[static_cast<int>(HexMetric::ScaledJacobian)][l]);
+      count = 0;
+      return ok;
+    };
+    for (HexId h : hexes) {
       HexCorners corners;
+      double corner_xyz[24];
       for (int a = 0; a < 8; ++a) {
         const int64_t w = mesh_.hex_vertex(h, a).value();
         corners[a] = {xyz[3 * w], xyz[3 * w + 1], xyz[3 * w + 2]};
+        for (int k = 0; k < 3; ++k) corner_xyz[3 * a + k] = xyz[3 * w + k];
       }
-      // Verdict's scaled Jacobian is in [-1, 1]; 1e30 marks a hex with a zero-length edge.
-      const double sj = evaluate_hex_metrics(corners, 1.0).value[static_cast<size_t>(HexMetric::ScaledJacobian)];
-      if (!(sj > 0.0 && sj <= 1.5)) return false;
+      // A hex outside the scaling window is scaled by its own extent there: one at a time.
+      if (metric_scale_exponent(corner_xyz, 8) != 0) {
+        if (!positive(evaluate_hex_metrics(corners, 1.0).value[static_cast<size_t>(HexMetric::ScaledJacobian)])) return false;
+        continue;
+      }
+      for (int c = 0; c < 8; ++c) block.x[c][count] = corners[c][0], block.y[c][count] = corners[c][1], block.z[c][count] = corners[c][2];
+      if (++count == kHexBlockLanes && !flush()) return false;
     }
-    return true;
+    return count == 0 || flush();
   }
 
   const HexMesh& mesh_;
@@ -201,6 +242,7 @@ class Perturber {
   std::vector<int64_t> interior_;
   double mean_edge_ = 0;
   std::array<bool, kNumQualityStatistics> guarded_{};
+  HexStatisticsTracker base_tracker_;  // H0's per-hex values, the start of every level-1 target
 };
 
 // The even division of [lower bound, value] into `count` sub-ranges of one statistic.
@@ -314,7 +356,7 @@ PerturbedDataset generate_perturbed_dataset(const HexMesh& mesh, const DatasetOp
   const std::vector<int>& avgs = controlled_average_statistics();
 
   // Level 1.
-  const Statistics s0 = statistics_of(perturber.evaluate(mesh.coordinates()));
+  const Statistics& s0 = perturber.base_statistics();
   const std::vector<Division> d1 = divisions(mins, s0, options.alpha);
   const int64_t tasks1 = static_cast<int64_t>(mins.size()) * options.alpha;
   std::vector<std::optional<Candidate>> level1(static_cast<size_t>(tasks1));
@@ -345,6 +387,7 @@ PerturbedDataset generate_perturbed_dataset(const HexMesh& mesh, const DatasetOp
   for (int64_t p = 0; p < parents && tasks2 > 0; ++p) {
     const std::vector<Division> d2 = divisions(avgs, parent_stats[static_cast<size_t>(p)], options.beta);
     const std::vector<double> start(out.sample_coordinates(p), out.sample_coordinates(p) + 3 * out.num_vertices);
+    const HexStatisticsTracker start_tracker = perturber.tracker_at(start);
     std::vector<std::optional<Candidate>> level2(static_cast<size_t>(tasks2));
     const double begin = level1_share + (1.0 - level1_share) * static_cast<double>(p) / static_cast<double>(parents);
     const double end = level1_share + (1.0 - level1_share) * static_cast<double>(p + 1) / static_cast<double>(parents);
@@ -354,7 +397,7 @@ PerturbedDataset generate_perturbed_dataset(const HexMesh& mesh, const DatasetOp
                       const int j = static_cast<int>(t % options.beta);
                       if (!d2[k].usable()) return;
                       Random rng(target_seed(options.seed, 2, p, avgs[k], j));
-                      level2[static_cast<size_t>(t)] = perturber.aim_average(start, avgs[k], d2[k].lo(j), d2[k].hi(j), rng);
+                      level2[static_cast<size_t>(t)] = perturber.aim_average(start, start_tracker, avgs[k], d2[k].lo(j), d2[k].hi(j), rng);
                     });
     std::set<std::vector<int>> seen2;
     for (int64_t t = 0; t < tasks2; ++t) {

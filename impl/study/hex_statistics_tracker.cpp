@@ -1,0 +1,224 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "study/hex_statistics_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "core/hex_topology.hpp"
+#include "quality/evaluate_mesh_quality.hpp"
+#include "quality/hex_metric_kernel.hpp"
+#include "quality/metric_scale.hpp"
+
+namespace hxs {
+namespace {
+
+constexpr int kPerHex = kNumHexMetrics + 1;  // the 19 values and the corner-Jacobian sum
+
+struct Summary {
+  double min, max, mean;
+};
+
+// One metric's min, max and mean over the hexes as evaluate_mesh_quality() forms them (see the
+// header): the sum in its chunk/lane order, the extremes skipping NaN, ties to the first hex.
+Summary summarise_values(const double* v, int64_t n) {
+  double total = 0;
+  for (int64_t start = 0; start < n; start += kQualityChunkHexes) {
+    const int64_t end = std::min(n, start + kQualityChunkHexes);
+    double lane[kHexBlockLanes] = {};
+    int64_t first = start;
+    for (; end - first >= kHexBlockLanes; first += kHexBlockLanes)
+      for (int l = 0; l < kHexBlockLanes; ++l) lane[l] += v[first + l];
+    double chunk = 0;
+    for (double s : lane) chunk += s;
+    double tail = 0;
+    for (; first < end; ++first) tail += v[first];
+    chunk += tail;
+    total += chunk;
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  double lo = nan, hi = nan;
+  int64_t h = 0;
+  while (h < n && std::isnan(v[h])) ++h;
+  if (h < n) {
+    lo = hi = v[h];
+    for (++h; h < n; ++h) {
+      const double x = v[h];  // a NaN fails both comparisons
+      if (x < lo) lo = x;
+      if (x > hi) hi = x;
+    }
+  }
+  return {lo, hi, total / static_cast<double>(n)};
+}
+
+HexStatisticsTracker::Statistics statistics_of(const QualityReport& r) {
+  HexStatisticsTracker::Statistics s;
+  for (int i = 0; i < kNumQualityStatistics; ++i) s[static_cast<size_t>(i)] = r.statistic(i);
+  return s;
+}
+
+constexpr size_t index_of(HexMetric m) { return static_cast<size_t>(m); }
+
+}  // namespace
+
+HexStatisticsTracker::HexStatisticsTracker(const HexMesh& mesh)
+    : mesh_(&mesh),
+      num_hexes_(mesh.num_hexes()),
+      value_(static_cast<size_t>(kNumHexMetrics * mesh.num_hexes())),
+      det_sum_(static_cast<size_t>(mesh.num_hexes())),
+      mark_(static_cast<size_t>(mesh.num_hexes()), 0) {
+  mesh.topology();
+}
+
+void HexStatisticsTracker::reset(const std::vector<double>& xyz) {
+  undo_valid_ = false;
+  const int exponent = metric_scale_exponent(xyz.data(), xyz.size() / 3);
+  if (exponent != 0 || num_hexes_ == 0) {
+    QualityOptions q;
+    q.threads = 1;
+    statistics_ = statistics_of(evaluate_mesh_quality(HexMesh(xyz, mesh_->hexes()), q));
+    per_hex_valid_ = false;
+    return;
+  }
+  std::vector<int64_t> all(static_cast<size_t>(num_hexes_));
+  for (int64_t h = 0; h < num_hexes_; ++h) all[static_cast<size_t>(h)] = h;
+  evaluate_hexes(xyz, all, false);
+  per_hex_valid_ = true;
+  summarise();
+}
+
+void HexStatisticsTracker::update(const std::vector<double>& xyz, const std::vector<int64_t>& moved) {
+  undo_valid_ = true;
+  undo_per_hex_valid_ = per_hex_valid_;
+  undo_statistics_ = statistics_;
+  undo_hexes_.clear();
+  undo_values_.clear();
+  const int exponent = metric_scale_exponent(xyz.data(), xyz.size() / 3);
+  if (exponent != 0 || num_hexes_ == 0) {
+    // Outside the window the kernel sees scaled corners; leave that to the full evaluation.
+    QualityOptions q;
+    q.threads = 1;
+    statistics_ = statistics_of(evaluate_mesh_quality(HexMesh(xyz, mesh_->hexes()), q));
+    per_hex_valid_ = false;
+    return;
+  }
+  // The hexes to redo, in ascending order (a stamp per hex avoids clearing a mark array).
+  if (++stamp_ == 0) {
+    std::fill(mark_.begin(), mark_.end(), 0u);
+    stamp_ = 1;
+  }
+  std::vector<int64_t> hexes;
+  if (!per_hex_valid_) {
+    hexes.resize(static_cast<size_t>(num_hexes_));
+    for (int64_t h = 0; h < num_hexes_; ++h) hexes[static_cast<size_t>(h)] = h;
+  } else {
+    const HexTopology& topo = mesh_->topology();
+    size_t count = 0;
+    for (int64_t v : moved)
+      for (HexId h : topo.vertex_hexes(VertexId(v))) {
+        uint32_t& m = mark_[static_cast<size_t>(h.value())];
+        if (m != stamp_) m = stamp_, ++count;
+      }
+    hexes.reserve(count);
+    if (count * 16 < static_cast<size_t>(num_hexes_)) {
+      for (int64_t v : moved)
+        for (HexId h : topo.vertex_hexes(VertexId(v))) hexes.push_back(h.value());
+      std::sort(hexes.begin(), hexes.end());
+      hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
+    } else {
+      for (int64_t h = 0; h < num_hexes_; ++h)
+        if (mark_[static_cast<size_t>(h)] == stamp_) hexes.push_back(h);
+    }
+  }
+  evaluate_hexes(xyz, hexes, true);
+  per_hex_valid_ = true;
+  summarise();
+}
+
+void HexStatisticsTracker::revert() {
+  if (!undo_valid_) throw Error(ErrorCode::Internal, "HexStatisticsTracker::revert() without an update()");
+  const size_t n = static_cast<size_t>(num_hexes_);
+  for (size_t i = 0; i < undo_hexes_.size(); ++i) {
+    const size_t h = static_cast<size_t>(undo_hexes_[i]);
+    const double* old = &undo_values_[kPerHex * i];
+    for (int m = 0; m < kNumHexMetrics; ++m) value_[static_cast<size_t>(m) * n + h] = old[m];
+    det_sum_[h] = old[kNumHexMetrics];
+  }
+  // The size metrics of the other hexes still follow the reverted reference volume; every
+  // summarise() recomputes them all, so only the statistics need restoring.
+  per_hex_valid_ = undo_per_hex_valid_;
+  statistics_ = undo_statistics_;
+  undo_valid_ = false;
+}
+
+void HexStatisticsTracker::evaluate_hexes(const std::vector<double>& xyz, const std::vector<int64_t>& hexes,
+                                          bool keep_undo) {
+  const size_t n = static_cast<size_t>(num_hexes_);
+  const int64_t* ids = mesh_->hexes().data();
+  if (keep_undo) {
+    undo_hexes_ = hexes;
+    undo_values_.resize(kPerHex * hexes.size());
+    for (size_t i = 0; i < hexes.size(); ++i) {
+      const size_t h = static_cast<size_t>(hexes[i]);
+      double* old = &undo_values_[kPerHex * i];
+      for (int m = 0; m < kNumHexMetrics; ++m) old[m] = value_[static_cast<size_t>(m) * n + h];
+      old[kNumHexMetrics] = det_sum_[h];
+    }
+  }
+  HexCornerBlock block;
+  HexValueBlock out;
+  for (size_t first = 0; first < hexes.size(); first += kHexBlockLanes) {
+    const int count = static_cast<int>(std::min<size_t>(kHexBlockLanes, hexes.size() - first));
+    // As gather_hex_block(), for any hexes: unused lanes repeat the first (lanes are independent).
+    for (int l = 0; l < kHexBlockLanes; ++l) {
+      const int64_t* corner = ids + 8 * hexes[first + static_cast<size_t>(l < count ? l : 0)];
+      for (int c = 0; c < 8; ++c) {
+        const double* p = xyz.data() + 3 * corner[c];
+        block.x[c][l] = p[0];
+        block.y[c][l] = p[1];
+        block.z[c][l] = p[2];
+      }
+    }
+    // Reference determinant 0 as in evaluate_mesh_quality()'s first pass: the size metrics
+    // are formed in summarise() once the reference volume is known.
+    evaluate_hex_block(block, 0.0, out);
+    for (int l = 0; l < count; ++l) {
+      const size_t h = static_cast<size_t>(hexes[first + static_cast<size_t>(l)]);
+      for (int m = 0; m < kNumHexMetrics; ++m) value_[static_cast<size_t>(m) * n + h] = out.value[m][l];
+      det_sum_[h] = out.det_sum[l];
+    }
+  }
+}
+
+void HexStatisticsTracker::summarise() {
+  const int64_t n = num_hexes_;
+  const size_t un = static_cast<size_t>(n);
+  double* v = value_.data();
+  // The reference volume: the mean volume summed in hex order, as evaluate_mesh_quality().
+  const double* volume = v + index_of(HexMetric::Volume) * un;
+  double sum = 0;
+  for (size_t h = 0; h < un; ++h) sum += volume[h];
+  const double detw = verdict_reference_determinant(sum / static_cast<double>(n));
+  const double* shape = v + index_of(HexMetric::Shape) * un;
+  const double* shear = v + index_of(HexMetric::Shear) * un;
+  double* size = v + index_of(HexMetric::RelativeSizeSquared) * un;
+  double* shape_and_size = v + index_of(HexMetric::ShapeAndSize) * un;
+  double* shear_and_size = v + index_of(HexMetric::ShearAndSize) * un;
+  for (size_t h = 0; h < un; ++h) {
+    const double s = verdict_relative_size_squared(det_sum_[h], detw);
+    size[h] = s;
+    shape_and_size[h] = verdict_clamp(s * shape[h]);
+    shear_and_size[h] = verdict_clamp(shear[h] * s);
+  }
+  std::array<Summary, kNumHexMetrics> summary;
+  for (int m = 0; m < kNumHexMetrics; ++m) summary[static_cast<size_t>(m)] = summarise_values(v + static_cast<size_t>(m) * un, n);
+  for (int i = 0; i < kNumQualityStatistics; ++i) {
+    const QualityStatisticInfo& info = quality_statistic_info(i);
+    const Summary& s = summary[index_of(info.metric)];
+    statistics_[static_cast<size_t>(i)] =
+        info.kind == StatisticKind::Minimum ? s.min : info.kind == StatisticKind::Maximum ? s.max : s.mean;
+  }
+}
+
+}  // namespace hxs
