@@ -67,7 +67,9 @@ HexStatisticsTracker::HexStatisticsTracker(const HexMesh& mesh)
       num_hexes_(mesh.num_hexes()),
       value_(static_cast<size_t>(kNumHexMetrics * mesh.num_hexes())),
       det_sum_(static_cast<size_t>(mesh.num_hexes())),
-      mark_(static_cast<size_t>(mesh.num_hexes()), 0) {
+      touched_(static_cast<size_t>(mesh.num_hexes()), 0),
+      fresh_(static_cast<size_t>(mesh.num_hexes()), 0),
+      listed_(static_cast<size_t>(mesh.num_hexes()), 0) {
   mesh.topology();
 }
 
@@ -84,16 +86,49 @@ void HexStatisticsTracker::reset(const std::vector<double>& xyz) {
   std::vector<int64_t> all(static_cast<size_t>(num_hexes_));
   for (int64_t h = 0; h < num_hexes_; ++h) all[static_cast<size_t>(h)] = h;
   evaluate_hexes(xyz, all, false);
+  undo_hexes_.clear();
+  undo_values_.clear();
   per_hex_valid_ = true;
   summarise();
 }
 
-void HexStatisticsTracker::update(const std::vector<double>& xyz, const std::vector<int64_t>& moved) {
+void HexStatisticsTracker::begin_update(bool most_hexes) {
   undo_valid_ = true;
   undo_per_hex_valid_ = per_hex_valid_;
   undo_statistics_ = statistics_;
   undo_hexes_.clear();
   undo_values_.clear();
+  undo_all_ = most_hexes;
+  if (most_hexes) undo_value_all_ = value_, undo_det_sum_all_ = det_sum_;
+  if (++stamp_ == 0) {  // wrapped: clear the marks once
+    for (auto* marks : {&touched_, &fresh_, &listed_}) std::fill(marks->begin(), marks->end(), 0u);
+    stamp_ = 1;
+  }
+}
+
+void HexStatisticsTracker::save_undo(size_t h) {
+  if (undo_all_ || touched_[h] == stamp_) return;
+  touched_[h] = stamp_;
+  const size_t n = static_cast<size_t>(num_hexes_);
+  undo_hexes_.push_back(static_cast<int64_t>(h));
+  const size_t at = undo_values_.size();
+  undo_values_.resize(at + kPerHex);
+  double* old = &undo_values_[at];
+  for (int m = 0; m < kNumHexMetrics; ++m) old[m] = value_[static_cast<size_t>(m) * n + h];
+  old[kNumHexMetrics] = det_sum_[h];
+}
+
+void HexStatisticsTracker::set_hex(int64_t hex, const HexValueBlock& values, int lane) {
+  const size_t h = static_cast<size_t>(hex), n = static_cast<size_t>(num_hexes_);
+  save_undo(h);
+  for (int m = 0; m < kNumHexMetrics; ++m) value_[static_cast<size_t>(m) * n + h] = values.value[m][lane];
+  det_sum_[h] = values.det_sum[lane];
+  fresh_[h] = stamp_;
+}
+
+void HexStatisticsTracker::forget_hex(int64_t hex) { fresh_[static_cast<size_t>(hex)] = 0; }
+
+void HexStatisticsTracker::end_update(const std::vector<double>& xyz, const std::vector<int64_t>& moved) {
   const int exponent = metric_scale_exponent(xyz.data(), xyz.size() / 3);
   if (exponent != 0 || num_hexes_ == 0) {
     // Outside the window the kernel sees scaled corners; leave that to the full evaluation.
@@ -103,33 +138,19 @@ void HexStatisticsTracker::update(const std::vector<double>& xyz, const std::vec
     per_hex_valid_ = false;
     return;
   }
-  // The hexes to redo, in ascending order (a stamp per hex avoids clearing a mark array).
-  if (++stamp_ == 0) {
-    std::fill(mark_.begin(), mark_.end(), 0u);
-    stamp_ = 1;
-  }
+  // The hexes to evaluate, in ascending order: those of the moved vertices (all if the
+  // per-hex values are stale) without values from set_hex().
   std::vector<int64_t> hexes;
+  auto wanted = [&](size_t h) { return fresh_[h] != stamp_ && listed_[h] != stamp_; };
   if (!per_hex_valid_) {
-    hexes.resize(static_cast<size_t>(num_hexes_));
-    for (int64_t h = 0; h < num_hexes_; ++h) hexes[static_cast<size_t>(h)] = h;
+    for (int64_t h = 0; h < num_hexes_; ++h)
+      if (wanted(static_cast<size_t>(h))) hexes.push_back(h);
   } else {
     const HexTopology& topo = mesh_->topology();
-    size_t count = 0;
     for (int64_t v : moved)
-      for (HexId h : topo.vertex_hexes(VertexId(v))) {
-        uint32_t& m = mark_[static_cast<size_t>(h.value())];
-        if (m != stamp_) m = stamp_, ++count;
-      }
-    hexes.reserve(count);
-    if (count * 16 < static_cast<size_t>(num_hexes_)) {
-      for (int64_t v : moved)
-        for (HexId h : topo.vertex_hexes(VertexId(v))) hexes.push_back(h.value());
-      std::sort(hexes.begin(), hexes.end());
-      hexes.erase(std::unique(hexes.begin(), hexes.end()), hexes.end());
-    } else {
-      for (int64_t h = 0; h < num_hexes_; ++h)
-        if (mark_[static_cast<size_t>(h)] == stamp_) hexes.push_back(h);
-    }
+      for (HexId h : topo.vertex_hexes(VertexId(v)))
+        if (wanted(static_cast<size_t>(h.value()))) listed_[static_cast<size_t>(h.value())] = stamp_, hexes.push_back(h.value());
+    std::sort(hexes.begin(), hexes.end());
   }
   evaluate_hexes(xyz, hexes, true);
   per_hex_valid_ = true;
@@ -139,6 +160,7 @@ void HexStatisticsTracker::update(const std::vector<double>& xyz, const std::vec
 void HexStatisticsTracker::revert() {
   if (!undo_valid_) throw Error(ErrorCode::Internal, "HexStatisticsTracker::revert() without an update()");
   const size_t n = static_cast<size_t>(num_hexes_);
+  if (undo_all_) value_.swap(undo_value_all_), det_sum_.swap(undo_det_sum_all_);
   for (size_t i = 0; i < undo_hexes_.size(); ++i) {
     const size_t h = static_cast<size_t>(undo_hexes_[i]);
     const double* old = &undo_values_[kPerHex * i];
@@ -156,16 +178,8 @@ void HexStatisticsTracker::evaluate_hexes(const std::vector<double>& xyz, const 
                                           bool keep_undo) {
   const size_t n = static_cast<size_t>(num_hexes_);
   const int64_t* ids = mesh_->hexes().data();
-  if (keep_undo) {
-    undo_hexes_ = hexes;
-    undo_values_.resize(kPerHex * hexes.size());
-    for (size_t i = 0; i < hexes.size(); ++i) {
-      const size_t h = static_cast<size_t>(hexes[i]);
-      double* old = &undo_values_[kPerHex * i];
-      for (int m = 0; m < kNumHexMetrics; ++m) old[m] = value_[static_cast<size_t>(m) * n + h];
-      old[kNumHexMetrics] = det_sum_[h];
-    }
-  }
+  if (keep_undo)
+    for (int64_t h : hexes) save_undo(static_cast<size_t>(h));
   HexCornerBlock block;
   HexValueBlock out;
   for (size_t first = 0; first < hexes.size(); first += kHexBlockLanes) {

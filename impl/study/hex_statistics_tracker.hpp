@@ -19,6 +19,7 @@
 
 #include "core/hex_mesh.hpp"
 #include "quality/hex_metric.hpp"
+#include "quality/hex_metric_kernel.hpp"
 #include "quality/quality_statistic.hpp"
 
 namespace hxs {
@@ -35,7 +36,21 @@ class HexStatisticsTracker {
   void reset(const std::vector<double>& xyz);
   /// `xyz` differs from the coordinates of the last reset() or update() at most at the vertices
   /// `moved`: re-evaluates their hexes and the statistics. One level of undo is kept.
-  void update(const std::vector<double>& xyz, const std::vector<int64_t>& moved);
+  void update(const std::vector<double>& xyz, const std::vector<int64_t>& moved) {
+    begin_update();
+    end_update(xyz, moved);
+  }
+  /// The same in two steps, for a caller that has already run the kernel on some of the hexes
+  /// (the level-2 inversion checks): between them set_hex() gives a hex's values at the new
+  /// coordinates (evaluate_hex_block() on unscaled corners, any reference determinant: the
+  /// size metrics are formed here), forget_hex() withdraws them; end_update() evaluates the
+  /// hexes of `moved` that have none.
+  /// `most_hexes`: the update will touch most hexes, so the undo state is a copy of all values
+  /// (one memcpy instead of a save per hex).
+  void begin_update(bool most_hexes = false);
+  void set_hex(int64_t hex, const HexValueBlock& values, int lane);
+  void forget_hex(int64_t hex);
+  void end_update(const std::vector<double>& xyz, const std::vector<int64_t>& moved);
   /// Back to the state before the last update(); only once per update().
   void revert();
 
@@ -44,6 +59,7 @@ class HexStatisticsTracker {
 
  private:
   void evaluate_hexes(const std::vector<double>& xyz, const std::vector<int64_t>& hexes, bool keep_undo);
+  void save_undo(size_t hex);
   void summarise();
 
   const HexMesh* mesh_;
@@ -59,10 +75,14 @@ class HexStatisticsTracker {
   // The undo state of the last update(): the hexes it overwrote and their earlier values.
   std::vector<int64_t> undo_hexes_;
   std::vector<double> undo_values_;  // kNumHexMetrics + 1 per hex of undo_hexes_
+  bool undo_all_ = false;            // begin_update(true): the copies below instead
+  std::vector<double> undo_value_all_, undo_det_sum_all_;
   bool undo_valid_ = false, undo_per_hex_valid_ = false;
   Statistics undo_statistics_{};
 
-  std::vector<uint32_t> mark_;  // per hex: the stamp of the last update() that listed it
+  // Per hex, the stamp of the last update() that saved its undo values (touched_), that has its
+  // values (fresh_), that listed it for evaluation (listed_): no clearing between updates.
+  std::vector<uint32_t> touched_, fresh_, listed_;
   uint32_t stamp_ = 0;
 };
 

@@ -132,16 +132,18 @@ class Perturber {
     for (int trial = 0; trial < options_.max_trials; ++trial) {
       std::vector<double> cand = current;
       moved.clear();
+      // The checks below hand the tracker the values of the moved vertices' hexes, most of them.
+      tracker.begin_update(true);
       for (int64_t v : interior_) {
         if (rng.uniform() >= options_.vertex_fraction) continue;
         const std::array<double, 3> before = {cand[3 * v], cand[3 * v + 1], cand[3 * v + 2]};
         move(cand, v, s, rng);
-        if (!hexes_positive(cand, v))
+        if (!hexes_positive(cand, v, tracker))
           std::copy(before.begin(), before.end(), cand.begin() + 3 * v);
         else
           moved.push_back(v);
       }
-      tracker.update(cand, moved);
+      tracker.end_update(cand, moved);
       if (auto done = judge(statistic, lo, hi, std::move(cand), tracker, current, s)) return done;
     }
     return std::nullopt;
@@ -200,40 +202,85 @@ class Perturber {
 
   // Whether every hex of v has a scaled Jacobian in (0, 1.5] (Verdict's is in [-1, 1]; 1e30
   // marks a hex with a zero-length edge): evaluate_hex_metrics()'s values, but up to 8 hexes
-  // per kernel call instead of one hex copied into all 8 lanes.
-  bool hexes_positive(const std::vector<double>& xyz, int64_t v) const {
+  // per kernel call instead of one hex copied into all 8 lanes. If so, the kernel's values of
+  // v's hexes go to `tracker` (until another of their vertices moves they are final).
+  bool hexes_positive(const std::vector<double>& xyz, int64_t v, HexStatisticsTracker& tracker) const {
     const auto hexes = mesh_.topology().vertex_hexes(VertexId(v));
+    if (hexes.size() > 64) return hexes_positive_one_by_one(xyz, v, tracker);
     const double detw = verdict_reference_determinant(1.0);
-    HexCornerBlock block;
-    HexValueBlock out;
     auto positive = [](double sj) { return sj > 0.0 && sj <= 1.5; };
-    int count = 0;
-    auto flush = [&] {
-      for (int l = count; l < kHexBlockLanes; ++l)  // unused lanes repeat lane 0
-        for (int c = 0; c < 8; ++c) block.x[c][l] = block.x[c][0], block.y[c][l] = block.y[c][0], block.z[c][l] = block.z[c][0];
+    HexValueBlock blocks[8];
+    bool scaled[64];  // evaluated by evaluate_hex_metrics(), in its own scale
+    const size_t n = hexes.size();
+    for (size_t first = 0; first < n; first += kHexBlockLanes) {
+      const int count = static_cast<int>(std::min<size_t>(kHexBlockLanes, n - first));
+      HexCornerBlock block;
+      for (int l = 0; l < kHexBlockLanes; ++l) {  // unused lanes repeat lane 0
+        const HexId h = hexes[first + static_cast<size_t>(l < count ? l : 0)];
+        for (int c = 0; c < 8; ++c) {
+          const double* p = &xyz[static_cast<size_t>(3 * mesh_.hex_vertex(h, c).value())];
+          block.x[c][l] = p[0], block.y[c][l] = p[1], block.z[c][l] = p[2];
+        }
+      }
+      for (int l = 0; l < count; ++l) {
+        scaled[first + static_cast<size_t>(l)] = !surely_unscaled(block, l) && scaled_alone(block, l);
+        if (scaled[first + static_cast<size_t>(l)] && !positive(scaled_jacobian_alone(block, l))) return false;
+      }
+      HexValueBlock& out = blocks[first / kHexBlockLanes];
       evaluate_hex_block(block, detw, out);
-      bool ok = true;
-      for (int l = 0; l < count; ++l) ok = ok && positive(out.value[static_cast<int>(HexMetric::ScaledJacobian)][l]);
-      count = 0;
-      return ok;
-    };
-    for (HexId h : hexes) {
+      for (int l = 0; l < count; ++l)
+        if (!scaled[first + static_cast<size_t>(l)] && !positive(out.value[static_cast<int>(HexMetric::ScaledJacobian)][l]))
+          return false;
+    }
+    for (size_t i = 0; i < n; ++i) {
+      // Values of scaled corners are not the tracker's (it evaluates the whole mesh unscaled).
+      if (scaled[i])
+        tracker.forget_hex(hexes[i].value());
+      else
+        tracker.set_hex(hexes[i].value(), blocks[i / kHexBlockLanes], static_cast<int>(i % kHexBlockLanes));
+    }
+    return true;
+  }
+
+  // evaluate_hex_metrics() scales a hex whose extent is outside [2^-30, 2^64]
+  // (metric_scale_exponent() of its corners). A cheap test with a margin first: inside
+  // [2^-29, 2^63] per axis maximum, the exact test cannot disagree.
+  static bool surely_unscaled(const HexCornerBlock& b, int l) {
+    double extent = 0;
+    for (const auto* axis : {&b.x, &b.y, &b.z}) {
+      double lo = (*axis)[0][l], hi = lo;
+      for (int c = 1; c < 8; ++c) lo = std::min(lo, (*axis)[c][l]), hi = std::max(hi, (*axis)[c][l]);
+      extent = std::max(extent, hi - lo);
+    }
+    return extent >= std::ldexp(1.0, -29) && extent <= std::ldexp(1.0, 63);
+  }
+  static HexCorners corners_of(const HexCornerBlock& b, int l) {
+    HexCorners corners;
+    for (int c = 0; c < 8; ++c) corners[c] = {b.x[c][l], b.y[c][l], b.z[c][l]};
+    return corners;
+  }
+  static bool scaled_alone(const HexCornerBlock& b, int l) {
+    double xyz[24];
+    for (int c = 0; c < 8; ++c) xyz[3 * c] = b.x[c][l], xyz[3 * c + 1] = b.y[c][l], xyz[3 * c + 2] = b.z[c][l];
+    return metric_scale_exponent(xyz, 8) != 0;
+  }
+  static double scaled_jacobian_alone(const HexCornerBlock& b, int l) {
+    return evaluate_hex_metrics(corners_of(b, l), 1.0).value[static_cast<size_t>(HexMetric::ScaledJacobian)];
+  }
+
+  // The same for a vertex of more than 64 hexes, without handing values to the tracker.
+  bool hexes_positive_one_by_one(const std::vector<double>& xyz, int64_t v, HexStatisticsTracker& tracker) const {
+    for (HexId h : mesh_.topology().vertex_hexes(VertexId(v))) {
       HexCorners corners;
-      double corner_xyz[24];
       for (int a = 0; a < 8; ++a) {
         const int64_t w = mesh_.hex_vertex(h, a).value();
         corners[a] = {xyz[3 * w], xyz[3 * w + 1], xyz[3 * w + 2]};
-        for (int k = 0; k < 3; ++k) corner_xyz[3 * a + k] = xyz[3 * w + k];
       }
-      // A hex outside the scaling window is scaled by its own extent there: one at a time.
-      if (metric_scale_exponent(corner_xyz, 8) != 0) {
-        if (!positive(evaluate_hex_metrics(corners, 1.0).value[static_cast<size_t>(HexMetric::ScaledJacobian)])) return false;
-        continue;
-      }
-      for (int c = 0; c < 8; ++c) block.x[c][count] = corners[c][0], block.y[c][count] = corners[c][1], block.z[c][count] = corners[c][2];
-      if (++count == kHexBlockLanes && !flush()) return false;
+      const double sj = evaluate_hex_metrics(corners, 1.0).value[static_cast<size_t>(HexMetric::ScaledJacobian)];
+      if (!(sj > 0.0 && sj <= 1.5)) return false;
     }
-    return count == 0 || flush();
+    for (HexId h : mesh_.topology().vertex_hexes(VertexId(v))) tracker.forget_hex(h.value());
+    return true;
   }
 
   const HexMesh& mesh_;
