@@ -35,7 +35,8 @@ class HexStatisticsTracker {
   /// Evaluates every hex at `xyz` (#vertices × 3); forgets the undo state.
   void reset(const std::vector<double>& xyz);
   /// `xyz` differs from the coordinates of the last reset() or update() at most at the vertices
-  /// `moved`: re-evaluates their hexes and the statistics. One level of undo is kept.
+  /// `moved`: re-evaluates their hexes and the statistics (all hexes after coordinates outside
+  /// the scaling window, whose per-hex values were not kept). One level of undo is kept.
   void update(const std::vector<double>& xyz, const std::vector<int64_t>& moved) {
     begin_update();
     end_update(xyz, moved);
