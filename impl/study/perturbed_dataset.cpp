@@ -12,10 +12,12 @@
 #include "core/error.hpp"
 #include "core/hex_topology.hpp"
 #include "core/unit_scale.hpp"
-#include "quality/evaluate_hex_metrics.hpp"
-#include "quality/evaluate_mesh_quality.hpp"
 #include "core/parallel_chunks.hpp"
+#include "quality/evaluate_hex_metrics.hpp"
+#include "quality/hex_metric_kernel.hpp"
+#include "quality/metric_scale.hpp"
 #include "quality/quality_statistic.hpp"
+#include "study/hex_statistics_tracker.hpp"
 
 namespace hxs {
 namespace {
@@ -61,12 +63,6 @@ double lower_bound_of(int statistic) {
   return hex_metric_info(quality_statistic_info(statistic).metric).table_bounds.lower;
 }
 
-Statistics statistics_of(const QualityReport& r) {
-  Statistics s;
-  for (int i = 0; i < kNumQualityStatistics; ++i) s[static_cast<size_t>(i)] = r.statistic(i);
-  return s;
-}
-
 struct Candidate {
   std::vector<double> coordinates;
   Statistics statistics;
@@ -74,7 +70,7 @@ struct Candidate {
 
 class Perturber {
  public:
-  Perturber(const HexMesh& mesh, const DatasetOptions& options) : mesh_(mesh), options_(options) {
+  Perturber(const HexMesh& mesh, const DatasetOptions& options) : mesh_(mesh), options_(options), base_tracker_(mesh) {
     const HexTopology& topo = mesh.topology();
     radius_.assign(static_cast<size_t>(mesh.num_vertices()), std::numeric_limits<double>::infinity());
     double total = 0;
@@ -89,18 +85,16 @@ class Perturber {
     if (!(mean_edge_ > 0.0)) throw Error(ErrorCode::InvalidArgument, "dataset: the mesh's mean edge length is 0");
     for (int64_t v = 0; v < mesh.num_vertices(); ++v)
       if (!topo.is_boundary_vertex(VertexId(v)) && topo.vertex_valence(VertexId(v)) > 0) interior_.push_back(v);
+    base_tracker_.reset(mesh.coordinates());
     // A statistic inside its Table 3.1 bounds on H0 must stay inside.
-    const Statistics s0 = statistics_of(evaluate(mesh.coordinates()));
+    const Statistics& s0 = base_tracker_.statistics();
     for (int i = 0; i < kNumQualityStatistics; ++i) guarded_[static_cast<size_t>(i)] = within_bounds(i, s0[static_cast<size_t>(i)]);
   }
 
   double mean_edge() const { return mean_edge_; }
 
-  QualityReport evaluate(const std::vector<double>& coordinates) const {
-    QualityOptions q;
-    q.threads = 1;
-    return evaluate_mesh_quality(HexMesh(coordinates, mesh_.hexes()), q);
-  }
+  /// The statistics of H0.
+  const Statistics& base_statistics() const { return base_tracker_.statistics(); }
 
   bool admissible(const Statistics& s) const {
     for (int i = 0; i < kNumQualityStatistics; ++i)
@@ -108,36 +102,58 @@ class Perturber {
     return true;
   }
 
-  // Level 1: the vertices of one random hex h_t, the same in every trial of the target.
+  // Level 1: the vertices of one random hex h_t, the same in every trial of the target. Only
+  // the hexes around h_t change, so the statistics are updated per hex (HexStatisticsTracker:
+  // the same bits as a full evaluation).
   std::optional<Candidate> aim_minimum(int statistic, double lo, double hi, Random& rng) const {
     std::vector<double> current = mesh_.coordinates();
+    HexStatisticsTracker tracker = base_tracker_;
     double s = options_.noise * mean_edge_;
     const HexId h(rng.below(mesh_.num_hexes()));  // one element h_t per target, as Algorithm 4
+    std::vector<int64_t> moved(8);
+    for (int a = 0; a < 8; ++a) moved[static_cast<size_t>(a)] = mesh_.hex_vertex(h, a).value();
     for (int trial = 0; trial < options_.max_trials; ++trial) {
       std::vector<double> cand = current;
-      for (int a = 0; a < 8; ++a) move(cand, mesh_.hex_vertex(h, a).value(), s, rng);
-      if (auto done = judge(statistic, lo, hi, std::move(cand), current, s)) return done;
+      for (int64_t v : moved) move(cand, v, s, rng);
+      tracker.update(cand, moved);
+      if (auto done = judge(statistic, lo, hi, std::move(cand), tracker, current, s)) return done;
     }
     return std::nullopt;
   }
 
   // Level 2: a random subset of the interior vertices; a move that would make one of the
-  // vertex's hexes inverted is taken back at once.
-  std::optional<Candidate> aim_average(const std::vector<double>& start, int statistic, double lo, double hi,
-                                       Random& rng) const {
+  // vertex's hexes inverted is taken back at once. `start` is the parent's tracker.
+  std::optional<Candidate> aim_average(const std::vector<double>& start, const HexStatisticsTracker& start_tracker,
+                                       int statistic, double lo, double hi, Random& rng) const {
     std::vector<double> current = start;
+    HexStatisticsTracker tracker = start_tracker;
     double s = options_.noise * mean_edge_;
+    std::vector<int64_t> moved;
     for (int trial = 0; trial < options_.max_trials; ++trial) {
       std::vector<double> cand = current;
+      moved.clear();
+      // The checks below hand the tracker the values of the moved vertices' hexes, most of them.
+      tracker.begin_update(true);
       for (int64_t v : interior_) {
         if (rng.uniform() >= options_.vertex_fraction) continue;
         const std::array<double, 3> before = {cand[3 * v], cand[3 * v + 1], cand[3 * v + 2]};
         move(cand, v, s, rng);
-        if (!hexes_positive(cand, v)) std::copy(before.begin(), before.end(), cand.begin() + 3 * v);
+        if (!hexes_positive(cand, v, tracker))
+          std::copy(before.begin(), before.end(), cand.begin() + 3 * v);
+        else
+          moved.push_back(v);
       }
-      if (auto done = judge(statistic, lo, hi, std::move(cand), current, s)) return done;
+      tracker.end_update(cand, moved);
+      if (auto done = judge(statistic, lo, hi, std::move(cand), tracker, current, s)) return done;
     }
     return std::nullopt;
+  }
+
+  // The tracker of coordinates `xyz` of this mesh (a level-2 parent's).
+  HexStatisticsTracker tracker_at(const std::vector<double>& xyz) const {
+    HexStatisticsTracker t(mesh_);
+    t.reset(xyz);
+    return t;
   }
 
  private:
@@ -151,12 +167,14 @@ class Perturber {
     return (strict ? value > b.lower : value >= b.lower) && value <= b.upper;
   }
 
-  // The trial's verdict (Algorithm 4): inside the sub-range → done; above → keep the mesh and
-  // double s; below or inadmissible → drop it and halve s.
+  // The trial's verdict (Algorithm 4) on the statistics `tracker` holds for `cand`: inside the
+  // sub-range → done; above → keep the mesh and double s; below or inadmissible → drop it
+  // (the tracker back to `current`) and halve s.
   std::optional<Candidate> judge(int statistic, double lo, double hi, std::vector<double> cand,
-                                 std::vector<double>& current, double& s) const {
-    const Statistics st = statistics_of(evaluate(cand));
+                                 HexStatisticsTracker& tracker, std::vector<double>& current, double& s) const {
+    const Statistics& st = tracker.statistics();
     if (!admissible(st)) {
+      tracker.revert();
       s *= 0.5;
       return std::nullopt;
     }
@@ -166,6 +184,7 @@ class Perturber {
       current = std::move(cand);
       s *= 2.0;
     } else {
+      tracker.revert();
       s *= 0.5;
     }
     return std::nullopt;
@@ -181,17 +200,86 @@ class Perturber {
     for (int c = 0; c < 3; ++c) xyz[3 * v + c] = x0[c] + scale * off[c];
   }
 
-  bool hexes_positive(const std::vector<double>& xyz, int64_t v) const {
+  // Whether every hex of v has a scaled Jacobian in (0, 1.5] (Verdict's is in [-1, 1]; 1e30
+  // marks a hex with a zero-length edge): evaluate_hex_metrics()'s values, but up to 8 hexes
+  // per kernel call instead of one hex copied into all 8 lanes. If so, the kernel's values of
+  // v's hexes go to `tracker` (until another of their vertices moves they are final).
+  bool hexes_positive(const std::vector<double>& xyz, int64_t v, HexStatisticsTracker& tracker) const {
+    const auto hexes = mesh_.topology().vertex_hexes(VertexId(v));
+    if (hexes.size() > 64) return hexes_positive_one_by_one(xyz, v, tracker);
+    const double detw = verdict_reference_determinant(1.0);
+    auto positive = [](double sj) { return sj > 0.0 && sj <= 1.5; };
+    HexValueBlock blocks[8];
+    bool scaled[64];  // evaluated by evaluate_hex_metrics(), in its own scale
+    const size_t n = hexes.size();
+    for (size_t first = 0; first < n; first += kHexBlockLanes) {
+      const int count = static_cast<int>(std::min<size_t>(kHexBlockLanes, n - first));
+      HexCornerBlock block;
+      for (int l = 0; l < kHexBlockLanes; ++l) {  // unused lanes repeat lane 0
+        const HexId h = hexes[first + static_cast<size_t>(l < count ? l : 0)];
+        for (int c = 0; c < 8; ++c) {
+          const double* p = &xyz[static_cast<size_t>(3 * mesh_.hex_vertex(h, c).value())];
+          block.x[c][l] = p[0], block.y[c][l] = p[1], block.z[c][l] = p[2];
+        }
+      }
+      for (int l = 0; l < count; ++l) {
+        scaled[first + static_cast<size_t>(l)] = !surely_unscaled(block, l) && scaled_alone(block, l);
+        if (scaled[first + static_cast<size_t>(l)] && !positive(scaled_jacobian_alone(block, l))) return false;
+      }
+      HexValueBlock& out = blocks[first / kHexBlockLanes];
+      evaluate_hex_block(block, detw, out);
+      for (int l = 0; l < count; ++l)
+        if (!scaled[first + static_cast<size_t>(l)] && !positive(out.value[static_cast<int>(HexMetric::ScaledJacobian)][l]))
+          return false;
+    }
+    for (size_t i = 0; i < n; ++i) {
+      // Values of scaled corners are not the tracker's (it evaluates the whole mesh unscaled).
+      if (scaled[i])
+        tracker.forget_hex(hexes[i].value());
+      else
+        tracker.set_hex(hexes[i].value(), blocks[i / kHexBlockLanes], static_cast<int>(i % kHexBlockLanes));
+    }
+    return true;
+  }
+
+  // evaluate_hex_metrics() scales a hex whose extent is outside [2^-30, 2^64]
+  // (metric_scale_exponent() of its corners). A cheap test with a margin first: inside
+  // [2^-29, 2^63] per axis maximum, the exact test cannot disagree.
+  static bool surely_unscaled(const HexCornerBlock& b, int l) {
+    double extent = 0;
+    for (const auto* axis : {&b.x, &b.y, &b.z}) {
+      double lo = (*axis)[0][l], hi = lo;
+      for (int c = 1; c < 8; ++c) lo = std::min(lo, (*axis)[c][l]), hi = std::max(hi, (*axis)[c][l]);
+      extent = std::max(extent, hi - lo);
+    }
+    return extent >= std::ldexp(1.0, -29) && extent <= std::ldexp(1.0, 63);
+  }
+  static HexCorners corners_of(const HexCornerBlock& b, int l) {
+    HexCorners corners;
+    for (int c = 0; c < 8; ++c) corners[c] = {b.x[c][l], b.y[c][l], b.z[c][l]};
+    return corners;
+  }
+  static bool scaled_alone(const HexCornerBlock& b, int l) {
+    double xyz[24];
+    for (int c = 0; c < 8; ++c) xyz[3 * c] = b.x[c][l], xyz[3 * c + 1] = b.y[c][l], xyz[3 * c + 2] = b.z[c][l];
+    return metric_scale_exponent(xyz, 8) != 0;
+  }
+  static double scaled_jacobian_alone(const HexCornerBlock& b, int l) {
+    return evaluate_hex_metrics(corners_of(b, l), 1.0).value[static_cast<size_t>(HexMetric::ScaledJacobian)];
+  }
+
+  // The same for a vertex of more than 64 hexes, without handing values to the tracker.
+  bool hexes_positive_one_by_one(const std::vector<double>& xyz, int64_t v, HexStatisticsTracker& tracker) const {
     for (HexId h : mesh_.topology().vertex_hexes(VertexId(v))) {
       HexCorners corners;
       for (int a = 0; a < 8; ++a) {
         const int64_t w = mesh_.hex_vertex(h, a).value();
         corners[a] = {xyz[3 * w], xyz[3 * w + 1], xyz[3 * w + 2]};
       }
-      // Verdict's scaled Jacobian is in [-1, 1]; 1e30 marks a hex with a zero-length edge.
       const double sj = evaluate_hex_metrics(corners, 1.0).value[static_cast<size_t>(HexMetric::ScaledJacobian)];
       if (!(sj > 0.0 && sj <= 1.5)) return false;
     }
+    for (HexId h : mesh_.topology().vertex_hexes(VertexId(v))) tracker.forget_hex(h.value());
     return true;
   }
 
@@ -201,6 +289,7 @@ class Perturber {
   std::vector<int64_t> interior_;
   double mean_edge_ = 0;
   std::array<bool, kNumQualityStatistics> guarded_{};
+  HexStatisticsTracker base_tracker_;  // H0's per-hex values, the start of every level-1 target
 };
 
 // The even division of [lower bound, value] into `count` sub-ranges of one statistic.
@@ -314,7 +403,7 @@ PerturbedDataset generate_perturbed_dataset(const HexMesh& mesh, const DatasetOp
   const std::vector<int>& avgs = controlled_average_statistics();
 
   // Level 1.
-  const Statistics s0 = statistics_of(perturber.evaluate(mesh.coordinates()));
+  const Statistics& s0 = perturber.base_statistics();
   const std::vector<Division> d1 = divisions(mins, s0, options.alpha);
   const int64_t tasks1 = static_cast<int64_t>(mins.size()) * options.alpha;
   std::vector<std::optional<Candidate>> level1(static_cast<size_t>(tasks1));
@@ -345,6 +434,7 @@ PerturbedDataset generate_perturbed_dataset(const HexMesh& mesh, const DatasetOp
   for (int64_t p = 0; p < parents && tasks2 > 0; ++p) {
     const std::vector<Division> d2 = divisions(avgs, parent_stats[static_cast<size_t>(p)], options.beta);
     const std::vector<double> start(out.sample_coordinates(p), out.sample_coordinates(p) + 3 * out.num_vertices);
+    const HexStatisticsTracker start_tracker = perturber.tracker_at(start);
     std::vector<std::optional<Candidate>> level2(static_cast<size_t>(tasks2));
     const double begin = level1_share + (1.0 - level1_share) * static_cast<double>(p) / static_cast<double>(parents);
     const double end = level1_share + (1.0 - level1_share) * static_cast<double>(p + 1) / static_cast<double>(parents);
@@ -354,7 +444,7 @@ PerturbedDataset generate_perturbed_dataset(const HexMesh& mesh, const DatasetOp
                       const int j = static_cast<int>(t % options.beta);
                       if (!d2[k].usable()) return;
                       Random rng(target_seed(options.seed, 2, p, avgs[k], j));
-                      level2[static_cast<size_t>(t)] = perturber.aim_average(start, avgs[k], d2[k].lo(j), d2[k].hi(j), rng);
+                      level2[static_cast<size_t>(t)] = perturber.aim_average(start, start_tracker, avgs[k], d2[k].lo(j), d2[k].hi(j), rng);
                     });
     std::set<std::vector<int>> seen2;
     for (int64_t t = 0; t < tasks2; ++t) {
