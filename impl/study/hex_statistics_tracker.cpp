@@ -73,16 +73,18 @@ HexStatisticsTracker::HexStatisticsTracker(const HexMesh& mesh)
   mesh.topology();
 }
 
+bool HexStatisticsTracker::evaluated_in_full(const std::vector<double>& xyz) {
+  if (metric_scale_exponent(xyz.data(), xyz.size() / 3) == 0 && num_hexes_ > 0) return false;
+  QualityOptions q;
+  q.threads = 1;
+  statistics_ = statistics_of(evaluate_mesh_quality(HexMesh(xyz, mesh_->hexes()), q));
+  per_hex_valid_ = false;
+  return true;
+}
+
 void HexStatisticsTracker::reset(const std::vector<double>& xyz) {
   undo_valid_ = false;
-  const int exponent = metric_scale_exponent(xyz.data(), xyz.size() / 3);
-  if (exponent != 0 || num_hexes_ == 0) {
-    QualityOptions q;
-    q.threads = 1;
-    statistics_ = statistics_of(evaluate_mesh_quality(HexMesh(xyz, mesh_->hexes()), q));
-    per_hex_valid_ = false;
-    return;
-  }
+  if (evaluated_in_full(xyz)) return;
   std::vector<int64_t> all(static_cast<size_t>(num_hexes_));
   for (int64_t h = 0; h < num_hexes_; ++h) all[static_cast<size_t>(h)] = h;
   evaluate_hexes(xyz, all, false);
@@ -129,15 +131,7 @@ void HexStatisticsTracker::set_hex(int64_t hex, const HexValueBlock& values, int
 void HexStatisticsTracker::forget_hex(int64_t hex) { fresh_[static_cast<size_t>(hex)] = 0; }
 
 void HexStatisticsTracker::end_update(const std::vector<double>& xyz, const std::vector<int64_t>& moved) {
-  const int exponent = metric_scale_exponent(xyz.data(), xyz.size() / 3);
-  if (exponent != 0 || num_hexes_ == 0) {
-    // Outside the window the kernel sees scaled corners; leave that to the full evaluation.
-    QualityOptions q;
-    q.threads = 1;
-    statistics_ = statistics_of(evaluate_mesh_quality(HexMesh(xyz, mesh_->hexes()), q));
-    per_hex_valid_ = false;
-    return;
-  }
+  if (evaluated_in_full(xyz)) return;
   // The hexes to evaluate, in ascending order: those of the moved vertices (all if the
   // per-hex values are stale) without values from set_hex().
   std::vector<int64_t> hexes;

@@ -62,6 +62,10 @@ class HexStatisticsTracker {
   void evaluate_hexes(const std::vector<double>& xyz, const std::vector<int64_t>& hexes, bool keep_undo);
   void save_undo(size_t hex);
   void summarise();
+  // Outside the metric scaling window (or with no hexes) the kernel sees scaled corners: the
+  // statistics then come from a full evaluation and the per-hex values go stale. Returns
+  // whether it did that.
+  bool evaluated_in_full(const std::vector<double>& xyz);
 
   const HexMesh* mesh_;
   int64_t num_hexes_ = 0;
