@@ -130,9 +130,8 @@ BoundingVolumeTree::Hit BoundingVolumeTree::closest(const Point3& query, const C
 }
 
 void BoundingVolumeTree::within(const Point3& query, double squared_radius, const ClosestPointFn& closest_point,
-                                std::vector<int64_t>& out) const {
+                                std::vector<std::pair<double, int64_t>>& out) const {
   if (nodes_.empty()) return;
-  const size_t first_out = out.size();
   std::array<int64_t, 130> stack;  // depth ≤ log2(n) + 1, as in closest()
   size_t top = 0;
   stack[top++] = 0;
@@ -147,10 +146,10 @@ void BoundingVolumeTree::within(const Point3& query, double squared_radius, cons
     for (int64_t k = node.first; k < node.first + node.count; ++k) {
       const int64_t p = order_[static_cast<size_t>(k)];
       Point3 c;
-      if (closest_point(p, query, c) <= squared_radius) out.push_back(p);
+      const double d2 = closest_point(p, query, c);
+      if (d2 <= squared_radius) out.emplace_back(d2, p);
     }
   }
-  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first_out), out.end());
 }
 
 Point3 closest_point_on_triangle(const Point3& p, const Point3& a, const Point3& b, const Point3& c) {

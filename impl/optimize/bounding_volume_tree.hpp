@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace hxs {
@@ -32,10 +33,10 @@ class BoundingVolumeTree {
   /// point that moved a little: its distance bounds the search from the start, which prunes
   /// most of the tree. The answer does not depend on the hint except among exact ties.
   Hit closest(const Point3& query, const ClosestPointFn& closest_point, int64_t hint = -1) const;
-  /// Appends to `out` every primitive whose squared distance to `query` is at most
-  /// `squared_radius`, in increasing index order.
+  /// Appends to `out` (squared distance, index) for every primitive whose squared distance to
+  /// `query` is at most `squared_radius`, in the tree's order.
   void within(const Point3& query, double squared_radius, const ClosestPointFn& closest_point,
-              std::vector<int64_t>& out) const;
+              std::vector<std::pair<double, int64_t>>& out) const;
 
   bool empty() const { return nodes_.empty(); }
 

@@ -48,7 +48,7 @@ class HexFoldoverFreeEnergy {
 double regularised_determinant(double det, double eps);
 
 /// x^(-1/3) for x > 0, within a few ulp of 1/std::cbrt(x): a bit-level first guess refined by
-/// four division-free Newton steps. The energy needs χ^(-2/3) for every corner tetrahedron, and
+/// five division-free Newton steps. The energy needs χ^(-2/3) for every corner tetrahedron, and
 /// glibc's cbrt (with its frexp/ldexp calls) cost as much as the rest of the evaluation.
 /// Outside the normal range (0, subnormal, huge, inf, NaN) it falls back to 1/std::cbrt.
 double inverse_cube_root(double x);

@@ -291,17 +291,13 @@ Point3 SurfaceModel::project_to_surface(const Point3& p, NearbyTriangles& nearby
     nearby.last = hit.primitive;
     // A relative margin so rounding in the distances cannot drop the triangle that is closest.
     const double radius = (std::sqrt(hit.squared_distance) + 2.0 * nearby.reach) * (1.0 + 1e-9) + 1e-300;
-    std::vector<int64_t> found;
+    std::vector<std::pair<double, int64_t>> found;  // (distance, triangle) once sorted
     tree_.within(p, radius * radius, closest_on, found);
-    std::vector<std::pair<double, int64_t>> by_distance(found.size());
-    for (size_t k = 0; k < found.size(); ++k) {
-      Point3 c;
-      by_distance[k] = {std::sqrt(closest_on(found[k], p, c)), found[k]};
-    }
-    std::sort(by_distance.begin(), by_distance.end());
+    for (auto& f : found) f.first = std::sqrt(f.first);
+    std::sort(found.begin(), found.end());
     nearby.triangles.resize(found.size());
     nearby.distances.resize(found.size());
-    for (size_t k = 0; k < found.size(); ++k) nearby.distances[k] = by_distance[k].first, nearby.triangles[k] = by_distance[k].second;
+    for (size_t k = 0; k < found.size(); ++k) nearby.distances[k] = found[k].first, nearby.triangles[k] = found[k].second;
     return hit.point;
   }
   // The tree's tie rule: the smallest index among exactly equal distances. A triangle at
